@@ -1,0 +1,16 @@
+"""One module per ``amapf-verify`` subcommand: ``add_arguments(parser)`` and ``run(args) -> int``."""
+
+from __future__ import annotations
+
+import argparse
+
+from ..numbers import KERNEL_NAMES
+
+
+def add_kernel_argument(parser: argparse.ArgumentParser, default: str = "exact") -> None:
+    parser.add_argument("--kernel", choices=KERNEL_NAMES, default=default,
+                        help=f"number kernel deciding every predicate (default: {default})")
+
+
+def add_json_argument(parser: argparse.ArgumentParser) -> None:
+    parser.add_argument("--json", action="store_true", help="print the machine-readable result on stdout")

@@ -1,0 +1,186 @@
+"""Plans: which agent moves to which goal along which continuous path (segments and circular arcs) — exactly.
+
+JSON format (README, "Plan format")::
+
+    {"radius": 1, "kind": "sequential", "algorithm": "relaxed", "kernel": "exact",
+     "moves": [{"agent": 3, "goal": 7,
+                "path": {"start": [x, y], "pieces": [{"line": [x, y]},
+                                                     {"arc": {"center": [x, y], "to": [x, y], "ccw": true}}]}}]}
+
+``agent`` indexes the instance's ``starts``, ``goal`` its ``goals``.  A ``line`` piece goes straight from the
+current point to the given point; an ``arc`` piece turns round ``center`` (counter-clockwise when ``ccw``) from the
+current point to ``to``; its radius is the distance from its first point to the centre.  ``"kind": "timed"`` plans
+give each move ``"times": [t0, t1, …]`` at its piece boundaries (one more than the pieces), constant speed on a
+piece.  Numbers are JSON numbers (exact decimals) or exact strings of the number grammar (``"3/2 + sqrt(3)/4"``);
+they are read into the exact kernel, so a plan read back is exactly the plan written.
+"""
+
+from __future__ import annotations
+
+import os
+from dataclasses import dataclass, field
+
+from ..errors import MalformedInput
+from ..jsonio import load_exact, loads_exact
+from ..numbers import exact, get_kernel
+from ..numbers.parse import NumberSyntaxError
+
+PLAN_KINDS = ("sequential", "timed")
+
+
+@dataclass(frozen=True)
+class Line:
+    """Straight piece from the current point to ``to``."""
+
+    to: tuple
+
+
+@dataclass(frozen=True)
+class Arc:
+    """Circular piece round ``center`` from the current point to ``to``; counter-clockwise when ``ccw``."""
+
+    center: tuple
+    to: tuple
+    ccw: bool
+
+
+@dataclass(frozen=True)
+class Path:
+    start: tuple
+    pieces: list
+
+    def points(self) -> list:
+        """The start and every piece's end point."""
+        return [self.start] + [p.to for p in self.pieces]
+
+    @property
+    def end(self):
+        return self.pieces[-1].to if self.pieces else self.start
+
+
+@dataclass(frozen=True)
+class Move:
+    agent: int
+    goal: int
+    path: Path
+    times: list | None = None
+    #: free-form annotations a producer may attach (e.g. the planner's branch "5" / "6a" / "6b"); never trusted
+    info: dict = field(default_factory=dict)
+
+
+@dataclass(frozen=True)
+class Plan:
+    moves: list
+    radius: object = 1
+    kind: str = "sequential"
+    algorithm: str | None = None
+    kernel: str | None = None
+
+    # ----- JSON -----------------------------------------------------------------------------------------------
+    def to_json(self, kernel="exact") -> dict:
+        """JSON with every number written exactly by ``kernel`` (the kernel the numbers live in)."""
+        K = get_kernel(kernel)
+
+        def pt(p):
+            return [K.to_json(p[0]), K.to_json(p[1])]
+
+        moves = []
+        for mv in self.moves:
+            pieces = []
+            for pc in mv.path.pieces:
+                if isinstance(pc, Line):
+                    pieces.append({"line": pt(pc.to)})
+                else:
+                    pieces.append({"arc": {"center": pt(pc.center), "to": pt(pc.to), "ccw": bool(pc.ccw)}})
+            m = {"agent": mv.agent, "goal": mv.goal, "path": {"start": pt(mv.path.start), "pieces": pieces}}
+            if mv.times is not None:
+                m["times"] = [K.to_json(t) for t in mv.times]
+            if mv.info:
+                m["info"] = mv.info
+            moves.append(m)
+        out = {"radius": K.to_json(self.radius), "kind": self.kind}
+        if self.algorithm is not None:
+            out["algorithm"] = self.algorithm
+        if self.kernel is not None:
+            out["kernel"] = self.kernel
+        out["moves"] = moves
+        return out
+
+    @classmethod
+    def from_json(cls, obj, where: str = "plan") -> "Plan":
+        """Read a plan exactly (numbers into the exact kernel)."""
+        if not isinstance(obj, dict):
+            raise MalformedInput("a plan is a JSON object", where)
+        if "moves" not in obj or not isinstance(obj["moves"], list):
+            raise MalformedInput("missing list field 'moves'", where)
+        kind = obj.get("kind", "sequential")
+        if kind not in PLAN_KINDS:
+            raise MalformedInput(f"kind must be one of {PLAN_KINDS}, got {kind!r}", f"{where}: kind")
+        radius = exact_number(obj.get("radius", 1), f"{where}: radius")
+        moves = []
+        for i, raw in enumerate(obj["moves"]):
+            w = f"{where}: moves[{i}]"
+            if not isinstance(raw, dict):
+                raise MalformedInput("a move is a JSON object", w)
+            agent, goal = raw.get("agent"), raw.get("goal")
+            for key, val in (("agent", agent), ("goal", goal)):
+                if not isinstance(val, int) or isinstance(val, bool) or val < 0:
+                    raise MalformedInput(f"{key} must be a non-negative integer index, got {val!r}", f"{w}.{key}")
+            path = raw.get("path")
+            if not isinstance(path, dict) or "start" not in path or not isinstance(path.get("pieces"), list):
+                raise MalformedInput("path must be {\"start\": [x, y], \"pieces\": [...]}", f"{w}.path")
+            start = exact_pair(path["start"], f"{w}.path.start")
+            pieces = []
+            for k, pc in enumerate(path["pieces"]):
+                pw = f"{w}.path.pieces[{k}]"
+                if isinstance(pc, dict) and set(pc) == {"line"}:
+                    pieces.append(Line(exact_pair(pc["line"], f"{pw}.line")))
+                elif isinstance(pc, dict) and set(pc) == {"arc"} and isinstance(pc["arc"], dict):
+                    a = pc["arc"]
+                    if not isinstance(a.get("ccw"), bool):
+                        raise MalformedInput("arc needs \"ccw\": true|false", f"{pw}.arc.ccw")
+                    pieces.append(Arc(exact_pair(a.get("center"), f"{pw}.arc.center"),
+                                      exact_pair(a.get("to"), f"{pw}.arc.to"), a["ccw"]))
+                else:
+                    raise MalformedInput("a piece is {\"line\": [x, y]} or {\"arc\": {\"center\", \"to\", \"ccw\"}}", pw)
+            times = None
+            if kind == "timed":
+                raw_times = raw.get("times")
+                if not isinstance(raw_times, list) or len(raw_times) != len(pieces) + 1:
+                    raise MalformedInput(f"a timed move needs {len(pieces) + 1} times (one per piece boundary)",
+                                         f"{w}.times")
+                times = [exact_number(t, f"{w}.times[{k}]") for k, t in enumerate(raw_times)]
+            info = raw.get("info") or {}
+            moves.append(Move(agent, goal, Path(start, pieces), times, info if isinstance(info, dict) else {}))
+        return cls(moves=moves, radius=radius, kind=kind, algorithm=obj.get("algorithm"), kernel=obj.get("kernel"))
+
+
+def exact_number(value, where: str):
+    """A plan number as an exact-kernel number: int, exact-decimal mpq, or number-grammar text."""
+    if isinstance(value, bool) or value is None:
+        raise MalformedInput(f"expected a number, got {value!r}", where)
+    if isinstance(value, str):
+        try:
+            return get_kernel("exact").num(value)
+        except NumberSyntaxError as exc:
+            raise MalformedInput(str(exc), where) from None
+    try:
+        return exact.rational(value)
+    except (TypeError, ValueError):
+        raise MalformedInput(f"expected a number, got {value!r}", where) from None
+
+
+def exact_pair(value, where: str) -> tuple:
+    if not isinstance(value, (list, tuple)) or len(value) != 2:
+        raise MalformedInput(f"expected a point [x, y], got {value!r}"[:120], where)
+    return (exact_number(value[0], f"{where}[0]"), exact_number(value[1], f"{where}[1]"))
+
+
+def load_plan(source: "str | os.PathLike | dict") -> Plan:
+    """Read a plan from a JSON file path, JSON text or a parsed dict (exactly)."""
+    if isinstance(source, dict):
+        return Plan.from_json(source)
+    text = str(source)
+    if text.lstrip().startswith("{"):
+        return Plan.from_json(loads_exact(text, "<plan text>"))
+    return Plan.from_json(load_exact(source, "plan file"), str(source))

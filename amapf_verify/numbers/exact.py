@@ -1,0 +1,445 @@
+"""Exact real algebraic numbers built from rationals with + − × ÷ and √, with filtered exact sign decisions.
+
+Representation (the model is CORE's ``Expr`` / LEDA's ``real`` and CGAL's ``Lazy_exact_nt``):
+
+* a rational is a ``gmpy2.mpq`` — arithmetic between rationals stays rational and costs one GMP call;
+* anything involving a square root is a :class:`Real`, a node of an expression DAG whose leaves are rationals.
+
+Deciding the sign of a :class:`Real` is *filtered* in three stages, cheapest first:
+
+1. every node carries an outward-rounded double interval (:mod:`.interval`), computed when it is built; if it
+   excludes 0 the sign is known (this decides all but near-degenerate cases);
+2. otherwise the DAG is re-evaluated with rigorous arb ball arithmetic (python-flint) at doubling precision;
+3. if the ball still contains 0 once its radius is below the BFMSS separation bound — a proven lower bound on
+   |E| for every non-zero expression E of this shape (Burnikel, Fleischer, Mehlhorn, Schirra 2001) — then E = 0.
+
+So every sign is exact, never "small enough to be zero".  Nested radicals (√ of an expression that already holds
+√) are supported; they arise when a segment with irrational endpoints leaves a disc.
+
+Hand-written because no maintained Python library gives filtered, exactly-decided signs of nested-radical
+expressions at this cost: sympy decides them slowly (it is our reference kernel); python-flint's arb gives rigorous
+balls but no zero test; the separation-bound step is what turns balls into exact decisions.
+"""
+
+from __future__ import annotations
+
+import math
+from fractions import Fraction
+
+import flint
+import gmpy2
+from gmpy2 import mpq, mpz
+
+from . import interval as iv
+
+MPQ = type(mpq(0))
+MPZ = type(mpz(0))
+
+#: statistics of how signs were decided (for the filter hit-rate benchmark)
+SIGN_STATS = {"rational": 0, "interval": 0, "arb": 0, "separation_bound": 0}
+
+#: Largest precision (bits) the arb stage may use before giving up.  Reaching it means the separation bound is
+#: astronomically large (hundreds of distinct radicals in one expression); we refuse rather than guess.
+MAX_PRECISION = 1 << 22
+
+
+class ExactnessError(ArithmeticError):
+    """The exact kernel cannot decide a sign within its resources (never a wrong answer)."""
+
+
+def rational(x) -> MPQ:
+    """Convert an exactly-known rational value (int, mpz, mpq, Fraction, float — its exact binary value) to mpq."""
+    if isinstance(x, MPQ):
+        return x
+    if isinstance(x, (int, MPZ)):
+        return mpq(x)
+    if isinstance(x, Fraction):
+        return mpq(x.numerator, x.denominator)
+    if isinstance(x, float):
+        if not math.isfinite(x):
+            raise ValueError(f"not a finite number: {x!r}")
+        n, d = x.as_integer_ratio()
+        return mpq(n, d)
+    raise TypeError(f"not a rational: {x!r}")
+
+
+def rational_interval(q: MPQ) -> tuple[float, float]:
+    return iv.from_rational(int(q.numerator), int(q.denominator))
+
+
+def _log2_upper(z: MPZ) -> int:
+    """An integer upper bound of log2|z| (0 for |z| ≤ 1)."""
+    return int(gmpy2.bit_length(abs(z)))
+
+
+class Real:
+    """A real algebraic number as an expression DAG over rationals (see module docstring).
+
+    Build them through arithmetic with rationals and :func:`sqrt`; never construct directly.
+    ``==``, ``<`` and friends are exact; ``float(x)`` is a correctly-rounded-ish approximation for display only.
+    """
+
+    __slots__ = ("op", "a", "b", "iv", "radicals", "log_u", "log_l", "_sign")
+
+    def __init__(self, op: str, a, b, ivl, radicals, log_u: float, log_l: float):
+        self.op = op
+        self.a = a
+        self.b = b
+        self.iv = ivl
+        self.radicals = radicals
+        self.log_u = log_u
+        self.log_l = log_l
+        self._sign = None
+
+    # ----- arithmetic -------------------------------------------------------------------------------------
+    def __add__(self, other):
+        return add(self, other)
+
+    def __radd__(self, other):
+        return add(other, self)
+
+    def __sub__(self, other):
+        return sub(self, other)
+
+    def __rsub__(self, other):
+        return sub(other, self)
+
+    def __mul__(self, other):
+        return mul(self, other)
+
+    def __rmul__(self, other):
+        return mul(other, self)
+
+    def __truediv__(self, other):
+        return div(self, other)
+
+    def __rtruediv__(self, other):
+        return div(other, self)
+
+    def __neg__(self):
+        return neg(self)
+
+    def __pos__(self):
+        return self
+
+    def __abs__(self):
+        return neg(self) if sign(self) < 0 else self
+
+    def __pow__(self, n: int):
+        if not isinstance(n, int) or n < 0:
+            return NotImplemented
+        result, base = mpq(1), self
+        while n:
+            if n & 1:
+                result = mul(result, base)
+            n >>= 1
+            if n:
+                base = mul(base, base)
+        return result
+
+    # ----- exact comparisons ------------------------------------------------------------------------------
+    def __eq__(self, other):
+        try:
+            return sign(sub(self, other)) == 0
+        except TypeError:
+            return NotImplemented
+
+    def __ne__(self, other):
+        r = self.__eq__(other)
+        return r if r is NotImplemented else not r
+
+    def __lt__(self, other):
+        return sign(sub(self, other)) < 0
+
+    def __le__(self, other):
+        return sign(sub(self, other)) <= 0
+
+    def __gt__(self, other):
+        return sign(sub(self, other)) > 0
+
+    def __ge__(self, other):
+        return sign(sub(self, other)) >= 0
+
+    def __bool__(self):
+        return sign(self) != 0
+
+    __hash__ = None  # exact equality of algebraic numbers has no cheap hash consistent with it
+
+    def __float__(self):
+        return to_float(self)
+
+    def __repr__(self):
+        return f"Real({to_str(self)!r})"
+
+    __str__ = lambda self: to_str(self)  # noqa: E731
+
+
+def _coerce(x):
+    if isinstance(x, (MPQ, Real)):
+        return x
+    return rational(x)
+
+
+def _interval_of(x) -> tuple[float, float]:
+    return x.iv if isinstance(x, Real) else rational_interval(x)
+
+
+def _bounds_of(x) -> tuple[float, float, frozenset]:
+    if isinstance(x, Real):
+        return x.log_u, x.log_l, x.radicals
+    return float(_log2_upper(x.numerator)), float(_log2_upper(x.denominator)), frozenset()
+
+
+def _node(op, a, b, ivl):
+    ua, la, ra = _bounds_of(a)
+    if op == "neg":
+        return Real(op, a, None, ivl, ra, ua, la)
+    ub, lb, rb = _bounds_of(b)
+    # BFMSS rules for upper bounds u(E) ≥ |numerator| and l(E) ≥ |denominator| (as log2, rounded up)
+    if op in "+-":
+        log_u, log_l = max(ua + lb, la + ub) + 1.0, la + lb
+    elif op == "*":
+        log_u, log_l = ua + ub, la + lb
+    else:  # "/"
+        log_u, log_l = ua + lb, la + ub
+    return Real(op, a, b, ivl, ra | rb, log_u, log_l)
+
+
+def add(a, b):
+    a, b = _coerce(a), _coerce(b)
+    if isinstance(a, MPQ):
+        if isinstance(b, MPQ):
+            return a + b
+        if a == 0:
+            return b
+    elif isinstance(b, MPQ) and b == 0:
+        return a
+    return _node("+", a, b, iv.add(_interval_of(a), _interval_of(b)))
+
+
+def sub(a, b):
+    a, b = _coerce(a), _coerce(b)
+    if isinstance(a, MPQ):
+        if isinstance(b, MPQ):
+            return a - b
+        if a == 0:
+            return neg(b)
+    elif isinstance(b, MPQ) and b == 0:
+        return a
+    if a is b:
+        return mpq(0)
+    return _node("-", a, b, iv.sub(_interval_of(a), _interval_of(b)))
+
+
+def neg(a):
+    a = _coerce(a)
+    if isinstance(a, MPQ):
+        return -a
+    if a.op == "neg":
+        return a.a
+    return _node("neg", a, None, iv.neg(a.iv))
+
+
+def mul(a, b):
+    a, b = _coerce(a), _coerce(b)
+    if isinstance(a, MPQ):
+        if isinstance(b, MPQ):
+            return a * b
+        if a == 0:
+            return a
+        if a == 1:
+            return b
+    elif isinstance(b, MPQ):
+        if b == 0:
+            return b
+        if b == 1:
+            return a
+    if a is b and a.op == "sqrt":
+        return a.a  # √x·√x = x exactly
+    return _node("*", a, b, iv.mul(_interval_of(a), _interval_of(b)))
+
+
+def div(a, b):
+    a, b = _coerce(a), _coerce(b)
+    if isinstance(b, MPQ):
+        if b == 0:
+            raise ZeroDivisionError("exact division by zero")
+        if isinstance(a, MPQ):
+            return a / b
+        if b == 1:
+            return a
+    elif sign(b) == 0:
+        raise ZeroDivisionError("exact division by an expression equal to zero")
+    if isinstance(a, MPQ) and a == 0:
+        return a
+    return _node("/", a, b, iv.div(_interval_of(a), _interval_of(b)))
+
+
+_SQRT_OF_RATIONAL: dict = {}  # intern √q so that equal radicands count once in the separation bound
+
+
+def sqrt(a):
+    """The exact non-negative square root.  Rationals that are squares give rationals; √q is interned."""
+    a = _coerce(a)
+    if isinstance(a, MPQ):
+        if a < 0:
+            raise ValueError(f"square root of a negative number {a}")
+        num, den = a.numerator, a.denominator
+        if gmpy2.is_square(num) and gmpy2.is_square(den):
+            return mpq(gmpy2.isqrt(num), gmpy2.isqrt(den))
+        key = (int(num), int(den))
+        node = _SQRT_OF_RATIONAL.get(key)
+        if node is None:
+            ua, la, _ = _bounds_of(a)
+            node = Real("sqrt", a, None, iv.sqrt(rational_interval(a)), None, ua / 2.0, la / 2.0)
+            node.radicals = frozenset((id(node),))
+            _SQRT_OF_RATIONAL[key] = node
+        return node
+    s = sign(a)
+    if s < 0:
+        raise ValueError(f"square root of a negative number {to_str(a)}")
+    if s == 0:
+        return mpq(0)
+    node = Real("sqrt", a, None, iv.sqrt(a.iv), None, a.log_u / 2.0, a.log_l / 2.0)
+    node.radicals = a.radicals | {id(node)}
+    return node
+
+
+# ----- sign decision ---------------------------------------------------------------------------------------
+def sign(x) -> int:
+    """The exact sign (−1, 0, 1) of a rational or :class:`Real`."""
+    if isinstance(x, MPQ):
+        SIGN_STATS["rational"] += 1
+        return (x > 0) - (x < 0)
+    if not isinstance(x, Real):
+        x = rational(x)
+        return (x > 0) - (x < 0)
+    if x._sign is not None:
+        return x._sign
+    s = iv.sign(x.iv)
+    if s is not None:
+        SIGN_STATS["interval"] += 1
+    else:
+        s = _sign_by_arb(x)
+    x._sign = s
+    return s
+
+
+def separation_bits(x: Real) -> float:
+    """B such that x ≠ 0 implies |x| ≥ 2^−B (the BFMSS bound (u^(D−1)·l)^−1, D = 2^#radicals)."""
+    degree = 2 ** len(x.radicals)
+    return (degree - 1) * x.log_u + x.log_l
+
+
+def _sign_by_arb(x: Real) -> int:
+    bits = separation_bits(x)
+    prec = 128
+    while True:
+        ball = _arb_eval(x, prec, {})
+        if ball > 0:
+            SIGN_STATS["arb"] += 1
+            return 1
+        if ball < 0:
+            SIGN_STATS["arb"] += 1
+            return -1
+        if ball.is_finite() and prec > bits + 32:
+            # |x| ≤ |mid| + rad; below the separation bound only 0 is possible
+            old = flint.ctx.prec
+            flint.ctx.prec = prec
+            try:
+                tiny = ball.abs_upper() < flint.arb(2) ** (-int(math.ceil(bits)) - 1)
+            finally:
+                flint.ctx.prec = old
+            if tiny:
+                SIGN_STATS["separation_bound"] += 1
+                return 0
+        if prec > MAX_PRECISION:
+            raise ExactnessError(f"sign undecided at {prec} bits (separation bound {bits:.0f} bits)")
+        prec = max(2 * prec, min(int(bits) + 64, 4 * prec))
+
+
+def _arb_leaf(q: MPQ):
+    return flint.arb(flint.fmpq(int(q.numerator), int(q.denominator)))
+
+
+def _arb_eval(x, prec: int, memo: dict):
+    """Rigorous arb ball for x at the given working precision (memoised over the DAG)."""
+    if isinstance(x, MPQ):
+        old = flint.ctx.prec
+        flint.ctx.prec = prec
+        try:
+            return _arb_leaf(x)
+        finally:
+            flint.ctx.prec = old
+    key = id(x)
+    hit = memo.get(key)
+    if hit is not None:
+        return hit
+    a = _arb_eval(x.a, prec, memo)
+    b = _arb_eval(x.b, prec, memo) if x.b is not None else None
+    old = flint.ctx.prec
+    flint.ctx.prec = prec
+    try:
+        op = x.op
+        if op == "+":
+            r = a + b
+        elif op == "-":
+            r = a - b
+        elif op == "*":
+            r = a * b
+        elif op == "/":
+            r = a / b
+        elif op == "neg":
+            r = -a
+        else:  # sqrt: the radicand is known to be ≥ 0, so only its non-negative part matters
+            r = a.sqrt() if a > 0 else a.nonnegative_part().sqrt()
+    finally:
+        flint.ctx.prec = old
+    memo[key] = r
+    return r
+
+
+# ----- conversion -----------------------------------------------------------------------------------------
+def to_float(x) -> float:
+    """Nearest double (display and float-kernel conversion; never used for decisions)."""
+    if isinstance(x, MPQ):
+        return float(x)
+    lo, hi = x.iv
+    if lo == hi:
+        return lo
+    if math.isfinite(lo) and math.isfinite(hi) and hi - lo <= 4 * math.ulp(max(abs(lo), abs(hi))):
+        return (lo + hi) / 2
+    return float(_arb_eval(x, 80, {}).mid())
+
+
+# precedence used by the printer: 1 sums, 2 products/quotients, 3 unary minus, 4 atoms
+def _rational_text(q: MPQ) -> tuple[str, int]:
+    num, den = int(q.numerator), int(q.denominator)
+    if den == 1:
+        return str(num), (4 if num >= 0 else 3)
+    return (f"{num}/{den}", 2) if num >= 0 else (f"-{-num}/{den}", 3)
+
+
+def _text(x) -> tuple[str, int]:
+    if isinstance(x, MPQ):
+        return _rational_text(x)
+    op = x.op
+    if op == "sqrt":
+        return f"sqrt({_text(x.a)[0]})", 4
+    if op == "neg":
+        s, p = _text(x.a)
+        return (f"-{s}" if p >= 3 else f"-({s})"), 3
+    left, lp = _text(x.a)
+    right, rp = _text(x.b)
+    prec = 1 if op in "+-" else 2
+    if lp < prec:
+        left = f"({left})"
+    if rp < prec or (rp == prec and op in "-/") or (rp == 3 and prec == 1):
+        right = f"({right})"
+    joiner = f" {op} " if prec == 1 else op
+    return left + joiner + right, prec
+
+
+def to_str(x) -> str:
+    """Exact text of x in the grammar of :mod:`.parse` (integers, p/q, + − * / ( ) and sqrt(…))."""
+    return _text(_coerce(x))[0]

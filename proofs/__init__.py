@@ -1,0 +1,1 @@
+"""Machine certification of the paper's lemmas."""

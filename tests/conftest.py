@@ -1,0 +1,30 @@
+"""Shared fixtures: one suite, every kernel (CGAL style) — ``kernel`` runs a test once per kernel."""
+
+import os
+
+import pytest
+from hypothesis import HealthCheck, settings
+
+from amapf_verify.numbers import KERNEL_NAMES, get_kernel
+
+settings.register_profile("ci", deadline=None, suppress_health_check=[HealthCheck.too_slow], derandomize=True)
+settings.register_profile("dev", deadline=None, suppress_health_check=[HealthCheck.too_slow])
+settings.load_profile("ci" if os.environ.get("CI") else os.environ.get("HYPOTHESIS_PROFILE", "dev"))
+
+
+@pytest.fixture(params=KERNEL_NAMES)
+def kernel(request):
+    """Each kernel in turn: the same test cases instantiated for float, exact and symbolic."""
+    return get_kernel(request.param)
+
+
+@pytest.fixture(params=["exact", "symbolic"])
+def exact_kernel(request):
+    """Kernels whose every decision must be right."""
+    return get_kernel(request.param)
+
+
+@pytest.fixture
+def reference():
+    """The ground truth for tests: the symbolic kernel."""
+    return get_kernel("symbolic")
