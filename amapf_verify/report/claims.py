@@ -1,0 +1,178 @@
+"""The claims table: every lemma and theorem of the paper (sections 4.1 and 4.3), its verdict, how, and evidence.
+
+Verdicts, strongest first:
+
+* ``certified`` — proven for every configuration by a sound engine (``proofs``);
+* ``holds on every run`` — checked exactly on every instance of the suite (not a universal proof);
+* ``not exercised`` — the suite never reached the case the claim is about (e.g. no 6(b) move);
+* ``refuted`` / ``fails on a run`` — a proof engine found an exact counterexample / a run violated the claim;
+* ``unknown`` — the prover's budget ran out; ``not available`` / ``error`` — the part that checks it is missing or
+  crashed.
+
+Built from the report model only, so ``report`` renders the same table from stored results.
+"""
+
+from __future__ import annotations
+
+import re
+
+STATEMENTS = {
+    "Theorem 1": "Definition of a standalone goal (eq. 6): no other path of Γ comes within 2r of it.",
+    "Lemma 1": "v ≥ √5·r from the obstacles, B_r(v) ∩ B_r(x) ≠ ∅ ⇒ the segment [v, x] lies in F.",
+    "Theorem 2": "A min-sum assignment Γ always has a standalone goal.",
+    "Lemma 2": "|AB| = 2, |AC| ≥ 2, |BC| ≥ 2√3 ⇒ dist(C, [A, B]) ≥ 2.",
+    "Theorem 3": "A step-6(a) move causes no conflict with other agents.",
+    "Lemma 3": "In 6(b) γ_j has exactly one point at distance 2r from τ and runs straight from it to τ.",
+    "Lemma 4": "|AB| = 2, |BC| ≤ 2, |AC|, |CD|, |AD| ≥ 2√3 ⇒ dist(D, [B, C]) ≥ 2 and dist(D, [A, B]) ≥ 2.",
+    "Theorem 4": "A step-6(b) move causes no conflict with other agents.",
+    "Theorem 5": "With separation 2√3·r a standalone goal always exists.",
+    "Theorem 6": "With separation 2√3·r and clearance √5·r the relaxed algorithm is complete, cost ≤ OPT + 4mr.",
+}
+
+ORDER = ("Lemma 1", "Theorem 1", "Theorem 2", "Lemma 2", "Theorem 3", "Lemma 3", "Lemma 4", "Theorem 4",
+         "Theorem 5", "Theorem 6")
+
+
+def _lemma_number(key: str) -> "int | None":
+    m = re.search(r"([1-4])", str(key))
+    return int(m.group(1)) if m else None
+
+
+def _aggregate(report: dict) -> dict:
+    """Counts over the suite: what ran, what held."""
+    agg = {"instances": 0, "iterations": 0, "steps": {"5": 0, "6a": 0, "6b": 0}, "solved": 0, "certified": 0,
+           "within_bound": 0, "recheck_ok": 0, "lemma_checked": {1: 0, 2: 0, 3: 0, 4: 0},
+           "lemma_failed": {1: 0, 2: 0, 3: 0, 4: 0}, "missing": set(), "standalone_missing": 0}
+    for rec in report.get("instances", []):
+        agg["instances"] += 1
+        plan = rec.get("plans", {}).get("exact", {})
+        for stage, key in ((plan, "plan"), (rec.get("certificate", {}), "certify"), (rec.get("recheck", {}), "recheck"),
+                           (rec.get("lemma_checks", {}), "lemma checks")):
+            if stage.get("status") in ("not available", "error"):
+                agg["missing"].add(key)
+        if plan.get("solved"):
+            agg["solved"] += 1
+            for k, v in plan.get("steps", {}).items():
+                agg["steps"][k] = agg["steps"].get(k, 0) + int(v)
+        if plan.get("counterexample"):
+            agg["standalone_missing"] += 1
+        if plan.get("within_bound"):
+            agg["within_bound"] += 1
+        if rec.get("certificate", {}).get("certified"):
+            agg["certified"] += 1
+        rc = rec.get("recheck", {})
+        if rc.get("status") == "ok":
+            agg["recheck_ok"] += 1
+            agg["iterations"] += int(rc.get("iterations") or 0)
+        for key, entry in (rec.get("lemma_checks", {}).get("by_lemma") or {}).items():
+            n = _lemma_number(key)
+            if n:
+                agg["lemma_checked"][n] += int(entry.get("checked", 0))
+                agg["lemma_failed"][n] += int(entry.get("failed", 0))
+    return agg
+
+
+def _proof(report: dict, lemma: str) -> dict:
+    for rec in report.get("lemmas", []):
+        if rec.get("lemma") == lemma:
+            return rec
+    return {}
+
+
+def _sharp_text(sharp) -> str:
+    if sharp is None:
+        return ""
+    if isinstance(sharp, dict):
+        parts = [f"{k} {v}" for k, v in sharp.items() if k not in ("seconds",) and not isinstance(v, (dict, list))]
+        return "sharp constant: " + ", ".join(parts)
+    return f"sharp constant: {sharp}"
+
+
+def _run_verdict(agg: dict, ok: bool, exercised: bool, needs: tuple) -> str:
+    if any(n in agg["missing"] for n in needs):
+        return "not available"
+    if agg["instances"] == 0:
+        return "not available"
+    if not ok:
+        return "fails on a run"
+    return "holds on every run" if exercised else "not exercised"
+
+
+def _universal(report: dict, agg: dict, lemma: str, n: int, claim: str) -> dict:
+    proof = _proof(report, lemma)
+    status = proof.get("status")
+    verdict = {"certified": "certified", "refuted": "refuted", "unknown": "unknown", "error": "error"}.get(
+        status, "not available" if status in (None, "not available") else str(status))
+    how = proof.get("method") or ("prove " + lemma + ": " + (proof.get("message") or "not run"))
+    evidence = []
+    if proof.get("counterexample"):
+        evidence.append(f"counterexample {proof['counterexample']}")
+    sharp = _sharp_text(proof.get("sharp"))
+    if sharp:
+        evidence.append(sharp)
+    checked, failed = agg["lemma_checked"][n], agg["lemma_failed"][n]
+    if checked:
+        evidence.append(f"per run: {checked - failed}/{checked} instances of the lemma held on the actual points")
+    if failed and verdict == "certified":
+        verdict = "fails on a run"  # a certified lemma whose hypotheses failed on a run: the planner broke them
+    return {"claim": claim, "statement": STATEMENTS[claim], "verdict": verdict, "how": how,
+            "evidence": "; ".join(evidence) or "—"}
+
+
+def claims(report: dict) -> list:
+    """One row per claim of the paper, in the paper's order."""
+    agg = _aggregate(report)
+    n, it, steps = agg["instances"], agg["iterations"], agg["steps"]
+    all_solved = agg["solved"] == n
+    all_certified = agg["certified"] == n
+    search = report.get("search", {})
+    search_text = ""
+    if search.get("status") in ("ok", "failed"):
+        search_text = (f"; adversarial search (target {search.get('target')}, seed {search.get('seed')}): "
+                       f"{search.get('found', 0)} counterexamples in {search.get('examined')} instances")
+    rows = {}
+    rows["Lemma 1"] = _universal(report, agg, "lemma1", 1, "Lemma 1")
+    rows["Lemma 2"] = _universal(report, agg, "lemma2", 2, "Lemma 2")
+    rows["Lemma 4"] = _universal(report, agg, "lemma4", 4, "Lemma 4")
+    rows["Theorem 1"] = {
+        "claim": "Theorem 1", "statement": STATEMENTS["Theorem 1"],
+        "verdict": _run_verdict(agg, agg["recheck_ok"] == n, it > 0, ("recheck",)),
+        "how": "exact re-check of every recorded standalone test (eq. 6) in the planner's trace",
+        "evidence": f"{it} iterations on {n} instances re-decided exactly"}
+    standalone = f"a standalone goal existed in all {it} iterations ({n} instances, min-sum assignments)"
+    rows["Theorem 2"] = {
+        "claim": "Theorem 2", "statement": STATEMENTS["Theorem 2"],
+        "verdict": _run_verdict(agg, agg["standalone_missing"] == 0 and all_solved, it > 0, ("plan", "recheck")),
+        "how": "every planner iteration looks for a standalone goal; the exact re-check confirms it",
+        "evidence": standalone}
+    rows["Theorem 5"] = {
+        "claim": "Theorem 5", "statement": STATEMENTS["Theorem 5"],
+        "verdict": rows["Theorem 2"]["verdict"],
+        "how": "as Theorem 2, on instances valid at separation 2√3·r (validated exactly)",
+        "evidence": standalone + search_text}
+    rows["Theorem 3"] = {
+        "claim": "Theorem 3", "statement": STATEMENTS["Theorem 3"],
+        "verdict": _run_verdict(agg, all_certified, steps.get("6a", 0) > 0, ("plan", "certify")),
+        "how": "the independent exact certifier checks every 6(a) move along its continuous path; "
+               "the paper's argument is Lemma 2",
+        "evidence": f"{steps.get('6a', 0)} 6(a) moves in {agg['certified']}/{n} certified plans"}
+    l3_checked, l3_failed = agg["lemma_checked"][3], agg["lemma_failed"][3]
+    rows["Lemma 3"] = {
+        "claim": "Lemma 3", "statement": STATEMENTS["Lemma 3"],
+        "verdict": _run_verdict(agg, l3_failed == 0, l3_checked > 0, ("lemma checks",)),
+        "how": "checked exactly on every 6(b) move of every run (not universal: it depends on the planner's paths)",
+        "evidence": f"{l3_checked - l3_failed}/{l3_checked} checks held ({steps.get('6b', 0)} 6(b) moves)"}
+    rows["Theorem 4"] = {
+        "claim": "Theorem 4", "statement": STATEMENTS["Theorem 4"],
+        "verdict": _run_verdict(agg, all_certified, steps.get("6b", 0) > 0, ("plan", "certify")),
+        "how": "the independent exact certifier checks every 6(b) move; the paper's argument is Lemmas 3 and 4",
+        "evidence": f"{steps.get('6b', 0)} 6(b) moves in {agg['certified']}/{n} certified plans"}
+    rows["Theorem 6"] = {
+        "claim": "Theorem 6", "statement": STATEMENTS["Theorem 6"],
+        "verdict": _run_verdict(agg, all_solved and all_certified and agg["within_bound"] == n, n > 0,
+                                ("plan", "certify")),
+        "how": "every instance solved, its plan certified exactly, cost − lower bound ≤ 4mr checked "
+               "(lower bound: the first optimal assignment, ≤ OPT)",
+        "evidence": f"{agg['solved']}/{n} solved, {agg['certified']}/{n} certified, "
+                    f"{agg['within_bound']}/{n} within the 4mr bound" + search_text}
+    return [rows[c] for c in ORDER]

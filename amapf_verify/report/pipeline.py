@@ -1,0 +1,412 @@
+"""The main job as a pipeline of stages, each calling the real API of the part that does the work.
+
+Per instance: validate (exact, separation 2√3·r, clearance √5·r) → plan with the relaxed algorithm under the float
+and the exact kernel → certify the exact plan with the independent certifier → re-check every recorded planner
+decision exactly (the exact trace must agree with itself, the float trace's disagreements are the *kernel
+disagreements*) → the per-run lemma checks (Lemmas 1–4 on the actual points).  Then the universal lemma proofs
+(``prove all``) and a short seeded adversarial search near 2√3.
+
+A stage whose part is not built (or not installed) reports ``"not available"`` and the report is then not
+certified; a stage that crashes reports ``"error"`` with the message.  Either way the other stages still run and
+the report says what happened — a report never claims what was not checked.
+
+The outcome is the report model (a JSON-ready dict, ``report.json``) plus in-memory artifacts (instances, plans,
+traces) that the figures are drawn from.
+"""
+
+from __future__ import annotations
+
+import importlib
+import inspect
+import sys
+import time
+import traceback
+from dataclasses import dataclass, field
+from pathlib import Path
+
+from ..errors import MalformedInput
+from ..model import Instance, Plan, load_instance
+from .values import get, number, strip_seconds, to_json_value, versions
+
+REPORT_FORMAT = "amapf-verify-report/1"
+
+#: the lemmas ``prove all`` certifies universally (Lemma 3 is checked per run, on every 6(b) move)
+UNIVERSAL_LEMMAS = ("lemma1", "lemma2", "lemma4")
+
+#: the constant whose sharp value is reported for each lemma (paper values: √5, 2√3, 2√3)
+SHARP_PARAMETER = {"lemma1": "clearance", "lemma2": "sep", "lemma4": "sep"}
+
+#: default seed and size of the demo's adversarial search (examples, not seconds: the report must be reproducible)
+DEFAULT_SEED = 0
+DEFAULT_SEARCH_EXAMPLES = 60
+
+
+class NotAvailable(Exception):
+    """A part of the toolkit that a stage calls has not been built or installed."""
+
+
+def need(module: str, *names: str):
+    """``module.name`` for each name, or :class:`NotAvailable` when the module or the name does not exist yet.
+
+    A module that exists but fails to import for another reason (a bug, a missing third-party library inside it)
+    is not "not available": that error propagates and the stage reports it.
+    """
+    try:
+        mod = importlib.import_module(module)
+    except ModuleNotFoundError as exc:
+        missing = exc.name or ""
+        if missing and (module == missing or module.startswith(missing + ".")):
+            raise NotAvailable(f"{module} is not available (not built yet)") from None
+        raise
+    found = []
+    for name in names:
+        if not hasattr(mod, name):
+            raise NotAvailable(f"{module}.{name} is not available (not built yet)")
+        found.append(getattr(mod, name))
+    return found[0] if len(found) == 1 else tuple(found)
+
+
+def call_with_supported(fn, *args, **kwargs):
+    """Call ``fn`` with the keyword arguments its signature accepts (the options of a part may be fewer)."""
+    try:
+        params = inspect.signature(fn).parameters
+    except (TypeError, ValueError):
+        return fn(*args, **kwargs)
+    if any(p.kind is inspect.Parameter.VAR_KEYWORD for p in params.values()):
+        return fn(*args, **kwargs)
+    return fn(*args, **{k: v for k, v in kwargs.items() if k in params})
+
+
+class Progress:
+    """One line per stage on stderr — only when stderr is a terminal (house rule), silent otherwise."""
+
+    def __init__(self, enabled: "bool | None" = None, stream=None):
+        self.stream = stream or sys.stderr
+        self.enabled = self.stream.isatty() if enabled is None else enabled
+        self.t0 = time.perf_counter()
+
+    def __call__(self, text: str) -> None:
+        if self.enabled:
+            print(f"[{time.perf_counter() - self.t0:7.1f} s] {text}", file=self.stream, flush=True)
+
+
+def run_stage(fn, progress: Progress, label: str) -> dict:
+    """Run one stage; its record gets a ``status`` and the time it took under ``seconds``."""
+    progress(label)
+    t0 = time.perf_counter()
+    try:
+        record = fn()
+    except NotAvailable as exc:
+        record = {"status": "not available", "message": str(exc)}
+    except MalformedInput:
+        raise
+    except Exception as exc:  # a crash inside a part is this stage's verdict, reported with where it happened
+        frame = traceback.extract_tb(exc.__traceback__)[-1]
+        where = f"{Path(frame.filename).name}:{frame.lineno}"
+        record = {"status": "error", "message": f"{type(exc).__name__}: {exc}"[:500], "where": where}
+    record["seconds"] = round(time.perf_counter() - t0, 3)
+    if record["status"] not in ("ok", "certified"):
+        progress(f"  {label}: {record['status']}" + (f" — {record['message']}" if record.get("message") else ""))
+    return record
+
+
+@dataclass
+class InstanceArtifacts:
+    """What the figures are drawn from (never trusted for verdicts: the certificate is)."""
+
+    instance: Instance
+    plans: dict = field(default_factory=dict)  # kernel name → Plan
+    traces: dict = field(default_factory=dict)  # kernel name → trace dict
+    counterexample: "Instance | None" = None
+
+
+# ----- the suite ---------------------------------------------------------------------------------------------
+def embedded_suite() -> list:
+    """``[(name, Instance)]`` of the embedded instances, in the planner's order."""
+    names, load = need("planner.embedded", "names", "load")
+    return [(name, load(name)) for name in names()]
+
+
+def folder_suite(path: "str | Path") -> list:
+    """``[(name, Instance)]`` of every ``*.json`` instance file in a folder (sorted by file name), or one file."""
+    p = Path(path)
+    if p.is_file():
+        files = [p]
+    elif p.is_dir():
+        files = sorted(q for q in p.glob("*.json") if q.is_file())
+        if not files:
+            raise MalformedInput("no instance files (*.json) in the suite folder", str(p))
+    else:
+        raise MalformedInput("suite not found (give a folder of instance JSON files)", str(p))
+    return [(f.stem, load_instance(f)) for f in files]
+
+
+# ----- stages for one instance -------------------------------------------------------------------------------
+def _validate(instance: Instance) -> dict:
+    validate = need("amapf_verify.model.validation", "validate")
+    result = call_with_supported(validate, instance, separation="2sqrt3", kernel="exact")
+    valid = bool(get(result, "valid"))
+    violations = to_json_value(get(result, "violations", []) or [])
+    return {"status": "ok" if valid else "failed", "valid": valid, "violations": violations,
+            "separation": "2*sqrt(3)", "clearance": "sqrt(5)", "kernel": "exact"}
+
+
+def _steps(steps) -> dict:
+    steps = steps or {}
+    return {k: int(steps.get(k, 0)) for k in ("5", "6a", "6b")}
+
+
+def _cost_bound(cost, lower_bound, m: int, radius) -> dict:
+    """Theorem 6's bound cost ≤ lower bound + 4·m·r (the lower bound: the first optimal assignment's cost).
+
+    Path lengths hold π (arcs), so the planner hands them over as floats; the margin 4mr − (cost − lb) is
+    reported with the kernel it was compared in.
+    """
+    from ..numbers import get_kernel
+
+    c, lb = number(cost), number(lower_bound)
+    if c is None or lb is None:
+        return {"excess": None, "bound": number(4 * m * radius), "within_bound": None}
+    exactly = not isinstance(cost, float) and not isinstance(lower_bound, float)
+    if exactly:
+        K = get_kernel("exact")
+        excess = K.num(c["exact"]) - K.num(lb["exact"])
+        within = K.cmp(excess, K.num(4 * m) * K.num(radius)) <= 0
+        return {"excess": number(excess), "bound": number(4 * m * radius), "within_bound": within,
+                "compared_in": "exact"}
+    excess = c["float"] - lb["float"]
+    bound = float(4 * m * radius)
+    return {"excess": number(float(excess)), "bound": number(4 * m * radius), "within_bound": excess <= bound,
+            "compared_in": "float"}
+
+
+def _plan(instance: Instance, kernel: str, artifacts: InstanceArtifacts) -> dict:
+    plan = need("planner", "plan")
+    result = plan(instance, algorithm="relaxed", kernel=kernel)
+    solved = bool(get(result, "solved"))
+    rec = {"status": "ok" if solved else "failed", "solved": solved, "kernel": kernel, "algorithm": "relaxed",
+           "steps": _steps(get(result, "steps")), "cost": number(get(result, "cost")),
+           "lower_bound": number(get(result, "lower_bound"))}
+    rec.update(_cost_bound(get(result, "cost"), get(result, "lower_bound"), instance.m, instance.radius))
+    if solved and rec["within_bound"] is False:
+        rec["status"] = "failed"
+    error = get(result, "error")
+    if error:
+        rec["error"] = str(error)
+    if get(result, "plan") is not None:
+        artifacts.plans[kernel] = get(result, "plan")
+    if get(result, "trace") is not None:
+        artifacts.traces[kernel] = get(result, "trace")
+    if get(result, "counterexample") is not None:
+        artifacts.counterexample = get(result, "counterexample")
+        rec["counterexample"] = True
+    return rec
+
+
+def _certify(instance: Instance, plan: "Plan | None") -> dict:
+    certify = need("amapf_verify.certify", "certify")
+    if plan is None:
+        return {"status": "failed", "certified": False, "message": "no plan to certify"}
+    cert = certify(instance, plan, kernel="exact")
+    certified = bool(get(cert, "certified"))
+    violations = to_json_value(get(cert, "violations", []) or [])
+    return {"status": "certified" if certified else "failed", "certified": certified, "kernel": "exact",
+            "violations": len(violations), "violation_list": violations[:20],
+            "min_agent_gap": number(_gap_value(get(cert, "min_agent_gap"))),
+            "min_clearance": number(_gap_value(get(cert, "min_clearance")))}
+
+
+def _gap_value(gap):
+    """A certificate's minimum (a number, or a record saying where it occurs) → the number."""
+    if isinstance(gap, dict):
+        for key in ("exact", "value", "gap", "distance", "clearance"):
+            if key in gap:
+                return gap if key == "exact" else gap[key]
+        return None
+    return gap
+
+
+def _recheck(instance: Instance, trace: "dict | None", produced_by: str) -> dict:
+    recheck_trace = need("amapf_verify.certify", "recheck_trace")
+    if trace is None:
+        return {"status": "failed", "agrees": False, "message": f"no {produced_by} trace to re-check"}
+    report = recheck_trace(instance, trace, kernel="exact")
+    disagreements = to_json_value(get(report, "disagreements", []) or [])
+    agrees = bool(get(report, "agrees"))
+    return {"status": "ok" if agrees else "failed", "agrees": agrees, "trace_kernel": produced_by,
+            "iterations": len(trace.get("iterations", [])), "disagreements": len(disagreements),
+            "disagreement_list": disagreements[:20]}
+
+
+def _lemma_checks(instance: Instance, trace: "dict | None") -> dict:
+    check_trace = need("proofs.per_run", "check_trace")
+    if trace is None:
+        return {"status": "failed", "message": "no trace to check"}
+    checks = [to_json_value(c) for c in check_trace(instance, trace)]
+    by_lemma: dict = {}
+    for c in checks:
+        lemma = str(c.get("lemma") or c.get("check") or "check")
+        entry = by_lemma.setdefault(lemma, {"checked": 0, "failed": 0})
+        entry["checked"] += 1
+        entry["failed"] += 0 if c.get("ok") else 1
+    failed = [c for c in checks if not c.get("ok")]
+    return {"status": "ok" if not failed else "failed", "checked": len(checks), "failed": len(failed),
+            "by_lemma": dict(sorted(by_lemma.items())), "failures": failed[:20]}
+
+
+def instance_record(instance: Instance) -> dict:
+    return {"m": instance.m, "obstacles": len(instance.obstacles), "radius": number(instance.radius),
+            "bounds": instance.bounds is not None}
+
+
+def check_instance(name: str, instance: Instance, kernels=("float", "exact"), progress: "Progress | None" = None):
+    """Every per-instance stage; returns ``(record, artifacts)``.  ``kernels`` must include ``"exact"``."""
+    progress = progress or Progress(False)
+    art = InstanceArtifacts(instance)
+    rec = {"name": name, **instance_record(instance)}
+    rec["validation"] = run_stage(lambda: _validate(instance), progress, f"{name}: validate")
+    rec["plans"] = {}
+    for k in kernels:
+        rec["plans"][k] = run_stage(lambda k=k: _plan(instance, k, art), progress, f"{name}: plan (relaxed, {k})")
+    rec["certificate"] = run_stage(lambda: _certify(instance, art.plans.get("exact")), progress,
+                                   f"{name}: certify the exact plan")
+    rec["recheck"] = run_stage(lambda: _recheck(instance, art.traces.get("exact"), "exact"), progress,
+                               f"{name}: re-check the exact trace")
+    if "float" in kernels:
+        rec["float_recheck"] = run_stage(lambda: _recheck(instance, art.traces.get("float"), "float"), progress,
+                                         f"{name}: re-check the float trace exactly")
+        rec["kernel_disagreements"] = rec["float_recheck"].get("disagreements")
+        if "float" in art.plans:
+            rec["float_certificate"] = run_stage(lambda: _certify(instance, art.plans["float"]), progress,
+                                                 f"{name}: certify the float plan exactly")
+    rec["lemma_checks"] = run_stage(lambda: _lemma_checks(instance, art.traces.get("exact")), progress,
+                                    f"{name}: per-run lemma checks")
+    rec["certified"] = instance_certified(rec)
+    return rec, art
+
+
+def instance_certified(rec: dict) -> bool:
+    """Certified: valid, solved under exact within the 4m bound, plan certified, decisions re-checked, lemmas held.
+
+    The float run is informative (its disagreements are reported), never part of the verdict.
+    """
+    exact_plan = rec.get("plans", {}).get("exact", {})
+    return (rec.get("validation", {}).get("status") == "ok"
+            and exact_plan.get("status") == "ok"
+            and rec.get("certificate", {}).get("status") == "certified"
+            and rec.get("recheck", {}).get("status") == "ok"
+            and rec.get("lemma_checks", {}).get("status") == "ok")
+
+
+# ----- global stages ---------------------------------------------------------------------------------------------
+def _prove_one(lemma: str) -> dict:
+    prove = need("proofs", "prove")
+    result = to_json_value(prove(lemma))
+    status = str(result.get("status", "unknown"))
+    rec = {"lemma": lemma, "status": status, "method": result.get("method"),
+           "counterexample": result.get("counterexample")}
+    for key, value in result.items():  # keep what the prover says beyond the agreed fields (engines, reduction…)
+        if key not in rec and key not in ("seconds",):
+            rec[key] = value
+    rec["sharp"] = _sharp(lemma, result)
+    return rec
+
+
+def _sharp(lemma: str, result: dict):
+    """The sharp value of the lemma's constant, if the prover reports it (in its result or through ``sharp``)."""
+    for key in ("sharp", "sharp_constant"):
+        if result.get(key) is not None:
+            return result[key]
+    try:
+        sharp = need("proofs", "sharp")
+    except NotAvailable:
+        return None
+    return to_json_value(call_with_supported(sharp, lemma, SHARP_PARAMETER[lemma]))
+
+
+def prove_all(progress: Progress) -> list:
+    out = []
+    for lemma in UNIVERSAL_LEMMAS:
+        rec = run_stage(lambda lemma=lemma: _prove_one(lemma), progress, f"prove {lemma}")
+        out.append({"lemma": lemma, **rec})
+    return out
+
+
+def _search(seed: int, max_examples: int, target: str = "collision") -> dict:
+    run_search = need("amapf_verify.search", "run_search")
+    result = to_json_value(call_with_supported(run_search, target, max_examples=max_examples, seed=seed,
+                                               separation="2*sqrt(3)", algorithm="relaxed", kernel="exact"))
+    found = result.get("counterexamples") or []
+    return {"status": "ok" if not found else "failed", "target": result.get("target", target), "seed": seed,
+            "max_examples": max_examples, "examined": result.get("examined"), "found": len(found),
+            "counterexamples": found[:10]}
+
+
+def search_stage(seed: int, max_examples: int, progress: Progress) -> dict:
+    return run_stage(lambda: _search(seed, max_examples), progress,
+                     f"adversarial search near 2√3 (target collision, {max_examples} examples, seed {seed})")
+
+
+# ----- the whole job ---------------------------------------------------------------------------------------------
+def run_pipeline(suite=None, *, kernels=("float", "exact"), prove: bool = True, search: bool = True,
+                 seed: int = DEFAULT_SEED, search_examples: int = DEFAULT_SEARCH_EXAMPLES,
+                 progress: "Progress | None" = None, title: str = "amapf-verify report"):
+    """Run every stage; returns ``(report, artifacts)`` — the report model and ``{name: InstanceArtifacts}``.
+
+    ``suite``: ``[(name, Instance)]``; None → the embedded instances.
+    """
+    progress = progress or Progress()
+    t0 = time.perf_counter()
+    report: dict = {"format": REPORT_FORMAT, "title": title, "certified": False}
+    suite_stage: dict = {}
+    if suite is None:
+        loaded: dict = {}
+
+        def load():
+            loaded["suite"] = embedded_suite()
+            return {"status": "ok", "instances": [n for n, _ in loaded["suite"]]}
+
+        suite_stage = run_stage(load, progress, "load the embedded instances")
+        suite = loaded.get("suite", [])
+        report["suite"] = {"source": "embedded", **suite_stage}
+    else:
+        report["suite"] = {"source": "given", "status": "ok", "instances": [n for n, _ in suite]}
+    instances, artifacts = [], {}
+    for name, instance in suite:
+        rec, art = check_instance(name, instance, kernels=kernels, progress=progress)
+        instances.append(rec)
+        artifacts[name] = art
+    report["instances"] = instances
+    report["lemmas"] = prove_all(progress) if prove else []
+    report["search"] = search_stage(seed, search_examples, progress) if search else {"status": "skipped"}
+    report["versions"] = versions()
+    report["certified"] = report_certified(report, require_search=search, require_proofs=prove)
+    from .claims import claims
+
+    report["claims"] = claims(report)
+    report["seconds"] = round(time.perf_counter() - t0, 3)
+    return report, artifacts
+
+
+def report_certified(report: dict, require_search: bool = True, require_proofs: bool = True) -> bool:
+    """Everything certified: a non-empty suite, every instance certified, every universal lemma certified, and
+    the search found nothing."""
+    instances = report.get("instances", [])
+    if report.get("suite", {}).get("status") not in (None, "ok") or not instances:
+        return False
+    if not all(rec.get("certified") for rec in instances):
+        return False
+    if require_proofs:
+        lemmas = {rec.get("lemma"): rec.get("status") for rec in report.get("lemmas", [])}
+        if any(lemmas.get(lemma) != "certified" for lemma in UNIVERSAL_LEMMAS):
+            return False
+    if require_search and report.get("search", {}).get("status") != "ok":
+        return False
+    return True
+
+
+def comparable(report: dict) -> dict:
+    """The part of a report that must be identical on the same inputs: timings and library versions removed."""
+    out = strip_seconds(report)
+    out.pop("versions", None)
+    return out

@@ -1,0 +1,216 @@
+"""Reading stored results for ``amapf-verify report RESULTS...``.
+
+A RESULT is a file or a folder.  Files are recognised by their content (never by their name):
+
+* a report folder or its ``report.json`` (``"format": "amapf-verify-report/1"``, from ``demo`` / ``certify --out``)
+  — its instances, lemma proofs and search are taken over, its figures redrawn from its artifacts;
+* a plan certificate (``check -o``: an object with ``"certified"`` and ``"violations"``);
+* a decision re-check (``"agrees"`` and ``"disagreements"``);
+* proof results (``prove --json``: ``{"results": [...]}``) or one proof certificate (``"lemma"`` and ``"status"``);
+* a search summary (``search --json``: ``"target"`` and ``"counterexamples"``);
+* instances, plans and traces — a folder holding an instance (and optionally its plan / trace) is drawn as a
+  counterexample when it comes from a search store, else as an instance.
+
+Anything else is malformed input (exit 2), named with its file.
+"""
+
+from __future__ import annotations
+
+import json
+from pathlib import Path
+
+from ..errors import MalformedInput
+from ..jsonio import load_exact
+from ..model import Instance, Plan
+from .pipeline import REPORT_FORMAT, InstanceArtifacts, report_certified
+from .values import versions
+
+TRACE_PREFIX = "amapf-verify-trace/"
+
+
+def classify(obj) -> str:
+    """The kind of a stored result: report, certificate, recheck, proofs, proof, search, trace, plan, instance."""
+    if not isinstance(obj, dict):
+        return "unknown"
+    fmt = str(obj.get("format", ""))
+    if fmt == REPORT_FORMAT:
+        return "report"
+    if fmt.startswith(TRACE_PREFIX):
+        return "trace"
+    if "certified" in obj and "violations" in obj:
+        return "certificate"
+    if "agrees" in obj and "disagreements" in obj:
+        return "recheck"
+    if isinstance(obj.get("results"), list) and all(isinstance(r, dict) and "lemma" in r for r in obj["results"]):
+        return "proofs"
+    if "lemma" in obj and "status" in obj:
+        return "proof"
+    if "target" in obj and "counterexamples" in obj:
+        return "search"
+    if "moves" in obj:
+        return "plan"
+    if "starts" in obj and "goals" in obj:
+        return "instance"
+    return "unknown"
+
+
+def _files(path: Path) -> list:
+    if path.is_file():
+        return [path]
+    if path.is_dir():
+        if (path / "report.json").is_file():
+            return [path / "report.json"]
+        return sorted(p for p in path.rglob("*.json") if p.is_file() and "artifacts" not in p.relative_to(path).parts)
+    raise MalformedInput("result not found", str(path))
+
+
+def _plain(obj):
+    """A result's JSON as the report model holds it (already plain: read with :func:`_load_plain`)."""
+    return obj
+
+
+def _load_plain(path: Path):
+    """Results that are summaries (reports, certificates, proofs, searches) hold their exact values as strings;
+    their floats are for display, so they are read as plain JSON.  Instances, plans and traces are re-read
+    exactly (:func:`load_exact`) before anything is drawn from them."""
+    load_exact(path, "result file")  # the same well-formedness rules (no NaN, valid JSON) as every input
+    try:
+        return json.loads(path.read_text(encoding="utf-8"))
+    except (OSError, ValueError) as exc:
+        raise MalformedInput(f"cannot read result: {exc}", str(path)) from None
+
+
+def _load_report_artifacts(report: dict, folder: Path) -> dict:
+    arts = {}
+    for rec in report.get("instances", []):
+        files = rec.get("artifacts") or {}
+        if "instance" not in files:
+            continue
+        art = InstanceArtifacts(Instance.from_json(load_exact(folder / files["instance"], "instance artifact"),
+                                                   str(folder / files["instance"])))
+        for key, rel in files.items():
+            if key.startswith("plan_"):
+                art.plans[key[5:]] = Plan.from_json(load_exact(folder / rel, "plan artifact"), str(folder / rel))
+            elif key.startswith("trace_"):
+                art.traces[key[6:]] = load_exact(folder / rel, "trace artifact")
+            elif key == "counterexample":
+                art.counterexample = Instance.from_json(load_exact(folder / rel, "counterexample"), str(folder / rel))
+        arts[rec["name"]] = art
+    return arts
+
+
+def load_results(paths: list, title: str = "amapf-verify report"):
+    """Merge stored results into one report model; returns ``(report, artifacts, counterexample figure specs)``."""
+    report: dict = {"format": REPORT_FORMAT, "title": title, "certified": False, "instances": [], "lemmas": [],
+                    "results": []}
+    artifacts: dict = {}
+    figures: list = []
+    searches = []
+    if not paths:
+        raise MalformedInput("give at least one result file or folder", "RESULTS")
+    for raw in paths:
+        root = Path(raw)
+        folders: dict = {}
+        for f in _files(root):
+            obj = _load_plain(f)
+            kind = classify(obj)
+            rel = str(f)
+            if kind == "unknown":
+                raise MalformedInput("not a result amapf-verify writes (report, certificate, proof, search, instance, "
+                                     "plan or trace)", rel)
+            if kind == "report":
+                sub = _plain(obj)
+                seen = {r["name"] for r in report["instances"]}
+                arts = _load_report_artifacts(sub, f.parent)
+                for rec in sub.get("instances", []):
+                    orig = rec["name"]
+                    name = orig if orig not in seen else f"{orig} ({f.parent.name})"
+                    seen.add(name)
+                    rec = dict(rec, name=name)
+                    rec.pop("artifacts", None)
+                    report["instances"].append(rec)
+                    if orig in arts:
+                        artifacts[name] = arts[orig]
+                report["lemmas"] += sub.get("lemmas", [])
+                if sub.get("search") and sub["search"].get("status") != "skipped":
+                    searches.append(sub["search"])
+                report["results"].append({"file": rel, "kind": "report", "status": "certified" if sub.get("certified")
+                                          else "failed", "detail": sub.get("title", "")})
+            elif kind == "certificate":
+                ok = bool(obj.get("certified"))
+                n = len(obj.get("violations") or [])
+                report["results"].append({"file": rel, "kind": "plan certificate",
+                                          "status": "certified" if ok else "failed",
+                                          "detail": f"{n} violations"})
+            elif kind == "recheck":
+                ok = bool(obj.get("agrees"))
+                n = len(obj.get("disagreements") or [])
+                report["results"].append({"file": rel, "kind": "decision re-check", "status": "ok" if ok else "failed",
+                                          "detail": f"{n} disagreements"})
+            elif kind in ("proofs", "proof"):
+                for r in (obj["results"] if kind == "proofs" else [obj]):
+                    r = _plain(r)
+                    report["lemmas"].append(r)
+                    report["results"].append({"file": rel, "kind": "proof", "status": str(r.get("status")),
+                                              "detail": f"{r.get('lemma')}: {r.get('method')}"})
+            elif kind == "search":
+                s = _plain(obj)
+                found = s.get("counterexamples") or []
+                searches.append({"status": "ok" if not found else "failed", "target": s.get("target"),
+                                 "seed": s.get("seed"), "examined": s.get("examined"), "found": len(found),
+                                 "max_examples": s.get("max_examples"), "counterexamples": found[:10]})
+                report["results"].append({"file": rel, "kind": "search", "status": "ok" if not found else "failed",
+                                          "detail": f"target {s.get('target')}: {len(found)} counterexamples in "
+                                                    f"{s.get('examined')} examined"})
+            else:
+                folders.setdefault(f.parent, {}).setdefault(kind, []).append((f, load_exact(f, kind)))
+        for folder, kinds in sorted(folders.items(), key=lambda kv: str(kv[0])):
+            figures += _folder_figures(folder, kinds, report)
+    if searches:
+        report["search"] = _merge_searches(searches)
+    report["versions"] = versions()
+    problems = [r for r in report["results"] if r["status"] not in ("ok", "certified")]
+    report["certified"] = not problems and not any(f.get("found_counterexample") for f in figures)
+    if report["instances"]:
+        report["certified"] = report["certified"] and report_certified(
+            report, require_search=bool(searches), require_proofs=bool(report["lemmas"]))
+    elif report["lemmas"]:
+        report["certified"] = report["certified"] and all(r.get("status") == "certified" for r in report["lemmas"])
+    if report["instances"] or report["lemmas"]:
+        from .claims import claims
+
+        report["claims"] = claims(report)
+    return report, artifacts, figures
+
+
+def _merge_searches(searches: list) -> dict:
+    if len(searches) == 1:
+        return searches[0]
+    found = sum(int(s.get("found") or 0) for s in searches)
+    return {"status": "ok" if not found else "failed", "target": ", ".join(str(s.get("target")) for s in searches),
+            "seed": ", ".join(str(s.get("seed")) for s in searches),
+            "examined": sum(int(s.get("examined") or 0) for s in searches), "found": found,
+            "max_examples": None, "counterexamples": [c for s in searches for c in s.get("counterexamples", [])][:10]}
+
+
+def _folder_figures(folder: Path, kinds: dict, report: dict) -> list:
+    """Instances (with their plan when the folder has exactly one) → figure specs and result rows."""
+    out = []
+    plans = kinds.get("plan", [])
+    traces = kinds.get("trace", [])
+    for f, obj in kinds.get("instance", []):
+        inst = Instance.from_json(obj, str(f))
+        plan = Plan.from_json(plans[0][1], str(plans[0][0])) if len(plans) == 1 else None
+        stored = "counterexample" in str(folder).lower() or "counterexample" in f.name.lower()
+        title = f"{'Counterexample' if stored else 'Instance'} {inst.name or f.stem} ({folder.name})"
+        out.append({"title": title, "instance": inst, "plan": plan, "found_counterexample": stored,
+                    "caption": f"From {f}" + (f" with plan {plans[0][0].name}" if plan is not None else "")
+                               + (f"; trace {traces[0][0].name}" if traces else "") + "."})
+        report["results"].append({"file": str(f), "kind": "counterexample" if stored else "instance",
+                                  "status": "failed" if stored else "ok",
+                                  "detail": f"m = {inst.m}, {len(inst.obstacles)} obstacles"})
+    if not kinds.get("instance"):
+        for f, _ in plans + traces:
+            report["results"].append({"file": str(f), "kind": "plan" if (f, _) in plans else "trace",
+                                      "status": "ok", "detail": "no instance beside it: not drawn"})
+    return out
