@@ -1,0 +1,108 @@
+"""``certify(instance, plan)``: the independent exact certifier of a plan (issue 4).
+
+Reads only the instance and the plan's geometry — never the planner, never a move's ``info``.  Checks, each in
+its own module: continuity (:mod:`.motion`), obstacle and bounds clearance (:mod:`.clearance`), sequential agent
+gaps (:mod:`.sequential`), timed agent gaps (:mod:`.timed`), goal occupancy (:mod:`.goals`).
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+from ..numbers import get_kernel
+from .certificate import Certificate, Minimum, Violation, measure
+from .clearance import Obstacles, check_clearance
+from .decide import judge
+from .goals import check_goals
+from .motion import Seg, check_continuity, check_structure, kpoint, move_pieces
+from .sequential import check_move_against_standing
+
+
+def certify(instance, plan, kernel="exact") -> Certificate:
+    """Certify ``plan`` for ``instance``; raises MalformedInput when the plan does not fit the instance."""
+    K = get_kernel(kernel)
+    check_structure(instance, plan)
+    r = K.num(instance.radius)
+    two_r = 2 * r
+    agent_bound, obstacle_bound = two_r * two_r, r * r
+    starts = [kpoint(K, p) for p in instance.starts]
+    goals = [kpoint(K, p) for p in instance.goals]
+    obs = Obstacles(K, instance)
+    violations: list = []
+    agent_min, clear_min = Minimum(K), Minimum(K)
+    counts = {"moves": len(plan.moves), "pieces": 0, "exact_evaluations": 0}
+
+    moved = [False] * len(starts)
+    positions = list(starts)
+    all_pieces = []  # (move index, pieces, usable) for the timed check
+    for i, mv in enumerate(plan.moves):
+        pieces = move_pieces(K, mv)
+        counts["pieces"] += len(pieces)
+        if moved[mv.agent]:
+            violations.append(Violation("moved_twice", f"agent {mv.agent} moves a second time in move {i}",
+                                        move=i, agent=mv.agent))
+        usable = check_continuity(K, i, mv, pieces, positions[mv.agent], goals[mv.goal], violations)
+        if plan.kind == "sequential":
+            standing = [(b, positions[b]) for b in range(len(starts)) if b != mv.agent]
+            counts["exact_evaluations"] += check_move_against_standing(
+                K, i, mv.agent, pieces, usable, standing, agent_bound, two_r, agent_min, violations)
+        counts["exact_evaluations"] += check_clearance(
+            K, obs, i, mv.agent, pieces, usable, obstacle_bound, r, clear_min, violations)
+        all_pieces.append((i, pieces, usable))
+        moved[mv.agent] = True
+        if pieces:
+            positions[mv.agent] = pieces[-1].b
+
+    idle = [a for a in range(len(starts)) if not moved[a]]
+    for a in idle:  # an agent that never moves must itself stand clear of the obstacles
+        counts["exact_evaluations"] += check_clearance(
+            K, obs, None, a, [Seg(starts[a], starts[a])], [True], obstacle_bound, r, clear_min, violations)
+    if plan.kind == "sequential":
+        counts["exact_evaluations"] += _idle_pairs(K, idle, starts, agent_bound, two_r, agent_min, violations)
+    else:
+        from .timed import check_timed
+
+        counts["exact_evaluations"] += check_timed(K, plan, starts, all_pieces, agent_bound, two_r, agent_min,
+                                                   violations)
+    check_goals(K, goals, positions, violations)
+    return Certificate(kernel=K.name, kind=plan.kind, radius_text=K.to_str(r), violations=violations,
+                       min_agent_gap=agent_min.to_json(two_r), min_clearance=clear_min.to_json(r), counts=counts)
+
+
+def _idle_pairs(K, idle, starts, bound, required, minimum, out) -> int:
+    """Agents that never move stand together the whole time: every such pair must be ≥ 2r apart (pairs with a
+    moving agent are covered by that agent's path, which starts and ends where it stands)."""
+    if len(idle) < 2:
+        return 0
+    from .filter import points_ia
+
+    px, py = points_ia(K, [starts[a] for a in idle])
+    return _pairwise_points(K, idle, [starts[a] for a in idle], px, py, bound, required, minimum, out)
+
+
+def _pairwise_points(K, agents, pts, px, py, bound, required, minimum, out) -> int:
+    from .filter import IA
+
+    X = IA(px.lo[:, None], px.hi[:, None], px.rigorous) - IA(px.lo[None, :], px.hi[None, :], px.rigorous)
+    Y = IA(py.lo[:, None], py.hi[:, None], py.rigorous) - IA(py.lo[None, :], py.hi[None, :], py.rigorous)
+    enc = X.square() + Y.square()
+    n = len(pts)
+    upper = np.triu(np.ones((n, n), dtype=bool), 1)
+    enc.lo = np.where(upper, enc.lo, np.inf)  # each unordered pair once
+    enc.hi = np.where(upper, enc.hi, np.inf)
+
+    def exact_sq(i, j):
+        dx, dy = pts[i][0] - pts[j][0], pts[i][1] - pts[j][1]
+        return dx * dx + dy * dy
+
+    def where(i, j):
+        return {"agent": agents[i], "other_agent": agents[j]}
+
+    def violated(i, j, sq):
+        d, gap = measure(K, sq, required)
+        out.append(Violation("agent_gap", f"standing agents {agents[i]} and {agents[j]} are "
+                             f"{K.to_float(d):.17g} apart (need {K.to_str(required)})", **where(i, j),
+                             distance=K.to_str(d), distance_float=K.to_float(d), required=K.to_str(required),
+                             gap=K.to_str(gap), gap_float=K.to_float(gap)))
+
+    return judge(K, enc, bound, exact_sq, violated, minimum, where)

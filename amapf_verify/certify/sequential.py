@@ -1,0 +1,35 @@
+"""Sequential agent gaps: while one agent moves, every other agent stands; every point of the mover's path must be
+at distance ≥ 2r from every standing centre (eq. 2 of the paper for one moving and m − 1 standing discs)."""
+
+from __future__ import annotations
+
+from .certificate import Violation, measure
+from .decide import judge
+from .distance import sq_dist_point_piece
+from .filter import PieceBatch, points_ia, sq_dist_to_points
+
+
+def check_move_against_standing(K, move_index, agent, pieces, usable, standing, bound, required, minimum, out):
+    """``standing``: list of (agent, centre).  ``usable[k]`` is False for pieces already reported malformed in
+    geometry (an arc whose end is off its circle): they are skipped.  Returns the number of exact evaluations."""
+    keep = [k for k in range(len(pieces)) if usable[k]]
+    if not keep or not standing:
+        return 0
+    batch = PieceBatch(K, [pieces[k] for k in keep])
+    px, py = points_ia(K, [p for _, p in standing])
+    enclosure = sq_dist_to_points(batch, px, py)
+
+    def exact_sq(i, j):
+        return sq_dist_point_piece(K, standing[j][1], batch.pieces[i])
+
+    def where(i, j):
+        return {"move": move_index, "agent": agent, "piece": keep[i], "other_agent": standing[j][0]}
+
+    def violated(i, j, sq):
+        d, gap = measure(K, sq, required)
+        out.append(Violation("agent_gap", f"agent {agent} comes within {K.to_float(d):.17g} of standing agent "
+                             f"{standing[j][0]} (needs {K.to_str(required)})", **where(i, j),
+                             distance=K.to_str(d), distance_float=K.to_float(d), required=K.to_str(required),
+                             gap=K.to_str(gap), gap_float=K.to_float(gap)))
+
+    return judge(K, enclosure, bound, exact_sq, violated, minimum, where)

@@ -1,0 +1,328 @@
+"""Timed agent gaps: moves overlap in time; every two agents ≥ 2r apart at every instant (eq. 2 of the paper).
+
+Each agent's motion is a list of *phases* over time: standing before its first time and after its last, then one
+phase per piece at constant speed.  For two agents the common time line is cut at every phase boundary; on each
+closed common interval:
+
+* both standing or on straight pieces: the relative position is affine in t, the squared distance a quadratic,
+  and its minimum on the interval is decided exactly (vertex −P·Q/|Q|² clamped to the interval);
+* an arc involved: first the static test — the two pieces' point sets (a standing point, a segment, an arc) are
+  ≥ 2r apart everywhere, decided exactly; otherwise rigorous branch-and-bound over time with arb balls
+  (python-flint): positions over a time ball are enclosed by evaluating the rotation with ball arithmetic, a ball
+  whose squared distance is decided ≥ 4r² is safe, a time *strictly inside* the interval whose distance ball is
+  decided < 4r² is a violation, and what stays undecided within the budget is reported ``undecided`` (not
+  certified) — never "safe".
+
+A piece of positive length in zero time is a ``timing`` violation (the agent would jump).  An agent may move at
+most once in a timed plan as in a sequential one.
+"""
+
+from __future__ import annotations
+
+import flint
+import numpy as np
+
+from .certificate import Violation, measure
+from .distance import cross, dot, sq_dist_point_arc, sq_dist_segment_arc, vec
+from .motion import ArcP, Seg, same_point, sq
+
+#: branch-and-bound budget per pair of phases (boxes examined) and the working precision of the balls
+BNB_BOXES = 4000
+BNB_PREC = 106
+
+
+class Phase:
+    """Agent position on [t0, t1]: ``kind`` "stand" (point ``a``), "line" (a → b) or "arc" (``piece``)."""
+
+    __slots__ = ("t0", "t1", "kind", "a", "b", "piece", "piece_index", "move")
+
+    def __init__(self, t0, t1, kind, a, b=None, piece=None, piece_index=None, move=None):
+        self.t0, self.t1, self.kind, self.a, self.b = t0, t1, kind, a, b
+        self.piece, self.piece_index, self.move = piece, piece_index, move
+
+
+def _phases(K, start, timed_move, out):
+    """Phases of one agent (None = ±∞ time ends)."""
+    if timed_move is None:
+        return [Phase(None, None, "stand", start)]
+    i, mv, pieces, usable = timed_move
+    times = [K.num(t) for t in mv.times]
+    phases = [Phase(None, times[0], "stand", pieces[0].a if pieces else start, move=i)]
+    for k, p in enumerate(pieces):
+        t0, t1 = times[k], times[k + 1]
+        if not usable[k]:
+            continue
+        if K.cmp(t0, t1) == 0:
+            if not same_point(K, p.a, p.b):
+                out.append(Violation("timing", f"piece {k} of move {i} has positive length but takes no time",
+                                     move=i, agent=mv.agent, piece=k))
+            continue
+        if isinstance(p, Seg):
+            phases.append(Phase(t0, t1, "line", p.a, p.b, p, k, i))
+        else:
+            phases.append(Phase(t0, t1, "arc", p.a, p.b, p, k, i))
+    end = pieces[-1].b if pieces else start
+    phases.append(Phase(times[-1], None, "stand", end, move=i))
+    return phases
+
+
+def _affine(K, ph):
+    """(α, β) with position α + β·t on the phase (stand: β = 0)."""
+    if ph.kind == "stand":
+        return ph.a, (K.zero, K.zero)
+    span = ph.t1 - ph.t0
+    beta = ((ph.b[0] - ph.a[0]) / span, (ph.b[1] - ph.a[1]) / span)
+    return (ph.a[0] - beta[0] * ph.t0, ph.a[1] - beta[1] * ph.t0), beta
+
+
+def min_sq_affine(K, pa, pb, u, v):
+    """Exact min over t ∈ [u, v] (None = unbounded) of |position_a(t) − position_b(t)|², and the minimising t."""
+    (aa, ba), (ab, bb) = _affine(K, pa), _affine(K, pb)
+    P = (aa[0] - ab[0], aa[1] - ab[1])
+    Q = (ba[0] - bb[0], ba[1] - bb[1])
+    qq = dot(Q, Q)
+    if K.sign(qq) == 0:
+        t = u if u is not None else v
+        return dot(P, P), t
+    t = -dot(P, Q) / qq
+    if u is not None and K.cmp(t, u) < 0:
+        t = u
+    if v is not None and K.cmp(t, v) > 0:
+        t = v
+    x = (P[0] + Q[0] * t, P[1] + Q[1] * t)
+    return dot(x, x), t
+
+
+def _static_sq(K, pa, pb):
+    """Exact squared distance between the point sets of two phases when one is an arc and the other a point or a
+    segment (a lower bound of their distance at any common instant); None when both are arcs."""
+    if pa.kind == "arc" and pb.kind == "arc":
+        return None
+    if pa.kind != "arc":
+        pa, pb = pb, pa
+    if pb.kind == "stand":
+        return sq_dist_point_arc(K, pb.a, pa.piece)
+    return sq_dist_segment_arc(K, pb.a, pb.b, pa.piece)
+
+
+# ----- branch and bound with arb balls ---------------------------------------------------------------------
+def _ball(K, x):
+    lo, hi = K.interval(x) if K.exact else (float(x), float(x))
+    return flint.arb(lo).union(flint.arb(hi))
+
+
+class _BallPhase:
+    """A phase with its data as arb balls, to enclose positions over a time ball."""
+
+    def __init__(self, K, ph):
+        self.kind = ph.kind
+        self.a = (_ball(K, ph.a[0]), _ball(K, ph.a[1]))
+        if ph.kind == "stand":
+            return
+        self.t0 = _ball(K, ph.t0)
+        span = _ball(K, ph.t1) - self.t0
+        if ph.kind == "line":
+            self.rate = ((_ball(K, ph.b[0]) - self.a[0]) / span, (_ball(K, ph.b[1]) - self.a[1]) / span)
+            return
+        arc = ph.piece
+        self.c = (_ball(K, arc.c[0]), _ball(K, arc.c[1]))
+        u, w = vec(arc.c, arc.a), vec(arc.c, arc.b)
+        self.rel = (_ball(K, u[0]), _ball(K, u[1]))
+        self.omega = _sweep(K, arc, u, w) / span
+
+    def at(self, T):
+        if self.kind == "stand":
+            return self.a
+        dt = T - self.t0
+        if self.kind == "line":
+            return (self.a[0] + self.rate[0] * dt, self.a[1] + self.rate[1] * dt)
+        psi = self.omega * dt
+        cs, sn = psi.cos(), psi.sin()
+        x, y = self.rel
+        return (self.c[0] + x * cs - y * sn, self.c[1] + x * sn + y * cs)
+
+
+def _sweep(K, arc, u, w):
+    """The signed angle turned by the arc (counter-clockwise positive), as a ball.  The quadrant is decided
+    exactly, so atan2 is only ever asked for an angle in [0, π] (no branch cut inside a ball)."""
+    c, d = cross(u, w), dot(u, w)
+    sc, sd = K.sign(c), K.sign(d)
+    if sc == 0:  # a zero turn (or a zero radius) or exactly a half turn
+        phi = flint.arb.pi() if sd < 0 else flint.arb(0)
+    else:
+        phi = flint.arb.atan2(abs(_ball(K, c)), _ball(K, d))  # the unsigned angle from u to w, in (0, π)
+    two_pi = 2 * flint.arb.pi()
+    if arc.ccw:  # turn in [0, 2π)
+        return phi if sc >= 0 else two_pi - phi
+    return -phi if sc <= 0 else phi - two_pi  # clockwise: turn in (−2π, 0]
+
+
+def branch_and_bound(K, pa, pb, u, v, bound_sq):
+    """Decide min over t ∈ [u, v] of |a(t) − b(t)|² ≥ bound (u, v finite kernel numbers).
+
+    Returns ("safe", lo, hi) — lo a double lower bound of the minimum (every box decided ≥ bound), hi the smallest
+    squared distance enclosure's upper end seen at a sampled instant —, ("violated", t, hi) with t an instant of
+    [u, v] where the squared distance is decided < bound (≤ hi), or ("undecided", t_lo, t_hi).  Safe boxes are
+    refined a little further only to tighten the reported minimum; the safety decision never depends on it."""
+    old = flint.ctx.prec
+    flint.ctx.prec = BNB_PREC
+    try:
+        A, B = _BallPhase(K, pa), _BallPhase(K, pb)
+        bound = _ball(K, bound_sq)
+        u_lo, u_hi = K.interval(u) if K.exact else (float(u), float(u))
+        v_lo, v_hi = K.interval(v) if K.exact else (float(v), float(v))
+
+        def dist_sq(T):
+            (ax, ay), (bx, by) = A.at(T), B.at(T)
+            return (ax - bx) ** 2 + (ay - by) ** 2
+
+        best_up = np.inf
+        for t, ball in ((u_lo, _ball(K, u)), (v_lo, _ball(K, v))):  # the closed interval's own ends
+            d = dist_sq(ball)
+            if d < bound:
+                return ("violated", t, float(d.upper()))
+            best_up = min(best_up, float(d.upper()))
+        stack = [(u_lo, v_hi)]
+        boxes, lowest = 0, np.inf
+        while stack:
+            lo, hi = stack.pop()
+            boxes += 1
+            dsq = dist_sq(flint.arb(lo).union(flint.arb(hi)))
+            mid = lo + (hi - lo) / 2
+            safe = dsq >= bound
+            splittable = lo < mid < hi
+            if safe and (boxes >= BNB_BOXES // 2 or not splittable
+                         or float(dsq.lower()) >= best_up * (1 - 1e-6)):  # display only: tight enough
+                lowest = min(lowest, float(dsq.lower()))
+                continue
+            if u_hi < mid < v_lo:  # an instant truly inside the common interval
+                dm = dist_sq(flint.arb(mid))
+                if dm < bound:
+                    return ("violated", mid, float(dm.upper()))
+                best_up = min(best_up, float(dm.upper()))
+            if not safe and (boxes >= BNB_BOXES or not splittable):
+                return ("undecided", lo, hi)
+            stack.append((mid, hi))
+            stack.append((lo, mid))
+        return ("safe", lowest, best_up)
+    finally:
+        flint.ctx.prec = old
+
+
+# ----- the pairwise check ------------------------------------------------------------------------------------
+def _boxes(K, phases_per_agent):
+    """Double boxes enclosing every position each agent ever takes (arcs: their whole circle's box)."""
+    from .filter import intervals
+
+    out = np.empty((len(phases_per_agent), 4))
+    for i, phases in enumerate(phases_per_agent):
+        vals, radii = [], []
+        for ph in phases:
+            vals += [ph.a[0], ph.a[1]]
+            if ph.kind != "stand":
+                vals += [ph.b[0], ph.b[1]]
+            if ph.kind == "arc":
+                vals += [ph.piece.c[0], ph.piece.c[1]]
+                radii.append(ph.piece.rho_sq)
+        ia = intervals(K, vals)
+        rho = float(intervals(K, radii).sqrt().hi.max()) if radii else 0.0
+        xs_lo, xs_hi, ys_lo, ys_hi = ia.lo[0::2], ia.hi[0::2], ia.lo[1::2], ia.hi[1::2]
+        out[i] = (xs_lo.min() - rho, ys_lo.min() - rho, xs_hi.max() + rho, ys_hi.max() + rho)
+        if rho:
+            out[i] = (np.nextafter(out[i, 0], -np.inf), np.nextafter(out[i, 1], -np.inf),
+                      np.nextafter(out[i, 2], np.inf), np.nextafter(out[i, 3], np.inf))
+    return out
+
+
+def _box_gap_sq(boxes):
+    """Double lower bounds of the squared distance between every two boxes (rounded down)."""
+    def gap(lo, hi):
+        g = np.maximum(np.nextafter(lo[None, :] - hi[:, None], -np.inf),
+                       np.nextafter(lo[:, None] - hi[None, :], -np.inf))
+        return np.maximum(g, 0.0)
+
+    gx, gy = gap(boxes[:, 0], boxes[:, 2]), gap(boxes[:, 1], boxes[:, 3])
+    return np.nextafter(np.nextafter(gx * gx, 0) + np.nextafter(gy * gy, 0), 0)
+
+
+def _overlaps(K, pa, pb):
+    """Common closed time interval [u, v] of two phases, or None (None ends = unbounded)."""
+    u = pa.t0 if pb.t0 is None else pb.t0 if pa.t0 is None else (pa.t0 if K.cmp(pa.t0, pb.t0) >= 0 else pb.t0)
+    v = pa.t1 if pb.t1 is None else pb.t1 if pa.t1 is None else (pa.t1 if K.cmp(pa.t1, pb.t1) <= 0 else pb.t1)
+    if u is not None and v is not None and K.cmp(u, v) > 0:
+        return None
+    return u, v
+
+
+def check_pair(K, i, j, phases_i, phases_j, bound, required, minimum, out):
+    exact_count = 0
+    for pa in phases_i:
+        for pb in phases_j:
+            common = _overlaps(K, pa, pb)
+            if common is None:
+                continue
+            u, v = common
+            where = {"move": pa.move if pa.move is not None else pb.move, "agent": i,
+                     "piece": pa.piece_index, "other_agent": j}
+            if pa.kind != "arc" and pb.kind != "arc":
+                exact_count += 1
+                sq_min, t = min_sq_affine(K, pa, pb, u, v)
+                minimum.offer(sq_min, where)
+                if K.cmp(sq_min, bound) < 0:
+                    d, gap = measure(K, sq_min, required)
+                    out.append(Violation("agent_gap", f"agents {i} and {j} are {K.to_float(d):.17g} apart at "
+                                         f"t = {K.to_float(t):.17g} (need {K.to_str(required)})", **where,
+                                         distance=K.to_str(d), distance_float=K.to_float(d),
+                                         required=K.to_str(required), gap=K.to_str(gap),
+                                         gap_float=K.to_float(gap), time=[K.to_float(t), K.to_float(t)]))
+                continue
+            static = _static_sq(K, pa, pb)
+            exact_count += 1
+            static_safe = static is not None and K.cmp(static, bound) >= 0
+            if static_safe and (K.interval(static)[0] if K.exact else float(static)) > minimum.hi:
+                continue  # safe, and too far to hold the minimum
+            if u is None or v is None:  # cannot happen: an arc phase is bounded in time
+                raise AssertionError("unbounded arc phase")
+            result = branch_and_bound(K, pa, pb, u, v, bound)
+            if result[0] == "safe":
+                minimum.offer_enclosure(result[1], result[2], where)
+            elif static_safe:
+                pass  # the exact static distance already proves this pair safe (e.g. exactly touching)
+            elif result[0] == "violated":
+                hi = result[2]
+                out.append(Violation("agent_gap", f"agents {i} and {j} are closer than {K.to_str(required)} at "
+                                     f"t ≈ {result[1]:.17g} (squared distance ≤ {hi:.17g})", **where,
+                                     required=K.to_str(required), time=[result[1], result[1]]))
+            else:
+                out.append(Violation("undecided", f"agents {i} and {j}: separation on t ∈ [{result[1]:.17g}, "
+                                     f"{result[2]:.17g}] undecided within the branch-and-bound budget", **where,
+                                     required=K.to_str(required), time=[result[1], result[2]]))
+    return exact_count
+
+
+def check_timed(K, plan, starts, all_pieces, bound, required, minimum, out) -> int:
+    """All pairs of agents over the whole time line.  Pairs whose motion boxes are decided ≥ 2r apart are safe
+    without looking further; for the minimum they are visited afterwards only while they could still beat it."""
+    by_agent = {}
+    for entry in all_pieces:
+        i, pieces, usable = entry
+        by_agent.setdefault(plan.moves[i].agent, (i, plan.moves[i], pieces, usable))  # a 2nd move is a violation
+    phases = [_phases(K, starts[a], by_agent.get(a), out) for a in range(len(starts))]
+    n = len(starts)
+    if n < 2:
+        return 0
+    gap_sq = _box_gap_sq(_boxes(K, phases))
+    b_hi = K.interval(bound)[1] if K.exact else float(bound)
+    iu, ju = np.triu_indices(n, 1)
+    g = gap_sq[iu, ju]
+    exact_count = 0
+    near = g < b_hi
+    for i, j in zip(iu[near], ju[near]):
+        exact_count += check_pair(K, int(i), int(j), phases[i], phases[j], bound, required, minimum, out)
+    far = np.nonzero(~near)[0]
+    for k in far[np.argsort(g[far], kind="stable")]:
+        if g[k] > minimum.hi:
+            break
+        exact_count += check_pair(K, int(iu[k]), int(ju[k]), phases[iu[k]], phases[ju[k]], bound, required,
+                                  minimum, [])
+    return exact_count
