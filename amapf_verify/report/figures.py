@@ -38,7 +38,8 @@ def fnum(v) -> float:
     if isinstance(v, str):
         K = get_kernel("exact")
         return K.to_float(K.num(v))
-    return kernel_of(v).to_float(v)
+    K = kernel_of(v)
+    return K.to_float(K.num(v) if K.name == "exact" else v)
 
 
 def fpt(p) -> tuple:
@@ -93,7 +94,7 @@ def _extent(instance: Instance, extra=()) -> tuple:
         return (-1.0, 1.0, -1.0, 1.0)
     r = fnum(instance.radius)
     xs, ys = [p[0] for p in pts], [p[1] for p in pts]
-    pad = 1.6 * r
+    pad = 2.0 * r  # room for the √3·r circles and the start/goal discs
     return (min(xs) - pad, max(xs) + pad, min(ys) - pad, max(ys) + pad)
 
 
@@ -256,6 +257,21 @@ def _label(ax, p, text, dx=0.12, dy=0.12, **kw):
     ax.annotate(text, (p[0] + dx, p[1] + dy), fontsize=9, zorder=7, **kw)
 
 
+def lemma4_cap(n: int = 60) -> list:
+    """Boundary of Lemma 4's cap for A = (0, 0), B = (2, 0): {|x − B| ≤ 2, |x − A| ≥ 2√3} (Fig. 5), as floats.
+
+    The two circles meet where x² + y² = 12 and (x − 2)² + y² = 4, i.e. 4x = 12: the corners (3, ±√3), seen from
+    B at ±60° and from A at ±30°.  The outer boundary is the arc of |x − B| = 2 from −60° to 60°, the inner one
+    the arc of |x − A| = 2√3 back from 30° to −30°.
+    """
+    s3 = math.sqrt(3)
+    outer = [(2 + 2 * math.cos(t), 2 * math.sin(t))
+             for t in (-math.pi / 3 + 2 * math.pi / 3 * i / n for i in range(n + 1))]
+    inner = [(2 * s3 * math.cos(t), 2 * s3 * math.sin(t))
+             for t in (math.pi / 6 - math.pi / 3 * i / n for i in range(n + 1))]
+    return outer + inner
+
+
 def lemma_figure() -> Figure:
     """Lemmas 1, 2 and 4 at their tight configurations (unit radius)."""
     fig = Figure(figsize=(13.5, 5.2))
@@ -302,15 +318,7 @@ def lemma_figure() -> Figure:
     ax = fig.add_subplot(1, 3, 3)
     A, B = (0.0, 0.0), (2.0, 0.0)
     C, D = (3.0, s3), (3.0, -s3)
-    cap = []
-    a_lo, a_hi = -math.pi / 3, math.pi / 3  # corners seen from B: (3, ±√3) − (2, 0) = (1, ±√3), angle ±60°
-    for i in range(61):
-        t = a_lo + (a_hi - a_lo) * i / 60
-        cap.append((B[0] + 2 * math.cos(t), B[1] + 2 * math.sin(t)))
-    b_hi, b_lo = math.pi / 6, -math.pi / 6  # corners seen from A: angle ±30° on the circle of radius 2√3
-    for i in range(61):
-        t = b_hi + (b_lo - b_hi) * i / 60
-        cap.append((2 * s3 * math.cos(t), 2 * s3 * math.sin(t)))
+    cap = lemma4_cap()
     ax.add_patch(Polygon(cap, closed=True, facecolor="#d62728", alpha=0.3, edgecolor="#d62728",
                          label="cap: |C − B| ≤ 2, |C − A| ≥ 2√3 (where C = s_i can be)"))
     _circle(ax, B, 2.0, fill=False, edgecolor="#2ca02c", lw=1, label="|x − B| = 2")

@@ -117,6 +117,8 @@ class InstanceArtifacts:
     instance: Instance
     plans: dict = field(default_factory=dict)  # kernel name → Plan
     traces: dict = field(default_factory=dict)  # kernel name → trace dict
+    certificates: dict = field(default_factory=dict)  # "exact" / "float" (plan) → Certificate
+    rechecks: dict = field(default_factory=dict)  # trace kernel → DecisionReport
     counterexample: "Instance | None" = None
 
 
@@ -203,34 +205,50 @@ def _plan(instance: Instance, kernel: str, artifacts: InstanceArtifacts) -> dict
     return rec
 
 
-def _certify(instance: Instance, plan: "Plan | None") -> dict:
+def _certify(instance: Instance, plan: "Plan | None", artifacts: "InstanceArtifacts | None" = None,
+             key: str = "exact") -> dict:
     certify = need("amapf_verify.certify", "certify")
     if plan is None:
         return {"status": "failed", "certified": False, "message": "no plan to certify"}
     cert = certify(instance, plan, kernel="exact")
+    if artifacts is not None:
+        artifacts.certificates[key] = cert
     certified = bool(get(cert, "certified"))
     violations = to_json_value(get(cert, "violations", []) or [])
     return {"status": "certified" if certified else "failed", "certified": certified, "kernel": "exact",
             "violations": len(violations), "violation_list": violations[:20],
-            "min_agent_gap": number(_gap_value(get(cert, "min_agent_gap"))),
-            "min_clearance": number(_gap_value(get(cert, "min_clearance")))}
+            "min_agent_gap": minimum(get(cert, "min_agent_gap")),
+            "min_clearance": minimum(get(cert, "min_clearance"))}
 
 
-def _gap_value(gap):
-    """A certificate's minimum (a number, or a record saying where it occurs) → the number."""
-    if isinstance(gap, dict):
-        for key in ("exact", "value", "gap", "distance", "clearance"):
-            if key in gap:
-                return gap if key == "exact" else gap[key]
+def minimum(m):
+    """A certificate's minimum as ``{"exact", "float"}`` of its *gap* (distance − required: 2r for agents, r for
+    obstacles; negative exactly when violated), with the distance, the bound and where it occurs beside it."""
+    if m is None:
         return None
-    return gap
+    if isinstance(m, dict) and "gap" in m:
+        rec = number(m["gap"]) if m.get("gap_float") is None else {"exact": str(m["gap"]),
+                                                                   "float": float(m["gap_float"])}
+        if "distance" in m:
+            rec["distance"] = (number(m["distance"]) if m.get("distance_float") is None
+                               else {"exact": str(m["distance"]), "float": float(m["distance_float"])})
+        if "required" in m:
+            rec["required"] = str(m["required"])
+        where = {k: v for k, v in m.items() if k not in ("gap", "gap_float", "distance", "distance_float", "required")}
+        if where:
+            rec["where"] = to_json_value(where)
+        return rec
+    return number(m)
 
 
-def _recheck(instance: Instance, trace: "dict | None", produced_by: str) -> dict:
+def _recheck(instance: Instance, trace: "dict | None", produced_by: str,
+            artifacts: "InstanceArtifacts | None" = None) -> dict:
     recheck_trace = need("amapf_verify.certify", "recheck_trace")
     if trace is None:
         return {"status": "failed", "agrees": False, "message": f"no {produced_by} trace to re-check"}
     report = recheck_trace(instance, trace, kernel="exact")
+    if artifacts is not None:
+        artifacts.rechecks[produced_by] = report
     disagreements = to_json_value(get(report, "disagreements", []) or [])
     agrees = bool(get(report, "agrees"))
     return {"status": "ok" if agrees else "failed", "agrees": agrees, "trace_kernel": produced_by,
@@ -268,16 +286,16 @@ def check_instance(name: str, instance: Instance, kernels=("float", "exact"), pr
     rec["plans"] = {}
     for k in kernels:
         rec["plans"][k] = run_stage(lambda k=k: _plan(instance, k, art), progress, f"{name}: plan (relaxed, {k})")
-    rec["certificate"] = run_stage(lambda: _certify(instance, art.plans.get("exact")), progress,
+    rec["certificate"] = run_stage(lambda: _certify(instance, art.plans.get("exact"), art, "exact"), progress,
                                    f"{name}: certify the exact plan")
-    rec["recheck"] = run_stage(lambda: _recheck(instance, art.traces.get("exact"), "exact"), progress,
+    rec["recheck"] = run_stage(lambda: _recheck(instance, art.traces.get("exact"), "exact", art), progress,
                                f"{name}: re-check the exact trace")
     if "float" in kernels:
-        rec["float_recheck"] = run_stage(lambda: _recheck(instance, art.traces.get("float"), "float"), progress,
+        rec["float_recheck"] = run_stage(lambda: _recheck(instance, art.traces.get("float"), "float", art), progress,
                                          f"{name}: re-check the float trace exactly")
         rec["kernel_disagreements"] = rec["float_recheck"].get("disagreements")
         if "float" in art.plans:
-            rec["float_certificate"] = run_stage(lambda: _certify(instance, art.plans["float"]), progress,
+            rec["float_certificate"] = run_stage(lambda: _certify(instance, art.plans["float"], art, "float"), progress,
                                                  f"{name}: certify the float plan exactly")
     rec["lemma_checks"] = run_stage(lambda: _lemma_checks(instance, art.traces.get("exact")), progress,
                                     f"{name}: per-run lemma checks")

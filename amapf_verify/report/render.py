@@ -40,7 +40,8 @@ def jsonable(obj):
         return [jsonable(v) for v in obj]
     if hasattr(obj, "to_json") and callable(obj.to_json):
         return jsonable(obj.to_json())
-    return kernel_of(obj).to_json(obj)
+    K = kernel_of(obj)
+    return K.to_json(K.num(obj) if K.name == "exact" else obj)
 
 
 # ----- artifacts and figures ---------------------------------------------------------------------------------
@@ -59,6 +60,12 @@ def write_artifacts(report: dict, artifacts: dict, out: Path) -> None:
         for kernel, trace in sorted(art.traces.items()):
             files[f"trace_{kernel}"] = str(base / f"trace-{kernel}.json")
             write_atomic(out / files[f"trace_{kernel}"], dumps(jsonable(trace)))
+        for key, cert in sorted(art.certificates.items()):
+            files[f"certificate_{key}"] = str(base / f"certificate-{key}.json")
+            write_atomic(out / files[f"certificate_{key}"], dumps(jsonable(cert)))
+        for key, rc in sorted(art.rechecks.items()):
+            files[f"recheck_{key}"] = str(base / f"recheck-{key}.json")
+            write_atomic(out / files[f"recheck_{key}"], dumps(jsonable(rc)))
         if art.counterexample is not None:
             files["counterexample"] = str(base / "counterexample.json")
             write_atomic(out / files["counterexample"], dumps(art.counterexample.to_json()))
@@ -360,8 +367,14 @@ def render_html(report: dict, figs: list, pngs: dict) -> str:
 # ----- the folder ----------------------------------------------------------------------------------------------
 def write_report(report: dict, artifacts: dict, out: "str | Path", extra_counterexamples: "list | None" = None) -> dict:
     """Write the whole report folder; returns ``{"json", "md", "html", "figures"}`` paths."""
+    from .claims import claims
+
     out = Path(out)
     out.mkdir(parents=True, exist_ok=True)
+    if report.get("instances") or report.get("lemmas"):
+        report["claims"] = claims(report)  # always from the model itself, so the table cannot drift from the data
+    else:
+        report.pop("claims", None)  # stored certificates alone say nothing about the paper's claims
     write_artifacts(report, artifacts, out)
     figs = make_figures(report, artifacts, lemma_counterexamples(report) + list(extra_counterexamples or []))
     pngs = {}

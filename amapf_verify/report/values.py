@@ -56,6 +56,8 @@ def number(x) -> "dict | None":
         K = get_kernel("exact")
         return {"exact": x, "float": K.to_float(K.num(x))}
     K = kernel_of(x)
+    if K.name == "exact":
+        x = K.num(x)  # int, mpz, Fraction → mpq (the exact kernel's own numbers pass through)
     return {"exact": K.to_str(x), "float": K.to_float(x)}
 
 
