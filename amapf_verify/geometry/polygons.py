@@ -110,8 +110,8 @@ def sq_dist_arc_polygon(K, arc: ArcPiece, poly):
 def polygon_defect(K, poly) -> "str | None":
     """Why the polygon is not simple and non-degenerate, or None when it is.
 
-    Checks, exactly: at least 3 vertices; no repeated vertex; non-zero area; adjacent edges meet only at their
-    shared vertex (no spike doubling back along itself); non-adjacent edges do not meet at all.  Edge pairs whose
+    Checks, exactly, in this order: at least 3 vertices; no repeated vertex; adjacent edges meet only at their
+    shared vertex (no spike doubling back along itself); non-adjacent edges do not meet at all; non-zero area.  Edge pairs whose
     outward-rounded bounding boxes are disjoint are skipped (a rigorous float prefilter) — O(n²) boxes in numpy,
     exact tests only on the overlapping pairs."""
     n = len(poly)
@@ -130,14 +130,22 @@ def polygon_defect(K, poly) -> "str | None":
             for j in range(i):
                 if points_equal(K, poly[i], poly[j]):
                     return f"vertex {i} repeats vertex {j}"
-    if polygon_orientation(K, poly) == 0:
-        return "zero area"
     for i in range(n):
         a, b, c = poly[i], poly[(i + 1) % n], poly[(i + 2) % n]
         if orientation(K, a, b, c) == 0 and K.sign(dot(vsub(b, a), vsub(c, b))) < 0:
             return f"edges {i} and {(i + 1) % n} overlap (the boundary doubles back at vertex {(i + 1) % n})"
-    if n == 3:
-        return None
+    if n > 3:
+        crossing = _first_crossing_edges(K, poly)
+        if crossing is not None:
+            return f"edges {crossing[0]} and {crossing[1]} intersect (the polygon is not simple)"
+    if polygon_orientation(K, poly) == 0:
+        return "zero area"
+    return None
+
+
+def _first_crossing_edges(K, poly):
+    """The first pair (i, j) of non-adjacent edges that meet, or None."""
+    n = len(poly)
     box = _edge_boxes(K, poly)
     lo_x = np.minimum(box[0], box[2])
     hi_x = np.maximum(box[1], box[3])
@@ -150,7 +158,7 @@ def polygon_defect(K, poly) -> "str | None":
         if i == 0 and j == n - 1:
             continue  # adjacent through the closing edge
         if segments_intersect(K, poly[i], poly[(i + 1) % n], poly[j], poly[(j + 1) % n]):
-            return f"edges {i} and {j} intersect (the polygon is not simple)"
+            return (i, j)
     return None
 
 

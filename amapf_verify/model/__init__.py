@@ -2,5 +2,6 @@
 
 from .instance import Instance, load_instance
 from .plan import Arc, Line, Move, Path, Plan, load_plan
+from .validation import ValidationResult, Violation, validate
 
 __all__ = ["Arc", "Instance", "Line", "Move", "Path", "Plan", "load_instance", "load_plan"]

@@ -1,0 +1,257 @@
+"""Instance validation: well-formedness, and the algorithm's requirements on the start/goal configuration.
+
+Requirements (paper §3, eq. 4–5; §4 relaxes the first): with disc radius r,
+
+1. *separation* — every two points of S ∪ T are at distance ≥ separation·r (4 for the original algorithm,
+   2√3 for the relaxed one, the default);
+2. *clearance* — every point of S ∪ T is outside every obstacle and at distance ≥ √5·r from it (eq. 5), and, when
+   the instance has ``bounds``, inside the box at distance ≥ √5·r from its sides (outside the box is obstacle).
+
+Every comparison is of a squared distance with an exactly given squared bound (sep²r², 5r²), decided by the
+chosen kernel.  For the ``exact`` and ``symbolic`` kernels the O(m²) pair test and the point–obstacle tests run
+through the numpy interval filters of :mod:`amapf_verify.geometry.batch` first, and only the pairs they cannot
+decide go to the exact predicate; ``float`` evaluates the plain float predicate (what float says).
+
+Malformed input — polygons that are not simple or have zero area or repeated vertices — raises
+:class:`~amapf_verify.errors.MalformedInput` (exit 2); violated requirements are returned as
+:class:`Violation` records (exit 1).
+"""
+
+from __future__ import annotations
+
+import re
+from dataclasses import dataclass, field
+
+import numpy as np
+
+from .. import geometry as G
+from ..errors import MalformedInput
+from ..geometry import batch
+from ..numbers import get_kernel
+from .instance import Instance, load_instance
+
+#: short names accepted for the bounds (``--separation 2sqrt3``)
+BOUND_ALIASES = {"2sqrt3": "2*sqrt(3)", "sqrt5": "sqrt(5)"}
+DEFAULT_SEPARATION = "2*sqrt(3)"
+DEFAULT_CLEARANCE = "sqrt(5)"
+
+
+def parse_bound(text, what: str = "separation"):
+    """An exactly given non-negative constant: ``(canonical_text, squared_text)``.
+
+    Accepts the aliases ``2sqrt3`` / ``sqrt5``, ``NsqrtM`` (N·√M) and any text of the number grammar (``4``,
+    ``3.3``, ``7/2``, ``2*sqrt(3)``); numbers are taken as exact.  The square is formed symbolically (sympy), so
+    (2√3)² is the integer 12 and comparisons against it stay rational."""
+    import sympy
+
+    from ..numbers import NumberSyntaxError
+
+    raw = str(text).strip()
+    canon = BOUND_ALIASES.get(raw.replace(" ", "").lower())
+    if canon is None:
+        m = re.fullmatch(r"(\d+(?:\.\d+)?)?\s*sqrt\s*(\d+(?:\.\d+)?)", raw)
+        canon = f"{m.group(1) + '*' if m.group(1) else ''}sqrt({m.group(2)})" if m else raw
+    S = get_kernel("symbolic")
+    try:
+        value = S.num(canon)
+    except (NumberSyntaxError, ValueError, ZeroDivisionError) as exc:
+        raise MalformedInput(f"not an exact number: {raw!r} ({exc})", f"--{what}") from None
+    if S.sign(value) < 0:
+        raise MalformedInput(f"must be non-negative, got {raw!r}", f"--{what}")
+    return S.to_str(value), S.to_str(sympy.expand(value * value))
+
+
+# ----- results --------------------------------------------------------------------------------------------
+@dataclass(frozen=True)
+class Violation:
+    """One violated requirement.  ``points``: ``(set, index)`` pairs, set ``"start"`` or ``"goal"``;
+    ``distance`` the exact distance (text) and its float, ``required`` the bound (text) and its float."""
+
+    kind: str  # "separation" | "clearance" | "bounds"
+    points: tuple
+    distance: str
+    distance_float: float
+    required: str
+    required_float: float
+    obstacle: int | None = None
+    side: str | None = None
+    #: clearance: the point is in the obstacle's interior; bounds: the point is outside the box
+    inside: bool = False
+
+    def to_json(self) -> dict:
+        out = {"kind": self.kind, "points": [{"set": s, "index": i} for s, i in self.points],
+               "distance": self.distance, "distance_float": self.distance_float,
+               "required": self.required, "required_float": self.required_float}
+        if self.obstacle is not None:
+            out["obstacle"] = self.obstacle
+        if self.side is not None:
+            out["side"] = self.side
+        if self.kind != "separation":
+            out["inside"] = self.inside
+        return out
+
+    def message(self) -> str:
+        who = " and ".join(f"{s} {i}" for s, i in self.points)
+        got = f"{self.distance_float:.17g} (exactly {self.distance})"
+        need = f"{self.required} ≈ {self.required_float:.17g}"
+        if self.kind == "separation":
+            return f"separation: {who} are {got} apart, need ≥ {need}"
+        if self.kind == "clearance":
+            if self.inside:
+                return f"clearance: {who} lies inside obstacle {self.obstacle}, need ≥ {need} outside it"
+            return f"clearance: {who} is {got} from obstacle {self.obstacle}, need ≥ {need}"
+        if self.inside:
+            return f"bounds: {who} is outside the workspace box (beyond {self.side} by {got}), need ≥ {need} inside"
+        return f"bounds: {who} is {got} from the box side {self.side}, need ≥ {need}"
+
+
+@dataclass
+class ValidationResult:
+    valid: bool
+    violations: list = field(default_factory=list)
+    kernel: str = "exact"
+    separation: str = DEFAULT_SEPARATION
+    clearance: str = DEFAULT_CLEARANCE
+    #: how the pair and obstacle tests were decided: {"pairs", "pairs_filtered", "pairs_exact", ...}
+    stats: dict = field(default_factory=dict)
+
+    def to_json(self) -> dict:
+        return {"valid": self.valid, "violations": [v.to_json() for v in self.violations]}
+
+
+# ----- the checks -----------------------------------------------------------------------------------------
+def check_well_formed(K, instance: Instance, where: str = "instance") -> None:
+    """Raise MalformedInput naming the first obstacle that is not a simple, non-degenerate polygon."""
+    for k, poly in enumerate(instance.obstacles):
+        pts = [(K.num(x), K.num(y)) for x, y in poly]
+        defect = G.polygon_defect(K, pts)
+        if defect is not None:
+            raise MalformedInput(f"obstacle is not a simple non-degenerate polygon: {defect}",
+                                 f"{where}: obstacles[{k}]")
+
+
+def validate(instance, separation=DEFAULT_SEPARATION, clearance=DEFAULT_CLEARANCE, kernel="exact",
+             where: str | None = None) -> ValidationResult:
+    """Check an instance (an :class:`Instance`, or anything :func:`load_instance` reads) against the separation
+    and clearance requirements with the named kernel.  Returns a :class:`ValidationResult`; raises
+    MalformedInput for malformed input (including non-simple polygons)."""
+    if not isinstance(instance, Instance):
+        where = where or (str(instance) if not isinstance(instance, dict) else "instance")
+        instance = load_instance(instance)
+    where = where or "instance"
+    K = get_kernel(kernel)
+    sep_text, sep_sq_text = parse_bound(separation, "separation")
+    clr_text, clr_sq_text = parse_bound(clearance, "clearance")
+    check_well_formed(K, instance, where)
+
+    r = K.num(instance.radius)
+    r_sq = r * r
+    sep_sq = K.num(sep_sq_text) * r_sq
+    clr_sq = K.num(clr_sq_text) * r_sq
+    E = get_kernel("exact")  # the required bounds are reported exactly, whatever kernel decides
+    sep_req = E.num(sep_text) * E.num(instance.radius)
+    clr_req = E.num(clr_text) * E.num(instance.radius)
+    labels = [("start", i) for i in range(len(instance.starts))] + [("goal", i) for i in range(len(instance.goals))]
+    points = [(K.num(x), K.num(y)) for x, y in list(instance.starts) + list(instance.goals)]
+    stats: dict = {}
+
+    def dist(sq):
+        return K.to_str(K.sqrt(sq)), K.to_float(K.sqrt(sq))
+
+    violations = []
+    for i, j, sq in _separation_violations(K, points, sep_sq, stats):
+        d, df = dist(sq)
+        violations.append(Violation("separation", (labels[i], labels[j]), d, df, E.to_str(sep_req),
+                                    E.to_float(sep_req)))
+    polys = [[(K.num(x), K.num(y)) for x, y in poly] for poly in instance.obstacles]
+    for i, k, sq, inside in _clearance_violations(K, points, polys, clr_sq, stats):
+        d, df = dist(sq)
+        violations.append(Violation("clearance", (labels[i],), d, df, E.to_str(clr_req), E.to_float(clr_req),
+                                    obstacle=k, inside=inside))
+    if instance.bounds is not None:
+        (x0, y0), (x1, y1) = [(K.num(x), K.num(y)) for x, y in instance.bounds]
+        for i, (px, py) in enumerate(points):
+            for side, gap in (("xmin", px - x0), ("xmax", x1 - px), ("ymin", py - y0), ("ymax", y1 - py)):
+                s = K.sign(gap)
+                if s < 0 or K.cmp(gap * gap, clr_sq) < 0:
+                    violations.append(Violation("bounds", (labels[i],), K.to_str(gap), K.to_float(gap),
+                                                E.to_str(clr_req), E.to_float(clr_req), side=side, inside=s < 0))
+    return ValidationResult(valid=not violations, violations=violations, kernel=K.name, separation=sep_text,
+                            clearance=clr_text, stats=stats)
+
+
+def _separation_violations(K, points, sep_sq, stats):
+    """(i, j, squared distance) for every pair i < j closer than √sep_sq, in (i, j) order."""
+    n = len(points)
+    stats["pairs"] = n * (n - 1) // 2
+    if n < 2:
+        return []
+    if not K.exact:
+        # what float says: the float kernel's own predicate, dx·dx + dy·dy against the rounded bound, vectorised
+        xs = np.array([p[0] for p in points], dtype=float)
+        ys = np.array([p[1] for p in points], dtype=float)
+        out = []
+        for i in range(n - 1):
+            dx = xs[i] - xs[i + 1:]
+            dy = ys[i] - ys[i + 1:]
+            sq = dx * dx + dy * dy
+            for j in np.nonzero(sq < sep_sq)[0].tolist():
+                out.append((i, i + 1 + j, float(sq[j])))
+        stats["pairs_float"] = stats["pairs"]
+        return out
+    signs, undecided = batch.pairwise_compare_sq_dist(K, points, sep_sq)
+    stats["pairs_exact"] = int(undecided.sum())
+    stats["pairs_filtered"] = stats["pairs"] - stats["pairs_exact"]
+    bad = (signs < 0) & ~undecided
+    for i, j in np.argwhere(undecided).tolist():
+        if G.compare_sq(K, G.squared_distance(K, points[i], points[j]), sep_sq) < 0:
+            bad[i, j] = True
+    return [(i, j, G.squared_distance(K, points[i], points[j])) for i, j in np.argwhere(bad).tolist()]
+
+
+def _bbox_far(K, P, poly, bound_sq):
+    """Mask of points whose distance to the polygon's bounding box (hence to the polygon) is surely > √bound."""
+    xs = [K.interval(v[0]) for v in poly]
+    ys = [K.interval(v[1]) for v in poly]
+    bx0, bx1 = min(x[0] for x in xs), max(x[1] for x in xs)
+    by0, by1 = min(y[0] for y in ys), max(y[1] for y in ys)
+    gx = np.maximum(np.maximum(np.nextafter(bx0 - P.x.hi, -np.inf), np.nextafter(P.x.lo - bx1, -np.inf)), 0.0)
+    gy = np.maximum(np.maximum(np.nextafter(by0 - P.y.hi, -np.inf), np.nextafter(P.y.lo - by1, -np.inf)), 0.0)
+    low = batch.iv_add(batch.iv_sqr(batch.Iv(gx, gx)), batch.iv_sqr(batch.Iv(gy, gy))).lo
+    return low > K.interval(bound_sq)[1]
+
+
+def _clearance_violations(K, points, polys, clr_sq, stats):
+    """(point, obstacle, squared distance, inside) for every point closer than √clr_sq to an obstacle (or in it)."""
+    out = []
+    stats["point_obstacle"] = len(points) * len(polys)
+    stats["point_obstacle_exact"] = 0
+    if not points or not polys:
+        return out
+    P = batch.points_iv(K, points)
+    for k, poly in enumerate(polys):
+        near = np.nonzero(~_bbox_far(K, P, poly, clr_sq))[0]
+        if not len(near):
+            continue
+        if not K.exact:
+            for i in near.tolist():
+                sq = G.sq_dist_point_polygon(K, points[i], poly)
+                if K.cmp(sq, clr_sq) < 0:
+                    out.append((i, k, sq, G.point_in_polygon(K, points[i], poly) < 0))
+            continue
+        sub = P.take(near)
+        far_from_edges = np.ones(len(near), dtype=bool)  # every edge surely at ≥ the bound
+        m = len(poly)
+        for e in range(m):
+            s, u = batch.compare_sq_dist_points_segment(K, sub, poly[e], poly[(e + 1) % m], clr_sq)
+            far_from_edges &= ~u & (s >= 0)
+        loc, loc_u = batch.points_in_polygon(K, sub, poly)
+        surely_fine = far_from_edges & ~loc_u & (loc > 0)
+        for idx in np.nonzero(~surely_fine)[0].tolist():
+            i = int(near[idx])
+            stats["point_obstacle_exact"] += 1
+            sq = G.sq_dist_point_polygon(K, points[i], poly)
+            if K.cmp(sq, clr_sq) < 0:
+                out.append((i, k, sq, G.point_in_polygon(K, points[i], poly) < 0))
+    out.sort(key=lambda t: (t[0], t[1]))
+    return out
