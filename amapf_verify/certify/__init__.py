@@ -7,5 +7,6 @@ geometry.
 
 from .certificate import Certificate, Violation
 from .core import certify
+from .recheck import DecisionReport, recheck_trace
 
-__all__ = ["Certificate", "Violation", "certify"]
+__all__ = ["Certificate", "DecisionReport", "Violation", "certify", "recheck_trace"]

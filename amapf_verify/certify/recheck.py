@@ -1,0 +1,370 @@
+"""Re-check of a planner trace: every recorded decision re-evaluated in the exact kernel from the instance and the
+trace's own paths (issue 4, "Decision re-check"; trace format in docs/formats.md).
+
+Per iteration:
+
+* **standalone goal** (eq. 6): every point x of every other assigned path has |x − τ| ≥ 2r;
+* **last blocker** (eq. 7/8): among the remaining starts other than s_j, the one whose open 2r-disc γ_j leaves
+  last, and the exit point γ_j(t) (with the starts tied at that point);
+* **branch**: 5 without a blocker; otherwise 6(a) when |γ_j(t) − τ| ≥ 2r, else 6(b);
+* **junction**: 6(a) γ_j(t) (at distance exactly 2r from the blocker); 6(b) the point γ_j(t') with
+  |γ_j(t') − τ| = 2r (eq. 9 — Lemma 3 says it is unique);
+* **move path**: step 5 γ_j; 6(a)/6(b) the segment [s_i, junction] followed by γ_j after the junction;
+* **lemma 2 / 4 points** and the **standing** centres, as recorded.
+
+Discrete decisions are compared exactly.  Constructed points are compared exactly for exact and symbolic traces;
+a float trace cannot hold irrational points, so its points agree when within ``FLOAT_POINT_ULPS`` ulps of the
+exact construction (relative to the coordinates' magnitude) — a displaced junction of 10⁻¹³ at coordinates ≤ 16
+is a disagreement.  This tolerance only classifies the float run; the plan's safety is the certifier's business.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+
+from ..errors import MalformedInput
+from ..geometry import (ArcPiece, arc_circle_crossings, arc_points_at_distance, point_on_arc, point_on_segment,
+                        point_on_segment_at_distance, segment_circle_crossings)
+from ..model.plan import Arc, Line, exact_pair
+from ..numbers import get_kernel
+from .distance import sq_dist_point_piece
+from .motion import ArcP, Seg, same_point, sq
+
+TRACE_FORMAT = "amapf-verify-trace/1"
+FLOAT_POINT_ULPS = 8
+
+
+@dataclass
+class DecisionReport:
+    """Result of :func:`recheck_trace`: ``agrees`` when every recorded decision is confirmed exactly."""
+
+    trace_kernel: str
+    kernel: str
+    iterations: int = 0
+    disagreements: list = field(default_factory=list)
+    checked: dict = field(default_factory=dict)
+
+    @property
+    def agrees(self) -> bool:
+        return not self.disagreements
+
+    def to_json(self) -> dict:
+        return {"agrees": self.agrees, "trace_kernel": self.trace_kernel, "kernel": self.kernel,
+                "iterations": self.iterations, "checked": self.checked, "disagreements": self.disagreements}
+
+
+# ----- reading the trace -----------------------------------------------------------------------------------
+def _path(raw, where):
+    if not isinstance(raw, dict) or not isinstance(raw.get("pieces"), list):
+        raise MalformedInput("a path is {\"start\": [x, y], \"pieces\": [...]}", where)
+    start = exact_pair(raw.get("start"), f"{where}.start")
+    pieces = []
+    for k, pc in enumerate(raw["pieces"]):
+        w = f"{where}.pieces[{k}]"
+        if isinstance(pc, dict) and set(pc) == {"line"}:
+            pieces.append(Line(exact_pair(pc["line"], f"{w}.line")))
+        elif isinstance(pc, dict) and set(pc) == {"arc"} and isinstance(pc["arc"], dict):
+            a = pc["arc"]
+            pieces.append(Arc(exact_pair(a.get("center"), f"{w}.arc.center"), exact_pair(a.get("to"), f"{w}.arc.to"),
+                              bool(a.get("ccw"))))
+        else:
+            raise MalformedInput("a piece is {\"line\": …} or {\"arc\": …}", w)
+    return start, pieces
+
+
+def _kpieces(K, start, pieces):
+    out, cur = [], (K.num(start[0]), K.num(start[1]))
+    for pc in pieces:
+        to = (K.num(pc.to[0]), K.num(pc.to[1]))
+        if isinstance(pc, Arc):
+            c = (K.num(pc.center[0]), K.num(pc.center[1]))
+            out.append(ArcP(c, cur, to, pc.ccw, sq(K, cur, c)))
+        else:
+            out.append(Seg(cur, to))
+        cur = to
+    return out
+
+
+def _index(value, n, where):
+    if not isinstance(value, int) or isinstance(value, bool) or not 0 <= value < n:
+        raise MalformedInput(f"expected an index below {n}, got {value!r}", where)
+    return value
+
+
+# ----- exact constructions along a path ----------------------------------------------------------------------
+def _geo_arc(p: ArcP) -> ArcPiece:
+    return ArcPiece(p.c, p.a, p.b, p.ccw)
+
+
+def last_leave(K, pieces, centre, rho_sq):
+    """The last point where the path leaves the open disc |x − centre|² < rho_sq: (piece index, point), or None
+    when it never is inside.  A path ending inside the disc "leaves" at its end."""
+    for k in range(len(pieces) - 1, -1, -1):
+        p = pieces[k]
+        if K.cmp(sq_dist_point_piece(K, centre, p), rho_sq) >= 0:
+            continue  # this piece never enters the open disc
+        if K.cmp(sq(K, p.b, centre), rho_sq) < 0:
+            return k, p.b
+        if isinstance(p, Seg):
+            crossings = segment_circle_crossings(K, p.a, p.b, centre, rho_sq)
+        else:
+            crossings = arc_circle_crossings(K, _geo_arc(p), centre, rho_sq)
+        leaves = [pt for _, pt, kind in crossings if kind == "leave"]
+        if not leaves:
+            raise AssertionError("a piece entering the disc and ending outside has a leave crossing")
+        return k, leaves[-1]
+    return None
+
+
+def points_at_distance(K, pieces, centre, d_sq):
+    """Every point of the path at distance exactly √d_sq from centre, in path order (piece joints once)."""
+    out = []
+    for k, p in enumerate(pieces):
+        if isinstance(p, Seg):
+            pts = point_on_segment_at_distance(K, p.a, p.b, centre, d_sq)
+        else:
+            pts = arc_points_at_distance(K, _geo_arc(p), centre, d_sq)
+        for q in pts:
+            if not out or not same_point(K, out[-1][1], q):
+                out.append((k, q))
+    return out
+
+
+def _on_piece(K, q, p) -> bool:
+    if isinstance(p, Seg):
+        return point_on_segment(K, q, p.a, p.b)
+    return point_on_arc(K, q, _geo_arc(p))
+
+
+def _compare_order(K, pieces, first, second) -> int:
+    """Order of two (piece, point) positions along the path (the point of a joint counts once)."""
+    (k1, q1), (k2, q2) = first, second
+    if same_point(K, q1, q2):
+        return 0
+    if k1 != k2:
+        return -1 if k1 < k2 else 1
+    p = pieces[k1]
+    if isinstance(p, Seg):
+        d = (p.b[0] - p.a[0], p.b[1] - p.a[1])
+        t1 = (q1[0] - p.a[0]) * d[0] + (q1[1] - p.a[1]) * d[1]
+        t2 = (q2[0] - p.a[0]) * d[0] + (q2[1] - p.a[1]) * d[1]
+        return K.cmp(t1, t2)
+    from ..geometry import arc_parameter
+
+    arc = _geo_arc(p)
+    return K.cmp(arc_parameter(K, arc, q1), arc_parameter(K, arc, q2))
+
+
+def tail_after(K, pieces, k, q):
+    """γ after the point q of piece k (pieces of zero length dropped)."""
+    p = pieces[k]
+    first = Seg(q, p.b) if isinstance(p, Seg) else ArcP(p.c, q, p.b, p.ccw, sq(K, q, p.c))
+    return [first] + list(pieces[k + 1:])
+
+
+def normalise(K, pieces):
+    """Drop pieces of zero length (point arcs and point segments), which do not change the motion."""
+    return [p for p in pieces if not same_point(K, p.a, p.b)]
+
+
+def same_path(K, P, Q, close) -> bool:
+    P, Q = normalise(K, P), normalise(K, Q)
+    if len(P) != len(Q):
+        return False
+    for p, q in zip(P, Q):
+        if type(p) is not type(q) or not close(p.a, q.a) or not close(p.b, q.b):
+            return False
+        if isinstance(p, ArcP) and (p.ccw != q.ccw or not close(p.c, q.c)):
+            return False
+    return True
+
+
+# ----- the re-check -----------------------------------------------------------------------------------------
+def recheck_trace(instance, trace, kernel="exact") -> DecisionReport:
+    """Re-evaluate every decision of ``trace`` (a parsed trace dict) exactly; see the module docstring."""
+    K = get_kernel(kernel)
+    if not isinstance(trace, dict) or trace.get("format") != TRACE_FORMAT:
+        raise MalformedInput(f"not a trace (format must be {TRACE_FORMAT!r})", "trace")
+    tk = trace.get("kernel", "unknown")
+    report = DecisionReport(trace_kernel=str(tk), kernel=K.name)
+    float_trace = tk == "float"
+    r = K.num(instance.radius)
+    bound = 4 * r * r
+    starts = [(K.num(x), K.num(y)) for x, y in instance.starts]
+    goals = [(K.num(x), K.num(y)) for x, y in instance.goals]
+    m = len(starts)
+    raw_paths = trace.get("paths")
+    if not isinstance(raw_paths, list):
+        raise MalformedInput("missing list field 'paths'", "trace")
+    paths = [_kpieces(K, *_path(p, f"trace: paths[{k}]")) for k, p in enumerate(raw_paths)]
+    iterations = trace.get("iterations")
+    if not isinstance(iterations, list):
+        raise MalformedInput("missing list field 'iterations'", "trace")
+
+    def close(p, q):
+        if same_point(K, p, q):
+            return True
+        if not float_trace:
+            return False
+        scale = max(1.0, *(abs(K.to_float(c)) for c in (*p, *q)))
+        tol = FLOAT_POINT_ULPS * 2.0 ** -52 * scale
+        return all(abs(K.to_float(a - b)) <= tol for a, b in zip(p, q))
+
+    def pt(raw, where):
+        v = exact_pair(raw, where)
+        return (K.num(v[0]), K.num(v[1]))
+
+    def disagree(index, decision, message, recorded=None, exact=None):
+        d = {"iteration": index, "decision": decision, "trace_kernel": tk, "message": message}
+        if recorded is not None:
+            d["recorded"] = recorded
+        if exact is not None:
+            d["exact"] = exact
+        report.disagreements.append(d)
+
+    def show(p):
+        return [K.to_str(p[0]), K.to_str(p[1])] if p is not None else None
+
+    counts = {"standalone": 0, "blocker": 0, "branch": 0, "junction": 0, "move_path": 0}
+    for it_index, it in enumerate(iterations):
+        w = f"trace: iterations[{it_index}]"
+        if not isinstance(it, dict):
+            raise MalformedInput("an iteration is a JSON object", w)
+        report.iterations += 1
+        remaining = [_index(a, m, f"{w}.remaining_starts") for a in it.get("remaining_starts", [])]
+        assignment = it.get("assignment") or []
+        assigned = {}
+        for e in assignment:
+            a = _index(e.get("agent"), m, f"{w}.assignment.agent")
+            assigned[a] = (_index(e.get("goal"), len(goals), f"{w}.assignment.goal"),
+                           _index(e.get("path"), len(paths), f"{w}.assignment.path"))
+        g = _index(it.get("standalone_goal"), len(goals), f"{w}.standalone_goal")
+        j = _index(it.get("standalone_agent"), m, f"{w}.standalone_agent")
+        tau = goals[g]
+        if j not in assigned or assigned[j][0] != g:
+            disagree(it_index, "standalone", f"agent {j} is not assigned goal {g} in the assignment")
+            continue
+        gamma = paths[assigned[j][1]]
+        for a, (ga, pk) in assigned.items():  # the assigned paths must join their start and goal
+            P = paths[pk]
+            if not P or not same_point(K, P[0].a, starts[a]) or not same_point(K, P[-1].b, goals[ga]):
+                disagree(it_index, "assignment", f"path {pk} of agent {a} does not run from s_{a} to goal {ga}")
+
+        # eq. 6: the standalone test of τ against every other assigned path
+        counts["standalone"] += 1
+        for a, (ga, pk) in sorted(assigned.items()):
+            if a == j:
+                continue
+            for k, p in enumerate(paths[pk]):
+                d = sq_dist_point_piece(K, tau, p)
+                if K.cmp(d, bound) < 0:
+                    disagree(it_index, "standalone", f"goal {g} is not standalone: path of agent {a} (piece {k}) "
+                             f"comes within {K.to_float(K.sqrt(d)):.17g} of it (needs {K.to_str(2 * r)})",
+                             recorded=g)
+                    break
+
+        # eq. 7/8: the last blocker among the other remaining starts
+        counts["blocker"] += 1
+        exits = []
+        for k in remaining:
+            if k == j:
+                continue
+            hit = last_leave(K, gamma, starts[k], bound)
+            if hit is not None:
+                exits.append((k, hit))
+        best = None
+        for k, hit in exits:
+            if best is None or _compare_order(K, gamma, hit, best[1]) > 0:
+                best = (k, hit)
+        ties = sorted(k for k, hit in exits if best is not None and k != best[0]
+                      and _compare_order(K, gamma, hit, best[1]) == 0)
+        blockers = [best[0]] + ties if best else []
+        rec_blocker = it.get("blocker")
+        if best is None:
+            if rec_blocker is not None:
+                disagree(it_index, "blocker", f"recorded blocker {rec_blocker}, but γ_{j} leaves no other start's "
+                         "2r-disc", recorded=rec_blocker, exact=None)
+        elif rec_blocker not in blockers:
+            disagree(it_index, "blocker", f"recorded blocker {rec_blocker}, exact last blocker {best[0]}"
+                     + (f" (tied: {ties})" if ties else ""), recorded=rec_blocker, exact=best[0])
+        blocking_point = best[1][1] if best else None
+        if best is not None and it.get("blocking_point") is not None:
+            rp = pt(it["blocking_point"], f"{w}.blocking_point")
+            if not close(rp, blocking_point):
+                disagree(it_index, "blocking_point", "recorded exit point differs from the exact one",
+                         recorded=show(rp), exact=show(blocking_point))
+        rec_ties = sorted(it.get("blocking_ties") or [])
+        if best is not None and rec_blocker in blockers and sorted(set(blockers) - {rec_blocker}) != rec_ties:
+            disagree(it_index, "blocking_ties", "recorded ties differ", recorded=rec_ties,
+                     exact=sorted(set(blockers) - {rec_blocker}))
+
+        # step 5 / 6(a) / 6(b)
+        counts["branch"] += 1
+        if best is None:
+            branch = "5"
+        else:
+            branch = "6a" if K.cmp(sq(K, blocking_point, tau), bound) >= 0 else "6b"
+        if it.get("branch") != branch:
+            disagree(it_index, "branch", f"recorded branch {it.get('branch')}, exact branch {branch}",
+                     recorded=it.get("branch"), exact=branch)
+            continue  # what follows depends on the branch
+        mover = j if branch == "5" else (rec_blocker if rec_blocker in blockers else best[0])
+        if branch == "5":
+            expected = list(gamma)
+        else:
+            if branch == "6a":
+                junction, jpiece = blocking_point, best[1][0]
+            else:
+                at_2r = points_at_distance(K, gamma, tau, bound)
+                if len(at_2r) != 1:
+                    disagree(it_index, "junction", f"{len(at_2r)} points of γ_{j} lie at distance 2r from τ "
+                             "(eq. 9 / Lemma 3 say exactly one)", exact=[show(q) for _, q in at_2r])
+                if not at_2r:
+                    continue
+                jpiece, junction = at_2r[-1]
+            counts["junction"] += 1
+            if it.get("junction") is None:
+                disagree(it_index, "junction", "no junction recorded", exact=show(junction))
+                continue
+            rj = pt(it["junction"], f"{w}.junction")
+            if not close(rj, junction):
+                disagree(it_index, "junction", f"recorded junction differs from the exact one (by "
+                         f"{max(abs(K.to_float(rj[0] - junction[0])), abs(K.to_float(rj[1] - junction[1]))):.3g})",
+                         recorded=show(rj), exact=show(junction))
+            jp = it.get("junction_piece")
+            if jp is not None and not (isinstance(jp, int) and 0 <= jp < len(gamma)
+                                       and _on_piece(K, junction, gamma[jp])):
+                disagree(it_index, "junction_piece", f"the junction is not on piece {jp} of γ_{j}", recorded=jp,
+                         exact=jpiece)
+            expected = [Seg(starts[mover], junction)] + tail_after(K, gamma, jpiece, junction)
+            if branch == "6a" and it.get("lemma2"):
+                A, B = pt(it["lemma2"].get("A"), f"{w}.lemma2.A"), pt(it["lemma2"].get("B"), f"{w}.lemma2.B")
+                if not (close(A, junction) and same_point(K, B, starts[mover])):
+                    disagree(it_index, "lemma2", "recorded A, B are not γ_j(t), s_i", recorded=[show(A), show(B)],
+                             exact=[show(junction), show(starts[mover])])
+            if branch == "6b" and it.get("lemma4"):
+                L4 = it["lemma4"]
+                A, B, C = (pt(L4.get(n), f"{w}.lemma4.{n}") for n in "ABC")
+                if not (same_point(K, A, tau) and close(B, junction) and same_point(K, C, starts[mover])):
+                    disagree(it_index, "lemma4", "recorded A, B, C are not τ, γ_j(t'), s_i",
+                             recorded=[show(A), show(B), show(C)], exact=[show(tau), show(junction),
+                                                                          show(starts[mover])])
+
+        # the move actually executed
+        counts["move_path"] += 1
+        mv = it.get("move") or {}
+        if mv.get("agent") != mover or mv.get("goal") != g:
+            disagree(it_index, "move", f"recorded move of agent {mv.get('agent')} to goal {mv.get('goal')}, exact: "
+                     f"agent {mover} to goal {g}", recorded=[mv.get("agent"), mv.get("goal")], exact=[mover, g])
+        pk = mv.get("path")
+        if not (isinstance(pk, int) and 0 <= pk < len(paths)) or not same_path(K, paths[pk], expected, close):
+            disagree(it_index, "move_path", f"the recorded move path is not the one step {branch} prescribes")
+        if it.get("standing") is not None:
+            filled = [goals[_index(q, len(goals), f"{w}.filled_goals")] for q in it.get("filled_goals", [])]
+            want = [starts[k] for k in remaining if k != mover] + filled
+            got = [pt(q, f"{w}.standing[{n}]") for n, q in enumerate(it["standing"])]
+            if len(got) != len(want) or any(not any(same_point(K, a, b) for b in want) for a in got):
+                disagree(it_index, "standing", "recorded standing centres are not the other remaining starts "
+                         "and the filled goals")
+    report.checked = counts
+    return report
