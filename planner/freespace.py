@@ -1,0 +1,136 @@
+"""The free centre space F of the paper (section 3): centres at distance ≥ r from the obstacles and the workspace
+walls, and ≥ 2r from every filled goal (a goal τ, once filled, is the obstacle B_r(τ), i.e. B_2r(τ) in F).
+
+Two views of the same set:
+
+* a float *accelerator* (shapely STRtree over the obstacle polygons and the filled goals, numpy for the walls)
+  that admits batches of candidate points and curves with a slack — it may admit a curve that is not in F, never
+  the reverse (up to the slack), so it only prunes;
+* the exact membership test :meth:`FreeSpace.piece_in_free_space` through the kernel's predicates
+  (:mod:`amapf_verify.geometry`), with a float pre-filter whose margin (:data:`MARGIN`, relative to the instance's
+  scale) is orders of magnitude above the rounding error of a few double operations on these coordinates.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+import shapely
+
+from amapf_verify import geometry as G
+from amapf_verify.numbers import get_kernel
+
+#: accelerator slack, relative to the instance scale: the accelerator admits what is within this of F
+SLACK = 1e-9
+#: pre-filter margin, relative to the instance scale: floats decide only when they are this far from the bound
+MARGIN = 1e-6
+
+
+class FreeSpace:
+    """F for an instance, with filled goals added as the run goes (:meth:`fill`)."""
+
+    def __init__(self, K, instance):
+        self.K = K
+        self.instance = instance
+        self.r = K.num(instance.radius)
+        self.r_sq = self.r * self.r
+        self.four_r_sq = 4 * self.r_sq
+        self.rf = float(instance.radius)
+        coords = [abs(float(c)) for p in list(instance.starts) + list(instance.goals) for c in p]
+        coords += [abs(float(c)) for poly in instance.obstacles for v in poly for c in v]
+        if instance.bounds is not None:
+            coords += [abs(float(c)) for p in instance.bounds for c in p]
+        self.scale = max([1.0, self.rf] + coords)
+        self.slack = SLACK * self.scale
+        self.margin = MARGIN * self.scale
+        self.polygons = [[(K.num(x), K.num(y)) for x, y in poly] for poly in instance.obstacles]
+        self.polygons_f = [np.array([[float(x), float(y)] for x, y in poly]) for poly in instance.obstacles]
+        self.shapes = shapely.polygons(self.polygons_f) if self.polygons_f else np.array([], dtype=object)
+        self.tree = shapely.STRtree(self.shapes) if len(self.shapes) else None
+        self.bounds = None
+        if instance.bounds is not None:
+            (x0, y0), (x1, y1) = instance.bounds
+            self.bounds = (K.num(x0) + self.r, K.num(y0) + self.r, K.num(x1) - self.r, K.num(y1) - self.r)
+            self.bounds_f = (float(x0) + self.rf, float(y0) + self.rf, float(x1) - self.rf, float(y1) - self.rf)
+        self.goals = [(K.num(x), K.num(y)) for x, y in instance.goals]
+        self.goals_f = np.array([[float(x), float(y)] for x, y in instance.goals]).reshape(-1, 2)
+        self.filled: list[int] = []
+        self._filled_tree = None
+        # the vertices a geodesic can bend round (obstacle region locally convex), decided once, exactly, on the
+        # instance's rationals so that every kernel builds the same circles
+        Kx = get_kernel("exact")
+        wraps = G.wrap_vertices(Kx, [list(p) for p in instance.obstacles]) if instance.obstacles else []
+        self.wrap_vertices = [(K.num(v[0]), K.num(v[1])) for v in wraps]
+        self.wrap_vertices_f = np.array([[float(v[0]), float(v[1])] for v in wraps]).reshape(-1, 2)
+
+    # ----- the run --------------------------------------------------------------------------------------------
+    def fill(self, goal: int) -> None:
+        """Mark a goal filled: B_2r(τ) leaves F."""
+        self.filled.append(goal)
+        self._filled_tree = None
+
+    @property
+    def filled_tree(self):
+        if self._filled_tree is None and self.filled:
+            self._filled_tree = shapely.STRtree(shapely.points(self.goals_f[self.filled]))
+        return self._filled_tree
+
+    # ----- accelerator ----------------------------------------------------------------------------------------
+    def admit(self, geoms, extra_slack=None, own_goal=None) -> np.ndarray:
+        """Boolean mask over shapely geometries (points / linestrings): True unless the geometry is clearly out
+        of F, i.e. nearer than r − slack to an obstacle or than 2r − slack to a filled goal (``own_goal[k]`` ≥ 0
+        is the filled goal whose circle geometry k lies on and is exempt), or outside the walls by more than the
+        slack.  ``extra_slack[k]`` widens the slack (polylines standing for arcs: their sagitta)."""
+        n = len(geoms)
+        ok = np.ones(n, dtype=bool)
+        if n == 0:
+            return ok
+        slack = self.slack if extra_slack is None else self.slack + np.asarray(extra_slack, dtype=float)
+        if self.tree is not None:
+            hit = self.tree.query(geoms, predicate="dwithin", distance=np.maximum(self.rf - slack, 0.0))
+            ok[hit[0]] = False
+        if self.filled:
+            hit = self.filled_tree.query(geoms, predicate="dwithin", distance=2 * self.rf - slack)
+            idx, tree_idx = hit
+            if own_goal is not None:
+                own = np.asarray(own_goal)[idx]
+                filled = np.asarray(self.filled)[tree_idx]
+                keep = own != filled
+                idx = idx[keep]
+            ok[idx] = False
+        if self.bounds is not None:
+            x0, y0, x1, y1 = self.bounds_f
+            b = shapely.bounds(geoms)
+            s = slack if np.ndim(slack) else np.full(n, slack)
+            inside = (b[:, 0] >= x0 - s) & (b[:, 1] >= y0 - s) & (b[:, 2] <= x1 + s) & (b[:, 3] <= y1 + s)
+            ok &= inside
+        return ok
+
+    # ----- exact membership -----------------------------------------------------------------------------------
+    def piece_in_free_space(self, piece) -> "str | None":
+        """None when the path piece lies in F (decided by the kernel), else what it violates.
+
+        ``piece`` is a :class:`planner.paths.Seg` or :class:`planner.paths.Arc`.  Polygons and filled goals the
+        float view puts clearly beyond the bound (by :data:`MARGIN`) are skipped; the rest is exact."""
+        K = self.K
+        line = piece.polyline()
+        sag = piece.sagitta
+        if self.bounds is not None:
+            x0, y0, x1, y1 = self.bounds
+            for p in piece.extreme_points(K):
+                if K.cmp(p[0], x0) < 0 or K.cmp(p[1], y0) < 0 or K.cmp(p[0], x1) > 0 or K.cmp(p[1], y1) > 0:
+                    return "leaves the workspace box (closer than r to a wall)"
+        if self.polygons:
+            dists = shapely.distance(line, self.shapes) - sag
+            for k in np.nonzero(dists <= self.rf + self.margin)[0]:
+                poly = self.polygons[k]
+                sq = piece.sq_dist_polygon(K, poly)
+                if G.compare_sq(K, sq, self.r_sq) < 0:
+                    return f"closer than r to obstacle {int(k)}"
+        for g in self.filled:
+            gf = self.goals_f[g]
+            if piece.float_distance(gf[None, :])[0] > 2 * self.rf + self.margin:
+                continue
+            sq = piece.sq_dist_point(K, self.goals[g])
+            if G.compare_sq(K, sq, self.four_r_sq) < 0:
+                return f"closer than 2r to filled goal {g}"
+        return None

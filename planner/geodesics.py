@@ -1,0 +1,346 @@
+"""True geodesics in the free centre space F: a tangent (visibility) graph over circles and terminal points.
+
+Shortest paths in F (section 3; F = centres ≥ r from obstacles and walls, ≥ 2r from filled goals) consist of
+straight segments tangent to *wrap circles* and arcs along them: radius r round the obstacle vertices where the
+obstacle region is locally convex (:func:`amapf_verify.geometry.wrap_vertices`), radius 2r round filled goals.
+The graph's nodes are the starts, the goals and the tangent points (point–circle tangents and circle–circle
+bitangents), each tangent point twice — once per sense of travel round its circle (a path arriving along a
+tangent must turn the way the tangent touches).  Edges: start→goal segments, start→tangent point, tangent
+point→goal, bitangents (both ways, sense flipped on the way back) and arcs between consecutive tangent points of
+a circle (ccw nodes linked ccw, cw nodes cw).  Every candidate is first admitted by the float accelerator
+(:meth:`FreeSpace.admit`, conservative: it only prunes what is clearly outside F), lengths are floats for
+``scipy.sparse.csgraph.dijkstra``; the path finally used is rebuilt with exact kernel coordinates
+(:func:`amapf_verify.geometry.tangents_point_circle`, :func:`~amapf_verify.geometry.bitangents`) and each piece
+is checked exactly (:meth:`FreeSpace.piece_in_free_space`).  An edge the accelerator admitted but the exact check
+rejects is banned and the search repeated (:class:`EdgeRejected`).
+"""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+import shapely
+from scipy.sparse import csr_matrix
+from scipy.sparse.csgraph import dijkstra
+
+from amapf_verify import geometry as G
+
+from .paths import ARC_STEP, Arc, GPath, Seg
+
+#: float graph nodes whose bitangent radicand is this close to 0 (relative to scale²) are left out: the exact
+#: kernel could find the tangent degenerate (touching circles), and a zero-length bitangent is never needed
+DEGENERATE = 1e-12
+#: memory budget (bytes) of one block of Dijkstra rows
+DIJKSTRA_BLOCK_BYTES = 64 << 20
+
+
+class EdgeRejected(Exception):
+    """An accelerator-admitted edge failed the exact F check (``key`` identifies it across graph rebuilds)."""
+
+    def __init__(self, key, reason):
+        super().__init__(reason)
+        self.key, self.reason = key, reason
+
+
+def _perp(D):
+    return np.stack([-D[..., 1], D[..., 0]], axis=-1)
+
+
+class TangentGraph:
+    """The tangent graph of F between the given starts and goals (instance indices) — one domain version."""
+
+    def __init__(self, fs, starts, goals, banned=frozenset()):
+        K = self.K = fs.K
+        self.fs = fs
+        inst = fs.instance
+        self.starts, self.goals = list(starts), list(goals)
+        nS, nG = len(self.starts), len(self.goals)
+        term = np.array([[float(x), float(y)] for x, y in
+                         [inst.starts[i] for i in self.starts] + [inst.goals[g] for g in self.goals]]).reshape(-1, 2)
+        self.term = term
+        nT = nS + nG
+        # circles: wrap vertices (radius r), filled goals (radius 2r)
+        rf = fs.rf
+        centers = [fs.wrap_vertices_f, fs.goals_f[fs.filled].reshape(-1, 2)]
+        self.C = np.concatenate(centers, axis=0) if len(fs.filled) or len(fs.wrap_vertices_f) else np.zeros((0, 2))
+        nV = len(fs.wrap_vertices_f)
+        self.nV = nV
+        self.R = np.concatenate([np.full(nV, rf), np.full(len(fs.filled), 2 * rf)])
+        self.own_goal = np.concatenate([np.full(nV, -1), np.array(fs.filled, dtype=int)]).astype(int)
+        nC = len(self.C)
+        scale_sq = fs.scale * fs.scale
+
+        # ----- tangent points: from terminals (kind 0) and bitangents (kind 1) -------------------------------
+        pts, circ, rec = [], [], []  # point, circle, recipe (kind, a, b, which, end)
+        if nC and nT:
+            D = term[:, None, :] - self.C[None, :, :]
+            d2 = np.einsum("ijk,ijk->ij", D, D)
+            R2 = self.R[None, :] ** 2
+            ok = d2 > R2 * (1 + 1e-12)
+            ti, ci = np.nonzero(ok)
+            Dv, d2v, Rv = D[ti, ci], d2[ti, ci], self.R[ci]
+            base = self.C[ci] + (Rv ** 2 / d2v)[:, None] * Dv
+            off = (Rv * np.sqrt(d2v - Rv ** 2) / d2v)[:, None] * _perp(Dv)
+            for which, P in ((0, base + off), (1, base - off)):
+                pts.append(P)
+                circ.append(ci)
+                rec.append(np.stack([np.zeros_like(ti), ti, ci, np.full_like(ti, which), np.zeros_like(ti)], 1))
+        if nC >= 2:
+            ii, jj = np.triu_indices(nC, 1)
+            D = self.C[jj] - self.C[ii]
+            d2 = np.einsum("ij,ij->i", D, D)
+            for kind_idx, (kfun, s2) in enumerate(((lambda a, b: a - b, 1.0), (lambda a, b: a + b, -1.0))):
+                k = kfun(self.R[ii], self.R[jj])
+                rest = d2 - k * k
+                sel = rest > DEGENERATE * scale_sq
+                i_, j_, Ds, d2s, ks, rs = ii[sel], jj[sel], D[sel], d2[sel], k[sel], rest[sel]
+                along = (ks / d2s)[:, None] * Ds
+                off = (np.sqrt(rs) / d2s)[:, None] * _perp(Ds)
+                for sgn_idx, n in enumerate((along + off, along - off)):
+                    which = 2 * kind_idx + sgn_idx  # position in geometry.bitangents' list
+                    t1 = self.C[i_] + self.R[i_][:, None] * n
+                    t2 = self.C[j_] + (s2 * self.R[j_])[:, None] * n
+                    for end, (P, c) in enumerate(((t1, i_), (t2, j_))):
+                        pts.append(P)
+                        circ.append(c)
+                        rec.append(np.stack([np.ones_like(i_), i_, j_, np.full_like(i_, which),
+                                             np.full_like(i_, end)], 1))
+        if pts:
+            P = np.concatenate(pts)
+            Pc = np.concatenate(circ).astype(int)
+            Prec = np.concatenate(rec).astype(int)
+        else:
+            P, Pc, Prec = np.zeros((0, 2)), np.zeros(0, dtype=int), np.zeros((0, 5), dtype=int)
+        keep = fs.admit(shapely.points(P), own_goal=self.own_goal[Pc]) if len(P) else np.zeros(0, dtype=bool)
+        self.P, self.Pc, self.Prec = P[keep], Pc[keep], Prec[keep]
+        nP = len(self.P)
+        self.nT, self.nS, self.nP = nT, nS, nP
+        self.N = nT + 2 * nP  # tangent point p: node nT + 2p (travelling ccw), nT + 2p + 1 (cw)
+
+        us, vs, ws, kinds = [], [], [], []  # kinds: 0 segment, 1 arc
+
+        def add(u, v, w, kind):
+            us.append(u)
+            vs.append(v)
+            ws.append(w)
+            kinds.append(np.full(len(u), kind, dtype=np.int8))
+
+        # ----- segments ------------------------------------------------------------------------------------
+        if nS and nG:
+            si, gi = np.meshgrid(np.arange(nS), np.arange(nS, nT), indexing="ij")
+            si, gi = si.ravel(), gi.ravel()
+            lines = shapely.linestrings(np.stack([term[si], term[gi]], axis=1))
+            ok = fs.admit(lines)
+            si, gi = si[ok], gi[ok]
+            add(si, gi, np.hypot(*(term[gi] - term[si]).T), 0)
+        if nP:
+            kind0 = self.Prec[:, 0] == 0
+            p_idx = np.nonzero(kind0)[0]
+            t_idx = self.Prec[p_idx, 1]
+            A, B = term[t_idx], self.P[p_idx]
+            lines = shapely.linestrings(np.stack([A, B], axis=1))
+            ok = fs.admit(lines)
+            p_idx, t_idx, A, B = p_idx[ok], t_idx[ok], A[ok], B[ok]
+            rad = B - self.C[self.Pc[p_idx]]
+            length = np.hypot(*(B - A).T)
+            is_start = t_idx < nS
+            # start → tangent point: arrive turning ccw iff (T − c) × (T − s) > 0
+            cr = rad[:, 0] * (B - A)[:, 1] - rad[:, 1] * (B - A)[:, 0]
+            node_arrive = nT + 2 * p_idx + (cr <= 0)
+            add(t_idx[is_start], node_arrive[is_start], length[is_start], 0)
+            # tangent point → goal: leave turning ccw iff (T − c) × (g − T) > 0
+            cr2 = rad[:, 0] * (A - B)[:, 1] - rad[:, 1] * (A - B)[:, 0]
+            node_leave = nT + 2 * p_idx + (cr2 <= 0)
+            add(node_leave[~is_start], t_idx[~is_start], length[~is_start], 0)
+            # bitangents: consecutive pairs of kind-1 points with end 0 then end 1
+            kind1 = np.nonzero(~kind0)[0]
+            rk = self.Prec[kind1]
+            key = rk[:, 1] * (nC * 4) + rk[:, 2] * 4 + rk[:, 3]
+            order = np.lexsort((rk[:, 4], key))
+            k_sorted, idx_sorted = key[order], kind1[order]
+            pair = np.nonzero((k_sorted[:-1] == k_sorted[1:]))[0] if len(k_sorted) > 1 else np.zeros(0, int)
+            p1, p2 = idx_sorted[pair], idx_sorted[pair + 1]
+            if len(p1):
+                A, B = self.P[p1], self.P[p2]
+                lines = shapely.linestrings(np.stack([A, B], axis=1))
+                ok = fs.admit(lines)
+                p1, p2, A, B = p1[ok], p2[ok], A[ok], B[ok]
+                d = B - A
+                r1 = A - self.C[self.Pc[p1]]
+                r2 = B - self.C[self.Pc[p2]]
+                o1 = (r1[:, 0] * d[:, 1] - r1[:, 1] * d[:, 0]) > 0  # leave t1 turning ccw
+                o2 = (r2[:, 0] * d[:, 1] - r2[:, 1] * d[:, 0]) > 0  # arrive at t2 turning ccw
+                length = np.hypot(*d.T)
+                n1 = nT + 2 * p1 + (~o1)
+                n2 = nT + 2 * p2 + (~o2)
+                add(n1, n2, length, 0)
+                add(nT + 2 * p2 + o2, nT + 2 * p1 + o1, length, 0)  # the way back, senses flipped
+        # ----- arcs between consecutive tangent points of a circle -------------------------------------------
+        if nP:
+            ang = np.arctan2(*(self.P - self.C[self.Pc]).T[::-1])
+            order = np.lexsort((ang, self.Pc))
+            c_sorted = self.Pc[order]
+            a_list, b_list, sweep_list = [], [], []
+            bounds = np.flatnonzero(np.diff(np.concatenate([[-1], c_sorted, [-1]])))
+            for lo, hi in zip(bounds[:-1], bounds[1:]):
+                if hi - lo < 2:
+                    continue
+                idx = order[lo:hi]
+                nxt = np.roll(idx, -1)
+                sw = np.mod(ang[nxt] - ang[idx], 2 * math.pi)
+                a_list.append(idx)
+                b_list.append(nxt)
+                sweep_list.append(sw)
+            if a_list:
+                pa, pb, sw = np.concatenate(a_list), np.concatenate(b_list), np.concatenate(sweep_list)
+                c = self.Pc[pa]
+                polys, sag = [], np.empty(len(pa))
+                for k in range(len(pa)):
+                    steps = max(1, math.ceil(sw[k] / ARC_STEP))
+                    th = ang[pa[k]] + np.linspace(0.0, sw[k], steps + 1)
+                    line = self.C[c[k]] + self.R[c[k]] * np.stack([np.cos(th), np.sin(th)], axis=1)
+                    polys.append(line)
+                    sag[k] = self.R[c[k]] * (1 - math.cos(sw[k] / steps / 2))
+                idx = np.repeat(np.arange(len(polys)), [len(q) for q in polys])
+                lines = shapely.linestrings(np.concatenate(polys), indices=idx)
+                ok = fs.admit(lines, extra_slack=sag, own_goal=self.own_goal[c])
+                pa, pb, sw, c = pa[ok], pb[ok], sw[ok], c[ok]
+                length = np.maximum(self.R[c] * sw, 1e-300)  # explicit zeros would vanish from the sparse graph
+                add(nT + 2 * pa, nT + 2 * pb, length, 1)  # ccw: pa → pb
+                add(nT + 2 * pb + 1, nT + 2 * pa + 1, length, 1)  # cw: the other way
+        if us:
+            u, v, w = np.concatenate(us), np.concatenate(vs), np.concatenate(ws)
+            kind = np.concatenate(kinds)
+        else:
+            u = v = np.zeros(0, dtype=int)
+            w = np.zeros(0)
+            kind = np.zeros(0, dtype=np.int8)
+        w = np.maximum(w, 1e-300)
+        if banned:
+            keep = np.array([(self.node_key(a), self.node_key(b)) not in banned for a, b in zip(u, v)], dtype=bool)
+            u, v, w, kind = u[keep], v[keep], w[keep], kind[keep]
+        self.edges = (u, v, w, kind)
+        self.n_edges = len(u)
+        # Dijkstra runs from the goals backwards: the transposed graph
+        self.T = csr_matrix((w, (v, u)), shape=(self.N, self.N))
+        self._points = {}
+
+    # ----- identities that survive rebuilds ------------------------------------------------------------------
+    def circle_key(self, c):
+        return ("v", int(c)) if c < self.nV else ("g", int(self.own_goal[c]))
+
+    def terminal_key(self, t):
+        return ("s", self.starts[t]) if t < self.nS else ("g", self.goals[t - self.nS])
+
+    def node_key(self, n):
+        n = int(n)
+        if n < self.nT:
+            return ("T",) + self.terminal_key(n)
+        p, sense = divmod(n - self.nT, 2)
+        kind, a, b, which, end = (int(x) for x in self.Prec[p])
+        if kind == 0:
+            return ("PT", self.terminal_key(a), self.circle_key(b), which, sense)
+        return ("BT", self.circle_key(a), self.circle_key(b), which, end, sense)
+
+    # ----- shortest paths --------------------------------------------------------------------------------------
+    def lengths(self, start_rows, goal_cols) -> np.ndarray:
+        """Geodesic lengths (floats, inf when unreachable) from the starts to the goals (positions in the lists
+        given at construction) as a len(start_rows) × len(goal_cols) matrix."""
+        out = np.full((len(start_rows), len(goal_cols)), np.inf)
+        if not len(start_rows) or not len(goal_cols):
+            return out
+        block = max(1, DIJKSTRA_BLOCK_BYTES // (8 * max(self.N, 1)))
+        s_nodes = np.asarray(start_rows, dtype=int)
+        for lo in range(0, len(goal_cols), block):
+            cols = np.asarray(goal_cols[lo:lo + block], dtype=int)
+            dist = dijkstra(self.T, directed=True, indices=self.nS + cols)
+            out[:, lo:lo + len(cols)] = dist[:, s_nodes].T
+        return out
+
+    def node_sequence(self, s_row, g_col, length):
+        """Node sequence of a shortest path start → goal (positions in the construction lists)."""
+        g_node = self.nS + g_col
+        limit = length * (1 + 1e-9) + 1e-9 if np.isfinite(length) else np.inf
+        _, pred = dijkstra(self.T, directed=True, indices=g_node, return_predecessors=True, limit=limit)
+        seq = [s_row]
+        while seq[-1] != g_node:
+            nxt = pred[seq[-1]]
+            if nxt < 0:
+                raise RuntimeError("geodesic reconstruction failed: no predecessor")
+            seq.append(int(nxt))
+        return seq
+
+    # ----- exact reconstruction --------------------------------------------------------------------------------
+    def exact_point(self, n):
+        """The node's point in the planning kernel, from its recipe (geometry constructions)."""
+        K, fs, inst = self.K, self.fs, self.fs.instance
+        n = int(n)
+        if n < self.nT:
+            q = inst.starts[self.starts[n]] if n < self.nS else inst.goals[self.goals[n - self.nS]]
+            return (K.num(q[0]), K.num(q[1]))
+        p = (n - self.nT) // 2
+        if p in self._points:
+            return self._points[p]
+        kind, a, b, which, end = (int(x) for x in self.Prec[p])
+        if kind == 0:
+            t = self.exact_point(a)
+            c, rho = self.exact_circle(b)
+            pt = G.tangents_point_circle(K, t, c, rho)[which]
+        else:
+            c1, r1 = self.exact_circle(a)
+            c2, r2 = self.exact_circle(b)
+            kind_name = "outer" if which < 2 else "inner"
+            bt = [b for b in G.bitangents(K, c1, r1, c2, r2) if b[2] == kind_name]
+            if len(bt) != 2:  # the float side leaves out near-degenerate pairs, so this is a broken invariant
+                raise RuntimeError("bitangents degenerate in the exact kernel but not in floats")
+            pt = bt[which % 2][end]
+        approx = np.array([K.to_float(pt[0]), K.to_float(pt[1])])
+        if not np.allclose(approx, self.P[p], rtol=0, atol=1e-6 * fs.scale):
+            raise RuntimeError(f"tangent point recipe mismatch: exact {approx} vs float {self.P[p]}")
+        self._points[p] = pt
+        return pt
+
+    def exact_circle(self, c):
+        fs = self.fs
+        if c < self.nV:
+            return fs.wrap_vertices[c], fs.r
+        return fs.goals[int(self.own_goal[c])], 2 * fs.r
+
+    def float_point(self, n):
+        return self.term[n] if n < self.nT else self.P[(n - self.nT) // 2]
+
+    def circle_of(self, n):
+        return -1 if n < self.nT else int(self.Pc[(n - self.nT) // 2])
+
+    def exact_path(self, seq, agent, goal) -> GPath:
+        """The path of a node sequence with exact pieces, each checked exactly in F (EdgeRejected if not)."""
+        K, fs = self.K, self.fs
+        pieces = []
+        for u, v in zip(seq[:-1], seq[1:]):
+            cu, cv = self.circle_of(u), self.circle_of(v)
+            pu, pv = self.exact_point(u), self.exact_point(v)
+            fu, fv = self.float_point(u), self.float_point(v)
+            if G.points_equal(K, pu, pv):
+                continue
+            if cu >= 0 and cu == cv:
+                c, rho = self.exact_circle(cu)
+                ccw = (u - self.nT) % 2 == 0
+                piece = Arc(K, c, pu, pv, ccw, rho, self.C[cu], fu, fv, self.R[cu])
+            else:
+                piece = Seg(K, pu, pv, fu, fv)
+            why = fs.piece_in_free_space(piece)
+            if why is not None:
+                raise EdgeRejected((self.node_key(u), self.node_key(v)), why)
+            pieces.append(piece)
+        merged = []
+        for pc in pieces:
+            last = merged[-1] if merged else None
+            if (isinstance(pc, Arc) and isinstance(last, Arc) and last.ccw == pc.ccw
+                    and G.points_equal(K, last.center, pc.center)):
+                merged[-1] = Arc(K, last.center, last.start, pc.end, pc.ccw, pc.rho, last.cf, last.sf, pc.ef,
+                                 pc.rhof)
+            else:
+                merged.append(pc)
+        start = self.exact_point(seq[0])
+        return GPath(start, merged, agent, goal)
