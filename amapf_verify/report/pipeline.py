@@ -120,6 +120,7 @@ class InstanceArtifacts:
     certificates: dict = field(default_factory=dict)  # "exact" / "float" (plan) → Certificate
     rechecks: dict = field(default_factory=dict)  # trace kernel → DecisionReport
     counterexample: "Instance | None" = None
+    counterexample_state: "dict | None" = None
 
 
 # ----- the suite ---------------------------------------------------------------------------------------------
@@ -199,9 +200,11 @@ def _plan(instance: Instance, kernel: str, artifacts: InstanceArtifacts) -> dict
         artifacts.plans[kernel] = get(result, "plan")
     if get(result, "trace") is not None:
         artifacts.traces[kernel] = get(result, "trace")
-    if get(result, "counterexample") is not None:
+    if get(result, "counterexample") is not None:  # no standalone goal: the paper's Theorem 5 fails here
         artifacts.counterexample = get(result, "counterexample")
         rec["counterexample"] = True
+        if get(result, "counterexample_state") is not None:
+            artifacts.counterexample_state = to_json_value(get(result, "counterexample_state"))
     return rec
 
 
@@ -252,8 +255,8 @@ def _recheck(instance: Instance, trace: "dict | None", produced_by: str,
     disagreements = to_json_value(get(report, "disagreements", []) or [])
     agrees = bool(get(report, "agrees"))
     return {"status": "ok" if agrees else "failed", "agrees": agrees, "trace_kernel": produced_by,
-            "iterations": len(trace.get("iterations", [])), "disagreements": len(disagreements),
-            "disagreement_list": disagreements[:20]}
+            "iterations": len(trace.get("iterations", [])), "checked": to_json_value(get(report, "checked") or {}),
+            "disagreements": len(disagreements), "disagreement_list": disagreements[:20]}
 
 
 def _lemma_checks(instance: Instance, trace: "dict | None") -> dict:

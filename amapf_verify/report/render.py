@@ -69,6 +69,9 @@ def write_artifacts(report: dict, artifacts: dict, out: Path) -> None:
         if art.counterexample is not None:
             files["counterexample"] = str(base / "counterexample.json")
             write_atomic(out / files["counterexample"], dumps(art.counterexample.to_json()))
+        if art.counterexample_state is not None:
+            files["counterexample_state"] = str(base / "counterexample-state.json")
+            write_atomic(out / files["counterexample_state"], dumps(jsonable(art.counterexample_state)))
         rec["artifacts"] = {k: v.replace("\\", "/") for k, v in files.items()}
 
 
