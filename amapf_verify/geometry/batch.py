@@ -333,25 +333,74 @@ def compare_sq_dist_points_arc(K, points, arc: ArcPiece, bound_sq):
     return decide(iv_sq_dist_point_arc(K, points_iv(K, points), arc), scalar(K, bound_sq))
 
 
+_U = 2.0 ** -53  # unit roundoff of binary64
+
+
+def _semi_static_sq_dist(mx_i, wx_i, my_i, wy_i, mx_j, wx_j, my_j, wy_j, b_lo, b_hi):
+    """Stage 1 of the pair filter (Shewchuk/CGAL *semi-static* style): plain float evaluation of
+    |p_i − p_j|² at the interval lower ends m, with a proven error bound, no per-op ``nextafter``.
+
+    True coordinates lie in [m, m + w].  dx_f = fl(m_i − m_j) errs from the true dx by at most
+    E = u|dx_f| + w_i + w_j; so dx² ∈ dx_f² ± (2|dx_f|E + E²), and fl(dx_f² + dy_f²) adds at most 2u·(dx_f² + dy_f²).
+    The bound is itself evaluated in floats, so it is inflated by (1 + 16u) and an absolute 2⁻⁹⁶⁰ (underflow).
+    Returns (signs, undecided) like :func:`decide`."""
+    dx = mx_i - mx_j
+    dy = my_i - my_j
+    ax, ay = np.abs(dx), np.abs(dy)
+    ex = _U * ax + wx_i + wx_j
+    ey = _U * ay + wy_i + wy_j
+    sq = dx * dx + dy * dy
+    err = 2 * _U * sq + (2 * ax + ex) * ex + (2 * ay + ey) * ey
+    err = err * (1 + 16 * _U) + _SAFE_SMALL
+    signs = np.zeros(np.shape(sq), dtype=np.int8)
+    pos = sq - err > b_hi * (1 + 4 * _U) + _SAFE_SMALL
+    neg = sq + err < b_lo * (1 - 4 * _U) - _SAFE_SMALL
+    signs[pos] = 1
+    signs[neg] = -1
+    bad = ~np.isfinite(sq) | ~np.isfinite(err)
+    undecided = ~(pos | neg) | bad
+    signs[bad] = 0
+    return signs, undecided
+
+
 def pairwise_compare_sq_dist(K, points, bound_sq, block: int = 512):
     """sign(|p_i − p_j|² − bound_sq) for every pair i < j: ``(signs, undecided)`` as n×n arrays whose strict upper
-    triangle holds the answers (elsewhere sign 0, not undecided).  Rows are processed in blocks to bound memory
+    triangle holds the answers (elsewhere sign 0, not undecided).
+
+    Two filter stages: the semi-static one (:func:`_semi_static_sq_dist`: a few float ops per pair and a proven
+    error bound) decides almost every pair; the few it cannot go through the interval arithmetic with
+    error-free transformations (which also proves exact ties).  Rows are processed in blocks to bound memory
     (O(block·n) floats at a time; the two n×n result arrays are int8/bool)."""
     P = points_iv(K, points)
     n = len(P)
     bound = scalar(K, bound_sq)
     signs = np.zeros((n, n), dtype=np.int8)
     undecided = np.zeros((n, n), dtype=bool)
+    mx, my = P.x.lo, P.y.lo
+    with np.errstate(over="ignore", invalid="ignore"):
+        wx = _up(P.x.hi - P.x.lo)
+        wy = _up(P.y.hi - P.y.lo)
+    wx = np.where(P.x.hi == P.x.lo, 0.0, wx)
+    wy = np.where(P.y.hi == P.y.lo, 0.0, wy)
     cols = np.arange(n)
     for start in range(0, n, block):
         stop = min(n, start + block)
-        rows = P.take(slice(start, stop))
-        dx = iv_sub(Iv(rows.x.lo[:, None], rows.x.hi[:, None]), Iv(P.x.lo[None, :], P.x.hi[None, :]))
-        dy = iv_sub(Iv(rows.y.lo[:, None], rows.y.hi[:, None]), Iv(P.y.lo[None, :], P.y.hi[None, :]))
-        s, u = decide(_sq_norm(dx, dy), bound)
+        r = slice(start, stop)
+        with np.errstate(over="ignore", invalid="ignore"):
+            s, u = _semi_static_sq_dist(mx[r, None], wx[r, None], my[r, None], wy[r, None],
+                                        mx[None, :], wx[None, :], my[None, :], wy[None, :], bound.lo, bound.hi)
         upper = cols[None, :] > np.arange(start, stop)[:, None]
-        signs[start:stop] = np.where(upper, s, 0)
-        undecided[start:stop] = u & upper
+        u &= upper
+        ii, jj = np.nonzero(u)
+        if len(ii):
+            gi, gj = ii + start, jj
+            d2 = _sq_norm(iv_sub(Iv(P.x.lo[gi], P.x.hi[gi]), Iv(P.x.lo[gj], P.x.hi[gj])),
+                          iv_sub(Iv(P.y.lo[gi], P.y.hi[gi]), Iv(P.y.lo[gj], P.y.hi[gj])))
+            s2, u2 = decide(d2, bound)
+            s[ii, jj] = s2
+            u[ii, jj] = u2
+        signs[r] = np.where(upper, s, 0)
+        undecided[r] = u
     return signs, undecided
 
 

@@ -209,16 +209,29 @@ def _separation_violations(K, points, sep_sq, stats):
     return [(i, j, G.squared_distance(K, points[i], points[j])) for i, j in np.argwhere(bad).tolist()]
 
 
-def _bbox_far(K, P, poly, bound_sq):
-    """Mask of points whose distance to the polygon's bounding box (hence to the polygon) is surely > √bound."""
-    xs = [K.interval(v[0]) for v in poly]
-    ys = [K.interval(v[1]) for v in poly]
-    bx0, bx1 = min(x[0] for x in xs), max(x[1] for x in xs)
-    by0, by1 = min(y[0] for y in ys), max(y[1] for y in ys)
-    gx = np.maximum(np.maximum(np.nextafter(bx0 - P.x.hi, -np.inf), np.nextafter(P.x.lo - bx1, -np.inf)), 0.0)
-    gy = np.maximum(np.maximum(np.nextafter(by0 - P.y.hi, -np.inf), np.nextafter(P.y.lo - by1, -np.inf)), 0.0)
-    low = batch.iv_add(batch.iv_sqr(batch.Iv(gx, gx)), batch.iv_sqr(batch.Iv(gy, gy))).lo
-    return low > K.interval(bound_sq)[1]
+def _near_obstacle_pairs(K, P, polys, bound_sq):
+    """(point, obstacle) index arrays of the pairs not proven far: a rigorous lower bound of the distance to the
+    obstacle's bounding box (gaps rounded down, the square sum shrunk by 8 ulps) against the bound's upper end."""
+    boxes = np.array([(min(K.interval(v[0])[0] for v in poly), max(K.interval(v[0])[1] for v in poly),
+                       min(K.interval(v[1])[0] for v in poly), max(K.interval(v[1])[1] for v in poly))
+                      for poly in polys], dtype=float).reshape(-1, 4)
+    b_hi = K.interval(bound_sq)[1]
+    out_i, out_k = [], []
+    block = max(1, 2_000_000 // max(1, len(polys)))
+    for start in range(0, len(P), block):
+        sl = slice(start, min(len(P), start + block))
+        xlo, xhi = P.x.lo[sl, None], P.x.hi[sl, None]
+        ylo, yhi = P.y.lo[sl, None], P.y.hi[sl, None]
+        with np.errstate(over="ignore", invalid="ignore"):
+            gx = np.maximum(np.maximum(np.nextafter(boxes[None, :, 0] - xhi, -np.inf),
+                                       np.nextafter(xlo - boxes[None, :, 1], -np.inf)), 0.0)
+            gy = np.maximum(np.maximum(np.nextafter(boxes[None, :, 2] - yhi, -np.inf),
+                                       np.nextafter(ylo - boxes[None, :, 3], -np.inf)), 0.0)
+            low = (gx * gx + gy * gy) * (1 - 2.0 ** -50)
+        ii, kk = np.nonzero(~(low > b_hi))
+        out_i.append(ii + start)
+        out_k.append(kk)
+    return np.concatenate(out_i), np.concatenate(out_k)
 
 
 def _clearance_violations(K, points, polys, clr_sq, stats):
@@ -229,10 +242,10 @@ def _clearance_violations(K, points, polys, clr_sq, stats):
     if not points or not polys:
         return out
     P = batch.points_iv(K, points)
-    for k, poly in enumerate(polys):
-        near = np.nonzero(~_bbox_far(K, P, poly, clr_sq))[0]
-        if not len(near):
-            continue
+    near_i, near_k = _near_obstacle_pairs(K, P, polys, clr_sq)
+    for k in np.unique(near_k).tolist():
+        poly = polys[k]
+        near = near_i[near_k == k]
         if not K.exact:
             for i in near.tolist():
                 sq = G.sq_dist_point_polygon(K, points[i], poly)
