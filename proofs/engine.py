@@ -1,0 +1,210 @@
+"""Run the engines on a lemma's cases and combine their answers into a sound verdict.
+
+certified — every case proved empty by at least one engine (B&B/symbolic, z3, cvc5); refuted — an exact
+counterexample of the *original* statement was verified by exact substitution (exact kernel); unknown otherwise.
+A counterexample candidate (SMT model or numeric search) is never believed before that exact check.
+"""
+
+from __future__ import annotations
+
+import random
+import time
+from concurrent.futures import ThreadPoolExecutor
+
+import sympy as sp
+
+from .bnb import run_bnb
+from .lemmas import LEMMAS, Lemma, value_text
+from .smt import solve_case
+
+
+def _rational(text):
+    try:
+        return sp.Rational(text)
+    except (TypeError, ValueError):
+        return None
+
+
+def exact_point_in_case(case, model: dict) -> bool:
+    """All constraints of the case hold at the rational model (exact substitution)."""
+    subs = {sp.Symbol(v, real=True): model[v] for v in case.variables}
+    for c in case.constraints:
+        val = sp.nsimplify(c.expr.subs(subs))
+        ok = (val > 0) if c.strict else (val >= 0)
+        if not bool(ok):
+            return False
+    return True
+
+
+def try_counterexample(lemma: Lemma, params, case, model_text: dict):
+    """Exact counterexample (points as exact strings) from a model, or None."""
+    if not case.exact or case.lift is None or model_text is None:
+        return None
+    model = {}
+    for v in case.variables:
+        q = _rational(model_text.get(v)) if model_text.get(v) is not None else None
+        if q is None:
+            return None
+        model[v] = q
+    if not exact_point_in_case(case, model):
+        return None
+    pts = {k: (str(sp.nsimplify(x)), str(sp.nsimplify(y))) for k, (x, y) in case.lift(model).items()}
+    ok, _ = lemma.check_counterexample(params, pts)
+    return pts if ok else None
+
+
+def numeric_search(lemma, params, case, seeds=(), tries: int = 40, rng_seed: int = 0):
+    """Float search for a point deep inside the case, then rationalised and verified exactly.  Floats only propose."""
+    import numpy as np
+    from scipy.optimize import minimize
+
+    if not case.exact:
+        return None
+    syms = case.symbols
+    fs = [sp.lambdify(syms, c.expr, "math") for c in case.constraints]
+    lo = np.array([float(case.box[v][0]) for v in case.variables])
+    hi = np.array([float(case.box[v][1]) for v in case.variables])
+
+    def margin(z):
+        z = np.clip(z, lo, hi)
+        return min(f(*z) for f in fs)
+
+    rnd = random.Random(rng_seed)
+    starts = [np.array(s, dtype=float) for s in seeds]
+    starts.append((lo + hi) / 2)
+    starts += [lo + (hi - lo) * np.array([rnd.random() for _ in syms]) for _ in range(tries)]
+    for z0 in starts:
+        r = minimize(lambda z: -margin(z), z0, method="Nelder-Mead", options={"xatol": 1e-13, "fatol": 1e-15,
+                                                                             "maxiter": 4000})
+        if -r.fun <= 0:
+            continue
+        z = np.clip(r.x, lo, hi)
+        for den in (10**3, 10**6, 10**9, 10**12, 10**15):
+            model = {v: str(sp.Rational(round(float(x) * den), den)) for v, x in zip(case.variables, z)}
+            pts = try_counterexample(lemma, params, case, model)
+            if pts is not None:
+                return pts
+    return None
+
+
+def prove(lemma: Lemma, params: dict, engines=("bnb", "z3", "cvc5"), timeout: float = 30.0,
+          search: bool = True, pool: ThreadPoolExecutor | None = None) -> dict:
+    t0 = time.perf_counter()
+    cases = lemma.build(params)
+    own_pool = pool is None
+    pool = pool or ThreadPoolExecutor(max_workers=2)
+    futs = {}
+    for i, c in enumerate(cases):
+        for e in engines:
+            if e in ("z3", "cvc5"):
+                futs[(i, e)] = pool.submit(solve_case, c, e, timeout)
+    results = []
+    counterexample = None
+    for i, c in enumerate(cases):
+        per = {}
+        if "bnb" in engines:
+            per["bnb"] = run_bnb(c, time_limit=min(timeout, 5.0))
+        results.append(per)
+    for (i, e), f in futs.items():
+        results[i][e] = f.result()
+    if own_pool:
+        pool.shutdown()
+    case_reports = []
+    all_cert = True
+    for i, (c, per) in enumerate(zip(cases, results)):
+        proved = [e for e, r in per.items() if r["status"] in ("certified", "unsat")]
+        sat = [e for e, r in per.items() if r["status"] == "sat"]
+        if not proved:
+            all_cert = False
+        if counterexample is None:
+            for e in sat:
+                counterexample = try_counterexample(lemma, params, c, per[e].get("model"))
+                if counterexample is not None:
+                    break
+        case_reports.append({"case": c.name, "exact": c.exact, "proved_by": proved, "sat_by": sat, "engines": per})
+    if not all_cert and counterexample is None and search:
+        for i, c in enumerate(cases):
+            if not case_reports[i]["proved_by"]:
+                seeds = []
+                for e in case_reports[i]["sat_by"]:
+                    m = results[i][e].get("model") or {}
+                    try:
+                        seeds.append([float(sp.Rational(m[v])) for v in c.variables])
+                    except (TypeError, ValueError, KeyError):
+                        pass
+                counterexample = numeric_search(lemma, params, c, seeds)
+                if counterexample is not None:
+                    break
+    if all_cert and counterexample is not None:  # both can't be right: a bug somewhere; never report either
+        status = "unknown"
+        method = "INCONSISTENT engines (bug): certified and refuted"
+    elif all_cert:
+        status = "certified"
+        used = sorted({e for cr in case_reports for e in cr["proved_by"]})
+        method = "+".join(used)
+    elif counterexample is not None:
+        status = "refuted"
+        method = "exact counterexample"
+    else:
+        status = "unknown"
+        method = "budget exhausted"
+    return {"lemma": lemma.name, "status": status, "method": method,
+            "params": {k: value_text(v) for k, v in params.items()},
+            "seconds": round(time.perf_counter() - t0, 3), "counterexample": counterexample, "cases": case_reports}
+
+
+def cross_checked(res: dict) -> bool:
+    """Every case proved by ≥ 2 engines (where a second one answered)."""
+    return all(len(c["proved_by"]) >= 2 for c in res["cases"])
+
+
+def sharpness(lemma: Lemma, params: dict, name: str, lo=None, hi=None, steps: int = 14, timeout: float = 10.0,
+              engines=("bnb", "cvc5")) -> dict:
+    """Bisect parameter ``name`` between a refuted (lo) and a certified (hi) value; identify a closed form."""
+    t0 = time.perf_counter()
+    P = dict(params)
+
+    def verdict(v):
+        P[name] = v
+        return prove(lemma, P, engines=engines, timeout=timeout)
+
+    hi = params[name] if hi is None else hi
+    lo = sp.Integer(1) if lo is None else lo
+    rh, rl = verdict(hi), verdict(lo)
+    if rh["status"] != "certified" or rl["status"] != "refuted":
+        return {"param": name, "status": "no bracket", "lo": value_text(lo), "lo_status": rl["status"],
+                "hi": value_text(hi), "hi_status": rh["status"]}
+    lo_ce = rl["counterexample"]
+    lo_q, hi_q = sp.Rational(sp.floor(sp.nsimplify(lo) * 2**20), 2**20), sp.nsimplify(hi)
+    if verdict(lo_q)["status"] == "refuted":
+        lo = lo_q
+    unknown_at = []
+    for _ in range(steps):
+        mid = sp.Rational(sp.floor((sp.nsimplify(lo) + sp.nsimplify(hi)) / 2 * 2**30), 2**30)
+        r = verdict(mid)
+        if r["status"] == "certified":
+            hi = mid
+        elif r["status"] == "refuted":
+            lo, lo_ce = mid, r["counterexample"]
+        else:
+            unknown_at.append(value_text(mid))
+            break
+    out = {"param": name, "status": "bracketed", "refuted_at": value_text(lo), "certified_at": value_text(hi),
+           "interval": [float(lo), float(hi)], "counterexample_at_refuted": lo_ce, "unknown_at": unknown_at,
+           "paper_value": value_text(params[name])}
+    # identify the sharp value: a simple closed form inside the bracket that is itself certified
+    guess = sp.nsimplify(float((sp.nsimplify(lo) + sp.nsimplify(hi)) / 2), [sp.sqrt(2), sp.sqrt(3), sp.sqrt(5)],
+                         tolerance=float(hi - lo))
+    if guess.is_real and lo < guess <= hi:
+        g = verdict(guess)
+        out["closed_form"] = value_text(guess)
+        out["closed_form_status"] = g["status"]
+    pv = params[name]
+    out["paper_value_sharp"] = bool(out.get("closed_form_status") == "certified"
+                                    and sp.simplify(sp.nsimplify(out["closed_form"]) - pv) == 0 if "closed_form" in out else False)
+    out["seconds"] = round(time.perf_counter() - t0, 3)
+    return out
+
+
+def get_lemma(name: str) -> Lemma:
+    return LEMMAS[name]
