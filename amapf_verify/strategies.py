@@ -1,0 +1,624 @@
+"""Hypothesis strategies for AMAPF-LA instances whose constraints are nearly tight — a public API.
+
+Use them in your own tests to throw adversarial inputs at a planner or a validator::
+
+    from hypothesis import given
+    from amapf_verify import strategies as amapf_st
+
+    @given(amapf_st.instances(max_agents=8))
+    def test_my_planner(instance):
+        ...
+
+Every strategy draws **exact rational** coordinates (``gmpy2.mpq``) and returns
+:class:`amapf_verify.model.Instance` objects (or points).  The constraints of the paper (section 4, Theorem 6) are
+
+* *separation*: every two start/goal centres at distance ≥ 2√3·r (relaxed algorithm; 4·r for the original one);
+* *clearance*: every start/goal centre at distance ≥ √5·r from every obstacle.
+
+The strategies put many of these distances *just above* the bound — in [bound, bound + ε] with ε down to 10⁻¹⁸ —
+and the ``invalid_by_a_hair`` strategies put one *just below*.  Bounds are given by their squares in units of r²
+(``separation_sq=12`` means 2√3·r, ``16`` means 4·r, ``CLEARANCE_SQ = 5`` means √5·r), so every construction is
+exact: a length L with L ≥ √X is a rational whose square is compared with the rational X, and directions are
+rational unit vectors ((1−u²)/(1+u²), 2u/(1+u²)), so |L·direction|² = L² exactly.
+
+Shrinking goes towards few agents, no obstacles, the direction (1, 0), radius 1 and short decimals (a margin of
+10⁻¹ rather than 10⁻¹⁸), so a failing example shrinks to something a person can read.
+
+Families (all documented below): :func:`near_bound_pairs`, :func:`tight_point_sets`, :func:`hexagonal_packings`,
+:func:`swapped_blocks`, :func:`clearance_instances`, :func:`corner_wrap_instances`, :func:`fig5_instances`
+(configurations aimed at steps 6(a) / 6(b)), :func:`invalid_by_a_hair`, and :func:`instances` (any of the valid
+families).
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import gmpy2
+from gmpy2 import mpq, mpz
+from hypothesis import strategies as st
+
+from .model import Instance
+
+#: (2√3)²: the relaxed algorithm's separation bound squared, in units of r² (paper, Theorem 6, condition 1)
+RELAXED_SEPARATION_SQ = mpq(12)
+#: 4²: the original algorithm's separation bound squared (paper, eq. 4)
+ORIGINAL_SEPARATION_SQ = mpq(16)
+#: (√5)²: the clearance bound squared (paper, eq. 5 and Theorem 6, condition 2)
+CLEARANCE_SQ = mpq(5)
+#: the tightest margin the strategies draw: 10⁻¹⁸ (in units of r)
+MAX_MARGIN_DIGITS = 18
+
+__all__ = [
+    "CLEARANCE_SQ", "MAX_MARGIN_DIGITS", "ORIGINAL_SEPARATION_SQ", "RELAXED_SEPARATION_SQ", "Hair",
+    "clearance_instances", "corner_wrap_instances", "directions", "fig5_instances", "hexagonal_packings",
+    "instances", "invalid_by_a_hair", "near_bound_pairs", "radii", "sqrt_lower", "sqrt_upper", "swapped_blocks",
+    "tight_lengths", "tight_point_sets", "unit_vector",
+]
+
+
+# ----- exact helpers (rational arithmetic only) -------------------------------------------------------------------
+def _ceil_isqrt(n: mpq) -> mpz:
+    """The least integer s with s² ≥ n (n ≥ 0 rational)."""
+    s = gmpy2.isqrt(gmpy2.f_div(n.numerator, n.denominator))
+    while s * s < n:
+        s += 1
+    return s
+
+
+def _floor_isqrt_strict(n: mpq) -> mpz:
+    """The greatest integer s with s² < n (n > 0 rational)."""
+    s = gmpy2.isqrt(gmpy2.f_div(n.numerator, n.denominator))
+    while s * s >= n:
+        s -= 1
+    return s
+
+
+def sqrt_upper(x, digits: int, extra: int = 0) -> mpq:
+    """A decimal L with ``digits`` decimals, L ≥ √x and L − √x ≤ (extra + 1)·10⁻ᵈⁱᵍⁱᵗˢ (exact).
+
+    L is the ``extra``-th decimal of that grid above the least one ≥ √x; its square is compared with x exactly."""
+    scale = mpz(10) ** digits
+    return mpq(_ceil_isqrt(mpq(x) * scale * scale) + extra, scale)
+
+
+def sqrt_lower(x, digits: int, extra: int = 0) -> mpq:
+    """A decimal L with ``digits`` decimals, L < √x strictly and √x − L ≤ (extra + 1)·10⁻ᵈⁱᵍⁱᵗˢ (exact)."""
+    scale = mpz(10) ** digits
+    return mpq(_floor_isqrt_strict(mpq(x) * scale * scale) - extra, scale)
+
+
+def unit_vector(u, quadrant: int = 0) -> tuple:
+    """The rational unit vector ((1−u²)/(1+u²), 2u/(1+u²)) (angle 2·atan u) turned by ``quadrant``·90°.
+
+    With u ∈ [0, 1] and a quadrant every rational direction of the circle is reachable; x² + y² = 1 exactly."""
+    u = mpq(u)
+    d = 1 + u * u
+    x, y = (1 - u * u) / d, 2 * u / d
+    for _ in range(quadrant % 4):
+        x, y = -y, x
+    return (x, y)
+
+
+def _rotate(v, w) -> tuple:
+    """v turned by the angle of the unit vector w (complex product; rational in, rational out)."""
+    return (v[0] * w[0] - v[1] * w[1], v[0] * w[1] + v[1] * w[0])
+
+
+def _sq(p, q) -> mpq:
+    dx, dy = p[0] - q[0], p[1] - q[1]
+    return dx * dx + dy * dy
+
+
+def _sq_dist_point_segment(p, a, b) -> mpq:
+    """Squared distance from p to the segment [a, b], exactly (rational input → rational output).
+
+    Hand-written on purpose: the generator must filter its own candidates with plain rational arithmetic,
+    independently of the geometry module it is meant to test."""
+    ab = (b[0] - a[0], b[1] - a[1])
+    ap = (p[0] - a[0], p[1] - a[1])
+    den = ab[0] * ab[0] + ab[1] * ab[1]
+    t = (ap[0] * ab[0] + ap[1] * ab[1]) / den
+    t = max(mpq(0), min(mpq(1), t))
+    foot = (a[0] + t * ab[0], a[1] + t * ab[1])
+    return _sq(p, foot)
+
+
+def _inside_convex(p, poly) -> bool:
+    """p strictly inside or on the boundary of the convex polygon ``poly`` (either orientation)."""
+    signs = set()
+    n = len(poly)
+    for k in range(n):
+        a, b = poly[k], poly[(k + 1) % n]
+        cross = (b[0] - a[0]) * (p[1] - a[1]) - (b[1] - a[1]) * (p[0] - a[0])
+        if cross != 0:
+            signs.add(cross > 0)
+    return len(signs) <= 1
+
+
+def _sq_clearance(p, poly) -> mpq:
+    """Squared distance from p to the convex polygon (0 inside)."""
+    if _inside_convex(p, poly):
+        return mpq(0)
+    n = len(poly)
+    return min(_sq_dist_point_segment(p, poly[k], poly[(k + 1) % n]) for k in range(n))
+
+
+def _separated(p, points, bound_sq) -> bool:
+    return all(_sq(p, q) >= bound_sq for q in points)
+
+
+# ----- small building blocks --------------------------------------------------------------------------------------
+def radii() -> st.SearchStrategy:
+    """Disc radii r: shrinks to 1; also 1/2, 2, 3/4 and 7/3 so that nothing silently assumes r = 1."""
+    return st.sampled_from([mpq(1), mpq(1, 2), mpq(2), mpq(3, 4), mpq(7, 3)])
+
+
+def directions() -> st.SearchStrategy:
+    """Rational unit vectors (see :func:`unit_vector`); shrinks to (1, 0)."""
+    return st.builds(lambda p, q, quadrant: unit_vector(mpq(p, q) if p <= q else mpq(q, p), quadrant),
+                     st.integers(0, 64), st.integers(1, 64), st.integers(0, 3))
+
+
+def _margins(max_digits: int = MAX_MARGIN_DIGITS, min_digits: int = 1) -> st.SearchStrategy:
+    """(digits, extra): a margin of at most (extra + 1)·10⁻⁽ᵈⁱᵍⁱᵗˢ⁺¹⁾ ≤ 10⁻ᵈⁱᵍⁱᵗˢ; shrinks to the coarsest."""
+    return st.tuples(st.integers(min_digits, max_digits), st.integers(0, 9))
+
+
+def tight_lengths(bound_sq=RELAXED_SEPARATION_SQ, radius=1, max_digits: int = MAX_MARGIN_DIGITS,
+                  min_digits: int = 1) -> st.SearchStrategy:
+    """Rational lengths L with √(bound_sq)·r ≤ L ≤ √(bound_sq)·r + 10⁻ᵈ for a drawn d ∈ [min_digits, max_digits].
+
+    E.g. ``tight_lengths(12)`` gives lengths just above 2√3·r, ``tight_lengths(5)`` just above √5·r."""
+    target = mpq(bound_sq) * mpq(radius) ** 2
+    return _margins(max_digits, min_digits).map(lambda m: sqrt_upper(target, m[0] + 1, m[1]))
+
+
+@st.composite
+def near_bound_pairs(draw, separation_sq=RELAXED_SEPARATION_SQ, radius=None,
+                     max_digits: int = MAX_MARGIN_DIGITS, min_digits: int = 1) -> tuple:
+    """Two rational points p, q with |p − q| ∈ [√(separation_sq)·r, √(separation_sq)·r + 10⁻ᵈ].
+
+    Returns ``(p, q, radius)``; p has small rational coordinates, q = p + L·direction."""
+    r = mpq(radius) if radius is not None else draw(radii())
+    p = (mpq(draw(st.integers(-20, 20)), draw(st.integers(1, 8))),
+         mpq(draw(st.integers(-20, 20)), draw(st.integers(1, 8))))
+    length = draw(tight_lengths(separation_sq, r, max_digits, min_digits))
+    d = draw(directions())
+    return p, (p[0] + length * d[0], p[1] + length * d[1]), r
+
+
+# ----- point sets -------------------------------------------------------------------------------------------------
+@st.composite
+def tight_point_sets(draw, min_size: int = 2, max_size: int = 24, separation_sq=RELAXED_SEPARATION_SQ,
+                     radius=1, max_digits: int = MAX_MARGIN_DIGITS, min_digits: int = 1) -> list:
+    """Points pairwise ≥ √(separation_sq)·r apart, each new one (but the fallbacks) at a tight distance from one
+    drawn earlier point: a random tree of near-bound edges.  Size in [min_size, max_size]; shrinks to min_size.
+
+    A candidate too close to another point is dropped (exact rational test); if the drawn attempts run out, the
+    remaining points are put on a far line so the size is always reached."""
+    r = mpq(radius)
+    bound_sq = mpq(separation_sq) * r * r
+    n = draw(st.integers(min_size, max_size))
+    points = [(mpq(0), mpq(0))]
+    attempts = 0
+    while len(points) < n and attempts < 4 * n:
+        attempts += 1
+        parent = points[draw(st.integers(0, len(points) - 1))]
+        length = draw(tight_lengths(separation_sq, r, max_digits, min_digits))
+        d = draw(directions())
+        cand = (parent[0] + length * d[0], parent[1] + length * d[1])
+        if _separated(cand, points, bound_sq):
+            points.append(cand)
+    if len(points) < n:  # fallback: a row far below, spaced generously (keeps min_size a guarantee)
+        spacing = sqrt_upper(bound_sq, 0, 1)
+        low = min(p[1] for p in points) - 2 * spacing
+        x0 = min(p[0] for p in points)
+        k = 0
+        while len(points) < n:
+            points.append((x0 + k * spacing, low))
+            k += 1
+    return points
+
+
+def _hex_sites(rows: int, cols: int, a: mpq, c: mpq) -> list:
+    """Staggered hexagonal lattice: row k at height k·c, shifted by a/2 on odd rows; spacing a along rows."""
+    return [(i * a + (a / 2 if k % 2 else 0), k * c) for k in range(rows) for i in range(cols)]
+
+
+def _hex_spacing(bound_sq, r, digits: int, extra: int) -> tuple:
+    """Row spacing a and row height c of a hexagonal lattice whose nearest-neighbour distances a and
+    √(a²/4 + c²) both lie in [√(bound_sq)·r, √(bound_sq)·r + 10⁻ᵈⁱᵍⁱᵗˢ] (with the extra ulps used below)."""
+    target = mpq(bound_sq) * r * r
+    a = sqrt_upper(target, digits + 1, extra)
+    c = sqrt_upper(target - a * a / 4, digits + 1, extra)
+    return a, c
+
+
+def _walls_around(sites, r, h, length_pad) -> list:
+    """Two horizontal walls (rectangles) below and above the sites, at exactly distance h from the lowest and
+    highest row (a corridor whose clearance is tight)."""
+    xs = [p[0] for p in sites]
+    ys = [p[1] for p in sites]
+    x0, x1 = min(xs) - length_pad, max(xs) + length_pad
+    lo, hi = min(ys) - h, max(ys) + h
+    thick = 2 * r
+    return [[(x0, lo - thick), (x1, lo - thick), (x1, lo), (x0, lo)],
+            [(x0, hi), (x1, hi), (x1, hi + thick), (x0, hi + thick)]]
+
+
+@st.composite
+def hexagonal_packings(draw, min_agents: int = 2, max_agents: int = 60, separation_sq=RELAXED_SEPARATION_SQ,
+                       radius=None, max_digits: int = MAX_MARGIN_DIGITS, min_digits: int = 1, walls=None) -> Instance:
+    """A dense hexagonal packing at spacing just above √(separation_sq)·r, its sites split between starts and
+    goals by a drawn permutation; optionally (``walls``: True/False/None = drawn) inside a corridor whose walls
+    are at clearance in [√5·r, √5·r + 10⁻ᵈ] from the outer rows."""
+    r = mpq(radius) if radius is not None else draw(radii())
+    m = draw(st.integers(min_agents, max_agents))
+    cols = draw(st.integers(1, max(1, min(2 * m, 24))))
+    rows = -(-2 * m // cols)
+    digits, extra = draw(_margins(max_digits, min_digits))
+    a, c = _hex_spacing(separation_sq, r, digits, extra)
+    sites = _hex_sites(rows, cols, a, c)[: 2 * m]
+    order = draw(st.permutations(range(2 * m)))
+    starts = [sites[k] for k in order[:m]]
+    goals = [sites[k] for k in order[m:]]
+    obstacles = []
+    if walls if walls is not None else draw(st.booleans()):
+        h = draw(tight_lengths(CLEARANCE_SQ, r, max_digits, min_digits))
+        obstacles = _walls_around(sites, r, h, 3 * a)
+    return Instance(starts=starts, goals=goals, obstacles=obstacles, radius=r, name="hexagonal packing")
+
+
+@st.composite
+def swapped_blocks(draw, max_rows: int = 6, max_cols: int = 6, separation_sq=RELAXED_SEPARATION_SQ, radius=None,
+                   max_digits: int = MAX_MARGIN_DIGITS, min_digits: int = 1, walls=None) -> Instance:
+    """Two adjacent blocks of a tight hexagonal packing that swap: in the upper rows the agents of the left block
+    go to the right block, in the lower rows the right block goes left — two dense streams that must pass each
+    other.  rows × 2·cols sites, m = rows·cols agents; shrinks to one row of one column (a 1-agent shift)."""
+    r = mpq(radius) if radius is not None else draw(radii())
+    rows = draw(st.integers(1, max_rows))
+    cols = draw(st.integers(1, max_cols))
+    digits, extra = draw(_margins(max_digits, min_digits))
+    a, c = _hex_spacing(separation_sq, r, digits, extra)
+    sites = _hex_sites(rows, 2 * cols, a, c)
+    starts, goals = [], []
+    upper = rows // 2
+    for k in range(rows):
+        left = sites[k * 2 * cols: k * 2 * cols + cols]
+        right = sites[k * 2 * cols + cols: (k + 1) * 2 * cols]
+        if k >= upper:
+            starts += left
+            goals += right
+        else:
+            starts += right
+            goals += left
+    obstacles = []
+    if walls if walls is not None else draw(st.booleans()):
+        h = draw(tight_lengths(CLEARANCE_SQ, r, max_digits, min_digits))
+        obstacles = _walls_around(sites, r, h, 3 * a)
+    return Instance(starts=starts, goals=goals, obstacles=obstacles, radius=r, name="swapped blocks")
+
+
+# ----- obstacles and clearance ------------------------------------------------------------------------------------
+def _rectangle(center, w, h, rot) -> list:
+    """A rectangle of half-sizes w, h turned by the rational unit vector ``rot`` (counter-clockwise vertices)."""
+    corners = [(-w, -h), (w, -h), (w, h), (-w, h)]
+    return [(center[0] + q[0], center[1] + q[1]) for q in (_rotate(v, rot) for v in corners)]
+
+
+def _edge_normal(a, b, length):
+    """Outward unit normal of the edge a→b of a counter-clockwise polygon, given its exact length (rational,
+    since the rectangle's edges are rational multiples of rational unit vectors)."""
+    return ((b[1] - a[1]) / length, -(b[0] - a[0]) / length)
+
+
+@st.composite
+def _rotated_rectangles(draw, center, r) -> tuple:
+    """(vertices, half_w, half_h, rotation): a rectangle of rational size in [r/2, 6r] turned by a rational
+    unit vector (axis-aligned when shrunk)."""
+    w = mpq(draw(st.integers(1, 12)), 2) * r
+    h = mpq(draw(st.integers(1, 12)), 2) * r
+    rot = draw(st.one_of(st.just((mpq(1), mpq(0))), directions()))
+    return _rectangle(center, w, h, rot), w, h, rot
+
+
+@st.composite
+def _clearance_points(draw, poly, w, h, rot, r, max_digits: int, min_digits: int = 1) -> list:
+    """Candidate centres at clearance in [√5·r, √5·r + 10⁻ᵈ] from the rectangle ``poly``: beside its edges (foot of
+    the perpendicular inside the edge) and off its corners (direction inside the corner's normal cone, so the
+    corner is the nearest point)."""
+    pts = []
+    edge_len = [2 * w, 2 * h, 2 * w, 2 * h]
+    for k in range(4):
+        a, b = poly[k], poly[(k + 1) % 4]
+        kind = draw(st.sampled_from(["none", "edge", "corner", "both"]))
+        if kind in ("edge", "both"):
+            t = mpq(draw(st.integers(1, 7)), 8)
+            n = _edge_normal(a, b, edge_len[k])
+            foot = (a[0] + t * (b[0] - a[0]), a[1] + t * (b[1] - a[1]))
+            dist = draw(tight_lengths(CLEARANCE_SQ, r, max_digits, min_digits))
+            pts.append((foot[0] + dist * n[0], foot[1] + dist * n[1]))
+        if kind in ("corner", "both"):
+            # corner b lies between edge k (normal n_k) and edge k+1: its normal cone spans n_k .. n_k turned 90°
+            n = _edge_normal(a, b, edge_len[k])
+            p, q = draw(st.integers(0, 16)), draw(st.integers(1, 16))
+            d = _rotate(unit_vector(mpq(min(p, q), max(p, q))), n)  # angle in [0°, 90°] from n_k
+            dist = draw(tight_lengths(CLEARANCE_SQ, r, max_digits, min_digits))
+            pts.append((b[0] + dist * d[0], b[1] + dist * d[1]))
+    return pts
+
+
+@st.composite
+def clearance_instances(draw, max_obstacles: int = 3, max_agents: int = 12, separation_sq=RELAXED_SEPARATION_SQ,
+                        radius=None, max_digits: int = MAX_MARGIN_DIGITS, min_digits: int = 1) -> Instance:
+    """Rectangular obstacles (rational sizes, rational rotations) with starts and goals at clearance in
+    [√5·r, √5·r + 10⁻ᵈ] from their edges and corners, pairwise separated (candidates too close to an accepted
+    point are dropped, exactly).  Obstacles sit in cells 24·r apart, so a point's clearance is set by its own
+    obstacle; at least 2 agents (extra points on a far row if the tight ones are too few)."""
+    r = mpq(radius) if radius is not None else draw(radii())
+    bound_sq = mpq(separation_sq) * r * r
+    clear_sq = CLEARANCE_SQ * r * r
+    k = draw(st.integers(1, max_obstacles))
+    obstacles, cands = [], []
+    for j in range(k):
+        center = (24 * r * j, mpq(0))
+        poly, w, h, rot = draw(_rotated_rectangles(center, r))
+        obstacles.append(poly)
+        cands += draw(_clearance_points(poly, w, h, rot, r, max_digits, min_digits))
+    accepted = []
+    for p in cands:
+        if _separated(p, accepted, bound_sq) and all(_sq_clearance(p, o) >= clear_sq for o in obstacles):
+            accepted.append(p)
+    accepted = accepted[: 2 * max_agents]
+    spacing = sqrt_upper(bound_sq, 0, 1)
+    x = -10 * r
+    while len(accepted) < 4 or len(accepted) % 2:
+        accepted.append((x, -20 * r))
+        x -= spacing
+    order = draw(st.permutations(range(len(accepted))))
+    m = len(accepted) // 2
+    return Instance(starts=[accepted[i] for i in order[:m]], goals=[accepted[i] for i in order[m:]],
+                    obstacles=obstacles, radius=r, name="tight clearance")
+
+
+@st.composite
+def corner_wrap_instances(draw, max_agents: int = 6, separation_sq=RELAXED_SEPARATION_SQ, radius=None,
+                          max_digits: int = MAX_MARGIN_DIGITS, min_digits: int = 1) -> Instance:
+    """Goals next to obstacle corners, where shortest paths wrap round the corner close to them — where the
+    paper's Theorem 5 (a standalone goal exists) is most likely to fail.
+
+    One or two rectangles; for each of their corners a point off the corner at clearance just above √5·r (a path
+    wrapping that corner passes at about (√5 − 1)·r < 2r from it, so it blocks the standalone test), and points
+    beside the two edges meeting there, a drawn distance along them, so that paths between them wrap the corner.
+    Roles (start/goal) are drawn; pairwise separation and clearance hold exactly."""
+    r = mpq(radius) if radius is not None else draw(radii())
+    bound_sq = mpq(separation_sq) * r * r
+    clear_sq = CLEARANCE_SQ * r * r
+    nobs = draw(st.integers(1, 2))
+    obstacles, cands = [], []
+    for j in range(nobs):
+        center = (mpq(draw(st.integers(0, 6))) * r + 14 * r * j, mpq(draw(st.integers(-3, 3))) * r)
+        poly, w, h, rot = draw(_rotated_rectangles(center, r))
+        obstacles.append(poly)
+        edge_len = [2 * w, 2 * h, 2 * w, 2 * h]
+        for k in range(4):
+            if (j, k) != (0, 0) and not draw(st.booleans()):  # the first corner always gets its goal
+                continue
+            a, b, c = poly[k], poly[(k + 1) % 4], poly[(k + 2) % 4]
+            n1 = _edge_normal(a, b, edge_len[k])
+            n2 = _edge_normal(b, c, edge_len[(k + 1) % 4])
+            # the goal off the corner: direction near the bisector of the normal cone (u = 5/12 → ~45°)
+            u = draw(st.sampled_from([mpq(5, 12), mpq(1, 3), mpq(1, 2), mpq(2, 5)]))
+            d = _rotate(unit_vector(u), n1)
+            dist = draw(tight_lengths(CLEARANCE_SQ, r, max_digits, min_digits))
+            cands.append((b[0] + dist * d[0], b[1] + dist * d[1]))
+            # a point beside each edge meeting at b, at a drawn distance back from the corner
+            for e_from, n, length in ((a, n1, edge_len[k]), (c, n2, edge_len[(k + 1) % 4])):
+                back = mpq(draw(st.integers(1, 8)), 2) * r
+                dist = draw(tight_lengths(CLEARANCE_SQ, r, max_digits, min_digits))
+                ex, ey = (e_from[0] - b[0]) / length, (e_from[1] - b[1]) / length  # unit vector from b along edge
+                back = min(back, length)
+                cands.append((b[0] + back * ex + dist * n[0], b[1] + back * ey + dist * n[1]))
+                # and one further out, beyond the corner along the edge's line (paths from there wrap round b)
+                out = mpq(draw(st.integers(4, 16)), 2) * r
+                cands.append((b[0] - out * ex + dist * n[0], b[1] - out * ey + dist * n[1]))
+    accepted = []
+    for p in cands:
+        if _separated(p, accepted, bound_sq) and all(_sq_clearance(p, o) >= clear_sq for o in obstacles):
+            accepted.append(p)
+    accepted = accepted[: 2 * max_agents]
+    spacing = sqrt_upper(bound_sq, 0, 1)
+    x = -20 * r
+    while len(accepted) < 4 or len(accepted) % 2:
+        accepted.append((x, -30 * r))
+        x -= spacing
+    order = draw(st.permutations(range(len(accepted))))
+    m = len(accepted) // 2
+    return Instance(starts=[accepted[i] for i in order[:m]], goals=[accepted[i] for i in order[m:]],
+                    obstacles=obstacles, radius=r, name="corner wrap")
+
+
+# ----- steps 6(a) and 6(b) ----------------------------------------------------------------------------------------
+@st.composite
+def fig5_instances(draw, branch: str = "6b", separation_sq=RELAXED_SEPARATION_SQ, radius=None,
+                   max_digits: int = MAX_MARGIN_DIGITS, extra_agents: int = 2) -> Instance:
+    """Configurations aimed at step 6(a) or 6(b) of the relaxed algorithm (paper, section 4.2).
+
+    Agent 0 starts at s₀ = τ − D·e (e a drawn rational unit vector) and the goal τ = goals[0] is reached straight
+    along e.  Start 1 is a *blocker* of that segment: it lies within 2r of it (lateral offset y ∈ [r, 1.7r]), at
+    distance ≥ √(separation_sq)·r from τ, and its disc is the last one the segment leaves —
+
+    * ``"6b"``: s₁ inside the region of the paper's Fig. 5 — within 2r of γ₀(t′) = τ − 2r·e (eq. 9) — so the
+      segment leaves the 2r-disc of s₁ at less than 2r from τ;
+    * ``"6a"``: s₁ further back, so the segment leaves its 2r-disc at distance ≥ 2r from τ.
+
+    Agent 1's goal g₁ lies ahead of τ on the side of s₁, chosen (exactly) so that the segment [s₁, g₁] passes τ at
+    ≥ 2.1r (τ is standalone for it, eq. 6) and exchanging the two goals does not shorten the sum of the two
+    segments — so with straight geodesics 0 → τ, 1 → g₁ is an optimal assignment, and if a planner picks τ as
+    its standalone goal it must take step 6(b) (resp. 6(a)) with blocker 1.  Up to ``extra_agents`` further agents
+    stand far away, each beside its own goal.  Coordinates are rational and pairwise separated."""
+    from hypothesis import reject
+
+    from .numbers import get_kernel
+
+    if branch not in ("6a", "6b"):
+        raise ValueError(f"branch must be '6a' or '6b', got {branch!r}")
+    if branch == "6b" and mpq(separation_sq) >= 16:
+        raise ValueError("at separation ≥ 4r the Fig. 5 region is empty: step 6(b) cannot occur")
+    EX = get_kernel("exact")
+    r = mpq(radius) if radius is not None else draw(radii())
+    bound_sq = mpq(separation_sq) * r * r
+    e = draw(st.one_of(st.just((mpq(1), mpq(0))), directions()))
+    nrm = (-e[1], e[0])
+    tau = (mpq(draw(st.integers(-10, 10))) * r, mpq(draw(st.integers(-10, 10))) * r)
+
+    def at(along, side):  # τ + along·e + side·n
+        return (tau[0] + along * e[0] + side * nrm[0], tau[1] + along * e[1] + side * nrm[1])
+
+    def length(p, q):
+        return EX.sqrt(EX.num(_sq(p, q)))
+
+    def x_least(yy):  # least x with |(x, yy)| ≥ √(sep)·r
+        return sqrt_upper(bound_sq - yy * yy, 8, 0) if bound_sq > yy * yy else mpq(0)
+
+    sep = sqrt_upper(bound_sq, 6, 0)  # ≥ √(sep)·r, as a short decimal
+    y = mpq(draw(st.integers(10, 17)), 10) * r
+    delta = mpq(draw(st.integers(0, 30)), 100) * r
+    if branch == "6b":
+        # s₁ = τ − x·e + y·n with x ≥ x_least(y) and |s₁ − (τ − 2r·e)| < 2r (inside Fig. 5's region)
+        while y > r / 10 and (x_least(y) - 2 * r) ** 2 + y * y >= 4 * r * r:
+            y -= r / 10
+        x_min = x_least(y)
+        x = x_min + delta
+        while x > x_min and (x - 2 * r) ** 2 + y * y >= 4 * r * r:
+            x = (x + x_min) / 2 if x - x_min > r / 1000 else x_min
+    else:
+        # the segment leaves the disc of s₁ at τ − (x − √(4r² − y²))·e: at ≥ 2r from τ iff x ≥ 2r + √(4r² − y²)
+        x = max(2 * r + sqrt_upper(4 * r * r - y * y, 8, 0), x_least(y)) + delta
+    s1 = at(-x, y)
+    s0 = at(-(max(4 * sep, x + 2 * sep) + mpq(draw(st.integers(0, 4))) * r), 0)
+    g1 = None
+    for ahead in range(draw(st.integers(2, 6)), 41):
+        lift = y + r / 2
+        cand = at(ahead * r, lift)
+        while _sq_dist_point_segment(tau, s1, cand) < (21 * r / 10) ** 2:  # keep τ standalone for agent 1
+            lift += r / 4
+            cand = at(ahead * r, lift)
+        if _sq(cand, tau) < bound_sq or _sq(cand, s1) < bound_sq:
+            continue
+        # exchanging the goals must not be shorter (exactly: |s₁τ| + |s₀g₁| ≥ |s₁g₁| + |s₀τ|)
+        if EX.sign(length(s1, tau) + length(s0, cand) - length(s1, cand) - length(s0, tau)) >= 0:
+            g1 = cand
+            break
+    if g1 is None:
+        reject()  # no admissible goal for agent 1 at this separation (does not happen at 2√3 or 3.3)
+    starts, goals = [s0, s1], [tau, g1]
+    far = (max(p[0] for p in starts + goals) + 10 * sep, max(p[1] for p in starts + goals) + 10 * sep)
+    for k in range(draw(st.integers(0, extra_agents))):
+        starts.append((far[0] + 2 * k * sep, far[1]))
+        goals.append((far[0] + (2 * k + 1) * sep, far[1]))
+    return Instance(starts=starts, goals=goals, obstacles=[], radius=r, name=f"step {branch} (Fig. 5)")
+
+
+# ----- invalid by a hair ------------------------------------------------------------------------------------------
+@dataclass(frozen=True)
+class Hair:
+    """An instance that violates exactly one bound by a hair, and which one.
+
+    ``kind``: "separation" (two centres at distance in [bound − 10⁻ᵈ, bound)) or "clearance" (a centre at distance
+    in [√5·r − 10⁻ᵈ, √5·r) from an obstacle); ``points``: the offending centres as ("starts"|"goals", index)
+    pairs; ``digits``: d; ``twin``: the same configuration with the offending distance moved out just *above* the
+    bound (by at most 10⁻ᵈ) — a validator must accept the twin and reject the instance."""
+
+    instance: Instance
+    kind: str
+    points: tuple
+    digits: int
+    twin: Instance
+
+
+@st.composite
+def invalid_by_a_hair(draw, kind=None, separation_sq=RELAXED_SEPARATION_SQ, max_digits: int = MAX_MARGIN_DIGITS,
+                      min_digits: int = 1, max_agents: int = 6) -> Hair:
+    """Instances that miss one bound by at most 10⁻ᵈ (d ≤ 18) — for testing validators: a validator must reject
+    every one (and accept the same configuration moved out by the hair, which the tests also build).
+
+    * separation: goal 0 at distance just *below* √(sep)·r from start 0, every other pair well separated;
+    * clearance: start 0 just below √5·r from an edge (or a corner) of a rectangle."""
+    kind = kind or draw(st.sampled_from(["separation", "clearance"]))
+    r = draw(radii())
+    bound_sq = mpq(separation_sq) * r * r
+    digits, extra = draw(_margins(max_digits, min_digits))
+    spacing = sqrt_upper(bound_sq, 0, 2)  # comfortably ≥ the bound
+    m = draw(st.integers(1, max_agents))
+    # filler agents on a far row, comfortably separated
+    starts = [(100 * r + 2 * k * spacing, 100 * r) for k in range(1, m)]
+    goals = [(100 * r + (2 * k + 1) * spacing, 100 * r) for k in range(1, m)]
+    obstacles = []
+    d = draw(directions())
+    if kind == "separation":
+        s0 = (mpq(0), mpq(0))
+
+        def place(length):
+            return s0, (length * d[0], length * d[1])
+
+        s0, g0 = place(sqrt_lower(bound_sq, digits + 1, extra))
+        twin_s0, twin_g0 = place(sqrt_upper(bound_sq, digits + 1, extra))
+        pts = (("starts", 0), ("goals", 0))
+    elif kind == "clearance":
+        poly, w, h, rot = draw(_rotated_rectangles((mpq(0), mpq(0)), r))
+        obstacles = [poly]
+        a, b = poly[0], poly[1]
+        n = _edge_normal(a, b, 2 * w)
+        if draw(st.booleans()):  # beside the middle of edge 0
+            base, dd = ((a[0] + b[0]) / 2, (a[1] + b[1]) / 2), n
+        else:  # off corner b, inside its normal cone
+            base, dd = b, _rotate(unit_vector(mpq(1, 2)), n)
+        dist = sqrt_lower(CLEARANCE_SQ * r * r, digits + 1, extra)
+        s0 = (base[0] + dist * dd[0], base[1] + dist * dd[1])
+        dist = sqrt_upper(CLEARANCE_SQ * r * r, digits + 1, extra)
+        twin_s0 = (base[0] + dist * dd[0], base[1] + dist * dd[1])
+        g0 = twin_g0 = (-60 * r, -60 * r)
+        pts = (("starts", 0),)
+    else:
+        raise ValueError(f"kind must be 'separation' or 'clearance', got {kind!r}")
+    inst = Instance(starts=[s0] + starts, goals=[g0] + goals, obstacles=obstacles, radius=r,
+                    name=f"invalid by a hair ({kind})")
+    twin = Instance(starts=[twin_s0] + starts, goals=[twin_g0] + goals, obstacles=obstacles, radius=r,
+                    name=f"valid by a hair ({kind})")
+    return Hair(instance=inst, kind=kind, points=pts, digits=digits, twin=twin)
+
+
+# ----- everything -------------------------------------------------------------------------------------------------
+def instances(max_agents: int = 12, separation_sq=RELAXED_SEPARATION_SQ, obstacles=None,
+              max_digits: int = MAX_MARGIN_DIGITS) -> st.SearchStrategy:
+    """Any valid near-bound instance of the families above, up to ``max_agents`` agents (hundreds are fine for
+    the packings).  ``obstacles``: None (either), True (only families with obstacles) or False (none)."""
+
+    @st.composite
+    def free_sets(draw):
+        r = draw(radii())
+        pts = draw(tight_point_sets(4, 2 * max_agents, separation_sq, r, max_digits))
+        if len(pts) % 2:
+            pts = pts[:-1]
+        order = draw(st.permutations(range(len(pts))))
+        m = len(pts) // 2
+        return Instance(starts=[pts[i] for i in order[:m]], goals=[pts[i] for i in order[m:]], radius=r,
+                        name="tight point set")
+
+    rows = max(1, min(6, max_agents))
+    free = [free_sets(),
+            hexagonal_packings(2, max(2, max_agents), separation_sq, max_digits=max_digits, walls=False),
+            swapped_blocks(rows, max(1, max_agents // rows), separation_sq, max_digits=max_digits, walls=False),
+            fig5_instances("6a", separation_sq, max_digits=max_digits, extra_agents=max(0, min(2, max_agents - 2))),
+            fig5_instances("6b", separation_sq, max_digits=max_digits, extra_agents=max(0, min(2, max_agents - 2)))]
+    walled = [hexagonal_packings(2, max(2, max_agents), separation_sq, max_digits=max_digits, walls=True),
+              swapped_blocks(rows, max(1, max_agents // rows), separation_sq, max_digits=max_digits, walls=True),
+              clearance_instances(3, max(2, max_agents), separation_sq, max_digits=max_digits),
+              corner_wrap_instances(max(2, max_agents), separation_sq, max_digits=max_digits)]
+    if obstacles is True:
+        return st.one_of(walled)
+    if obstacles is False:
+        return st.one_of(free)
+    return st.one_of(free + walled)
