@@ -373,19 +373,22 @@ def counterexample_figure(title: str, instance: "Instance | None" = None, points
 
 
 def cost_figure(rows: list) -> Figure:
-    """Theorem 6: cost − lower bound per instance, against the bound 4mr.  ``rows``: (name, excess, bound)."""
-    fig = Figure(figsize=(8, 0.5 + 0.42 * max(3, len(rows))))
+    """Theorem 6: (cost − lower bound) / 4mr per instance — the bound holds where the bar stays left of 1.
+    ``rows``: (name, excess, bound) as floats."""
+    fig = Figure(figsize=(8, 1.8 + 0.4 * len(rows)), layout="constrained")
     ax = fig.add_subplot()
-    names = [r[0] for r in rows]
     y = list(range(len(rows)))
-    ax.barh(y, [r[2] for r in rows], color="#dddddd", edgecolor="#999999", label="bound 4mr (Theorem 6)")
-    ax.barh(y, [r[1] for r in rows], height=0.5, color="#1f77b4", label="cost − lower bound (relaxed, exact)")
+    ratios = [r[1] / r[2] if r[2] else 0.0 for r in rows]
+    ax.barh(y, ratios, height=0.55, color="#1f77b4", label="(cost − lower bound) / 4mr")
+    ax.axvline(1.0, color="#d62728", lw=1.5, ls="--", label="Theorem 6 bound (= 1)")
+    for yi, (name, excess, bound), ratio in zip(y, rows, ratios):
+        ax.annotate(f"{excess:.4g} of {bound:.4g}", (max(ratio, 0.0) + 0.01, yi), va="center", fontsize=7.5)
     ax.set_yticks(y)
-    ax.set_yticklabels(names, fontsize=8)
+    ax.set_yticklabels([r[0] for r in rows], fontsize=8)
     ax.invert_yaxis()
-    ax.set_xlabel("path length (units of r)")
-    ax.set_title("Cost above the assignment lower bound vs the 4mr bound", fontsize=11)
+    ax.set_xlim(0, max(1.15, max(ratios, default=0) * 1.15))
+    ax.set_xlabel("cost above the first optimal assignment, as a fraction of 4mr")
+    ax.set_title("Theorem 6: cost − lower bound vs the 4mr bound (relaxed, exact kernel)", fontsize=11)
     ax.legend(loc="lower right", fontsize=8)
     ax.grid(True, axis="x", lw=0.3, alpha=0.5)
-    fig.subplots_adjust(left=0.25, right=0.97, top=0.9, bottom=0.12 if len(rows) > 4 else 0.25)
     return fig
