@@ -1,0 +1,121 @@
+"""Timed plans: exact quadratic minima for straight motion, sound branch-and-bound for arcs.  Ground truth by
+construction (closed-form minima) and sympy."""
+
+from fractions import Fraction
+
+import sympy
+
+from amapf_verify.certify import certify
+
+from .helpers import arc, instance, line, move, plan
+
+EPS30 = Fraction(1, 10 ** 30)
+
+
+def checks(cert):
+    return sorted({v.check for v in cert.violations})
+
+
+def parallel(gap, kernel, t_other=(0, 1)):
+    """Agents 0 and 1 move in parallel along y = 0 and y = gap, same speed, same time."""
+    inst = instance([(0, 0), (0, str(gap))], [(10, 0), (10, str(gap))])
+    p = plan([move(0, 0, (0, 0), [line(10, 0)], times=[0, 1]),
+              move(1, 1, (0, str(gap)), [line(10, str(gap))], times=list(t_other))], kind="timed")
+    return certify(inst, p, kernel=kernel)
+
+
+def test_parallel_touching_is_safe(kernel):
+    cert = parallel(2, kernel)
+    assert cert.certified and cert.min_agent_gap["distance"] == "2"
+
+
+def test_parallel_just_inside(exact_kernel):
+    assert checks(parallel(2 - EPS30, exact_kernel)) == ["agent_gap"]
+
+
+def test_head_on_minimum_at_an_interior_instant(exact_kernel):
+    # agent 0 (0,0)→(10,0) on [0,1]; agent 1 (10,3)→(0,3) on [0,1]: they pass 3 apart at t = 1/2
+    inst = instance([(0, 0), (10, 3)], [(10, 0), (0, 3)])
+    p = plan([move(0, 0, (0, 0), [line(10, 0)], times=[0, 1]),
+              move(1, 1, (10, 3), [line(0, 3)], times=[0, 1])], kind="timed")
+    cert = certify(inst, p, kernel=exact_kernel)
+    assert cert.certified and cert.min_agent_gap["distance"] == "3"
+    # the same paths one after the other in time: agent 0 waits at (10, 0) while agent 1 passes 3 above it
+    p2 = plan([move(0, 0, (0, 0), [line(10, 0)], times=[0, 1]),
+               move(1, 1, (10, 3), [line(0, 3)], times=[1, 2])], kind="timed")
+    assert certify(inst, p2, kernel=exact_kernel).certified
+
+
+def test_crossing_at_the_same_time_collides(kernel):
+    # both cross (5, 5) at t = 1/2; a half-time delay of agent 1 keeps them ≥ 2 apart? sympy decides
+    inst = instance([(0, 5), (5, 0)], [(10, 5), (5, 10)])
+
+    def run(t0, t1):
+        p = plan([move(0, 0, (0, 5), [line(10, 5)], times=[0, 1]),
+                  move(1, 1, (5, 0), [line(5, 10)], times=[t0, t1])], kind="timed")
+        return certify(inst, p, kernel=kernel)
+
+    assert checks(run(0, 1)) == ["agent_gap"]
+    # agent 1 starting at t0 = 1/2: positions (10t, 5) and (5, 10(t − 1/2)); true min of the squared distance
+    t = sympy.symbols("t", real=True)
+    f = (10 * t - 5) ** 2 + (5 - 10 * (t - sympy.Rational(1, 2))) ** 2
+    tmin = sympy.solve(sympy.diff(f, t), t)[0]
+    truth = f.subs(t, tmin) >= 4
+    assert run("0.5", "1.5").certified == bool(truth)
+
+
+def test_positive_length_in_no_time(kernel):
+    inst = instance([(0, 0), (20, 0)], [(10, 0), (20, 10)])
+    p = plan([move(0, 0, (0, 0), [line(10, 0)], times=[1, 1])], kind="timed")
+    assert "timing" in checks(certify(inst, p, kernel=kernel))
+
+
+def test_arc_mover_against_a_standing_agent(kernel):
+    # agent 0 turns round (0, 0) radius 3 from (3, 0) to (0, 3) on [0, 1]; agent 1 stands at (3, 4): exactly 2
+    inst = instance([(3, 0), (3, 4)], [(0, 3), (3, 4)])
+    p = plan([move(0, 0, (3, 0), [arc(0, 0, 0, 3)], times=[0, 1])], kind="timed")
+    assert certify(inst, p, kernel=kernel).certified  # decided by the exact static distance
+
+
+def test_rigid_rotation_branch_and_bound(exact_kernel):
+    # two agents on the circle of radius 5 round (0,0), a quarter turn each in the same time, 90° apart:
+    # the chord stays 5√2 at every instant — only the timed check can see it (the point sets cross)
+    inst = instance([(5, 0), (0, 5)], [(0, 5), (-5, 0)])
+    p = plan([move(0, 0, (5, 0), [arc(0, 0, 0, 5)], times=[0, 1]),
+              move(1, 1, (0, 5), [arc(0, 0, -5, 0)], times=[0, 1])], kind="timed")
+    cert = certify(inst, p, kernel=exact_kernel)
+    assert cert.certified, cert.violations
+    lo, hi = cert.min_agent_gap["distance_bounds_float"]
+    assert lo <= float(5 * sympy.sqrt(2)) <= hi + 1e-9
+    # agent 1 twice as fast catches agent 0 up? no — it runs away; agent 0 twice as fast catches agent 1 up:
+    p_fast = plan([move(0, 0, (5, 0), [arc(0, 0, 0, 5)], times=[0, "0.25"]),
+                   move(1, 1, (0, 5), [arc(0, 0, -5, 0)], times=[0, 1])], kind="timed")
+    # at t = 1/4 agent 0 is at (0, 5) while agent 1 has turned 1/4 of its quarter: distance 2·5·sin(π/16) < 2
+    assert float(2 * 5 * sympy.sin(sympy.pi / 16)) < 2
+    assert checks(certify(inst, p_fast, kernel=exact_kernel)) == ["agent_gap"]
+
+
+def test_opposite_rotation_certified(exact_kernel):
+    inst = instance([(3, 0), (-3, 0)], [(0, 3), (0, -3)])
+    # both turn round (0,0) radius 3, agent 0 ccw (3,0)→(0,3), agent 1 ccw (−3,0)→(0,−3): always 6 apart
+    p = plan([move(0, 0, (3, 0), [arc(0, 0, 0, 3)], times=[0, 1]),
+              move(1, 1, (-3, 0), [arc(0, 0, 0, -3)], times=[0, 1])], kind="timed")
+    assert certify(inst, p, kernel=exact_kernel).certified
+
+
+def test_exact_touching_of_two_arc_movers_is_undecided_not_safe(exact_kernel):
+    # rigid rotation round (0, 0) of two points of the circle of radius 5/3 whose chord is exactly 2 — (5/3, 0) and
+    # (7/15, 8/5) — by the angle with cos 3/5, sin 4/5: the discs touch at every instant.  Intervals can never
+    # prove "≥ 2" with equality, so the answer is "undecided": not certified, and no false violation either.
+    a0, a1 = ("5/3", 0), ("7/15", "8/5")
+    b0, b1 = (1, "4/3"), (-1, "4/3")
+    inst = instance([a0, a1], [b0, b1])
+    p = plan([move(0, 0, a0, [arc(0, 0, *b0)], times=[0, 1]),
+              move(1, 1, a1, [arc(0, 0, *b1)], times=[0, 1])], kind="timed")
+    cert = certify(inst, p, kernel=exact_kernel)
+    assert not cert.certified and checks(cert) == ["undecided"]
+    # agent 1 starting half a time unit late: agent 0 closes in on it (at t = 1/2 the angle between them is
+    # acos(7/25) − acos(3/5)/2 ≈ 47°, chord 2·(5/3)·sin 23.5° ≈ 1.33 < 2): a violation, found by bisection
+    late = plan([move(0, 0, a0, [arc(0, 0, *b0)], times=[0, 1]),
+                move(1, 1, a1, [arc(0, 0, *b1)], times=["0.5", "1.5"])], kind="timed")
+    assert checks(certify(inst, late, kernel=exact_kernel)) == ["agent_gap"]
