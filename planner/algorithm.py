@@ -76,6 +76,8 @@ class PlanResult:
     steps: dict
     seconds: float
     error: "str | None" = None
+    #: why it failed: "requirements" | "no_standalone_goal" | "stuck" (None when solved)
+    failure: "str | None" = None
     #: the instance on which the algorithm failed (the original instance; the full state is ``counterexample_state``)
     counterexample: object = None
     counterexample_state: "dict | None" = None
@@ -493,9 +495,12 @@ def plan(instance, algorithm: str = "relaxed", kernel: str = "exact", *, trace: 
         if raise_errors:
             raise
         state = getattr(exc, "state", None)
+        failure = ("requirements" if isinstance(exc, RequirementViolation) else
+                   "no_standalone_goal" if isinstance(exc, NoStandaloneGoal) else "stuck")
         return PlanResult(False, None, None, None, planner.lower_bound if planner else None,
                           planner.steps if planner else {"5": 0, "6a": 0, "6b": 0},
                           time.perf_counter() - t_start, error=str(exc),
+                          failure=failure,
                           counterexample=instance if state is not None else None, counterexample_state=state,
                           phases=planner.phases if planner else {}, kernel=K.name, algorithm=algorithm)
     seconds = time.perf_counter() - t_start
