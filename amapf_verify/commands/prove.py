@@ -1,14 +1,162 @@
-"""`amapf-verify prove` — not built yet (placeholder so the CLI lists every command)."""
+"""``amapf-verify prove [lemma1|lemma2|lemma3|lemma4|all] [--set NAME=VALUE ...] [--sharp NAME] [--json]``.
+
+Exit 0 every requested lemma certified (lemma 3 skipped counts as nothing), 1 one refuted, 3 unknown, 2 bad
+arguments.  See docs/proofs.md.
+"""
 
 from __future__ import annotations
 
+import json
 import sys
+from concurrent.futures import ThreadPoolExecutor
+
+from amapf_verify.errors import EXIT_FAILED, EXIT_OK, EXIT_UNKNOWN, MalformedInput
+
+CHOICES = ("lemma1", "lemma2", "lemma3", "lemma4", "all")
 
 
 def add_arguments(parser) -> None:
-    parser.add_argument("rest", nargs="*", help="(not built yet)")
+    parser.add_argument("lemma", nargs="?", default="all", help="lemma1 | lemma2 | lemma3 | lemma4 | all (default)")
+    parser.add_argument("--set", action="append", default=[], metavar="NAME=VALUE",
+                        help="override a parameter with an exact value (2.9, 7/2, 2*sqrt(3)); repeatable")
+    parser.add_argument("--sharp", metavar="NAME", help="bisect parameter NAME for its sharp value")
+    parser.add_argument("--json", action="store_true", help="print {\"results\": [...]} as JSON")
+    parser.add_argument("--timeout", type=float, default=30.0, help="per-solver-call budget in seconds (default 30)")
+    parser.add_argument("--engines", default="bnb,z3,cvc5", help="comma list of bnb, z3, cvc5 (default all)")
+    parser.add_argument("--certificate", metavar="DIR", help="write one certificate JSON per lemma into DIR")
+    parser.add_argument("--check-certificate", metavar="FILE", help="re-check a certificate file and exit")
+    parser.add_argument("--trace", metavar="FILE", help="lemma3: check a planner trace (needs --instance)")
+    parser.add_argument("--instance", metavar="FILE", help="lemma3: the trace's instance")
+
+
+def _parse_sets(items):
+    out = {}
+    for it in items:
+        if "=" not in it:
+            raise MalformedInput(f"expected NAME=VALUE, got {it!r}", where="--set")
+        k, v = it.split("=", 1)
+        if not k.strip() or not v.strip():
+            raise MalformedInput(f"expected NAME=VALUE, got {it!r}", where="--set")
+        out[k.strip()] = v.strip()
+    return out
+
+
+def _lemma3(args) -> dict:
+    """Lemma 3 on traces: given --trace/--instance, or the planner's embedded instances when available."""
+    from proofs import per_run
+
+    if args.trace:
+        if not args.instance:
+            raise MalformedInput("--trace needs --instance", where="--trace")
+        rep = per_run.check_files(args.trace, args.instance)
+        return per_run.as_result(rep)
+    try:
+        from planner import embedded
+
+        hook = getattr(embedded, "traces", None)
+    except Exception:  # planner not importable or broken: lemma 3 cannot be run
+        hook = None
+    if hook is None:
+        return {"lemma": "lemma3", "status": "skipped", "method": "skipped: no traces", "seconds": 0.0,
+                "counterexample": None}
+    reps = [per_run.check_trace(trace, inst) for inst, trace in hook()]
+    return per_run.as_result(per_run.merge(reps))
 
 
 def run(args) -> int:
-    print("amapf-verify prove: not built yet", file=sys.stderr)
-    return 2
+    from proofs.certificate import check_certificate, dump, make_certificate
+    from proofs.engine import prove, sharpness
+    from proofs.lemmas import LEMMAS, UNIVERSAL, resolve_params
+
+    if args.check_certificate:
+        try:
+            with open(args.check_certificate) as fh:
+                cert = json.load(fh)
+        except (OSError, ValueError) as exc:
+            raise MalformedInput(f"cannot read certificate: {exc}", where=args.check_certificate) from None
+        try:
+            ok, msgs = check_certificate(cert)
+        except (KeyError, TypeError, ValueError, AttributeError) as exc:
+            ok, msgs = False, [f"malformed certificate: {exc}"]
+        for m in msgs:
+            print(m)
+        print("certificate OK" if ok else "certificate REJECTED")
+        return EXIT_OK if ok else EXIT_FAILED
+    if args.lemma not in CHOICES:
+        raise MalformedInput(f"unknown lemma {args.lemma!r} (choose from {', '.join(CHOICES)})", where="prove")
+    engines = tuple(e.strip() for e in args.engines.split(",") if e.strip())
+    bad = [e for e in engines if e not in ("bnb", "z3", "cvc5")]
+    if bad or not engines:
+        raise MalformedInput(f"unknown engine(s) {bad} (choose from bnb, z3, cvc5)", where="--engines")
+    if args.timeout <= 0:
+        raise MalformedInput("must be positive", where="--timeout")
+    sets = _parse_sets(args.set)
+    names = list(UNIVERSAL) if args.lemma == "all" else [args.lemma]
+    want3 = args.lemma in ("all", "lemma3")
+    names = [n for n in names if n != "lemma3"]
+    if sets:
+        known = {p.name for n in names for p in LEMMAS[n].params}
+        unknown = sorted(set(sets) - known)
+        if unknown:
+            raise MalformedInput(f"no requested lemma has parameter(s) {', '.join(unknown)}", where="--set")
+    plans = []
+    for n in names:
+        lem = LEMMAS[n]
+        own = {k: v for k, v in sets.items() if k in {p.name for p in lem.params}}
+        plans.append((lem, resolve_params(lem, own)))
+    if args.sharp:
+        targets = [(lem, P) for lem, P in plans if args.sharp in P]
+        if not targets:
+            raise MalformedInput(f"no requested lemma has parameter {args.sharp!r}", where="--sharp")
+    results, sharp = [], []
+    with ThreadPoolExecutor(max_workers=2) as pool:
+        for lem, P in plans:
+            r = prove(lem, P, engines=engines, timeout=args.timeout, pool=pool)
+            results.append(r)
+            if args.certificate:
+                import os
+
+                os.makedirs(args.certificate, exist_ok=True)
+                with open(os.path.join(args.certificate, f"{lem.name}.json"), "w") as fh:
+                    fh.write(dump(make_certificate(lem, P, r)) + "\n")
+    if want3:
+        results.append(_lemma3(args))
+    if args.sharp:
+        for lem, P in targets:
+            s = sharpness(lem, P, args.sharp, timeout=min(args.timeout, 10.0))
+            s["lemma"] = lem.name
+            sharp.append(s)
+    statuses = [r["status"] for r in results]
+    code = EXIT_FAILED if "refuted" in statuses else EXIT_UNKNOWN if "unknown" in statuses else EXIT_OK
+    if args.json:
+        out = {"results": [{k: r.get(k) for k in ("lemma", "status", "method", "seconds", "counterexample")}
+                           | ({"params": r["params"], "cases": [{"case": c["case"], "proved_by": c["proved_by"]}
+                                                               for c in r["cases"]]} if "cases" in r else {})
+                           for r in results]}
+        if sharp:
+            out["sharp"] = sharp
+        print(json.dumps(out, sort_keys=True))
+    else:
+        for r in results:
+            par = ", ".join(f"{k}={v}" for k, v in r.get("params", {}).items())
+            how = f" by {r['method']}" if r["status"] != "skipped" else f" ({r['method']})"
+            print(f"{r['lemma']}: {r['status']}{how} in {r['seconds']:.2f}s" + (f" ({par})" if par else ""))
+            for c in r.get("cases", []):
+                print(f"  case {c['case']}: proved by {', '.join(c['proved_by']) or '-'}")
+            if r.get("counterexample"):
+                pts = ", ".join(f"{k}=({x}, {y})" for k, (x, y) in r["counterexample"].items())
+                print(f"  counterexample (exact): {pts}")
+            for v in r.get("violations", [])[:20]:
+                print(f"  {v}")
+        for s in sharp:
+            if s["status"] != "bracketed":
+                print(f"sharp {s['lemma']}.{s['param']}: no bracket (lo {s['lo']}: {s['lo_status']}, "
+                      f"hi {s['hi']}: {s['hi_status']})")
+                continue
+            print(f"sharp {s['lemma']}.{s['param']}: refuted at {s['refuted_at']}, certified at {s['certified_at']} "
+                  f"(interval [{s['interval'][0]:.9f}, {s['interval'][1]:.9f}])")
+            if "closed_form" in s:
+                print(f"  closed form {s['closed_form']}: {s['closed_form_status']}; paper value {s['paper_value']} "
+                      f"{'is' if s['paper_value_sharp'] else 'is not'} sharp")
+    sys.stdout.flush()
+    return code

@@ -1,0 +1,294 @@
+"""Per-run checks of the lemma instances in a planner trace (docs/formats.md, ``amapf-verify-trace/1``), exactly.
+
+For every iteration (exact kernel; the trace's numbers are re-read exactly):
+  * 6(a): the Lemma 2 triangle A = γ_j(t), B = s_i against every standing agent C: hypotheses |AB| = 2r,
+    |AC| ≥ 2r, |BC| ≥ 2√3 r, and the conclusion dist(C, [A, B]) ≥ 2r;
+  * 6(b): Lemma 3 — γ_j has exactly one point at distance 2r from τ and its last piece is the straight segment from
+    that point to τ; and Lemma 4 with A = τ, B = γ_j(t'), C = s_i against every standing D;
+  * every added straight segment [s_i, junction]: Lemma 1's hypotheses (|s_i − o| ≥ √5 r for obstacle points o,
+    |s_i − junction| ≤ 2r) and its conclusion (segment at distance ≥ r from every obstacle; filled goal discs are
+    obstacles of radius r).
+A violated hypothesis is reported with the iteration, the move and the points; a violated conclusion with
+hypotheses holding would refute the lemma (never expected).  The small exact predicates are local (written with
+the kernel) because ``amapf_verify.geometry``'s API was still moving when this was written.
+"""
+
+from __future__ import annotations
+
+import json
+
+from amapf_verify.numbers import get_kernel
+
+K = get_kernel("exact")
+
+
+def _pt(p):
+    return (K.num(str(p[0])), K.num(str(p[1])))
+
+
+def _d2(p, q):
+    return (p[0] - q[0]) * (p[0] - q[0]) + (p[1] - q[1]) * (p[1] - q[1])
+
+
+def _cross(o, a, b):
+    return (a[0] - o[0]) * (b[1] - o[1]) - (a[1] - o[1]) * (b[0] - o[0])
+
+
+def seg_dist2(P, X, Y):
+    from .lemmas import seg_dist2 as sd
+
+    return sd(K, P, X, Y)
+
+
+def _segments_cross(a, b, c, d) -> bool:
+    d1, d2, d3, d4 = (K.sign(_cross(c, d, a)), K.sign(_cross(c, d, b)), K.sign(_cross(a, b, c)),
+                      K.sign(_cross(a, b, d)))
+    if d1 * d2 < 0 and d3 * d4 < 0:
+        return True
+    return any(s == 0 and K.sign(seg_dist2(p, x, y)) == 0
+               for s, p, x, y in ((d1, a, c, d), (d2, b, c, d), (d3, c, a, b), (d4, d, a, b)))
+
+
+def seg_seg_dist2(a, b, c, d):
+    if _segments_cross(a, b, c, d):
+        return K.zero
+    vals = [seg_dist2(a, c, d), seg_dist2(b, c, d), seg_dist2(c, a, b), seg_dist2(d, a, b)]
+    m = vals[0]
+    for v in vals[1:]:
+        if K.cmp(v, m) < 0:
+            m = v
+    return m
+
+
+def _inside(p, poly) -> bool:
+    n, inside = len(poly), False
+    for k in range(n):
+        a, b = poly[k], poly[(k + 1) % n]
+        if (K.sign(a[1] - p[1]) > 0) != (K.sign(b[1] - p[1]) > 0):
+            s = K.sign(_cross(a, b, p))
+            if (s > 0) == (K.sign(b[1] - a[1]) > 0):
+                inside = not inside
+    return inside
+
+
+def point_poly_d2(p, poly):
+    if _inside(p, poly):
+        return K.zero
+    return _min([seg_dist2(p, poly[k], poly[(k + 1) % len(poly)]) for k in range(len(poly))])
+
+
+def seg_poly_d2(a, b, poly):
+    if _inside(a, poly) or _inside(b, poly):
+        return K.zero
+    return _min([seg_seg_dist2(a, b, poly[k], poly[(k + 1) % len(poly)]) for k in range(len(poly))])
+
+
+def _min(vals):
+    m = vals[0]
+    for v in vals[1:]:
+        if K.cmp(v, m) < 0:
+            m = v
+    return m
+
+
+def _path_pieces(path):
+    """[(kind, start, end, center, ccw)] with exact points."""
+    cur = _pt(path["start"])
+    out = []
+    for pc in path["pieces"]:
+        if "line" in pc:
+            nxt = _pt(pc["line"])
+            out.append(("line", cur, nxt, None, None))
+        else:
+            a = pc["arc"]
+            nxt = _pt(a["to"])
+            out.append(("arc", cur, nxt, _pt(a["center"]), bool(a.get("ccw", True))))
+        cur = nxt
+    return out
+
+
+def _line_points_at(P0, P1, tau, R2):
+    """Parameters t ∈ [0,1] (as kernel numbers) with |P0 + t(P1 − P0) − τ|² = R²."""
+    d = (P1[0] - P0[0], P1[1] - P0[1])
+    w = (P0[0] - tau[0], P0[1] - tau[1])
+    a = d[0] * d[0] + d[1] * d[1]
+    b = 2 * (w[0] * d[0] + w[1] * d[1])
+    c = w[0] * w[0] + w[1] * w[1] - R2
+    if K.sign(a) == 0:
+        return [K.zero] if K.sign(c) == 0 else []
+    disc = b * b - 4 * a * c
+    if K.sign(disc) < 0:
+        return []
+    r = K.sqrt(disc)
+    ts = [(-b - r) / (2 * a)] + ([(-b + r) / (2 * a)] if K.sign(disc) > 0 else [])
+    return [t for t in ts if K.sign(t) >= 0 and K.cmp(t, K.one) <= 0]
+
+
+def _on_arc(p, s, e, c, ccw) -> bool:
+    """p on the circle of the arc s→e around c (ccw or cw): angular test with exact signs."""
+    if not ccw:
+        s, e = e, s
+
+    def half(u, w):
+        cr = (u[0]) * (w[1]) - (u[1]) * (w[0])
+        dt = u[0] * w[0] + u[1] * w[1]
+        return 0 if (K.sign(cr) > 0 or (K.sign(cr) == 0 and K.sign(dt) > 0)) else 1
+
+    u = (s[0] - c[0], s[1] - c[1])
+    vp, ve = (p[0] - c[0], p[1] - c[1]), (e[0] - c[0], e[1] - c[1])
+    if K.sign(_d2(s, e)) == 0:
+        return True  # full circle
+    hp, he = half(u, vp), half(u, ve)
+    if K.sign(_d2(p, s)) == 0:
+        return True
+    if hp != he:
+        return hp < he
+    return K.sign(vp[0] * ve[1] - vp[1] * ve[0]) >= 0
+
+
+def _arc_points_at(s, e, c, ccw, tau, R2):
+    """Points of the arc at squared distance R2 from τ (circle–circle intersection, exact)."""
+    rho2 = _d2(s, c)
+    dd = _d2(c, tau)
+    if K.sign(dd) == 0:
+        return [s] if K.cmp(rho2, R2) == 0 else []  # concentric: all or nothing; report one
+    a = (rho2 - R2 + dd) / (2 * K.sqrt(dd))
+    h2 = rho2 - a * a
+    if K.sign(h2) < 0:
+        return []
+    dist = K.sqrt(dd)
+    ux, uy = (tau[0] - c[0]) / dist, (tau[1] - c[1]) / dist
+    m = (c[0] + a * ux, c[1] + a * uy)
+    h = K.sqrt(h2)
+    pts = [(m[0] - h * uy, m[1] + h * ux)] + ([(m[0] + h * uy, m[1] - h * ux)] if K.sign(h2) > 0 else [])
+    return [p for p in pts if _on_arc(p, s, e, c, ccw)]
+
+
+def lemma3_check(path, tau, r):
+    """(ok, n_points, detail): γ has exactly one point at distance 2r from τ and its last piece is that segment."""
+    R2 = 4 * r * r
+    pieces = _path_pieces(path)
+    pts = []
+    for kind, s, e, c, ccw in pieces:
+        cand = ([(s[0] + t * (e[0] - s[0]), s[1] + t * (e[1] - s[1])) for t in _line_points_at(s, e, tau, R2)]
+                if kind == "line" else _arc_points_at(s, e, c, ccw, tau, R2))
+        for p in cand:
+            if not any(K.sign(_d2(p, q)) == 0 for q in pts):
+                pts.append(p)
+    ok = len(pts) == 1
+    detail = f"{len(pts)} point(s) of γ_j at distance 2r from τ"
+    if ok:
+        kind, s, e, _, _ = pieces[-1]
+        p = pts[0]
+        on_last = kind == "line" and K.sign(_cross(s, e, p)) == 0 and K.sign(seg_dist2(p, s, e)) == 0
+        at_end = K.sign(_d2(e, tau)) == 0
+        if not (on_last and at_end):
+            ok = False
+            detail += "; the path from it to τ is not one straight segment"
+    return ok, len(pts), detail
+
+
+def check_trace(trace: dict, instance: dict) -> dict:
+    r = K.num(str(trace.get("radius", instance.get("radius", 1))))
+    two_r2 = 4 * r * r
+    sep2 = 12 * r * r
+    clear2 = 5 * r * r
+    obstacles = [[_pt(p) for p in poly] for poly in instance.get("obstacles", [])]
+    goals = [_pt(g) for g in instance["goals"]]
+    starts = [_pt(s) for s in instance["starts"]]
+    viol, counts = [], {"lemma1": 0, "lemma2": 0, "lemma3": 0, "lemma4": 0}
+    false_lemma = []
+    for it in trace.get("iterations", []):
+        idx, br = it.get("index"), it.get("branch")
+        standing = [_pt(p) for p in it.get("standing", [])]
+        tag = f"iteration {idx} (branch {br}, move agent {it.get('move', {}).get('agent')})"
+        if br == "6a" and it.get("lemma2"):
+            A, B = _pt(it["lemma2"]["A"]), _pt(it["lemma2"]["B"])
+            for C in standing:
+                counts["lemma2"] += 1
+                hyp = [("|AB| = 2r", K.cmp(_d2(A, B), two_r2) == 0), ("|AC| >= 2r", K.cmp(_d2(A, C), two_r2) >= 0),
+                       ("|BC| >= 2sqrt(3)r", K.cmp(_d2(B, C), sep2) >= 0)]
+                concl = K.cmp(seg_dist2(C, A, B), two_r2) >= 0
+                bad = [h for h, ok in hyp if not ok]
+                if bad:
+                    viol.append(f"{tag}: lemma2 hypothesis {', '.join(bad)} fails for A={K.to_str(A[0])},{K.to_str(A[1])}"
+                                f" B={K.to_str(B[0])},{K.to_str(B[1])} C={K.to_str(C[0])},{K.to_str(C[1])}")
+                if not concl:
+                    (false_lemma if not bad else viol).append(f"{tag}: lemma2 conclusion fails for C={K.to_str(C[0])},"
+                                                              f"{K.to_str(C[1])}")
+        if br == "6b":
+            j = it.get("standalone_agent")
+            tau = goals[it["standalone_goal"]]
+            gp = next((a["path"] for a in it.get("assignment", []) if a["agent"] == j), None)
+            if gp is not None:
+                counts["lemma3"] += 1
+                ok, n, detail = lemma3_check(trace["paths"][gp], tau, r)
+                if not ok:
+                    viol.append(f"{tag}: lemma3 fails: {detail}")
+            if it.get("lemma4"):
+                A, B, C = (_pt(it["lemma4"][k]) for k in ("A", "B", "C"))
+                for D in standing:
+                    counts["lemma4"] += 1
+                    hyp = [("|AB| = 2r", K.cmp(_d2(A, B), two_r2) == 0), ("|BC| <= 2r", K.cmp(_d2(B, C), two_r2) <= 0),
+                           ("|AC| >= 2sqrt(3)r", K.cmp(_d2(A, C), sep2) >= 0),
+                           ("|CD| >= 2sqrt(3)r", K.cmp(_d2(C, D), sep2) >= 0),
+                           ("|AD| >= 2sqrt(3)r", K.cmp(_d2(A, D), sep2) >= 0)]
+                    bad = [h for h, ok in hyp if not ok]
+                    concl = K.cmp(seg_dist2(D, B, C), two_r2) >= 0 and K.cmp(seg_dist2(D, A, B), two_r2) >= 0
+                    if bad:
+                        viol.append(f"{tag}: lemma4 hypothesis {', '.join(bad)} fails for D={K.to_str(D[0])},"
+                                    f"{K.to_str(D[1])}")
+                    if not concl:
+                        (false_lemma if not bad else viol).append(f"{tag}: lemma4 conclusion fails for D="
+                                                                  f"{K.to_str(D[0])},{K.to_str(D[1])}")
+        if br in ("6a", "6b") and it.get("junction") is not None and it.get("blocker") is not None:
+            v, x = starts[it["blocker"]], _pt(it["junction"])
+            counts["lemma1"] += 1
+            filled = [goals[g] for g in it.get("filled_goals", [])]
+            hyp_ok = all(K.cmp(point_poly_d2(v, poly), clear2) >= 0 for poly in obstacles) and all(
+                K.cmp(_d2(v, g), (K.sqrt(clear2) + r) * (K.sqrt(clear2) + r)) >= 0 for g in filled)
+            if K.cmp(_d2(v, x), two_r2) > 0:
+                viol.append(f"{tag}: lemma1 hypothesis |v - x| <= 2r fails")
+            if not hyp_ok:
+                viol.append(f"{tag}: lemma1 hypothesis clearance >= sqrt(5) r fails at v={K.to_str(v[0])},{K.to_str(v[1])}")
+            concl = all(K.cmp(seg_poly_d2(v, x, poly), r * r) >= 0 for poly in obstacles) and all(
+                K.cmp(seg_dist2(g, v, x), two_r2) >= 0 for g in filled)
+            if not concl:
+                (false_lemma if hyp_ok else viol).append(f"{tag}: lemma1 conclusion fails: segment [s_i, junction] "
+                                                         f"within r of an obstacle")
+    return {"checked": counts, "violations": viol, "lemma_failures": false_lemma}
+
+
+def merge(reports):
+    out = {"checked": {"lemma1": 0, "lemma2": 0, "lemma3": 0, "lemma4": 0}, "violations": [], "lemma_failures": []}
+    for r in reports:
+        for k, v in r["checked"].items():
+            out["checked"][k] += v
+        out["violations"] += r["violations"]
+        out["lemma_failures"] += r["lemma_failures"]
+    return out
+
+
+def as_result(rep) -> dict:
+    """A ``prove``-style result for lemma 3 (refuted only if the lemma's statement itself failed on a trace)."""
+    c = rep["checked"]
+    failed3 = [v for v in rep["violations"] if "lemma3" in v]
+    status = "refuted" if rep["lemma_failures"] or failed3 else "certified"
+    return {"lemma": "lemma3", "status": status,
+            "method": "per-run exact checks (" + ", ".join(f"{k}: {n}" for k, n in sorted(c.items())) + ")",
+            "seconds": 0.0, "counterexample": None, "violations": rep["lemma_failures"] + rep["violations"]}
+
+
+def check_files(trace_path, instance_path) -> dict:
+    from amapf_verify.errors import MalformedInput
+
+    try:
+        with open(trace_path) as fh:
+            trace = json.load(fh)
+        with open(instance_path) as fh:
+            inst = json.load(fh)
+    except (OSError, ValueError) as exc:
+        raise MalformedInput(f"cannot read: {exc}", where=str(trace_path)) from None
+    if trace.get("format") != "amapf-verify-trace/1":
+        raise MalformedInput("not an amapf-verify-trace/1 file", where=str(trace_path))
+    return check_trace(trace, inst)
