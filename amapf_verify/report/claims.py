@@ -79,13 +79,28 @@ def _proof(report: dict, lemma: str) -> dict:
     return {}
 
 
-def _sharp_text(sharp) -> str:
+def sharp_text(sharp) -> str:
+    """The sharp constant as a phrase: the closed form found by bisection (and whether the paper's value is it),
+    else the bracketing interval, else what the prover said."""
     if sharp is None:
         return ""
-    if isinstance(sharp, dict):
-        parts = [f"{k} {v}" for k, v in sharp.items() if k not in ("seconds",) and not isinstance(v, (dict, list))]
-        return "sharp constant: " + ", ".join(parts)
-    return f"sharp constant: {sharp}"
+    if not isinstance(sharp, dict):
+        return str(sharp)
+    name = sharp.get("param", "constant")
+    paper = sharp.get("paper_value")
+    if sharp.get("closed_form") is not None:
+        text = f"{name} = {sharp['closed_form']} ({sharp.get('closed_form_status', '?')})"
+        if paper is not None:
+            text += f"; paper {paper}: {'sharp' if sharp.get('paper_value_sharp') else 'not sharp'}"
+        return text
+    if sharp.get("refuted_at") is not None and sharp.get("certified_at") is not None:
+        return f"{name} in ({sharp['refuted_at']}, {sharp['certified_at']}]" + (f"; paper {paper}" if paper else "")
+    return f"{name}: {sharp.get('status', 'unknown')}"
+
+
+def _sharp_text(sharp) -> str:
+    text = sharp_text(sharp)
+    return f"sharp constant: {text}" if text else ""
 
 
 def _run_verdict(agg: dict, ok: bool, exercised: bool, needs: tuple) -> str:

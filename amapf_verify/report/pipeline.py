@@ -260,10 +260,24 @@ def _recheck(instance: Instance, trace: "dict | None", produced_by: str,
 
 
 def _lemma_checks(instance: Instance, trace: "dict | None") -> dict:
+    """Per-run lemma checks (Lemma 1 on every added segment, 2 on 6(a), 3 and 4 on 6(b)) on the actual points.
+
+    The agreed API is ``check_trace(instance, trace) -> [{"ok", ...}, ...]``; the prover ships
+    ``check_trace(trace, instance_json) -> {"checked": {lemma: n}, "violations": [...], "lemma_failures": [...]}``.
+    Both are read: a violation is a lemma hypothesis the planner broke, a lemma failure a conclusion that failed
+    while its hypotheses held (the lemma itself would be false).
+    """
     check_trace = need("proofs.per_run", "check_trace")
     if trace is None:
         return {"status": "failed", "message": "no trace to check"}
-    checks = [to_json_value(c) for c in check_trace(instance, trace)]
+    params = list(inspect.signature(check_trace).parameters)
+    if params and params[0] == "trace":
+        result = check_trace(trace, instance.to_json())
+    else:
+        result = check_trace(instance, trace)
+    if isinstance(result, dict) and "checked" in result:
+        return _lemma_checks_from_counts(to_json_value(result))
+    checks = [to_json_value(c) for c in result]
     by_lemma: dict = {}
     for c in checks:
         lemma = str(c.get("lemma") or c.get("check") or "check")
@@ -273,6 +287,22 @@ def _lemma_checks(instance: Instance, trace: "dict | None") -> dict:
     failed = [c for c in checks if not c.get("ok")]
     return {"status": "ok" if not failed else "failed", "checked": len(checks), "failed": len(failed),
             "by_lemma": dict(sorted(by_lemma.items())), "failures": failed[:20]}
+
+
+def _lemma_checks_from_counts(result: dict) -> dict:
+    import re
+
+    counts = {str(k): int(v) for k, v in (result.get("checked") or {}).items()}
+    violations = [str(v) for v in result.get("violations") or []]
+    lemma_failures = [str(v) for v in result.get("lemma_failures") or []]
+    by_lemma = {}
+    for lemma, n in sorted(counts.items()):
+        pattern = re.compile(rf"\b{re.escape(lemma)}\b")
+        failed = sum(1 for v in violations + lemma_failures if pattern.search(v))
+        by_lemma[lemma] = {"checked": n, "failed": failed}
+    bad = violations + lemma_failures
+    return {"status": "ok" if not bad else "failed", "checked": sum(counts.values()), "failed": len(bad),
+            "by_lemma": by_lemma, "failures": bad[:20], "lemma_failures": lemma_failures[:20]}
 
 
 def instance_record(instance: Instance) -> dict:
@@ -320,16 +350,25 @@ def instance_certified(rec: dict) -> bool:
 
 
 # ----- global stages ---------------------------------------------------------------------------------------------
-def _prove_one(lemma: str) -> dict:
+def _prove_one(lemma: str, sharp: bool = True) -> dict:
     prove = need("proofs", "prove")
     result = to_json_value(prove(lemma))
-    status = str(result.get("status", "unknown"))
-    rec = {"lemma": lemma, "status": status, "method": result.get("method"),
+    return proof_record(lemma, result, sharp=_sharp(lemma, result) if sharp else None)
+
+
+def proof_record(lemma: str, result: dict, sharp=None) -> dict:
+    """The report's view of a prover result: the agreed fields, the parameters, which engines proved each case
+    (cross-checked = every case proved by two engines), and the sharp constant.  Solver statistics and timings
+    inside the cases are left out: they differ from run to run."""
+    rec = {"lemma": result.get("lemma", lemma), "status": str(result.get("status", "unknown")),
+           "method": result.get("method"), "params": result.get("params"),
            "counterexample": result.get("counterexample")}
-    for key, value in result.items():  # keep what the prover says beyond the agreed fields (engines, reduction…)
-        if key not in rec and key not in ("seconds",):
-            rec[key] = value
-    rec["sharp"] = _sharp(lemma, result)
+    cases = result.get("cases")
+    if isinstance(cases, list):
+        rec["cases"] = [{"case": c.get("case"), "proved_by": c.get("proved_by"), "sat_by": c.get("sat_by")}
+                        for c in cases if isinstance(c, dict)]
+        rec["cross_checked"] = bool(rec["cases"]) and all(len(c["proved_by"] or []) >= 2 for c in rec["cases"])
+    rec["sharp"] = sharp if sharp is not None else result.get("sharp")
     return rec
 
 

@@ -16,6 +16,7 @@ from pathlib import Path
 
 from ..jsonio import dumps, write_atomic
 from . import figures as F
+from .claims import sharp_text
 from .values import kernel_of
 
 VERDICT_CLASS = {"certified": "ok", "holds on every run": "ok", "not exercised": "warn", "unknown": "warn",
@@ -215,11 +216,11 @@ def stage_problems(report: dict) -> list:
 def lemma_rows(report: dict) -> list:
     rows = [["lemma", "status", "method", "seconds", "sharp constant"]]
     for rec in report.get("lemmas", []):
-        sharp = rec.get("sharp")
-        if isinstance(sharp, dict):
-            sharp = ", ".join(f"{k}: {v}" for k, v in sharp.items() if not isinstance(v, (dict, list)))
-        rows.append([str(rec.get("lemma")), str(rec.get("status")), str(rec.get("method") or rec.get("message") or "—"),
-                     f"{rec.get('seconds', 0):.2f}", str(sharp) if sharp is not None else "—"])
+        method = str(rec.get("method") or rec.get("message") or "—")
+        if rec.get("cross_checked"):
+            method += " (every case by two engines)"
+        rows.append([str(rec.get("lemma")), str(rec.get("status")), method, f"{float(rec.get('seconds') or 0):.2f}",
+                     sharp_text(rec.get("sharp")) or "—"])
     return rows
 
 

@@ -22,10 +22,11 @@ from pathlib import Path
 from ..errors import MalformedInput
 from ..jsonio import load_exact
 from ..model import Instance, Plan
-from .pipeline import REPORT_FORMAT, InstanceArtifacts, report_certified
+from .pipeline import REPORT_FORMAT, InstanceArtifacts, NotAvailable, need, proof_record, report_certified
 from .values import versions
 
 TRACE_PREFIX = "amapf-verify-trace/"
+LEMMA_CERTIFICATE_PREFIX = "amapf-verify-lemma-certificate/"
 
 
 def classify(obj) -> str:
@@ -43,7 +44,7 @@ def classify(obj) -> str:
         return "recheck"
     if isinstance(obj.get("results"), list) and all(isinstance(r, dict) and "lemma" in r for r in obj["results"]):
         return "proofs"
-    if "lemma" in obj and "status" in obj:
+    if fmt.startswith(LEMMA_CERTIFICATE_PREFIX) or ("lemma" in obj and "status" in obj):
         return "proof"
     if "target" in obj and "counterexamples" in obj:
         return "search"
@@ -150,9 +151,12 @@ def load_results(paths: list, title: str = "amapf-verify report"):
             elif kind in ("proofs", "proof"):
                 for r in (obj["results"] if kind == "proofs" else [obj]):
                     r = _plain(r)
-                    report["lemmas"].append(r)
-                    report["results"].append({"file": rel, "kind": "proof", "status": str(r.get("status")),
-                                              "detail": f"{r.get('lemma')}: {r.get('method')}"})
+                    status, detail = str(r.get("status")), f"{r.get('lemma')}: {r.get('method')}"
+                    if str(r.get("format", "")).startswith(LEMMA_CERTIFICATE_PREFIX):
+                        status, detail = _recheck_lemma_certificate(r, status, detail)
+                        r = dict(r, status=status)
+                    report["lemmas"].append(proof_record(str(r.get("lemma")), r))
+                    report["results"].append({"file": rel, "kind": "proof", "status": status, "detail": detail})
             elif kind == "search":
                 s = _plain(obj)
                 found = s.get("counterexamples") or []
@@ -181,6 +185,19 @@ def load_results(paths: list, title: str = "amapf-verify report"):
 
         report["claims"] = claims(report)
     return report, artifacts, figures
+
+
+def _recheck_lemma_certificate(cert: dict, status: str, detail: str):
+    """A lemma certificate is re-verified by the prover's small separate checker (no search is re-run); when that
+    checker is not available the certificate's own verdict is shown as not re-checked."""
+    try:
+        check_certificate = need("proofs.certificate", "check_certificate")
+    except NotAvailable:
+        return status, detail + " (not re-checked: proofs.certificate not available)"
+    ok, messages = check_certificate(cert)
+    if not ok:
+        return "failed", detail + " — certificate re-check failed: " + "; ".join(map(str, messages))[:300]
+    return status, detail + " (certificate re-checked)"
 
 
 def _merge_searches(searches: list) -> dict:
