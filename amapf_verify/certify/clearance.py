@@ -94,12 +94,18 @@ def enclose_pieces_edges(K, obs: Obstacles, pieces) -> IA:
     return IA(lo, hi, obs.ea[0].rigorous)
 
 
-def check_clearance(K, obs: Obstacles, move_index, agent, pieces, usable, r_sq, radius, minimum, out):
-    """Append clearance violations (one per piece and polygon, the nearest edge) and offer the minimum."""
-    keep = [k for k in range(len(pieces)) if usable[k]]
-    if not keep:
+def check_clearance(K, obs: Obstacles, items, r_sq, radius, minimum, out):
+    """``items``: (move index | None, agent, piece index, piece) for every piece of the plan (order-independent,
+    so all pieces go through the filter in one batch).  Appends clearance violations — one per piece and
+    polygon, at its nearest edge — and bounds violations, and offers the minimum.  Returns exact evaluations."""
+    if not items:
         return 0
-    ps = [pieces[k] for k in keep]
+    ps = [it[3] for it in items]
+
+    def where_of(i, obstacle):
+        move_index, agent, piece_index, _ = items[i]
+        return {"move": move_index, "agent": agent, "piece": piece_index, "obstacle": obstacle}
+
     exact_count = 0
     worst: dict = {}  # (piece, polygon) -> smallest violating squared distance
     if obs.edges:
@@ -109,15 +115,13 @@ def check_clearance(K, obs: Obstacles, move_index, agent, pieces, usable, r_sq, 
             _, a, b = obs.edges[j]
             return sq_dist_piece_segment(K, ps[i], a, b)
 
-        def where(i, j):
-            return {"move": move_index, "agent": agent, "piece": keep[i], "obstacle": obs.edges[j][0]}
-
         def violated(i, j, sq):
             key = (i, obs.edges[j][0])
             if key not in worst or K.cmp(sq, worst[key]) < 0:
                 worst[key] = sq
 
-        exact_count += judge(K, enclosure, r_sq, exact_sq, violated, minimum, where)
+        exact_count += judge(K, enclosure, r_sq, exact_sq, violated, minimum,
+                             lambda i, j: where_of(i, obs.edges[j][0]))
         # a piece far from every edge of a polygon may still lie inside it
         ax, ay = points_ia(K, [p.a for p in ps])
         for poly_index, (x0, y0, x1, y1) in enumerate(obs.boxes):
@@ -129,28 +133,27 @@ def check_clearance(K, obs: Obstacles, move_index, agent, pieces, usable, r_sq, 
                 exact_count += 1
                 if point_in_polygon(K, ps[i].a, obs.polys[poly_index]) < 0:
                     worst[(i, poly_index)] = K.zero
-                    minimum.offer(K.zero, {"move": move_index, "agent": agent, "piece": keep[i],
-                                           "obstacle": poly_index})
+                    minimum.offer(K.zero, where_of(i, poly_index))
     for (i, poly_index), sq in sorted(worst.items(), key=lambda kv: kv[0]):
-        out.append(_violation(K, "clearance", move_index, agent, keep[i], poly_index, sq, radius,
-                              f"agent {agent} comes within {{d}} of obstacle {poly_index} (needs {K.to_str(radius)})"))
+        w = where_of(i, poly_index)
+        out.append(_violation(K, "clearance", w, sq, radius,
+                              f"agent {w['agent']} comes within {{d}} of obstacle {poly_index} "
+                              f"(needs {K.to_str(radius)})"))
     if obs.bounds is not None:
         for i, p in enumerate(ps):
-            w = _wall_distance(K, obs.bounds, p)
-            where = {"move": move_index, "agent": agent, "piece": keep[i], "obstacle": "bounds"}
-            sq = w * w if K.sign(w) > 0 else K.zero
-            minimum.offer(sq, where)
-            if K.cmp(w, radius) < 0:
-                out.append(_violation(K, "bounds", move_index, agent, keep[i], "bounds", sq, radius,
-                                      f"agent {agent} comes within {{d}} of the workspace bounds "
-                                      f"(needs {K.to_str(radius)})"))
+            wd = _wall_distance(K, obs.bounds, p)
+            w = where_of(i, "bounds")
+            sq = wd * wd if K.sign(wd) > 0 else K.zero
+            minimum.offer(sq, w)
+            if K.cmp(wd, radius) < 0:
+                out.append(_violation(K, "bounds", w, sq, radius, f"agent {w['agent']} comes within {{d}} of the "
+                                      f"workspace bounds (needs {K.to_str(radius)})"))
     return exact_count
 
 
-def _violation(K, check, move_index, agent, piece, obstacle, sq, required, template):
+def _violation(K, check, where, sq, required, template):
     d, gap = measure(K, sq, required)
-    return Violation(check, template.format(d=f"{K.to_float(d):.17g}"), move=move_index, agent=agent, piece=piece,
-                     obstacle=obstacle, distance=K.to_str(d), distance_float=K.to_float(d),
+    return Violation(check, template.format(d=f"{K.to_float(d):.17g}"), **where, distance=K.to_str(d), distance_float=K.to_float(d),
                      required=K.to_str(required), gap=K.to_str(gap), gap_float=K.to_float(gap))
 
 

@@ -13,6 +13,7 @@ from ..numbers import get_kernel
 from .certificate import Certificate, Minimum, Violation, measure
 from .clearance import Obstacles, check_clearance
 from .decide import judge
+from .filter import points_ia
 from .goals import check_goals
 from .motion import Seg, check_continuity, check_structure, kpoint, move_pieces
 from .sequential import check_move_against_standing
@@ -34,7 +35,9 @@ def certify(instance, plan, kernel="exact") -> Certificate:
 
     moved = [False] * len(starts)
     positions = list(starts)
+    pos_x, pos_y = points_ia(K, starts)  # kept up to date: one agent's entry changes per move
     all_pieces = []  # (move index, pieces, usable) for the timed check
+    clear_items = []  # (move index, agent, piece index, piece) for the clearance check
     for i, mv in enumerate(plan.moves):
         pieces = move_pieces(K, mv)
         counts["pieces"] += len(pieces)
@@ -43,20 +46,23 @@ def certify(instance, plan, kernel="exact") -> Certificate:
                                         move=i, agent=mv.agent))
         usable = check_continuity(K, i, mv, pieces, positions[mv.agent], goals[mv.goal], violations)
         if plan.kind == "sequential":
-            standing = [(b, positions[b]) for b in range(len(starts)) if b != mv.agent]
+            others = np.arange(len(starts)) != mv.agent
             counts["exact_evaluations"] += check_move_against_standing(
-                K, i, mv.agent, pieces, usable, standing, agent_bound, two_r, agent_min, violations)
-        counts["exact_evaluations"] += check_clearance(
-            K, obs, i, mv.agent, pieces, usable, obstacle_bound, r, clear_min, violations)
+                K, i, mv.agent, pieces, usable, np.nonzero(others)[0], positions, agent_bound, two_r, agent_min,
+                violations, standing_ia=(pos_x.take(others), pos_y.take(others)))
+        clear_items += [(i, mv.agent, k, p) for k, p in enumerate(pieces) if usable[k]]
         all_pieces.append((i, pieces, usable))
         moved[mv.agent] = True
         if pieces:
             positions[mv.agent] = pieces[-1].b
+            ex, ey = points_ia(K, [pieces[-1].b])
+            pos_x.lo[mv.agent], pos_x.hi[mv.agent] = ex.lo[0], ex.hi[0]
+            pos_y.lo[mv.agent], pos_y.hi[mv.agent] = ey.lo[0], ey.hi[0]
 
     idle = [a for a in range(len(starts)) if not moved[a]]
-    for a in idle:  # an agent that never moves must itself stand clear of the obstacles
-        counts["exact_evaluations"] += check_clearance(
-            K, obs, None, a, [Seg(starts[a], starts[a])], [True], obstacle_bound, r, clear_min, violations)
+    # an agent that never moves must itself stand clear of the obstacles (a point piece)
+    clear_items += [(None, a, None, Seg(starts[a], starts[a])) for a in idle]
+    counts["exact_evaluations"] += check_clearance(K, obs, clear_items, obstacle_bound, r, clear_min, violations)
     if plan.kind == "sequential":
         counts["exact_evaluations"] += _idle_pairs(K, idle, starts, agent_bound, two_r, agent_min, violations)
     else:

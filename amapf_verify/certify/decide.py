@@ -32,8 +32,9 @@ def judge(K, enclosure, bound, exact_sq, on_violation, minimum, where):
         i, j = int(i), int(j)
         if hi[i, j] < b_lo or K.cmp(value(i, j), bound) < 0:
             on_violation(i, j, value(i, j))
-    cut = min(minimum.hi, float(hi.min()))
-    for i, j in zip(*np.nonzero(lo <= cut)):
+    finite = hi[~np.isnan(hi)]
+    cut = min(minimum.hi, float(finite.min())) if finite.size else np.inf
+    for i, j in zip(*np.nonzero(~(lo > cut))):  # NaN lower ends stay candidates
         i, j = int(i), int(j)
         minimum.offer(value(i, j), where(i, j))
     return len(cache)

@@ -18,6 +18,8 @@ import numpy as np
 from .motion import ArcP, Seg
 
 INF = np.inf
+_ULP = 2.0 ** -52
+_TINY = 2.0 ** -1074
 
 
 class IA:
@@ -29,11 +31,13 @@ class IA:
         self.lo, self.hi, self.rigorous = lo, hi, rigorous
 
     def _make(self, lo, hi):
+        # widen by |x|·2⁻⁵² + 2⁻¹⁰⁷⁴ ≥ one ulp of x: the rounded-to-nearest result is within half an ulp of the
+        # true one and the widening subtraction itself errs by at most half an ulp the other way (cheaper than
+        # numpy.nextafter).  NaN only arises in products (0·∞), which map it to the whole line themselves; a NaN
+        # elsewhere would only make a pair undecided (every test below is written so that NaN decides nothing).
         if self.rigorous:
-            bad = np.isnan(lo) | np.isnan(hi)
-            lo, hi = np.nextafter(lo, -INF), np.nextafter(hi, INF)
-            if bad.any():
-                lo, hi = np.where(bad, -INF, lo), np.where(bad, INF, hi)
+            lo = lo - (np.abs(lo) * _ULP + _TINY)
+            hi = hi + (np.abs(hi) * _ULP + _TINY)
         return IA(lo, hi, self.rigorous)
 
     def __add__(self, o):
@@ -45,10 +49,13 @@ class IA:
     def __mul__(self, o):
         with np.errstate(invalid="ignore", over="ignore"):
             p = (self.lo * o.lo, self.lo * o.hi, self.hi * o.lo, self.hi * o.hi)
-        nan = np.isnan(p[0]) | np.isnan(p[1]) | np.isnan(p[2]) | np.isnan(p[3])
-        lo = np.minimum(np.minimum(p[0], p[1]), np.minimum(p[2], p[3]))
+        lo = np.minimum(np.minimum(p[0], p[1]), np.minimum(p[2], p[3]))  # NaN propagates through min/max
         hi = np.maximum(np.maximum(p[0], p[1]), np.maximum(p[2], p[3]))
-        return self._make(np.where(nan, np.nan, lo), np.where(nan, np.nan, hi))
+        out = self._make(lo, hi)
+        nan = np.isnan(out.lo) | np.isnan(out.hi)
+        if nan.any():
+            out.lo, out.hi = np.where(nan, -INF, out.lo), np.where(nan, INF, out.hi)
+        return out
 
     def square(self):
         """x² (tighter than x·x: never negative)."""

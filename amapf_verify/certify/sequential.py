@@ -9,26 +9,29 @@ from .distance import sq_dist_point_piece
 from .filter import PieceBatch, points_ia, sq_dist_to_points
 
 
-def check_move_against_standing(K, move_index, agent, pieces, usable, standing, bound, required, minimum, out):
-    """``standing``: list of (agent, centre).  ``usable[k]`` is False for pieces already reported malformed in
-    geometry (an arc whose end is off its circle): they are skipped.  Returns the number of exact evaluations."""
+def check_move_against_standing(K, move_index, agent, pieces, usable, standing, positions, bound, required,
+                                minimum, out, standing_ia=None):
+    """``standing``: the standing agents' indices, ``positions[b]`` their centres; ``standing_ia``: the centres'
+    (xs, ys) interval arrays when the caller keeps them up to date (else computed here).  ``usable[k]`` is False
+    for pieces already reported malformed (an arc whose end is off its circle): they are skipped.  Returns the
+    number of exact evaluations."""
     keep = [k for k in range(len(pieces)) if usable[k]]
-    if not keep or not standing:
+    if not keep or not len(standing):
         return 0
     batch = PieceBatch(K, [pieces[k] for k in keep])
-    px, py = points_ia(K, [p for _, p in standing])
+    px, py = standing_ia if standing_ia is not None else points_ia(K, [positions[b] for b in standing])
     enclosure = sq_dist_to_points(batch, px, py)
 
     def exact_sq(i, j):
-        return sq_dist_point_piece(K, standing[j][1], batch.pieces[i])
+        return sq_dist_point_piece(K, positions[standing[j]], batch.pieces[i])
 
     def where(i, j):
-        return {"move": move_index, "agent": agent, "piece": keep[i], "other_agent": standing[j][0]}
+        return {"move": move_index, "agent": agent, "piece": keep[i], "other_agent": int(standing[j])}
 
     def violated(i, j, sq):
         d, gap = measure(K, sq, required)
         out.append(Violation("agent_gap", f"agent {agent} comes within {K.to_float(d):.17g} of standing agent "
-                             f"{standing[j][0]} (needs {K.to_str(required)})", **where(i, j),
+                             f"{int(standing[j])} (needs {K.to_str(required)})", **where(i, j),
                              distance=K.to_str(d), distance_float=K.to_float(d), required=K.to_str(required),
                              gap=K.to_str(gap), gap_float=K.to_float(gap)))
 
