@@ -19,6 +19,8 @@ import shapely
 from amapf_verify import geometry as G
 from amapf_verify.numbers import get_kernel
 
+from .paths import Arc
+
 #: accelerator slack, relative to the instance scale: the accelerator admits what is within this of F
 SLACK = 1e-9
 #: pre-filter margin, relative to the instance scale: floats decide only when they are this far from the bound
@@ -54,6 +56,7 @@ class FreeSpace:
         self.goals = [(K.num(x), K.num(y)) for x, y in instance.goals]
         self.goals_f = np.array([[float(x), float(y)] for x, y in instance.goals]).reshape(-1, 2)
         self.filled: list[int] = []
+        self._edge_cache = {}
         self._filled_tree = None
         # the vertices a geodesic can bend round (obstacle region locally convex), decided once, exactly, on the
         # instance's rationals so that every kernel builds the same circles
@@ -79,31 +82,67 @@ class FreeSpace:
         """Boolean mask over shapely geometries (points / linestrings): True unless the geometry is clearly out
         of F, i.e. nearer than r − slack to an obstacle or than 2r − slack to a filled goal (``own_goal[k]`` ≥ 0
         is the filled goal whose circle geometry k lies on and is exempt), or outside the walls by more than the
-        slack.  ``extra_slack[k]`` widens the slack (polylines standing for arcs: their sagitta)."""
+        slack.  ``extra_slack[k]`` widens the slack (polylines standing for arcs: their sagitta).  (A coarse
+        first stage against prepared buffer polygons was tried and measured slower than these STRtree queries.)"""
         n = len(geoms)
         ok = np.ones(n, dtype=bool)
         if n == 0:
             return ok
         slack = self.slack if extra_slack is None else self.slack + np.asarray(extra_slack, dtype=float)
+        if self.bounds is not None:
+            x0, y0, x1, y1 = self.bounds_f
+            b = shapely.bounds(geoms)
+            ok &= (b[:, 0] >= x0 - slack) & (b[:, 1] >= y0 - slack) & (b[:, 2] <= x1 + slack) & (b[:, 3] <= y1 + slack)
         if self.tree is not None:
             hit = self.tree.query(geoms, predicate="dwithin", distance=np.maximum(self.rf - slack, 0.0))
             ok[hit[0]] = False
         if self.filled:
-            hit = self.filled_tree.query(geoms, predicate="dwithin", distance=2 * self.rf - slack)
-            idx, tree_idx = hit
+            idx = np.nonzero(ok)[0]
+            sub_slack = slack[idx] if np.ndim(slack) else slack
+            hit_i, tree_i = self.filled_tree.query(geoms[idx], predicate="dwithin", distance=2 * self.rf - sub_slack)
             if own_goal is not None:
-                own = np.asarray(own_goal)[idx]
-                filled = np.asarray(self.filled)[tree_idx]
-                keep = own != filled
-                idx = idx[keep]
-            ok[idx] = False
-        if self.bounds is not None:
-            x0, y0, x1, y1 = self.bounds_f
-            b = shapely.bounds(geoms)
-            s = slack if np.ndim(slack) else np.full(n, slack)
-            inside = (b[:, 0] >= x0 - s) & (b[:, 1] >= y0 - s) & (b[:, 2] <= x1 + s) & (b[:, 3] <= y1 + s)
-            ok &= inside
+                own = np.asarray(own_goal)[idx][hit_i]
+                hit_i = hit_i[own != np.asarray(self.filled)[tree_i]]
+            ok[idx[hit_i]] = False
         return ok
+
+    def _edges(self, k):
+        if k not in self._edge_cache:
+            poly, pf = self.polygons[k], self.polygons_f[k]
+            n = len(poly)
+            self._edge_cache[k] = ([(poly[i], poly[(i + 1) % n]) for i in range(n)],
+                                   shapely.linestrings(np.stack([pf, np.roll(pf, -1, axis=0)], axis=1)))
+        return self._edge_cache[k]
+
+    def _piece_far_from_polygon(self, piece, k, line, sag) -> "str | None":
+        """Exactly: the piece keeps ≥ r from obstacle k — it does not start inside it and every edge the float
+        view cannot put beyond r + margin is checked.  An arc round a vertex v of the polygon is at distance ≥ r
+        from an edge [v, w] iff its angular range stays in the closed half-plane (x − v)·(w − v) ≤ 0 (then v is
+        the nearest point of the edge, at distance r); this is decided by three signs instead of a distance."""
+        K = self.K
+        edges, edge_lines = self._edges(k)
+        if G.point_in_polygon(K, piece.start, self.polygons[k]) <= 0:
+            return f"starts inside obstacle {k}"
+        near = np.nonzero(shapely.distance(line, edge_lines) - sag <= self.rf + self.margin)[0]
+        for e in near:
+            a, b = edges[e]
+            if isinstance(piece, Arc):
+                c = piece.center
+                for v, w in ((a, b), (b, a)):
+                    if G.points_equal(K, c, v) and K.cmp(piece.rho * piece.rho, self.r_sq) == 0:
+                        d = (w[0] - v[0], w[1] - v[1])
+                        ok = (K.sign(G.dot((piece.start[0] - v[0], piece.start[1] - v[1]), d)) <= 0
+                              and K.sign(G.dot((piece.end[0] - v[0], piece.end[1] - v[1]), d)) <= 0
+                              and not G.arc_contains_direction(K, piece.arc, d))
+                        if not ok:
+                            return f"closer than r to obstacle {k}"
+                        break
+                else:
+                    if G.compare_sq(K, G.sq_dist_segment_arc(K, a, b, piece.arc), self.r_sq) < 0:
+                        return f"closer than r to obstacle {k}"
+            elif G.compare_sq(K, G.sq_dist_segment_segment(K, piece.a, piece.b, a, b), self.r_sq) < 0:
+                return f"closer than r to obstacle {k}"
+        return None
 
     # ----- exact membership -----------------------------------------------------------------------------------
     def piece_in_free_space(self, piece) -> "str | None":
@@ -122,10 +161,9 @@ class FreeSpace:
         if self.polygons:
             dists = shapely.distance(line, self.shapes) - sag
             for k in np.nonzero(dists <= self.rf + self.margin)[0]:
-                poly = self.polygons[k]
-                sq = piece.sq_dist_polygon(K, poly)
-                if G.compare_sq(K, sq, self.r_sq) < 0:
-                    return f"closer than r to obstacle {int(k)}"
+                why = self._piece_far_from_polygon(piece, int(k), line, sag)
+                if why is not None:
+                    return why
         for g in self.filled:
             gf = self.goals_f[g]
             if piece.float_distance(gf[None, :])[0] > 2 * self.rf + self.margin:

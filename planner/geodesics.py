@@ -176,34 +176,51 @@ class TangentGraph:
                 n2 = nT + 2 * p2 + (~o2)
                 add(n1, n2, length, 0)
                 add(nT + 2 * p2 + o2, nT + 2 * p1 + o1, length, 0)  # the way back, senses flipped
+        # ----- keep only the tangent points some admitted segment touches (the others only split arcs) ------
+        if nP:
+            codes = np.concatenate([np.concatenate(us), np.concatenate(vs)]) if us else np.zeros(0, dtype=int)
+            used = np.unique((codes[codes >= nT] - nT) // 2)
+            remap = np.full(nP, -1, dtype=np.int64)
+            remap[used] = np.arange(len(used))
+
+            def recode(x):
+                x = np.asarray(x, dtype=np.int64)
+                pt = x >= nT
+                y = x.copy()
+                y[pt] = nT + 2 * remap[(x[pt] - nT) // 2] + (x[pt] - nT) % 2
+                return y
+
+            us = [recode(x) for x in us]
+            vs = [recode(x) for x in vs]
+            self.P, self.Pc, self.Prec = self.P[used], self.Pc[used], self.Prec[used]
+            nP = self.nP = len(used)
+            self.N = nT + 2 * nP
         # ----- arcs between consecutive tangent points of a circle -------------------------------------------
         if nP:
             ang = np.arctan2(*(self.P - self.C[self.Pc]).T[::-1])
             order = np.lexsort((ang, self.Pc))
             c_sorted = self.Pc[order]
-            a_list, b_list, sweep_list = [], [], []
-            bounds = np.flatnonzero(np.diff(np.concatenate([[-1], c_sorted, [-1]])))
-            for lo, hi in zip(bounds[:-1], bounds[1:]):
-                if hi - lo < 2:
-                    continue
-                idx = order[lo:hi]
-                nxt = np.roll(idx, -1)
-                sw = np.mod(ang[nxt] - ang[idx], 2 * math.pi)
-                a_list.append(idx)
-                b_list.append(nxt)
-                sweep_list.append(sw)
-            if a_list:
-                pa, pb, sw = np.concatenate(a_list), np.concatenate(b_list), np.concatenate(sweep_list)
+            # successor of each point in ccw order round its circle (cyclic)
+            first = np.r_[True, c_sorted[1:] != c_sorted[:-1]]
+            last = np.r_[c_sorted[1:] != c_sorted[:-1], True]
+            group_start = np.maximum.accumulate(np.where(first, np.arange(len(order)), 0))
+            nxt_pos = np.where(last, group_start, np.arange(len(order)) + 1)
+            multi = ~(first & last)  # circles holding at least two points
+            pa, pb = order[multi], order[nxt_pos[multi]]
+            if len(pa):
+                sw = np.mod(ang[pb] - ang[pa], 2 * math.pi)
                 c = self.Pc[pa]
-                polys, sag = [], np.empty(len(pa))
-                for k in range(len(pa)):
-                    steps = max(1, math.ceil(sw[k] / ARC_STEP))
-                    th = ang[pa[k]] + np.linspace(0.0, sw[k], steps + 1)
-                    line = self.C[c[k]] + self.R[c[k]] * np.stack([np.cos(th), np.sin(th)], axis=1)
-                    polys.append(line)
-                    sag[k] = self.R[c[k]] * (1 - math.cos(sw[k] / steps / 2))
-                idx = np.repeat(np.arange(len(polys)), [len(q) for q in polys])
-                lines = shapely.linestrings(np.concatenate(polys), indices=idx)
+                # polylines standing for the arcs, all at once: steps+1 samples each, sagitta added to the slack
+                steps = np.maximum(1, np.ceil(sw / ARC_STEP)).astype(np.int64)
+                counts = steps + 1
+                which = np.repeat(np.arange(len(pa)), counts)
+                offsets = np.cumsum(counts) - counts
+                local = np.arange(counts.sum()) - offsets[which]
+                th = ang[pa][which] + sw[which] * local / steps[which]
+                rad = self.R[c][which]
+                samples = self.C[c][which] + rad[:, None] * np.stack([np.cos(th), np.sin(th)], axis=1)
+                sag = self.R[c] * (1 - np.cos(sw / steps / 2))
+                lines = shapely.linestrings(samples, indices=which)
                 ok = fs.admit(lines, extra_slack=sag, own_goal=self.own_goal[c])
                 pa, pb, sw, c = pa[ok], pb[ok], sw[ok], c[ok]
                 length = np.maximum(self.R[c] * sw, 1e-300)  # explicit zeros would vanish from the sparse graph
