@@ -88,7 +88,14 @@ def sharp_text(sharp) -> str:
         return str(sharp)
     name = sharp.get("param", "constant")
     paper = sharp.get("paper_value")
-    if sharp.get("closed_form") is not None:
+    if sharp.get("below") is not None:  # the report's own two-sided check (pipeline.sharp_constant)
+        if sharp.get("bracketed"):
+            text = (f"{name} in ({sharp['below']}, {sharp['closed_form']}]: certified at {sharp['closed_form']}, "
+                    f"refuted at {sharp['below']}")
+            return text + f"; the paper's {paper} is {'sharp' if sharp.get('paper_value_sharp') else 'not sharp'}"
+        return (f"{name}: {sharp['closed_form']} {sharp.get('closed_form_status')}, {sharp['below']} "
+                f"{sharp.get('below_status')} (not bracketed)")
+    if sharp.get("closed_form") is not None:  # the prover's bisection (prove --sharp)
         text = f"{name} = {sharp['closed_form']} ({sharp.get('closed_form_status', '?')})"
         if paper is not None:
             text += f"; paper {paper}: {'sharp' if sharp.get('paper_value_sharp') else 'not sharp'}"

@@ -33,8 +33,12 @@ REPORT_FORMAT = "amapf-verify-report/1"
 #: the lemmas ``prove all`` certifies universally (Lemma 3 is checked per run, on every 6(b) move)
 UNIVERSAL_LEMMAS = ("lemma1", "lemma2", "lemma4")
 
-#: the constant whose sharp value is reported for each lemma (paper values: √5, 2√3, 2√3)
-SHARP_PARAMETER = {"lemma1": "clearance", "lemma2": "sep", "lemma4": "sep"}
+#: the constant whose sharp value is reported for each lemma, and its value in the paper
+PAPER_VALUE = {"lemma1": "sqrt(5)", "lemma2": "2*sqrt(3)", "lemma4": "2*sqrt(3)"}
+#: the candidate sharp value of that constant (derived by hand, see :func:`sharp_constant`; checked by the prover)
+SHARP_CANDIDATE = {"lemma1": ("clearance", "sqrt(5)"), "lemma2": ("sep", "2*sqrt(2)"), "lemma4": ("sep", "2*sqrt(3)")}
+#: how far below the candidate the prover must find an exact counterexample
+SHARP_MARGIN = "1/100"
 
 #: default seed and size of the demo's adversarial search (examples, not seconds: the report must be reproducible)
 DEFAULT_SEED = 0
@@ -350,10 +354,48 @@ def instance_certified(rec: dict) -> bool:
 
 
 # ----- global stages ---------------------------------------------------------------------------------------------
+def prover():
+    """``prove(lemma_name, overrides=None) -> dict``: the agreed ``proofs.prove(lemma, params)`` when the prover
+    exports it, else the prover's engine (``proofs.engine.prove`` over ``proofs.lemmas.LEMMAS``) — the same call
+    ``amapf-verify prove`` makes."""
+    try:
+        prove = need("proofs", "prove")
+        return lambda lemma, overrides=None: to_json_value(prove(lemma, overrides))
+    except NotAvailable:
+        engine_prove = need("proofs.engine", "prove")
+        lemmas, resolve = need("proofs.lemmas", "LEMMAS", "resolve_params")
+        return lambda lemma, overrides=None: to_json_value(
+            engine_prove(lemmas[lemma], resolve(lemmas[lemma], dict(overrides or {}))))
+
+
 def _prove_one(lemma: str, sharp: bool = True) -> dict:
-    prove = need("proofs", "prove")
-    result = to_json_value(prove(lemma))
-    return proof_record(lemma, result, sharp=_sharp(lemma, result) if sharp else None)
+    prove = prover()
+    result = prove(lemma)
+    return proof_record(lemma, result, sharp=sharp_constant(lemma, prove, result) if sharp else None)
+
+
+def sharp_constant(lemma: str, prove, at_paper_value: "dict | None" = None) -> dict:
+    """Is the lemma's constant sharp?  The candidate closed form is certified and the candidate − 1/100 refuted
+    with an exact counterexample, both by the prover's sound engines; then the sharp value lies in
+    (candidate − 1/100, candidate] (the statements are monotone in the constant).
+
+    The candidates are derived by hand and only *checked* here: Lemma 1 — [v, x] tangent to the unit circle at x
+    with |v − x| = 2 gives |v − o|² = 1 + 4, so √5; Lemma 2 — C above the end A at height 2 gives
+    |BC|² = 2² + 2², so 2√2 (the paper's own proof stops at this bound); Lemma 4 — the cap corners C, D = (3, ±√3)
+    give |CD| = |AD| = 2√3 with |BD| = 2, so 2√3.  A bisection would find them unaided but costs minutes
+    (``amapf-verify prove LEMMA --sharp NAME``).
+    """
+    name, candidate = SHARP_CANDIDATE[lemma]
+    below = f"{candidate} - {SHARP_MARGIN}"
+    paper = PAPER_VALUE[lemma]
+    # the proof at the paper's value is the one just made when the candidate is the paper's value
+    at_result = at_paper_value if at_paper_value is not None and candidate == paper else prove(lemma, {name: candidate})
+    below_result = prove(lemma, {name: below})
+    bracketed = at_result.get("status") == "certified" and below_result.get("status") == "refuted"
+    return {"param": name, "paper_value": paper, "closed_form": candidate,
+            "closed_form_status": at_result.get("status"), "below": below, "below_status": below_result.get("status"),
+            "counterexample_below": below_result.get("counterexample"), "bracketed": bracketed,
+            "paper_value_sharp": bracketed and candidate == paper}
 
 
 def proof_record(lemma: str, result: dict, sharp=None) -> dict:
@@ -372,22 +414,11 @@ def proof_record(lemma: str, result: dict, sharp=None) -> dict:
     return rec
 
 
-def _sharp(lemma: str, result: dict):
-    """The sharp value of the lemma's constant, if the prover reports it (in its result or through ``sharp``)."""
-    for key in ("sharp", "sharp_constant"):
-        if result.get(key) is not None:
-            return result[key]
-    try:
-        sharp = need("proofs", "sharp")
-    except NotAvailable:
-        return None
-    return to_json_value(call_with_supported(sharp, lemma, SHARP_PARAMETER[lemma]))
-
-
-def prove_all(progress: Progress) -> list:
+def prove_all(progress: Progress, sharp: bool = True) -> list:
     out = []
     for lemma in UNIVERSAL_LEMMAS:
-        rec = run_stage(lambda lemma=lemma: _prove_one(lemma), progress, f"prove {lemma}")
+        label = f"prove {lemma}" + (" and check its sharp constant" if sharp else "")
+        rec = run_stage(lambda lemma=lemma: _prove_one(lemma, sharp), progress, label)
         out.append({"lemma": lemma, **rec})
     return out
 
@@ -408,7 +439,8 @@ def search_stage(seed: int, max_examples: int, progress: Progress) -> dict:
 
 
 # ----- the whole job ---------------------------------------------------------------------------------------------
-def run_pipeline(suite=None, *, kernels=("float", "exact"), prove: bool = True, search: bool = True,
+def run_pipeline(suite=None, *, kernels=("float", "exact"), prove: bool = True, sharp: bool = True,
+                 search: bool = True,
                  seed: int = DEFAULT_SEED, search_examples: int = DEFAULT_SEARCH_EXAMPLES,
                  progress: "Progress | None" = None, title: str = "amapf-verify report"):
     """Run every stage; returns ``(report, artifacts)`` — the report model and ``{name: InstanceArtifacts}``.
@@ -437,7 +469,7 @@ def run_pipeline(suite=None, *, kernels=("float", "exact"), prove: bool = True, 
         instances.append(rec)
         artifacts[name] = art
     report["instances"] = instances
-    report["lemmas"] = prove_all(progress) if prove else []
+    report["lemmas"] = prove_all(progress, sharp=sharp) if prove else []
     report["search"] = search_stage(seed, search_examples, progress) if search else {"status": "skipped"}
     report["versions"] = versions()
     report["certified"] = report_certified(report, require_search=search, require_proofs=prove)
