@@ -167,3 +167,70 @@ def test_start_moved_by_a_hair_is_rejected(k, delta, dx):
     inst = instance(starts, [(SPACING * i, HEIGHT) for i in range(N)])
     cert = certify(inst, plan(base_moves()))
     assert not cert.certified and "continuity" in {v.check for v in cert.violations}
+
+
+# ----- obstacle bands -----------------------------------------------------------------------------------------
+SQUARE = [(4, 2), (6, 2), (6, 4), (4, 4)]
+
+
+def truth_segment_polygon_sq(a, b, poly):
+    """Squared distance from [a, b] to the polygon's boundary (sympy; a piece outside a convex polygon)."""
+    A, B = sympy.Point2D(q(a[0]), q(a[1])), sympy.Point2D(q(b[0]), q(b[1]))
+    best = None
+    for k in range(len(poly)):
+        C, D = (sympy.Point2D(*poly[k]), sympy.Point2D(*poly[(k + 1) % len(poly)]))
+        e, s = sympy.Segment2D(C, D), (sympy.Segment2D(A, B) if A != B else None)
+        if s is not None and s.intersection(e):
+            return sympy.Integer(0)
+        cands = [e.distance(A) ** 2, e.distance(B) ** 2]
+        if s is not None:
+            cands += [s.distance(C) ** 2, s.distance(D) ** 2]
+        for c in cands:
+            if best is None or sympy.N(c - best, 60) < 0:
+                best = c
+    return best
+
+
+def inside_convex(p, poly):
+    P = sympy.Polygon(*[sympy.Point2D(*v) for v in poly])
+    return P.encloses_point(sympy.Point2D(q(p[0]), q(p[1])))
+
+
+@settings(max_examples=30)
+@given(inside=st.booleans(), delta=depth, y=st.fractions(2, 4, max_denominator=16))
+def test_bend_segment_into_an_obstacle_band(inside, delta, y):
+    # agent from (2, 0) to (2, 6) bent through q = (3 ± δ, y), whose distance to the square's left edge is 1 ∓ δ
+    qx = 3 + delta if inside else 3 - delta
+    inst = instance([(2, 0)], [(2, 6)], obstacles=[SQUARE])
+    p = plan([move(0, 0, (2, 0), [line(text(qx), text(y)), line(2, 6)])])
+    cert = certify(inst, p)
+    pieces = [((2, 0), (qx, y)), ((qx, y), (2, 6))]
+    truth = all(not inside_convex(a, SQUARE) and sympy.N(truth_segment_polygon_sq(a, b, SQUARE) - 1, 80) >= 0
+                for a, b in pieces)
+    assert truth == (not inside)
+    assert cert.certified == truth, cert.violations
+
+
+@settings(max_examples=30)
+@given(inside=st.booleans(), delta=depth, t1=st.fractions(0, 1, max_denominator=8),
+       t2=st.fractions(0, 1, max_denominator=8))
+def test_bend_arc_round_an_obstacle_corner(inside, delta, t1, t2):
+    # an arc round the corner (4, 2) of radius 1 ∓ δ, inside the corner's normal cone (x ≤ 4, y ≤ 2), where the
+    # square's nearest point is the corner itself: the arc's clearance is exactly its radius
+    rho = 1 - delta if inside else 1 + delta
+    corner = (Fraction(4), Fraction(2))
+    def on(t):
+        den = 1 + t * t
+        return (corner[0] - rho * (1 - t * t) / den, corner[1] - rho * 2 * t / den)
+    p1, p2 = on(t1), on(t2)
+    ccw = t2 >= t1  # from the left (t = 0, direction (−1, 0)) towards below (t = 1, direction (0, −1)) is ccw
+    start, goal = (Fraction(1), Fraction(2)), (Fraction(4), Fraction(-1))
+    inst = instance([(1, 2)], [(4, -1)], obstacles=[SQUARE])
+    p = plan([move(0, 0, (1, 2), [line(text(p1[0]), text(p1[1])),
+                                  arc(4, 2, text(p2[0]), text(p2[1]), ccw), line(4, -1)])])
+    cert = certify(inst, p)
+    lines_ok = all(sympy.N(truth_segment_polygon_sq(a, b, SQUARE) - 1, 80) >= 0
+                   for a, b in ((start, p1), (p2, goal)))
+    truth = (not inside) and lines_ok
+    event(f"truth={truth}")
+    assert cert.certified == truth, cert.violations
