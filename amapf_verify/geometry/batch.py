@@ -38,11 +38,13 @@ class Iv:
 
 
 def _down(x):
-    return np.nextafter(x, -INF)
+    with np.errstate(over="ignore", invalid="ignore"):
+        return np.nextafter(x, -INF)
 
 
 def _up(x):
-    return np.nextafter(x, INF)
+    with np.errstate(over="ignore", invalid="ignore"):
+        return np.nextafter(x, INF)
 
 
 # Error-free transformations decide which rounded results are exact, so that exact inputs (integers, dyadic
@@ -50,7 +52,7 @@ def _up(x):
 # op was inexact, the sign of its rounding error says which side to widen by one ulp.
 _SPLIT = 134217729.0  # 2^27 + 1, Veltkamp's splitter (Dekker's product without FMA)
 _SAFE_BIG = 2.0 ** 995
-_SAFE_SMALL = 2.0 ** -960
+_SAFE_SMALL = 2.0 ** -900  # below this Dekker's error terms may underflow and lose bits
 
 
 def _two_sum_err(a, b, s):
@@ -129,7 +131,7 @@ def iv_sqr(a: Iv) -> Iv:
 
 def iv_div_pos(a: Iv, b: Iv) -> Iv:
     """a / b for b known to be > 0 where b.lo > 0; whole line elsewhere."""
-    with np.errstate(divide="ignore", invalid="ignore"):
+    with np.errstate(divide="ignore", invalid="ignore", over="ignore"):
         rlo = np.where(b.lo > 0, _down(1.0 / b.hi), -INF)
         rhi = np.where(b.lo > 0, _up(1.0 / np.where(b.lo > 0, b.lo, 1.0)), INF)
         return iv_mul(a, Iv(rlo, rhi))
@@ -140,7 +142,7 @@ def _sqrt_bound(x, toward_lo: bool):
         r = np.sqrt(np.maximum(x, 0.0))
         p = r * r
         err = _two_prod_err(r, r, p)
-    exact = (p == x) & (err == 0) & np.isfinite(r) & ((r > _SAFE_SMALL) | (x == 0))
+    exact = (p == x) & (err == 0) & np.isfinite(r) & ((x > _SAFE_SMALL) | (x == 0))
     if toward_lo:
         return np.where(x > 0, np.where(exact, r, np.maximum(_down(r), 0.0)), 0.0)
     return np.where(x > 0, np.where(exact, r, _up(r)), 0.0)
@@ -342,7 +344,7 @@ def _semi_static_sq_dist(mx_i, wx_i, my_i, wy_i, mx_j, wx_j, my_j, wy_j, b_lo, b
 
     True coordinates lie in [m, m + w].  dx_f = fl(m_i − m_j) errs from the true dx by at most
     E = u|dx_f| + w_i + w_j; so dx² ∈ dx_f² ± (2|dx_f|E + E²), and fl(dx_f² + dy_f²) adds at most 2u·(dx_f² + dy_f²).
-    The bound is itself evaluated in floats, so it is inflated by (1 + 16u) and an absolute 2⁻⁹⁶⁰ (underflow).
+    The bound is itself evaluated in floats, so it is inflated by (1 + 16u) and an absolute 2⁻⁹⁰⁰ (underflow).
     Returns (signs, undecided) like :func:`decide`."""
     dx = mx_i - mx_j
     dy = my_i - my_j
