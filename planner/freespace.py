@@ -25,6 +25,8 @@ from .paths import Arc
 SLACK = 1e-9
 #: pre-filter margin, relative to the instance scale: floats decide only when they are this far from the bound
 MARGIN = 1e-6
+#: float kernel only: contacts within this (relative to the scale) of the bound count as touching
+FLOAT_TOLERANCE = 1e-9
 
 
 class FreeSpace:
@@ -44,6 +46,14 @@ class FreeSpace:
         self.scale = max([1.0, self.rf] + coords)
         self.slack = SLACK * self.scale
         self.margin = MARGIN * self.scale
+        # bounds the F test compares with: exact kernels use r² and 4r²; the float kernel cannot decide the
+        # contacts geodesics make by construction (distance exactly r or 2r) and accepts them within FLOAT_TOLERANCE
+        self.tol = 0.0 if K.exact else FLOAT_TOLERANCE * self.scale
+        if K.exact:
+            self.r_sq_check, self.four_r_sq_check = self.r_sq, self.four_r_sq
+        else:
+            self.r_sq_check = (self.rf - self.tol) ** 2
+            self.four_r_sq_check = (2 * self.rf - self.tol) ** 2
         self.polygons = [[(K.num(x), K.num(y)) for x, y in poly] for poly in instance.obstacles]
         self.polygons_f = [np.array([[float(x), float(y)] for x, y in poly]) for poly in instance.obstacles]
         self.shapes = shapely.polygons(self.polygons_f) if self.polygons_f else np.array([], dtype=object)
@@ -131,16 +141,20 @@ class FreeSpace:
                 for v, w in ((a, b), (b, a)):
                     if G.points_equal(K, c, v) and K.cmp(piece.rho * piece.rho, self.r_sq) == 0:
                         d = (w[0] - v[0], w[1] - v[1])
-                        ok = (K.sign(G.dot((piece.start[0] - v[0], piece.start[1] - v[1]), d)) <= 0
-                              and K.sign(G.dot((piece.end[0] - v[0], piece.end[1] - v[1]), d)) <= 0
-                              and not G.arc_contains_direction(K, piece.arc, d))
+                        d_tol = self.tol * float(np.hypot(K.to_float(d[0]), K.to_float(d[1])))
+
+                        def behind(p):  # (p − v)·d ≤ 0 (float kernel: up to the tolerance)
+                            x = G.dot((p[0] - v[0], p[1] - v[1]), d)
+                            return K.sign(x if K.exact else x - d_tol) <= 0
+
+                        ok = behind(piece.start) and behind(piece.end) and not G.arc_contains_direction(K, piece.arc, d)
                         if not ok:
                             return f"closer than r to obstacle {k}"
                         break
                 else:
-                    if G.compare_sq(K, G.sq_dist_segment_arc(K, a, b, piece.arc), self.r_sq) < 0:
+                    if G.compare_sq(K, G.sq_dist_segment_arc(K, a, b, piece.arc), self.r_sq_check) < 0:
                         return f"closer than r to obstacle {k}"
-            elif G.compare_sq(K, G.sq_dist_segment_segment(K, piece.a, piece.b, a, b), self.r_sq) < 0:
+            elif G.compare_sq(K, G.sq_dist_segment_segment(K, piece.a, piece.b, a, b), self.r_sq_check) < 0:
                 return f"closer than r to obstacle {k}"
         return None
 
@@ -169,6 +183,6 @@ class FreeSpace:
             if piece.float_distance(gf[None, :])[0] > 2 * self.rf + self.margin:
                 continue
             sq = piece.sq_dist_point(K, self.goals[g])
-            if G.compare_sq(K, sq, self.four_r_sq) < 0:
+            if G.compare_sq(K, sq, self.four_r_sq_check) < 0:
                 return f"closer than 2r to filled goal {g}"
         return None

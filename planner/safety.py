@@ -61,7 +61,7 @@ def check_moves(instance, plan, kernel="exact", limit: int = 20) -> list[str]:
                 d = pc.float_distance(sf)
                 for s in np.nonzero(d <= two_r + fs.margin)[0]:
                     a = standing[s]
-                    if G.compare_sq(K, pc.sq_dist_point(K, starts[a]), fs.four_r_sq) < 0:
+                    if G.compare_sq(K, pc.sq_dist_point(K, starts[a]), fs.four_r_sq_check) < 0:
                         out.append(f"{where}, piece {p_idx}: closer than 2r to the standing agent {a}")
         moved.add(mv.agent)
         used.add(mv.goal)
