@@ -7,6 +7,8 @@ checks → ``prove all`` → a short seeded adversarial search near 2√3 → ``
 
 from __future__ import annotations
 
+from pathlib import Path
+
 from ..errors import EXIT_FAILED, EXIT_OK, MalformedInput
 from ..report import Progress, run_pipeline, write_report
 from ..report.pipeline import DEFAULT_SEARCH_EXAMPLES, DEFAULT_SEED
@@ -28,7 +30,7 @@ def run(args) -> int:
     if args.search_examples < 1:
         raise MalformedInput("must be at least 1", "--search-examples")
     report, artifacts = run_pipeline(search=not args.no_search, seed=args.seed, search_examples=args.search_examples,
-                                     progress=Progress(), title=args.title)
+                                     search_out=Path(args.out) / "search", progress=Progress(), title=args.title)
     paths = write_report(report, artifacts, args.out)
     print(summary_line(report))
     print(f"report: {paths['html']}  (also {paths['md'].name}, {paths['json'].name} and "

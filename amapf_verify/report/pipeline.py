@@ -42,7 +42,7 @@ SHARP_MARGIN = "1/100"
 
 #: default seed and size of the demo's adversarial search (examples, not seconds: the report must be reproducible)
 DEFAULT_SEED = 0
-DEFAULT_SEARCH_EXAMPLES = 60
+DEFAULT_SEARCH_EXAMPLES = 240
 
 
 class NotAvailable(Exception):
@@ -423,24 +423,49 @@ def prove_all(progress: Progress, sharp: bool = True) -> list:
     return out
 
 
-def _search(seed: int, max_examples: int, target: str = "collision") -> dict:
-    run_search = need("amapf_verify.search", "run_search")
+def _search(seed: int, max_examples: int, target: str = "collision", out: "str | Path | None" = None) -> dict:
+    """A seeded search with a fixed number of examples and no example database (a replayed database entry would
+    make two runs differ): the same seed gives the same report."""
+    try:
+        run_search = need("amapf_verify.search", "run_search")
+    except NotAvailable:
+        run_search = need("amapf_verify.search.engine", "run_search")
     result = to_json_value(call_with_supported(run_search, target, max_examples=max_examples, seed=seed,
-                                               separation="2*sqrt(3)", algorithm="relaxed", kernel="exact"))
-    found = result.get("counterexamples") or []
+                                               separation="2*sqrt(3)", algorithm="relaxed", kernel="exact",
+                                               out=None if out is None else str(out), use_database=False))
+    found = [_relative_files(c, out) for c in (result.get("counterexamples") or [])]
     return {"status": "ok" if not found else "failed", "target": result.get("target", target), "seed": seed,
-            "max_examples": max_examples, "examined": result.get("examined"), "found": len(found),
-            "counterexamples": found[:10]}
+            "separation": result.get("separation", "2*sqrt(3)"), "max_examples": max_examples,
+            "examined": result.get("examined"), "found": len(found), "verdict": result.get("verdict"),
+            "closest_margin": result.get("closest_margin"), "counterexamples": found[:10]}
 
 
-def search_stage(seed: int, max_examples: int, progress: Progress) -> dict:
-    return run_stage(lambda: _search(seed, max_examples), progress,
+def _relative_files(entry, base):
+    """Counterexample file paths relative to the report folder (the report must not depend on where it lives)."""
+    if base is None or not isinstance(entry, dict):
+        return entry
+    root = Path(base).resolve().parent
+
+    def rel(v):
+        if isinstance(v, str) and v.startswith(str(root)):
+            return str(Path(v).resolve().relative_to(root)).replace("\\", "/")
+        if isinstance(v, dict):
+            return {k: rel(x) for k, x in v.items()}
+        if isinstance(v, list):
+            return [rel(x) for x in v]
+        return v
+
+    return rel(entry)
+
+
+def search_stage(seed: int, max_examples: int, progress: Progress, out: "str | Path | None" = None) -> dict:
+    return run_stage(lambda: _search(seed, max_examples, out=out), progress,
                      f"adversarial search near 2√3 (target collision, {max_examples} examples, seed {seed})")
 
 
 # ----- the whole job ---------------------------------------------------------------------------------------------
 def run_pipeline(suite=None, *, kernels=("float", "exact"), prove: bool = True, sharp: bool = True,
-                 search: bool = True,
+                 search: bool = True, search_out: "str | Path | None" = None,
                  seed: int = DEFAULT_SEED, search_examples: int = DEFAULT_SEARCH_EXAMPLES,
                  progress: "Progress | None" = None, title: str = "amapf-verify report"):
     """Run every stage; returns ``(report, artifacts)`` — the report model and ``{name: InstanceArtifacts}``.
@@ -470,7 +495,8 @@ def run_pipeline(suite=None, *, kernels=("float", "exact"), prove: bool = True, 
         artifacts[name] = art
     report["instances"] = instances
     report["lemmas"] = prove_all(progress, sharp=sharp) if prove else []
-    report["search"] = search_stage(seed, search_examples, progress) if search else {"status": "skipped"}
+    report["search"] = (search_stage(seed, search_examples, progress, out=search_out) if search
+                        else {"status": "skipped"})
     report["versions"] = versions()
     report["certified"] = report_certified(report, require_search=search, require_proofs=prove)
     from .claims import claims

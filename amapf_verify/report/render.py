@@ -120,6 +120,15 @@ def make_figures(report: dict, artifacts: dict, counterexamples: "list | None" =
             out.append((f"counterexample-{name}.png", f"Counterexample state from {rec['name']}",
                         "The planner's saved state where no standalone goal exists.",
                         F.counterexample_figure(f"No standalone goal: {rec['name']}", instance=art.counterexample)))
+    for ce in (report.get("search") or {}).get("counterexamples") or []:
+        if isinstance(ce, dict) and isinstance(ce.get("instance"), dict):
+            from ..model import Instance
+
+            inst = Instance.from_json(ce["instance"], "search counterexample")
+            name = safe_name(ce.get("id", "search"))[:40]
+            out.append((f"search-counterexample-{name}.png", f"Search counterexample {ce.get('id', '')}",
+                        f"{ce.get('kind', '')}: {ce.get('summary', '')}",
+                        F.counterexample_figure(f"Search counterexample ({ce.get('kind', '')})", instance=inst)))
     for k, ce in enumerate(counterexamples or []):
         out.append((f"counterexample-{k}.png", ce["title"], ce.get("caption", ""),
                     F.counterexample_figure(ce["title"], instance=ce.get("instance"), points=ce.get("points"),
@@ -239,6 +248,9 @@ def search_lines(report: dict) -> list:
         return [f"{s['status']}: {s.get('message', '')}"]
     lines = [f"Target `{s.get('target')}` with seed {s.get('seed')}: examined {s.get('examined')} instances "
              f"(budget {s.get('max_examples')} examples), {s.get('found', 0)} counterexamples found."]
+    if s.get("closest_margin") is not None:
+        lines.append(f"Closest approach to a violation among them (the margin the search minimises): "
+                     f"{s['closest_margin']:.6g} (0 means touching, which is allowed).")
     for ce in s.get("counterexamples", []):
         lines.append(f"- counterexample: {ce if not isinstance(ce, dict) else ce.get('path') or ce.get('margin') or ce}")
     return lines
