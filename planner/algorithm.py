@@ -114,7 +114,8 @@ def check_requirements(instance, algorithm: str) -> None:
 
 
 class _Planner:
-    def __init__(self, instance, algorithm, kernel, record_trace, progress):
+    def __init__(self, instance, algorithm, kernel, record_trace, progress, incremental=True):
+        self.incremental = incremental
         self.inst = instance
         self.algorithm = algorithm
         self.K = K = get_kernel(kernel)
@@ -389,7 +390,10 @@ class _Planner:
             self.rem_goals.remove(tau)
             fs.fill(tau)
             self.stale.append(tau)
-            if branch == "5":
+            if not self.incremental:  # reference mode: recompute every pair, re-solve every iteration
+                self.assign, self.stale, self.graph = None, None, None
+                self.path_cache.clear()
+            elif branch == "5":
                 del self.assign[j]  # the rest of Γ stays valid and optimal
             else:
                 self.assign = None
@@ -471,14 +475,16 @@ def _path_json(K, path: GPath) -> dict:
 
 
 def plan(instance, algorithm: str = "relaxed", kernel: str = "exact", *, trace: bool = True,
-         check: bool = True, progress: "bool | None" = None, raise_errors: bool = False) -> PlanResult:
+         check: bool = True, progress: "bool | None" = None, raise_errors: bool = False,
+         incremental: bool = True) -> PlanResult:
     """Plan ``instance`` with the paper's ``algorithm`` ("relaxed" | "original") deciding with ``kernel``.
 
     Returns a :class:`PlanResult`.  Requirements violated (``check``), no standalone goal (Theorem 5 false on the
     input) and a disconnected free space give ``solved=False`` with ``error`` (and, for the missing standalone
     goal, ``counterexample`` / ``counterexample_state``) — or raise :class:`RequirementViolation` /
     :class:`NoStandaloneGoal` / :class:`PlannerError` with ``raise_errors=True``.  Never a plan that was not
-    produced by the algorithm to the end."""
+    produced by the algorithm to the end.  ``incremental=False`` recomputes every geodesic and re-solves the
+    assignment at every iteration (the reference the incremental bookkeeping is tested and benchmarked against)."""
     if algorithm not in ALGORITHMS:
         raise ValueError(f"unknown algorithm {algorithm!r} (choose from {', '.join(ALGORITHMS)})")
     K = get_kernel(kernel)
@@ -489,7 +495,7 @@ def plan(instance, algorithm: str = "relaxed", kernel: str = "exact", *, trace: 
     try:
         if check:
             check_requirements(instance, algorithm)
-        planner = _Planner(instance, algorithm, K.name, trace, progress and instance.m >= 50)
+        planner = _Planner(instance, algorithm, K.name, trace, progress and instance.m >= 50, incremental)
         planner.run()
     except PlannerError as exc:
         if raise_errors:

@@ -1,0 +1,100 @@
+"""True geodesics: segments, arcs of radius r round convex obstacle vertices, arcs of radius 2r round filled goals.
+Ground truth: closed forms evaluated by sympy, exact tangency checked in the exact kernels."""
+
+import math
+
+import pytest
+import sympy
+
+from amapf_verify import geometry as G
+from amapf_verify.model import Instance
+from planner.freespace import FreeSpace
+from planner.geodesics import TangentGraph
+from planner.paths import Arc, Seg
+
+
+def geodesic(kernel, inst, start=0, goal=0, fill=()):
+    fs = FreeSpace(kernel, inst)
+    for g in fill:
+        fs.fill(g)
+    starts = [start]
+    goals = [goal]
+    g = TangentGraph(fs, starts, goals)
+    length = g.lengths([0], [0])[0, 0]
+    return g.exact_path(g.node_sequence(0, 0, length), start, goal), length
+
+
+def test_obstacle_free_geodesic_is_the_segment(kernel):
+    inst = Instance.from_json({"starts": [[0, 0]], "goals": [[3, 4]]})
+    path, length = geodesic(kernel, inst)
+    assert len(path.pieces) == 1 and isinstance(path.pieces[0], Seg)
+    assert length == pytest.approx(5.0, abs=1e-12)
+
+
+def test_square_obstacle_wraps_two_vertex_circles(kernel):
+    """s = (−5, 0), g = (5, 0), obstacle [−1, 1]²: tangent (length 4) to the circle round (−1, ±1), an arc of
+    acos(15/17), the offset edge (length 2), and the mirror image: 10 + 2·acos(15/17)."""
+    inst = Instance.from_json({"starts": [[-5, 0]], "goals": [[5, 0]],
+                               "obstacles": [[[-1, -1], [1, -1], [1, 1], [-1, 1]]]})
+    path, length = geodesic(kernel, inst)
+    truth = float(10 + 2 * sympy.acos(sympy.Rational(15, 17)))
+    assert length == pytest.approx(truth, rel=1e-12)
+    assert path.length == pytest.approx(truth, rel=1e-12)
+    kinds = [type(p).__name__ for p in path.pieces]
+    assert kinds == ["Seg", "Arc", "Seg", "Arc", "Seg"]
+    first = path.pieces[0].b  # the tangent point (−25/17, ±32/17)
+    K = kernel
+    assert K.cmp(first[0], K.num("-25/17")) == 0
+    assert K.cmp(first[1] * first[1], K.num("1024/289")) == 0
+
+
+def test_joints_are_tangent_exactly(exact_kernel):
+    """Geodesics are C¹: at every segment–arc joint the segment is perpendicular to the radius (exact zero)."""
+    K = exact_kernel
+    inst = Instance.from_json({"starts": [["-5", "1/3"]], "goals": [[5, "-2/7"]],
+                               "obstacles": [[[-1, -1], [1, -1], [2, 1], [-1, 1]]]})
+    path, _ = geodesic(K, inst)
+    arcs = [p for p in path.pieces if isinstance(p, Arc)]
+    assert arcs
+    for a, b in zip(path.pieces, path.pieces[1:]):
+        if isinstance(a, Seg) and isinstance(b, Arc):
+            d = (a.b[0] - a.a[0], a.b[1] - a.a[1])
+            assert K.sign(G.dot(d, (b.start[0] - b.center[0], b.start[1] - b.center[1]))) == 0
+        if isinstance(a, Arc) and isinstance(b, Seg):
+            d = (b.b[0] - b.a[0], b.b[1] - b.a[1])
+            assert K.sign(G.dot(d, (a.end[0] - a.center[0], a.end[1] - a.center[1]))) == 0
+
+
+def test_filled_goal_is_wrapped_at_radius_2r(kernel):
+    """A filled goal at the origin between (−6, 0) and (6, 0): 2·√32 + 2·2·acos(√32/6)."""
+    inst = Instance.from_json({"starts": [[-6, 0], [0, 20]], "goals": [[6, 0], [0, 0]]})
+    path, length = geodesic(kernel, inst, start=0, goal=0, fill=[1])
+    truth = float(2 * sympy.sqrt(32) + 4 * sympy.acos(sympy.sqrt(32) / 6))
+    assert length == pytest.approx(truth, rel=1e-12)
+    arcs = [p for p in path.pieces if isinstance(p, Arc)]
+    assert len(arcs) == 1
+    assert kernel.cmp(arcs[0].rho, kernel.num(2)) == 0
+    assert arcs[0].length() == pytest.approx(4 * math.acos(math.sqrt(32) / 6), rel=1e-12)
+
+
+def test_radius_scales_everything():
+    from amapf_verify.numbers import get_kernel
+
+    K = get_kernel("exact")
+    inst = Instance.from_json({"radius": "1/2", "starts": [["-5/2", 0]], "goals": [["5/2", 0]],
+                               "obstacles": [[["-1/2", "-1/2"], ["1/2", "-1/2"], ["1/2", "1/2"], ["-1/2", "1/2"]]]})
+    _, length = geodesic(K, inst)
+    assert length == pytest.approx(float(5 + sympy.acos(sympy.Rational(15, 17))), rel=1e-12)
+
+
+def test_walls_are_respected(kernel):
+    """A box wall 1.5 from the segment's line: the centre may not come closer than r to it (the straight
+    segment stays, at distance 1.5 ≥ r); a wall at 0.9 makes the instance's straight line infeasible and no
+    path exists."""
+    ok = Instance.from_json({"starts": [[0, 0]], "goals": [[10, 0]], "bounds": [[-5, "-3/2"], [15, 5]]})
+    path, length = geodesic(kernel, ok)
+    assert length == pytest.approx(10.0)
+    bad = Instance.from_json({"starts": [[0, 0]], "goals": [[10, 0]], "bounds": [[-5, "-9/10"], [15, 5]]})
+    fs = FreeSpace(kernel, bad)
+    g = TangentGraph(fs, [0], [0])
+    assert math.isinf(g.lengths([0], [0])[0, 0])

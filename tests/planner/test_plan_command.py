@@ -1,0 +1,67 @@
+"""``amapf-verify plan``: exit codes, outputs written only when safe and complete, ``--json`` fields."""
+
+import json
+
+import pytest
+
+from amapf_verify.cli import main
+from amapf_verify.model import load_plan
+
+
+@pytest.fixture
+def inst_file(tmp_path):
+    def write(obj, name="inst.json"):
+        p = tmp_path / name
+        p.write_text(json.dumps(obj))
+        return str(p)
+    return write
+
+
+def test_solved_writes_plan_and_trace(tmp_path, capsys):
+    out, tr = tmp_path / "plan.json", tmp_path / "trace.json"
+    rc = main(["plan", "embedded:fig3_step6b", "-o", str(out), "--trace", str(tr), "--json"])
+    assert rc == 0
+    summary = json.loads(capsys.readouterr().out)
+    assert set(summary) >= {"solved", "cost", "lower_bound", "steps", "seconds", "cost_bound_ok"}
+    assert summary["solved"] and summary["steps"]["6b"] == 1 and summary["cost_bound_ok"]
+    plan = load_plan(str(out))
+    assert plan.kernel == "exact" and plan.algorithm == "relaxed" and len(plan.moves) == 4
+    assert json.loads(tr.read_text())["format"] == "amapf-verify-trace/1"
+
+
+def test_float_and_original(tmp_path, capsys):
+    out = tmp_path / "plan.json"
+    assert main(["plan", "embedded:corridor", "--algorithm", "original", "--kernel", "float", "-o", str(out)]) == 0
+    assert json.loads(out.read_text())["kernel"] == "float"
+
+
+def test_requirement_violation_exits_1_without_output(tmp_path, capsys, inst_file):
+    path = inst_file({"starts": [[0, 0], [3, 0]], "goals": [[0, 10], [3, 10]]})
+    out = tmp_path / "plan.json"
+    assert main(["plan", path, "-o", str(out)]) == 1
+    err = capsys.readouterr().err
+    assert "separation" in err and "Traceback" not in err
+    assert not out.exists()
+
+
+def test_original_refuses_relaxed_only_instance(tmp_path, capsys):
+    out = tmp_path / "plan.json"
+    assert main(["plan", "embedded:dense_hex", "--algorithm", "original", "-o", str(out), "--json"]) == 1
+    assert json.loads(capsys.readouterr().out)["solved"] is False
+    assert not out.exists()
+
+
+@pytest.mark.parametrize("obj", [{"starts": [[0, 0]]}, {"starts": [[0, 0]], "goals": [["x", 1]]}, "not json"])
+def test_malformed_input_exits_2(tmp_path, capsys, inst_file, obj):
+    path = inst_file(obj) if isinstance(obj, dict) else str(tmp_path / "bad.json")
+    if not isinstance(obj, dict):
+        (tmp_path / "bad.json").write_text(obj)
+    out = tmp_path / "plan.json"
+    assert main(["plan", path, "-o", str(out)]) == 2
+    err = capsys.readouterr().err
+    assert err.count("\n") == 1 and "Traceback" not in err
+    assert not out.exists()
+
+
+def test_unknown_embedded_name_exits_2(tmp_path, capsys):
+    assert main(["plan", "embedded:nope", "-o", str(tmp_path / "p.json")]) == 2
