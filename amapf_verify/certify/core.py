@@ -19,8 +19,9 @@ from .motion import Seg, check_continuity, check_structure, kpoint, move_pieces
 from .sequential import check_move_against_standing
 
 
-def certify(instance, plan, kernel="exact") -> Certificate:
-    """Certify ``plan`` for ``instance``; raises MalformedInput when the plan does not fit the instance."""
+def certify(instance, plan, kernel="exact", progress=None) -> Certificate:
+    """Certify ``plan`` for ``instance``; raises MalformedInput when the plan does not fit the instance.
+    ``progress(done, total)``, if given, is called after every move (the CLI shows it on a terminal)."""
     K = get_kernel(kernel)
     check_structure(instance, plan)
     r = K.num(instance.radius)
@@ -53,6 +54,8 @@ def certify(instance, plan, kernel="exact") -> Certificate:
         clear_items += [(i, mv.agent, k, p) for k, p in enumerate(pieces) if usable[k]]
         all_pieces.append((i, pieces, usable))
         moved[mv.agent] = True
+        if progress is not None:
+            progress(i + 1, len(plan.moves))
         if pieces:
             positions[mv.agent] = pieces[-1].b
             ex, ey = points_ia(K, [pieces[-1].b])

@@ -130,6 +130,17 @@ class _BallPhase:
         self.rel = (_ball(K, u[0]), _ball(K, u[1]))
         self.omega = _sweep(K, arc, u, w) / span
 
+    def velocity(self, T):
+        """Enclosure of the velocity over the time ball T (constant on a line, rotating on an arc)."""
+        if self.kind == "stand":
+            return (flint.arb(0), flint.arb(0))
+        if self.kind == "line":
+            return self.rate
+        psi = self.omega * (T - self.t0)
+        cs, sn = psi.cos(), psi.sin()
+        x, y = self.rel
+        return (self.omega * (-x * sn - y * cs), self.omega * (x * cs - y * sn))
+
     def at(self, T):
         if self.kind == "stand":
             return self.a
@@ -176,6 +187,20 @@ def branch_and_bound(K, pa, pb, u, v, bound_sq):
             (ax, ay), (bx, by) = A.at(T), B.at(T)
             return (ax - bx) ** 2 + (ay - by) ** 2
 
+        def dist_sq_box(lo, hi):
+            """Natural enclosure over [lo, hi] intersected with the mean-value form
+            g(m) + g'([lo, hi])·([lo, hi] − m), g' = 2 (a − b)·(a' − b') — both contain every value."""
+            T = flint.arb(lo).union(flint.arb(hi))
+            natural = dist_sq(T)
+            m = lo + (hi - lo) / 2
+            (ax, ay), (bx, by) = A.at(T), B.at(T)
+            (vax, vay), (vbx, vby) = A.velocity(T), B.velocity(T)
+            slope = 2 * ((ax - bx) * (vax - vbx) + (ay - by) * (vay - vby))
+            mean_value = dist_sq(flint.arb(m)) + slope * (T - flint.arb(m))
+            if natural.overlaps(mean_value):
+                return natural.intersection(mean_value)
+            return natural
+
         best_up = np.inf
         for t, ball in ((u_lo, _ball(K, u)), (v_lo, _ball(K, v))):  # the closed interval's own ends
             d = dist_sq(ball)
@@ -187,7 +212,7 @@ def branch_and_bound(K, pa, pb, u, v, bound_sq):
         while stack:
             lo, hi = stack.pop()
             boxes += 1
-            dsq = dist_sq(flint.arb(lo).union(flint.arb(hi)))
+            dsq = dist_sq_box(lo, hi)
             mid = lo + (hi - lo) / 2
             safe = dsq >= bound
             splittable = lo < mid < hi

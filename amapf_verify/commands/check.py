@@ -29,8 +29,14 @@ def run(args) -> int:
     instance = load_instance(args.instance)
     plan = load_plan(args.plan)
     trace = load_exact(args.trace, "trace file") if args.trace else None
+    bar = None
+    if sys.stderr.isatty() and len(plan.moves) >= 200:  # long runs show progress on a terminal only
+        from tqdm import tqdm
+
+        bar = tqdm(total=len(plan.moves), unit="move", desc="certify", file=sys.stderr, leave=False)
     try:
-        cert = certify(instance, plan, kernel=args.kernel)
+        cert = certify(instance, plan, kernel=args.kernel,
+                       progress=(lambda done, total: bar.update(1)) if bar is not None else None)
         if trace is not None:
             cert.recheck = recheck_trace(instance, trace, kernel=args.kernel)
     except MalformedInput as exc:  # name the file, not just the document
@@ -39,6 +45,9 @@ def run(args) -> int:
             if where.startswith(doc):
                 where = path + where[len(doc):]
         raise MalformedInput(exc.message, where) from None
+    finally:
+        if bar is not None:
+            bar.close()
     ok = cert.certified and (cert.recheck is None or cert.recheck.agrees)
     out = cert.to_json()
     if args.output:
