@@ -101,7 +101,7 @@ def _extent(instance: Instance, extra=()) -> tuple:
 def _figsize(ext: tuple, width: float = 8.0) -> tuple:
     w, h = ext[1] - ext[0], ext[3] - ext[2]
     ratio = min(1.6, max(0.45, h / w if w > 0 else 1.0))
-    return (width, width * ratio + 0.9)
+    return (width, width * ratio + 1.4)  # room below for the legend
 
 
 def _draw_world(ax, instance: Instance, margins: bool, labels: bool, faint: bool = False) -> None:
@@ -158,17 +158,16 @@ def _finish(ax, ext, title: str, legend_loc: str = "upper left") -> None:
     ax.grid(True, lw=0.3, alpha=0.5)
     handles, labels = ax.get_legend_handles_labels()
     if handles:
-        ax.figure.legend(handles, labels, loc="lower center", ncol=2, fontsize=7.5, frameon=False)
+        ax.figure.legend(handles, labels, loc="outside lower center", ncol=2, fontsize=7.5, frameon=False)
 
 
 # ----- the figures -----------------------------------------------------------------------------------------------
 def instance_figure(instance: Instance, title: str, margins: bool = True) -> Figure:
     ext = _extent(instance)
-    fig = Figure(figsize=_figsize(ext))
+    fig = Figure(figsize=_figsize(ext), layout="constrained")
     ax = fig.add_subplot()
     _draw_world(ax, instance, margins=margins, labels=instance.m <= 40)
     _finish(ax, ext, title)
-    fig.subplots_adjust(bottom=0.16, top=0.93, left=0.08, right=0.97)
     return fig
 
 
@@ -186,6 +185,19 @@ def branches_of(plan: Plan, trace: "dict | None") -> list:
     return out
 
 
+def _gamma_j(trace: dict, iteration: dict):
+    """γ_j of an iteration (the standalone agent's assigned path) as a model Path, or None if not recorded."""
+    j = iteration.get("standalone_agent")
+    for a in iteration.get("assignment", []) or []:
+        if a.get("agent") == j and a.get("path") is not None:
+            try:
+                raw = trace["paths"][int(a["path"])]
+                return Plan.from_json({"moves": [{"agent": 0, "goal": 0, "path": raw}]}, "trace").moves[0].path
+            except (KeyError, IndexError, TypeError, ValueError):
+                return None
+    return None
+
+
 def plan_figure(instance: Instance, plan: Plan, trace: "dict | None", title: str) -> Figure:
     """Paths of the plan; for 6(a)/6(b) moves the added straight piece [s_i, junction] is drawn thick."""
     all_xy = []
@@ -196,12 +208,25 @@ def plan_figure(instance: Instance, plan: Plan, trace: "dict | None", title: str
         for poly in pieces:
             all_xy += poly
     ext = _extent(instance, all_xy)
-    fig = Figure(figsize=_figsize(ext))
+    fig = Figure(figsize=_figsize(ext), layout="constrained")
     ax = fig.add_subplot()
     _draw_world(ax, instance, margins=False, labels=instance.m <= 40, faint=True)
     branches = branches_of(plan, trace)
     counts = {"5": 0, "6a": 0, "6b": 0}
-    for mv, pieces, branch in zip(plan.moves, per_move, branches):
+    r = fnum(instance.radius)
+    iterations = (trace or {}).get("iterations", [])
+    for k, branch in enumerate(branches):
+        if branch not in ("6a", "6b") or k >= len(iterations):
+            continue
+        gamma = _gamma_j(trace, iterations[k])
+        if gamma is not None:  # the standalone agent's path γ_j that the mover joins
+            for poly in path_pieces_xy(gamma):
+                ax.plot([p[0] for p in poly], [p[1] for p in poly], color="#555555", lw=1.0, ls="--", zorder=3)
+        tau = iterations[k].get("standalone_goal")
+        if branch == "6b" and tau is not None and 0 <= int(tau) < len(instance.goals):  # eq. 9: |γ_j(t′) − τ| = 2r
+            ax.add_patch(Circle(fpt(instance.goals[int(tau)]), 2 * r, fill=False, edgecolor=BRANCH_COLORS["6b"],
+                                lw=0.9, ls=":", zorder=3))
+    for order, (mv, pieces, branch) in enumerate(zip(plan.moves, per_move, branches), start=1):
         color = BRANCH_COLORS.get(branch, "black")
         counts[branch] = counts.get(branch, 0) + 1
         for k, poly in enumerate(pieces):
@@ -212,12 +237,17 @@ def plan_figure(instance: Instance, plan: Plan, trace: "dict | None", title: str
         if pieces:
             end = pieces[-1][-1]
             ax.plot([end[0]], [end[1]], marker="o", ms=2.5, color=color, zorder=5)
+            if len(plan.moves) <= 40:  # the order of the moves (sequential plan: one agent moves at a time)
+                ax.annotate(f"#{order}", (end[0] + 0.35 * r, end[1] + 0.35 * r), fontsize=7, color=color,
+                            fontweight="bold", zorder=7)
             if branch in ("6a", "6b"):
                 j = pieces[0][-1]
                 ax.plot([j[0]], [j[1]], marker="X", ms=7, color="black", mec="white", mew=0.6, zorder=6)
     handles = [Line2D([], [], color=BRANCH_COLORS[b], lw=1.5, label=f"{BRANCH_LABELS[b]} — {counts.get(b, 0)} moves")
                for b in ("5", "6a", "6b")]
     handles += [Line2D([], [], color="gray", lw=3.2, label="added segment of a 6(a)/6(b) move (thick)"),
+                Line2D([], [], color="#555555", lw=1.0, ls="--", label="γ_j, the path the 6(a)/6(b) mover joins"),
+                Line2D([], [], color=BRANCH_COLORS["6b"], lw=0.9, ls=":", label="6(b): |x − τ| = 2r (eq. 9)"),
                 Line2D([], [], color="black", marker="X", ls="", label="junction γ_j(t) / γ_j(t′)"),
                 Patch(facecolor=START_COLOR, alpha=0.3, label="start disc"),
                 Patch(facecolor="none", edgecolor=GOAL_COLOR, label="goal disc")]
@@ -228,8 +258,7 @@ def plan_figure(instance: Instance, plan: Plan, trace: "dict | None", title: str
     ax.set_aspect("equal", adjustable="box")
     ax.set_title(title, fontsize=11)
     ax.grid(True, lw=0.3, alpha=0.5)
-    fig.legend(handles=handles, loc="lower center", ncol=2, fontsize=7.5, frameon=False)
-    fig.subplots_adjust(bottom=0.18, top=0.93, left=0.08, right=0.97)
+    fig.legend(handles=handles, loc="outside lower center", ncol=2, fontsize=7.5, frameon=False)
     return fig
 
 

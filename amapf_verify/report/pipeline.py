@@ -260,7 +260,16 @@ def _recheck(instance: Instance, trace: "dict | None", produced_by: str,
     agrees = bool(get(report, "agrees"))
     return {"status": "ok" if agrees else "failed", "agrees": agrees, "trace_kernel": produced_by,
             "iterations": len(trace.get("iterations", [])), "checked": to_json_value(get(report, "checked") or {}),
-            "disagreements": len(disagreements), "disagreement_list": disagreements[:20]}
+            "disagreements": len(disagreements), "by_decision": _count_by(disagreements, "decision"),
+            "disagreement_list": disagreements[:20]}
+
+
+def _count_by(items: list, key: str) -> dict:
+    out: dict = {}
+    for item in items:
+        k = str(item.get(key, "other")) if isinstance(item, dict) else "other"
+        out[k] = out.get(k, 0) + 1
+    return dict(sorted(out.items()))
 
 
 def _lemma_checks(instance: Instance, trace: "dict | None") -> dict:

@@ -181,6 +181,9 @@ def instance_rows(report: dict) -> list:
         val = rec.get("validation", {})
         valid = "yes" if val.get("valid") else ("no" if val.get("status") == "failed" else _status(val))
         dis = rec.get("kernel_disagreements")
+        by = (rec.get("float_recheck") or {}).get("by_decision") or {}
+        if dis and by:
+            dis = f"{dis} (" + ", ".join(f"{k} {v}" for k, v in by.items()) + ")"
         rows.append([rec["name"], str(rec["m"]), str(rec["obstacles"]), valid,
                      f"{steps.get('5', 0)}/{steps.get('6a', 0)}/{steps.get('6b', 0)}" if steps else _status(plan),
                      _num(plan.get("cost"), 8), _num(plan.get("lower_bound"), 8), _num(plan.get("excess"), 6),
@@ -209,6 +212,8 @@ def stage_problems(report: dict) -> list:
                    ("lemma checks", rec.get("lemma_checks"))]
         for label, st in stages:
             if st and st.get("status") not in ("ok", "certified"):
+                if label == "plan (float)":
+                    continue  # the float run is informative (see informative_problems), never the verdict
                 out.append((f"{rec['name']}: {label}", st.get("status"), st.get("message") or st.get("error") or ""))
     for rec in report.get("lemmas", []):
         if rec.get("status") != "certified":
@@ -219,6 +224,25 @@ def stage_problems(report: dict) -> list:
     for item in report.get("results", []):
         if item.get("status") not in ("ok", "certified"):
             out.append((item.get("file", "result"), item.get("status"), item.get("message", "")))
+    return out
+
+
+def informative_problems(report: dict) -> list:
+    """What went wrong in the float-kernel run (never part of the verdict: the exact run is certified)."""
+    out = []
+    for rec in report.get("instances", []):
+        plan = rec.get("plans", {}).get("float")
+        if plan and plan.get("status") not in ("ok", None):
+            out.append((f"{rec['name']}: plan (float)", plan.get("status"), plan.get("error") or plan.get("message", "")))
+        fc = rec.get("float_certificate")
+        if fc and fc.get("status") not in ("certified", None):
+            out.append((f"{rec['name']}: float plan, certified exactly", fc.get("status"),
+                        f"{fc.get('violations', 0)} violations"))
+        fr = rec.get("float_recheck")
+        if fr and fr.get("disagreements"):
+            by = ", ".join(f"{k} {v}" for k, v in (fr.get("by_decision") or {}).items())
+            out.append((f"{rec['name']}: float trace, re-checked exactly", "disagrees",
+                        f"{fr['disagreements']} decisions ({by})"))
     return out
 
 
@@ -277,6 +301,10 @@ def render_markdown(report: dict, figs: list) -> str:
     if problems:
         parts += ["", "## What did not pass", ""]
         parts += [f"- **{w}**: {s}" + (f" — {m}" if m else "") for w, s, m in problems]
+    info = informative_problems(report)
+    if info:
+        parts += ["", "## The float-kernel run (informative, not part of the verdict)", ""]
+        parts += [f"- **{w}**: {s}" + (f" — {m}" if m else "") for w, s, m in info]
     if report.get("claims"):
         parts += ["", "## Claims of the paper", "", _md_table(claim_rows(report))]
     if report.get("instances"):
@@ -353,6 +381,12 @@ def render_html(report: dict, figs: list, pngs: dict) -> str:
         parts.append("<h2>What did not pass</h2><ul>")
         parts += [f"<li><b>{e(str(w))}</b>: {e(str(s))}" + (f" — {e(str(m))}" if m else "") + "</li>"
                   for w, s, m in problems]
+        parts.append("</ul>")
+    info = informative_problems(report)
+    if info:
+        parts.append("<h2>The float-kernel run (informative, not part of the verdict)</h2><ul>")
+        parts += [f"<li><b>{e(str(w))}</b>: {e(str(s))}" + (f" — {e(str(m))}" if m else "") + "</li>"
+                  for w, s, m in info]
         parts.append("</ul>")
     if report.get("claims"):
         parts += ["<h2>Claims of the paper</h2>", _html_table(claim_rows(report), verdict_col=2)]
