@@ -34,7 +34,7 @@ from amapf_verify.model import Move, Plan
 from amapf_verify.numbers import get_kernel
 
 from .freespace import FreeSpace
-from .geodesics import EdgeRejected, TangentGraph
+from .geodesics import EdgeRejected, SegmentCandidates, TangentGraph
 from .paths import GPath, Seg
 
 ALGORITHMS = ("relaxed", "original")
@@ -133,6 +133,7 @@ class _Planner:
         self.D = np.full((m, m), np.inf)
         self.stale = None  # None: never computed; else filled goals not yet accounted for in D
         self.graph = None
+        self.candidates = None
         self.graph_filled = -1
         self.banned = set()
         self.path_cache = {}  # (agent, goal) -> GPath valid for the current D entry
@@ -157,7 +158,10 @@ class _Planner:
 
     def _graph(self):
         if self.graph is None or self.graph_filled != len(self.fs.filled):
-            self.graph = TangentGraph(self.fs, self.rem_starts, self.rem_goals, frozenset(self.banned))
+            if self.candidates is None or not self.incremental:
+                self.candidates = SegmentCandidates(self.fs)
+            self.graph = TangentGraph(self.fs, self.rem_starts, self.rem_goals, frozenset(self.banned),
+                                      self.candidates)
             self.graph_filled = len(self.fs.filled)
         return self.graph
 

@@ -47,73 +47,189 @@ def _perp(D):
     return np.stack([-D[..., 1], D[..., 0]], axis=-1)
 
 
+class SegmentCandidates:
+    """The admitted straight edges of the tangent graph, kept across the run and updated incrementally.
+
+    F only shrinks (filled goals are added; terminals leave), so an edge admitted before stays admitted unless a
+    newly filled disc rejects it: :meth:`update` re-tests the kept edges against the new discs only, drops the
+    edges of departed terminals, and generates (and fully admits) only the edges touching the new circles.  The
+    result is the same edge set a build from scratch would admit.  Edges are stored in *codes* that survive
+    rebuilds: terminals as start i → i, goal g → m + g; circles by position (wrap vertices, then filled goals in
+    the order they were filled).
+    """
+
+    def __init__(self, fs):
+        self.fs = fs
+        self.m = fs.instance.m
+        self.nV = len(fs.wrap_vertices_f)
+        self.version = None  # number of filled goals accounted for
+        self.tangent = {"t": np.zeros(0, np.int64), "c": np.zeros(0, np.int64), "which": np.zeros(0, np.int64),
+                        "P": np.zeros((0, 2))}
+        self.bitangent = {"c1": np.zeros(0, np.int64), "c2": np.zeros(0, np.int64),
+                          "which": np.zeros(0, np.int64), "P1": np.zeros((0, 2)), "P2": np.zeros((0, 2))}
+        self.direct = {"s": np.zeros(0, np.int64), "g": np.zeros(0, np.int64)}
+        self.terminals = None
+
+    def _circles(self):
+        fs = self.fs
+        filled = np.asarray(fs.filled, dtype=np.int64)
+        self.C = np.concatenate([fs.wrap_vertices_f, fs.goals_f[filled].reshape(-1, 2)]).reshape(-1, 2)
+        self.R = np.concatenate([np.full(self.nV, fs.rf), np.full(len(filled), 2 * fs.rf)])
+        self.own_goal = np.concatenate([np.full(self.nV, -1), filled]).astype(np.int64)
+
+    def _far_from(self, A, B, centres, bound):
+        """Float mask: segments [A, B] keep > bound − slack from every centre (chunked numpy)."""
+        ok = np.ones(len(A), dtype=bool)
+        d = B - A
+        L = np.einsum("ij,ij->i", d, d)
+        for c in centres:
+            w = c[None, :] - A
+            t = np.clip(np.divide(np.einsum("ij,ij->i", w, d), L, out=np.zeros_like(L), where=L > 0), 0, 1)
+            near = np.hypot(*(w - t[:, None] * d).T)
+            ok &= near > bound - self.fs.slack
+        return ok
+
+    def update(self, starts, goals) -> None:
+        fs, m = self.fs, self.m
+        self._circles()
+        codes = np.concatenate([np.asarray(starts, dtype=np.int64), m + np.asarray(goals, dtype=np.int64)])
+        present = np.zeros(2 * m, dtype=bool)
+        present[codes] = True
+        nC = len(self.C)
+        old_nC = 0 if self.version is None else self.nV + self.version
+        if self.version is not None:
+            new_goals = fs.filled[self.version:]
+            centres = fs.goals_f[new_goals].reshape(-1, 2)
+            tt = self.tangent
+            keep = present[tt["t"]]
+            if len(centres) and keep.any():
+                idx = np.nonzero(keep)[0]
+                keep[idx] = self._far_from(self._term_points(tt["t"][idx]), tt["P"][idx], centres, 2 * fs.rf)
+            self.tangent = {k: v[keep] for k, v in tt.items()}
+            bt = self.bitangent
+            if len(centres) and len(bt["c1"]):
+                keep = self._far_from(bt["P1"], bt["P2"], centres, 2 * fs.rf)
+                self.bitangent = {k: v[keep] for k, v in bt.items()}
+            dd = self.direct
+            keep = present[dd["s"]] & present[m + dd["g"]]
+            if len(centres) and keep.any():
+                idx = np.nonzero(keep)[0]
+                keep[idx] = self._far_from(self._term_points(dd["s"][idx]), self._term_points(m + dd["g"][idx]),
+                                           centres, 2 * fs.rf)
+            self.direct = {k: v[keep] for k, v in dd.items()}
+        else:
+            s_codes = np.asarray(starts, dtype=np.int64)
+            g_codes = np.asarray(goals, dtype=np.int64)
+            if len(s_codes) and len(g_codes):
+                si, gi = np.meshgrid(s_codes, g_codes, indexing="ij")
+                si, gi = si.ravel(), gi.ravel()
+                A, B = self._term_points(si), self._term_points(m + gi)
+                ok = fs.admit(shapely.linestrings(np.stack([A, B], axis=1)))
+                self.direct = {"s": si[ok], "g": gi[ok]}
+        new_c = np.arange(old_nC, nC)
+        if len(new_c):
+            self._add_tangents(codes, new_c)
+            self._add_bitangents(new_c)
+        self.version = len(fs.filled)
+
+    def _term_points(self, codes):
+        fs, m = self.fs, self.m
+        inst = fs.instance
+        if not hasattr(self, "_tp"):
+            self._tp = np.array([[float(x), float(y)] for x, y in list(inst.starts) + list(inst.goals)]).reshape(-1, 2)
+        return self._tp[codes]
+
+    def _add_tangents(self, codes, circles):
+        fs = self.fs
+        T = self._term_points(codes)
+        C, R = self.C[circles], self.R[circles]
+        D = T[:, None, :] - C[None, :, :]
+        d2 = np.einsum("ijk,ijk->ij", D, D)
+        ti, ci = np.nonzero(d2 > (R[None, :] ** 2) * (1 + 1e-12))
+        if not len(ti):
+            return
+        Dv, d2v, Rv = D[ti, ci], d2[ti, ci], R[ci]
+        base = C[ci] + (Rv ** 2 / d2v)[:, None] * Dv
+        off = (Rv * np.sqrt(d2v - Rv ** 2) / d2v)[:, None] * _perp(Dv)
+        for which, P in ((0, base + off), (1, base - off)):
+            cc = circles[ci]
+            ok = fs.admit(shapely.points(P), own_goal=self.own_goal[cc])
+            idx = np.nonzero(ok)[0]
+            ok2 = fs.admit(shapely.linestrings(np.stack([T[ti[idx]], P[idx]], axis=1)))
+            idx = idx[ok2]
+            tt = self.tangent
+            self.tangent = {"t": np.concatenate([tt["t"], codes[ti[idx]]]), "c": np.concatenate([tt["c"], cc[idx]]),
+                            "which": np.concatenate([tt["which"], np.full(len(idx), which, np.int64)]),
+                            "P": np.concatenate([tt["P"], P[idx]])}
+
+    def _add_bitangents(self, new_c):
+        """Bitangents of each new circle with every circle before it (old and new)."""
+        fs = self.fs
+        scale_sq = fs.scale * fs.scale
+        jj = np.concatenate([np.full(c, c, dtype=np.int64) for c in new_c]) if len(new_c) else np.zeros(0, np.int64)
+        ii = np.concatenate([np.arange(c, dtype=np.int64) for c in new_c]) if len(new_c) else np.zeros(0, np.int64)
+        if not len(ii):
+            return
+        C, R = self.C, self.R
+        D = C[jj] - C[ii]
+        d2 = np.einsum("ij,ij->i", D, D)
+        for kind_idx, (kfun, s2) in enumerate(((lambda a, b: a - b, 1.0), (lambda a, b: a + b, -1.0))):
+            k = kfun(R[ii], R[jj])
+            rest = d2 - k * k
+            sel = rest > DEGENERATE * scale_sq
+            i_, j_, Ds, d2s, ks, rs = ii[sel], jj[sel], D[sel], d2[sel], k[sel], rest[sel]
+            along = (ks / d2s)[:, None] * Ds
+            off = (np.sqrt(rs) / d2s)[:, None] * _perp(Ds)
+            for sgn_idx, n in enumerate((along + off, along - off)):
+                which = 2 * kind_idx + sgn_idx  # position in geometry.bitangents' list
+                t1 = C[i_] + R[i_][:, None] * n
+                t2 = C[j_] + (s2 * R[j_])[:, None] * n
+                ok = (fs.admit(shapely.points(t1), own_goal=self.own_goal[i_])
+                      & fs.admit(shapely.points(t2), own_goal=self.own_goal[j_]))
+                idx = np.nonzero(ok)[0]
+                ok2 = fs.admit(shapely.linestrings(np.stack([t1[idx], t2[idx]], axis=1)))
+                idx = idx[ok2]
+                bt = self.bitangent
+                self.bitangent = {"c1": np.concatenate([bt["c1"], i_[idx]]), "c2": np.concatenate([bt["c2"], j_[idx]]),
+                                  "which": np.concatenate([bt["which"], np.full(len(idx), which, np.int64)]),
+                                  "P1": np.concatenate([bt["P1"], t1[idx]]), "P2": np.concatenate([bt["P2"], t2[idx]])}
+
+
 class TangentGraph:
     """The tangent graph of F between the given starts and goals (instance indices) — one domain version."""
 
-    def __init__(self, fs, starts, goals, banned=frozenset()):
+    def __init__(self, fs, starts, goals, banned=frozenset(), candidates=None):
         K = self.K = fs.K
         self.fs = fs
         inst = fs.instance
         self.starts, self.goals = list(starts), list(goals)
         nS, nG = len(self.starts), len(self.goals)
+        m = inst.m
         term = np.array([[float(x), float(y)] for x, y in
                          [inst.starts[i] for i in self.starts] + [inst.goals[g] for g in self.goals]]).reshape(-1, 2)
         self.term = term
         nT = nS + nG
-        # circles: wrap vertices (radius r), filled goals (radius 2r)
-        rf = fs.rf
-        centers = [fs.wrap_vertices_f, fs.goals_f[fs.filled].reshape(-1, 2)]
-        self.C = np.concatenate(centers, axis=0) if len(fs.filled) or len(fs.wrap_vertices_f) else np.zeros((0, 2))
         nV = len(fs.wrap_vertices_f)
         self.nV = nV
-        self.R = np.concatenate([np.full(nV, rf), np.full(len(fs.filled), 2 * rf)])
-        self.own_goal = np.concatenate([np.full(nV, -1), np.array(fs.filled, dtype=int)]).astype(int)
-        nC = len(self.C)
-        scale_sq = fs.scale * fs.scale
+        cand = candidates if candidates is not None else SegmentCandidates(fs)
+        cand.update(self.starts, self.goals)
+        self.C, self.R, self.own_goal = cand.C, cand.R, cand.own_goal
+        # terminal code (start i → i, goal g → m + g) → position in this graph
+        tpos = np.full(2 * m, -1, dtype=np.int64)
+        tpos[np.asarray(self.starts, dtype=int)] = np.arange(nS)
+        tpos[m + np.asarray(self.goals, dtype=int)] = nS + np.arange(nG)
 
-        # ----- tangent points: from terminals (kind 0) and bitangents (kind 1) -------------------------------
-        pts, circ, rec = [], [], []  # point, circle, recipe (kind, a, b, which, end)
-        if nC and nT:
-            D = term[:, None, :] - self.C[None, :, :]
-            d2 = np.einsum("ijk,ijk->ij", D, D)
-            R2 = self.R[None, :] ** 2
-            ok = d2 > R2 * (1 + 1e-12)
-            ti, ci = np.nonzero(ok)
-            Dv, d2v, Rv = D[ti, ci], d2[ti, ci], self.R[ci]
-            base = self.C[ci] + (Rv ** 2 / d2v)[:, None] * Dv
-            off = (Rv * np.sqrt(d2v - Rv ** 2) / d2v)[:, None] * _perp(Dv)
-            for which, P in ((0, base + off), (1, base - off)):
-                pts.append(P)
-                circ.append(ci)
-                rec.append(np.stack([np.zeros_like(ti), ti, ci, np.full_like(ti, which), np.zeros_like(ti)], 1))
-        if nC >= 2:
-            ii, jj = np.triu_indices(nC, 1)
-            D = self.C[jj] - self.C[ii]
-            d2 = np.einsum("ij,ij->i", D, D)
-            for kind_idx, (kfun, s2) in enumerate(((lambda a, b: a - b, 1.0), (lambda a, b: a + b, -1.0))):
-                k = kfun(self.R[ii], self.R[jj])
-                rest = d2 - k * k
-                sel = rest > DEGENERATE * scale_sq
-                i_, j_, Ds, d2s, ks, rs = ii[sel], jj[sel], D[sel], d2[sel], k[sel], rest[sel]
-                along = (ks / d2s)[:, None] * Ds
-                off = (np.sqrt(rs) / d2s)[:, None] * _perp(Ds)
-                for sgn_idx, n in enumerate((along + off, along - off)):
-                    which = 2 * kind_idx + sgn_idx  # position in geometry.bitangents' list
-                    t1 = self.C[i_] + self.R[i_][:, None] * n
-                    t2 = self.C[j_] + (s2 * self.R[j_])[:, None] * n
-                    for end, (P, c) in enumerate(((t1, i_), (t2, j_))):
-                        pts.append(P)
-                        circ.append(c)
-                        rec.append(np.stack([np.ones_like(i_), i_, j_, np.full_like(i_, which),
-                                             np.full_like(i_, end)], 1))
-        if pts:
-            P = np.concatenate(pts)
-            Pc = np.concatenate(circ).astype(int)
-            Prec = np.concatenate(rec).astype(int)
-        else:
-            P, Pc, Prec = np.zeros((0, 2)), np.zeros(0, dtype=int), np.zeros((0, 5), dtype=int)
-        keep = fs.admit(shapely.points(P), own_goal=self.own_goal[Pc]) if len(P) else np.zeros(0, dtype=bool)
-        self.P, self.Pc, self.Prec = P[keep], Pc[keep], Prec[keep]
+        # ----- tangent points: one per tangent edge (kind 0), two per bitangent (kind 1) -------------------
+        tt, bt, dd = cand.tangent, cand.bitangent, cand.direct
+        nTT, nBT = len(tt["c"]), len(bt["c1"])
+        t_idx = tpos[tt["t"]]
+        self.P = np.concatenate([tt["P"], bt["P1"], bt["P2"]]).reshape(-1, 2)
+        self.Pc = np.concatenate([tt["c"], bt["c1"], bt["c2"]]).astype(np.int64)
+        zeros_t, zeros_b = np.zeros(nTT, dtype=np.int64), np.zeros(nBT, dtype=np.int64)
+        self.Prec = np.concatenate([
+            np.stack([zeros_t, t_idx, tt["c"], tt["which"], zeros_t], 1),
+            np.stack([zeros_b + 1, bt["c1"], bt["c2"], bt["which"], zeros_b], 1),
+            np.stack([zeros_b + 1, bt["c1"], bt["c2"], bt["which"], zeros_b + 1], 1)]).reshape(-1, 5).astype(np.int64)
         nP = len(self.P)
         self.nT, self.nS, self.nP = nT, nS, nP
         self.N = nT + 2 * nP  # tangent point p: node nT + 2p (travelling ccw), nT + 2p + 1 (cw)
@@ -121,27 +237,18 @@ class TangentGraph:
         us, vs, ws, kinds = [], [], [], []  # kinds: 0 segment, 1 arc
 
         def add(u, v, w, kind):
-            us.append(u)
-            vs.append(v)
-            ws.append(w)
+            us.append(np.asarray(u, dtype=np.int64))
+            vs.append(np.asarray(v, dtype=np.int64))
+            ws.append(np.asarray(w, dtype=float))
             kinds.append(np.full(len(u), kind, dtype=np.int8))
 
         # ----- segments ------------------------------------------------------------------------------------
-        if nS and nG:
-            si, gi = np.meshgrid(np.arange(nS), np.arange(nS, nT), indexing="ij")
-            si, gi = si.ravel(), gi.ravel()
-            lines = shapely.linestrings(np.stack([term[si], term[gi]], axis=1))
-            ok = fs.admit(lines)
-            si, gi = si[ok], gi[ok]
+        if len(dd["s"]):
+            si, gi = tpos[dd["s"]], tpos[m + dd["g"]]
             add(si, gi, np.hypot(*(term[gi] - term[si]).T), 0)
-        if nP:
-            kind0 = self.Prec[:, 0] == 0
-            p_idx = np.nonzero(kind0)[0]
-            t_idx = self.Prec[p_idx, 1]
+        if nTT:
+            p_idx = np.arange(nTT)
             A, B = term[t_idx], self.P[p_idx]
-            lines = shapely.linestrings(np.stack([A, B], axis=1))
-            ok = fs.admit(lines)
-            p_idx, t_idx, A, B = p_idx[ok], t_idx[ok], A[ok], B[ok]
             rad = B - self.C[self.Pc[p_idx]]
             length = np.hypot(*(B - A).T)
             is_start = t_idx < nS
@@ -153,48 +260,17 @@ class TangentGraph:
             cr2 = rad[:, 0] * (A - B)[:, 1] - rad[:, 1] * (A - B)[:, 0]
             node_leave = nT + 2 * p_idx + (cr2 <= 0)
             add(node_leave[~is_start], t_idx[~is_start], length[~is_start], 0)
-            # bitangents: consecutive pairs of kind-1 points with end 0 then end 1
-            kind1 = np.nonzero(~kind0)[0]
-            rk = self.Prec[kind1]
-            key = rk[:, 1] * (nC * 4) + rk[:, 2] * 4 + rk[:, 3]
-            order = np.lexsort((rk[:, 4], key))
-            k_sorted, idx_sorted = key[order], kind1[order]
-            pair = np.nonzero((k_sorted[:-1] == k_sorted[1:]))[0] if len(k_sorted) > 1 else np.zeros(0, int)
-            p1, p2 = idx_sorted[pair], idx_sorted[pair + 1]
-            if len(p1):
-                A, B = self.P[p1], self.P[p2]
-                lines = shapely.linestrings(np.stack([A, B], axis=1))
-                ok = fs.admit(lines)
-                p1, p2, A, B = p1[ok], p2[ok], A[ok], B[ok]
-                d = B - A
-                r1 = A - self.C[self.Pc[p1]]
-                r2 = B - self.C[self.Pc[p2]]
-                o1 = (r1[:, 0] * d[:, 1] - r1[:, 1] * d[:, 0]) > 0  # leave t1 turning ccw
-                o2 = (r2[:, 0] * d[:, 1] - r2[:, 1] * d[:, 0]) > 0  # arrive at t2 turning ccw
-                length = np.hypot(*d.T)
-                n1 = nT + 2 * p1 + (~o1)
-                n2 = nT + 2 * p2 + (~o2)
-                add(n1, n2, length, 0)
-                add(nT + 2 * p2 + o2, nT + 2 * p1 + o1, length, 0)  # the way back, senses flipped
-        # ----- keep only the tangent points some admitted segment touches (the others only split arcs) ------
-        if nP:
-            codes = np.concatenate([np.concatenate(us), np.concatenate(vs)]) if us else np.zeros(0, dtype=int)
-            used = np.unique((codes[codes >= nT] - nT) // 2)
-            remap = np.full(nP, -1, dtype=np.int64)
-            remap[used] = np.arange(len(used))
-
-            def recode(x):
-                x = np.asarray(x, dtype=np.int64)
-                pt = x >= nT
-                y = x.copy()
-                y[pt] = nT + 2 * remap[(x[pt] - nT) // 2] + (x[pt] - nT) % 2
-                return y
-
-            us = [recode(x) for x in us]
-            vs = [recode(x) for x in vs]
-            self.P, self.Pc, self.Prec = self.P[used], self.Pc[used], self.Prec[used]
-            nP = self.nP = len(used)
-            self.N = nT + 2 * nP
+        if nBT:
+            p1, p2 = nTT + np.arange(nBT), nTT + nBT + np.arange(nBT)
+            A, B = self.P[p1], self.P[p2]
+            d = B - A
+            r1 = A - self.C[self.Pc[p1]]
+            r2 = B - self.C[self.Pc[p2]]
+            o1 = (r1[:, 0] * d[:, 1] - r1[:, 1] * d[:, 0]) > 0  # leave t1 turning ccw
+            o2 = (r2[:, 0] * d[:, 1] - r2[:, 1] * d[:, 0]) > 0  # arrive at t2 turning ccw
+            length = np.hypot(*d.T)
+            add(nT + 2 * p1 + (~o1), nT + 2 * p2 + (~o2), length, 0)
+            add(nT + 2 * p2 + o2, nT + 2 * p1 + o1, length, 0)  # the way back, senses flipped
         # ----- arcs between consecutive tangent points of a circle -------------------------------------------
         if nP:
             ang = np.arctan2(*(self.P - self.C[self.Pc]).T[::-1])
