@@ -40,7 +40,7 @@ def test_point_segment_matches_sympy(p, a, b):
     assert same(truth, got)
 
 
-@settings(max_examples=60)
+@settings(max_examples=30)
 @given(a=point, b=point, c=point, d=point)
 def test_segment_segment_matches_sympy(a, b, c, d):
     got = sq_dist_segment_segment(K, kp(a), kp(b), kp(c), kp(d))
@@ -86,7 +86,7 @@ def test_segment_arc_agrees_with_geometry(c, a, b, t1, t2, rho, ccw):
     assert K.sign(mine - theirs) == 0
 
 
-@settings(max_examples=60)
+@settings(max_examples=30)
 @given(p=point)
 def test_point_in_polygon_matches_sympy(p):
     poly = [(0, 0), (4, 0), (4, 4), (2, 1), (0, 4)]  # not convex

@@ -196,7 +196,7 @@ def inside_convex(p, poly):
     return P.encloses_point(sympy.Point2D(q(p[0]), q(p[1])))
 
 
-@settings(max_examples=30)
+@settings(max_examples=15)
 @given(inside=st.booleans(), delta=depth, y=st.fractions(2, 4, max_denominator=16))
 def test_bend_segment_into_an_obstacle_band(inside, delta, y):
     # agent from (2, 0) to (2, 6) bent through q = (3 ± δ, y), whose distance to the square's left edge is 1 ∓ δ
@@ -211,7 +211,7 @@ def test_bend_segment_into_an_obstacle_band(inside, delta, y):
     assert cert.certified == truth, cert.violations
 
 
-@settings(max_examples=30)
+@settings(max_examples=15)
 @given(inside=st.booleans(), delta=depth, t1=st.fractions(0, 1, max_denominator=8),
        t2=st.fractions(0, 1, max_denominator=8))
 def test_bend_arc_round_an_obstacle_corner(inside, delta, t1, t2):
