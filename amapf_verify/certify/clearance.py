@@ -13,7 +13,7 @@ from .certificate import Violation, measure
 from .decide import judge
 from .distance import in_span, point_in_polygon, sq_dist_piece_segment
 from .filter import IA, intervals, points_ia, sq_dist_points_segments
-from .motion import ArcP, Seg
+from .motion import ArcP, Seg, same_point
 
 
 class Obstacles:
@@ -76,6 +76,10 @@ def enclose_pieces_edges(K, obs: Obstacles, pieces) -> IA:
         d3 = sq_dist_points_segments(sax, say, sbx, sby, eax, eay)
         d4 = sq_dist_points_segments(sax, say, sbx, sby, ebx, eby)
         m4 = d1.minimum(d2).minimum(d3).minimum(d4)
+        # a point piece (an idle agent, a zero-length segment) is just its point: the edge ends measured against a
+        # zero-length segment would only widen the enclosure (its direction is undefined in intervals)
+        point = np.array([same_point(K, pieces[i].a, pieces[i].b) for i in seg_idx])[:, None]
+        m4 = IA(np.where(point, d1.lo, m4.lo), np.where(point, d1.hi, m4.hi), m4.rigorous)
         A, B, C, D = (_row(sax), _row(say)), (_row(sbx), _row(sby)), (_col(eax), _col(eay)), (_col(ebx), _col(eby))
         apart = (_same_side(_orient(*A, *B, *C), _orient(*A, *B, *D))
                  | _same_side(_orient(*C, *D, *A), _orient(*C, *D, *B)))
