@@ -110,6 +110,7 @@ def main(argv=None) -> int:
     ap.add_argument("--json", action="store_true")
     args = ap.parse_args(argv)
     rows = []
+    planner.check_requirements(planner.embedded.load("open_field"), "relaxed")  # imports (sympy) outside the timings
     for m in args.sizes:
         kernel = "float" if m >= args.float_from else args.kernel
         inst = random_instance(m, args.seed)
@@ -127,7 +128,7 @@ def main(argv=None) -> int:
             ph = row["phases"]
             print(f"m={m:5d} {kernel:6s} solved={res.solved} plan {row['seconds']:8.2f}s  first-iter "
                   f"{row['first_iteration_seconds']:7.2f}s  ratio {row['ratio']}  geodesics {ph.get('geodesics')}"
-                  f"  assignment {ph.get('assignment')}  standalone/blocker {ph.get('standalone_blocker')}  "
+                  f"  requirements {ph.get('requirements')}  assignment {ph.get('assignment')}  standalone/blocker {ph.get('standalone_blocker')}  "
                   f"constructions {ph.get('constructions')}  steps {res.steps}", flush=True)
     return 0
 

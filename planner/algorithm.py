@@ -81,7 +81,7 @@ class PlanResult:
     #: the instance on which the algorithm failed (the original instance; the full state is ``counterexample_state``)
     counterexample: object = None
     counterexample_state: "dict | None" = None
-    #: seconds per phase: geodesics, assignment, standalone_blocker, constructions
+    #: seconds per phase: requirements, geodesics, assignment, standalone_blocker, constructions
     phases: dict = field(default_factory=dict)
     moves: list = field(default_factory=list)  # the GPaths moved, in order (kernel numbers)
     kernel: str = "exact"
@@ -134,6 +134,7 @@ class _Planner:
         self.stale = None  # None: never computed; else filled goals not yet accounted for in D
         self.graph = None
         self.candidates = None
+        self.point_cache = {}  # exact tangent points, shared by every graph version
         self.graph_filled = -1
         self.banned = set()
         self.path_cache = {}  # (agent, goal) -> GPath valid for the current D entry
@@ -161,7 +162,7 @@ class _Planner:
             if self.candidates is None or not self.incremental:
                 self.candidates = SegmentCandidates(self.fs)
             self.graph = TangentGraph(self.fs, self.rem_starts, self.rem_goals, frozenset(self.banned),
-                                      self.candidates)
+                                      self.candidates, self.point_cache)
             self.graph_filled = len(self.fs.filled)
         return self.graph
 
@@ -496,10 +497,14 @@ def plan(instance, algorithm: str = "relaxed", kernel: str = "exact", *, trace: 
     if progress is None:
         progress = sys.stderr.isatty()
     planner = None
+    t_req = 0.0
     try:
         if check:
+            t0 = time.perf_counter()
             check_requirements(instance, algorithm)
+            t_req = time.perf_counter() - t0
         planner = _Planner(instance, algorithm, K.name, trace, progress and instance.m >= 50, incremental)
+        planner.phases["requirements"] = t_req
         planner.run()
     except PlannerError as exc:
         if raise_errors:

@@ -67,6 +67,7 @@ class FreeSpace:
         self.goals_f = np.array([[float(x), float(y)] for x, y in instance.goals]).reshape(-1, 2)
         self.filled: list[int] = []
         self._edge_cache = {}
+        self._verdicts = {}  # piece key -> (filled goals accounted for, verdict)
         self._filled_tree = None
         # the vertices a geodesic can bend round (obstacle region locally convex), decided once, exactly, on the
         # instance's rationals so that every kernel builds the same circles
@@ -124,14 +125,15 @@ class FreeSpace:
                                    shapely.linestrings(np.stack([pf, np.roll(pf, -1, axis=0)], axis=1)))
         return self._edge_cache[k]
 
-    def _piece_far_from_polygon(self, piece, k, line, sag) -> "str | None":
+    def _piece_far_from_polygon(self, piece, k, line, sag, clearly_outside=False) -> "str | None":
         """Exactly: the piece keeps ≥ r from obstacle k — it does not start inside it and every edge the float
         view cannot put beyond r + margin is checked.  An arc round a vertex v of the polygon is at distance ≥ r
         from an edge [v, w] iff its angular range stays in the closed half-plane (x − v)·(w − v) ≤ 0 (then v is
         the nearest point of the edge, at distance r); this is decided by three signs instead of a distance."""
         K = self.K
         edges, edge_lines = self._edges(k)
-        if G.point_in_polygon(K, piece.start, self.polygons[k]) <= 0:
+        # the piece starts outside unless it comes near the polygon (floats decide when clearly apart)
+        if not clearly_outside and G.point_in_polygon(K, piece.start, self.polygons[k]) <= 0:
             return f"starts inside obstacle {k}"
         near = np.nonzero(shapely.distance(line, edge_lines) - sag <= self.rf + self.margin)[0]
         for e in near:
@@ -159,26 +161,49 @@ class FreeSpace:
         return None
 
     # ----- exact membership -----------------------------------------------------------------------------------
-    def piece_in_free_space(self, piece) -> "str | None":
+    def piece_in_free_space(self, piece, key=None) -> "str | None":
         """None when the path piece lies in F (decided by the kernel), else what it violates.
 
-        ``piece`` is a :class:`planner.paths.Seg` or :class:`planner.paths.Arc`.  Polygons and filled goals the
-        float view puts clearly beyond the bound (by :data:`MARGIN`) are skipped; the rest is exact."""
+        ``piece`` is a :class:`planner.paths.Seg` or :class:`planner.paths.Arc`.  Polygons, walls and filled goals
+        the float view puts clearly beyond the bound (by :data:`MARGIN`) are skipped; the rest is exact.  With a
+        ``key`` (the same geometric piece in every graph rebuild) the verdict is remembered: F only shrinks, so a
+        piece found in F is later re-tested against the goals filled since, and nothing else."""
         K = self.K
+        if key is not None and key in self._verdicts:
+            done, why = self._verdicts[key]
+            if why is not None:
+                return why
+            why = self._far_from_filled(piece, self.filled[done:])
+            self._verdicts[key] = (len(self.filled), why)
+            return why
         line = piece.polyline()
         sag = piece.sagitta
+        why = None
         if self.bounds is not None:
             x0, y0, x1, y1 = self.bounds
-            for p in piece.extreme_points(K):
-                if K.cmp(p[0], x0) < 0 or K.cmp(p[1], y0) < 0 or K.cmp(p[0], x1) > 0 or K.cmp(p[1], y1) > 0:
-                    return "leaves the workspace box (closer than r to a wall)"
-        if self.polygons:
+            fx0, fy0, fx1, fy1 = self.bounds_f
+            lo, hi = piece.float_bbox()
+            if not (lo[0] > fx0 + self.margin and lo[1] > fy0 + self.margin and hi[0] < fx1 - self.margin
+                    and hi[1] < fy1 - self.margin):
+                for p in piece.extreme_points(K):
+                    if K.cmp(p[0], x0) < 0 or K.cmp(p[1], y0) < 0 or K.cmp(p[0], x1) > 0 or K.cmp(p[1], y1) > 0:
+                        why = "leaves the workspace box (closer than r to a wall)"
+                        break
+        if why is None and self.polygons:
             dists = shapely.distance(line, self.shapes) - sag
             for k in np.nonzero(dists <= self.rf + self.margin)[0]:
-                why = self._piece_far_from_polygon(piece, int(k), line, sag)
+                why = self._piece_far_from_polygon(piece, int(k), line, sag, dists[k] > self.margin)
                 if why is not None:
-                    return why
-        for g in self.filled:
+                    break
+        if why is None:
+            why = self._far_from_filled(piece, self.filled)
+        if key is not None:
+            self._verdicts[key] = (len(self.filled), why)
+        return why
+
+    def _far_from_filled(self, piece, goals) -> "str | None":
+        K = self.K
+        for g in goals:
             gf = self.goals_f[g]
             if piece.float_distance(gf[None, :])[0] > 2 * self.rf + self.margin:
                 continue

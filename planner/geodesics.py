@@ -198,7 +198,7 @@ class SegmentCandidates:
 class TangentGraph:
     """The tangent graph of F between the given starts and goals (instance indices) — one domain version."""
 
-    def __init__(self, fs, starts, goals, banned=frozenset(), candidates=None):
+    def __init__(self, fs, starts, goals, banned=frozenset(), candidates=None, point_cache=None):
         K = self.K = fs.K
         self.fs = fs
         inst = fs.instance
@@ -317,7 +317,7 @@ class TangentGraph:
         self.n_edges = len(u)
         # Dijkstra runs from the goals backwards: the transposed graph
         self.T = csr_matrix((w, (v, u)), shape=(self.N, self.N))
-        self._points = {}
+        self._points = {} if point_cache is None else point_cache  # point key -> exact point
 
     # ----- identities that survive rebuilds ------------------------------------------------------------------
     def circle_key(self, c):
@@ -335,6 +335,11 @@ class TangentGraph:
         if kind == 0:
             return ("PT", self.terminal_key(a), self.circle_key(b), which, sense)
         return ("BT", self.circle_key(a), self.circle_key(b), which, end, sense)
+
+    def point_key(self, n):
+        """The node's point, independent of the sense of travel and of the graph version."""
+        key = self.node_key(n)
+        return key if n < self.nT else key[:-1]
 
     # ----- shortest paths --------------------------------------------------------------------------------------
     def lengths(self, start_rows, goal_cols) -> np.ndarray:
@@ -373,8 +378,9 @@ class TangentGraph:
             q = inst.starts[self.starts[n]] if n < self.nS else inst.goals[self.goals[n - self.nS]]
             return (K.num(q[0]), K.num(q[1]))
         p = (n - self.nT) // 2
-        if p in self._points:
-            return self._points[p]
+        pkey = self.point_key(n)
+        if pkey in self._points:
+            return self._points[pkey]
         kind, a, b, which, end = (int(x) for x in self.Prec[p])
         if kind == 0:
             t = self.exact_point(a)
@@ -391,7 +397,7 @@ class TangentGraph:
         approx = np.array([K.to_float(pt[0]), K.to_float(pt[1])])
         if not np.allclose(approx, self.P[p], rtol=0, atol=1e-6 * fs.scale):
             raise RuntimeError(f"tangent point recipe mismatch: exact {approx} vs float {self.P[p]}")
-        self._points[p] = pt
+        self._points[pkey] = pt
         return pt
 
     def exact_circle(self, c):
@@ -422,7 +428,8 @@ class TangentGraph:
                 piece = Arc(K, c, pu, pv, ccw, rho, self.C[cu], fu, fv, self.R[cu])
             else:
                 piece = Seg(K, pu, pv, fu, fv)
-            why = fs.piece_in_free_space(piece)
+            key = (self.point_key(u), self.point_key(v), type(piece).__name__, getattr(piece, "ccw", None))
+            why = fs.piece_in_free_space(piece, key)
             if why is not None:
                 raise EdgeRejected((self.node_key(u), self.node_key(v)), why)
             pieces.append(piece)

@@ -43,6 +43,9 @@ class Seg:
     def length(self) -> float:
         return float(np.hypot(*(self.bf - self.af)))
 
+    def float_bbox(self):
+        return np.minimum(self.af, self.bf), np.maximum(self.af, self.bf)
+
     def polyline(self):
         return shapely.linestrings([self.af, self.bf])
 
@@ -112,6 +115,10 @@ class Arc:
 
     def length(self) -> float:
         return self.rhof * self.sweep
+
+    def float_bbox(self):
+        """A box holding the arc (its circle's box clipped by nothing: cheap and enough for a wall pre-filter)."""
+        return self.cf - self.rhof, self.cf + self.rhof
 
     def sample(self) -> np.ndarray:
         sgn = 1.0 if self.ccw else -1.0
