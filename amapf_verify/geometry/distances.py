@@ -84,8 +84,10 @@ def sq_dist_segment_arc(K, a, b, arc: ArcPiece):
     Candidates: 0 if they meet (:func:`segment_meets_arc`); the four endpoint distances (a, b to the arc; the arc's
     ends to the segment); and the common normal through the centre: h, the foot of the centre on the segment's line,
     when h lies strictly inside the segment, h ≠ centre and the ray centre → h is in the arc's range, giving
-    (dist(c, line) − ρ)² = (δ² + ρ² − 2√(δ²ρ²)) with δ² = ((c − a) × d)²/|d|².  (A foot at the centre is never a
-    strict minimum unless an endpoint candidate ties it.)  Zero-length segment: point–arc distance."""
+    (dist(c, line) − ρ)² = (δ² + ρ² − 2√(δ²ρ²)) with δ² = ((c − a) × d)²/|d|².  That candidate is the interior
+    minimum when the line misses the circle (δ > ρ); when δ ≤ ρ it is a local maximum along the segment, harmless
+    to include (every candidate is the distance of an actual pair).  A foot at the centre is never a strict
+    minimum unless an endpoint candidate ties it.  Zero-length segment: point–arc distance."""
     if points_equal(K, a, b):
         return sq_dist_point_arc(K, a, arc)
     if is_point_arc(K, arc):

@@ -300,14 +300,57 @@ class ObstacleRegion:
             return 1
         return -1 if _sectors_cover_everything(self.K, sectors) else 0
 
+    def _box_lower_bounds(self, lo_x, hi_x, lo_y, hi_y):
+        """Rigorous float lower bounds of the squared distance from the box [lo_x, hi_x] × [lo_y, hi_y] to each
+        polygon's box (gaps rounded down, the square sum shrunk by a few ulps)."""
+        b = self.boxes
+        with np.errstate(over="ignore", invalid="ignore"):
+            gx = np.maximum(np.maximum(np.nextafter(b[:, 0] - hi_x, -np.inf), np.nextafter(lo_x - b[:, 1], -np.inf)),
+                            0.0)
+            gy = np.maximum(np.maximum(np.nextafter(b[:, 2] - hi_y, -np.inf), np.nextafter(lo_y - b[:, 3], -np.inf)),
+                            0.0)
+            return (gx * gx + gy * gy) * (1 - 2.0 ** -50)
+
+    def _pruned_min(self, lower, exact_distance):
+        """min over polygons of exact_distance(poly), visiting polygons by increasing box bound and stopping once
+        the bound exceeds (the upper end of an enclosure of) the best distance found — never a float decision."""
+        K = self.K
+        best, best_hi = None, np.inf
+        for k in np.argsort(lower, kind="stable").tolist():
+            if lower[k] > best_hi:
+                break
+            v = exact_distance(self.polygons[k])
+            if K.sign(v) == 0:
+                return v
+            if best is None or K.cmp(v, best) < 0:
+                best, best_hi = v, K.interval(v)[1]
+        if best is None:
+            raise ValueError("distance to an empty obstacle region")
+        return best
+
+    def _bounds_of_points(self, pts):
+        xs = [self.K.interval(p[0]) for p in pts]
+        ys = [self.K.interval(p[1]) for p in pts]
+        return min(x[0] for x in xs), max(x[1] for x in xs), min(y[0] for y in ys), max(y[1] for y in ys)
+
     def sq_dist_point(self, p):
-        return _min_early_zero(self.K, (sq_dist_point_polygon(self.K, p, poly) for poly in self.polygons))
+        """|p − O|²: minimum over the polygons, pruned by their boxes."""
+        lower = self._box_lower_bounds(*self._bounds_of_points([p]))
+        return self._pruned_min(lower, lambda poly: sq_dist_point_polygon(self.K, p, poly))
 
     def sq_dist_segment(self, a, b):
-        return _min_early_zero(self.K, (sq_dist_segment_polygon(self.K, a, b, poly) for poly in self.polygons))
+        """|[a, b] − O|² (the segment lies in the box of its ends)."""
+        lower = self._box_lower_bounds(*self._bounds_of_points([a, b]))
+        return self._pruned_min(lower, lambda poly: sq_dist_segment_polygon(self.K, a, b, poly))
 
     def sq_dist_arc(self, arc):
-        return _min_early_zero(self.K, (sq_dist_arc_polygon(self.K, arc, poly) for poly in self.polygons))
+        """|arc − O|² (the arc lies in the box of its circle)."""
+        K = self.K
+        rho = np.float64(K.interval(arc.radius_sq(K))[1]) ** 0.5 * (1 + 2.0 ** -50)
+        cx, cy = K.interval(arc.center[0]), K.interval(arc.center[1])
+        down, up = (lambda v: np.nextafter(v, -np.inf)), (lambda v: np.nextafter(v, np.inf))
+        lower = self._box_lower_bounds(down(cx[0] - rho), up(cx[1] + rho), down(cy[0] - rho), up(cy[1] + rho))
+        return self._pruned_min(lower, lambda poly: sq_dist_arc_polygon(K, arc, poly))
 
     def wrap_vertices(self, detailed: bool = False):
         """See :func:`wrap_vertices`."""
@@ -341,18 +384,6 @@ class ObstacleRegion:
                 if hull is not None:
                     out.append((v, hull[0], hull[1]) if detailed else v)
         return out
-
-
-def _min_early_zero(K, values):
-    best = None
-    for v in values:
-        if K.sign(v) == 0:
-            return v
-        if best is None or K.cmp(v, best) < 0:
-            best = v
-    if best is None:
-        raise ValueError("distance to an empty obstacle region")
-    return best
 
 
 # ----- the region as free functions -------------------------------------------------------------------------

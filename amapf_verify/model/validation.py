@@ -46,7 +46,7 @@ def parse_bound(text, what: str = "separation"):
 
     from ..numbers import NumberSyntaxError
 
-    raw = str(text).strip()
+    raw = str(text).strip().replace("√", "sqrt")
     canon = BOUND_ALIASES.get(raw.replace(" ", "").lower())
     if canon is None:
         m = re.fullmatch(r"(\d+(?:\.\d+)?)?\s*sqrt\s*(\d+(?:\.\d+)?)", raw)

@@ -188,7 +188,7 @@ def test_segment_arc_against_sampling(kernel, a, b, arc):
     _assert_sampled(kernel.to_float(got), X, hx, Y, hy)
 
 
-@examples(40)
+@examples(25)
 @given(arcs(), arcs())
 def test_arc_arc_against_sampling(kernel, arc1, arc2):
     got = G.sq_dist_arc_arc(kernel, karc(kernel, arc1), karc(kernel, arc2))

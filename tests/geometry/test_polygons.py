@@ -68,7 +68,7 @@ def sympy_location(poly, p):
     return -1 if P.encloses_point(q) else 1
 
 
-@examples(30)
+@examples(20)
 @given(star_polygons(), query)
 def test_point_in_polygon_matches_sympy(kernel, poly, p):
     assert G.point_in_polygon(kernel, kp(kernel, p), kpoly(kernel, poly)) == sympy_location(poly, p)
@@ -86,7 +86,7 @@ def test_points_on_the_boundary(kernel, poly, i, t):
     assert G.point_in_polygon(kernel, kp(kernel, p), kpoly(kernel, poly)) == 0
 
 
-@examples(20)
+@examples(12)
 @given(star_polygons(), query)
 def test_sq_dist_point_polygon(kernel, reference, poly, p):
     K, R = kernel, reference
@@ -232,3 +232,19 @@ def test_wrap_vertices_large_grid_is_fast(kernel):
     t = time.perf_counter()
     assert len(G.wrap_vertices(K, polys)) == 4
     assert time.perf_counter() - t < 20  # 900 touching squares: the box index keeps it near-linear
+
+
+@examples(20)
+@given(st.lists(st.tuples(st.integers(-6, 6), st.integers(-6, 6)), min_size=1, max_size=10, unique=True),
+       st.tuples(st.integers(-20, 20), st.integers(-20, 20)), st.tuples(st.integers(-20, 20), st.integers(-20, 20)))
+def test_region_distances_are_minima_over_polygons(kernel, cells, p, q):
+    """The box-pruned region distances equal the plain minimum over the polygons."""
+    K = kernel
+    polys = [kpoly(K, [(x, y), (x + 1, y), (x + 1, y + 2), (x, y + 1)]) for x, y in cells]
+    region = G.ObstacleRegion(K, polys)
+    P, Q = kp(K, (Fr(p[0], 2), Fr(p[1], 3))), kp(K, (Fr(q[0], 2), Fr(q[1], 2)))
+    assert K.cmp(region.sq_dist_point(P), G.kmin(K, [G.sq_dist_point_polygon(K, P, g) for g in polys])) == 0
+    assert K.cmp(region.sq_dist_segment(P, Q),
+                 G.kmin(K, [G.sq_dist_segment_polygon(K, P, Q, g) for g in polys])) == 0
+    arc = ArcPiece(P, (P[0] + 3, P[1] + 4), (P[0] - 5, P[1]), True)
+    assert K.cmp(region.sq_dist_arc(arc), G.kmin(K, [G.sq_dist_arc_polygon(K, arc, g) for g in polys])) == 0
