@@ -155,6 +155,42 @@ class Plan:
         return cls(moves=moves, radius=radius, kind=kind, algorithm=obj.get("algorithm"), kernel=obj.get("kernel"))
 
 
+def snap_to_exact(plan: Plan) -> Plan:
+    """The plan with every number made exact and every arc ending exactly on its circle.
+
+    A float planner's arc end is off its circle by rounding (~10⁻¹⁶), which makes the path discontinuous in exact
+    terms.  Here each number becomes the exact rational of its double, and each arc's ``to`` is moved radially onto
+    the circle through the arc's start: ``c + (to − c)·√(ρ² / |to − c|²)``, ρ² = |start − c|² — a single square root
+    of a rational when the arc starts at a rational point.  The next piece starts where the snapped arc ends, so the
+    result is a continuous path; the certifier then decides its safety exactly like any other plan.
+    """
+    K = get_kernel("exact")
+
+    def pt(p):
+        return (K.num(p[0]), K.num(p[1]))
+
+    moves = []
+    for mv in plan.moves:
+        cur = pt(mv.path.start)
+        start, pieces = cur, []
+        for pc in mv.path.pieces:
+            to = pt(pc.to)
+            if isinstance(pc, Arc):
+                c = pt(pc.center)
+                rho_sq = (cur[0] - c[0]) ** 2 + (cur[1] - c[1]) ** 2
+                d_sq = (to[0] - c[0]) ** 2 + (to[1] - c[1]) ** 2
+                if K.sign(d_sq) > 0 and K.cmp(d_sq, rho_sq) != 0:
+                    f = K.sqrt(rho_sq / d_sq)
+                    to = (c[0] + (to[0] - c[0]) * f, c[1] + (to[1] - c[1]) * f)
+                pieces.append(Arc(c, to, pc.ccw))
+            else:
+                pieces.append(Line(to))
+            cur = to
+        times = None if mv.times is None else [K.num(t) for t in mv.times]
+        moves.append(Move(mv.agent, mv.goal, Path(start, pieces), times, dict(mv.info)))
+    return Plan(moves=moves, radius=K.num(plan.radius), kind=plan.kind, algorithm=plan.algorithm, kernel=plan.kernel)
+
+
 def exact_number(value, where: str):
     """A plan number as an exact-kernel number: int, exact-decimal mpq, or number-grammar text."""
     if isinstance(value, bool) or value is None:

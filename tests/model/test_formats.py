@@ -122,3 +122,27 @@ def test_malformed_plans_name_the_place(obj, fragment):
 
 def test_exact_loader_reads_floats_as_rationals():
     assert loads_exact('{"x": 0.1}')["x"] == mpq(1, 10)
+
+
+def test_snapping_puts_float_arc_ends_exactly_on_their_circles(reference):
+    """A float plan's arc ends are off their circles by rounding; snapped, they are exactly on (checked in sympy)."""
+    import math
+
+    from amapf_verify.model import snap_to_exact
+
+    a = 0.7
+    start = (3 * math.cos(a), 3 * math.sin(a))
+    to = (3 * math.cos(a + 1.1), 3 * math.sin(a + 1.1))
+    plan = Plan(moves=[Move(0, 0, Path(start, [Arc((0.0, 0.0), to, True), Line((0.0, 9.0))]))], kernel="float")
+    E = get_kernel("exact")
+    raw = load_plan(json.dumps(plan.to_json("float")))
+    arc = raw.moves[0].path.pieces[0]
+    s = raw.moves[0].path.start
+    off = E.sign(arc.to[0] ** 2 + arc.to[1] ** 2 - (s[0] ** 2 + s[1] ** 2))
+    snapped = load_plan(json.dumps(snap_to_exact(raw).to_json("exact")))
+    t = snapped.moves[0].path.pieces[0].to
+    S = reference
+    rho_sq = S.num(E.to_str(s[0])) ** 2 + S.num(E.to_str(s[1])) ** 2
+    assert S.sign(S.num(E.to_str(t[0])) ** 2 + S.num(E.to_str(t[1])) ** 2 - rho_sq) == 0
+    assert abs(float(t[0]) - to[0]) < 1e-12 and abs(float(t[1]) - to[1]) < 1e-12
+    assert off != 0 or t == arc.to  # either it was off (and is now on) or already on
