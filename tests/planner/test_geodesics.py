@@ -98,3 +98,26 @@ def test_walls_are_respected(kernel):
     fs = FreeSpace(kernel, bad)
     g = TangentGraph(fs, [0], [0])
     assert math.isinf(g.lengths([0], [0])[0, 0])
+
+
+def test_an_edge_the_accelerator_admits_but_the_exact_check_rejects_is_banned(exact_kernel):
+    """A filled goal 10⁻¹² nearer than 2r to the straight segment: the float accelerator (slack 10⁻⁹ of the
+    scale) admits the segment, the exact check rejects it, and the rebuilt graph without it wraps the disc."""
+    from planner.geodesics import EdgeRejected
+
+    K = exact_kernel
+    inst = Instance.from_json({"starts": [[0, 0], [5, 40]], "goals": [[10, 0], [5, "1.999999999999"]]})
+    fs = FreeSpace(K, inst)
+    fs.fill(1)
+    g = TangentGraph(fs, [0], [0])
+    length = g.lengths([0], [0])[0, 0]
+    assert length == pytest.approx(10.0)  # the accelerator let the segment through
+    with pytest.raises(EdgeRejected) as exc:
+        g.exact_path(g.node_sequence(0, 0, length), 0, 0)
+    assert "filled goal 1" in exc.value.reason
+    g2 = TangentGraph(fs, [0], [0], banned=frozenset([exc.value.key]))
+    length2 = g2.lengths([0], [0])[0, 0]
+    path = g2.exact_path(g2.node_sequence(0, 0, length2), 0, 0)
+    assert length2 >= 10.0 and any(isinstance(p, Arc) for p in path.pieces)
+    for pc in path.pieces:
+        assert fs.piece_in_free_space(pc) is None
