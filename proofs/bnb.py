@@ -29,7 +29,7 @@ def certificate_expr(case, cert: dict) -> sp.Expr:
     pos_strict = False
     total = sp.Integer(0)
     for i, lam in sorted(cert.items()):
-        lam = sp.nsimplify(lam)
+        lam = sp.sympify(lam)
         if not (lam.is_Rational and lam >= 0):
             raise ValueError(f"multiplier {lam} must be a nonnegative rational")
         if lam > 0 and case.constraints[i].strict:
@@ -53,16 +53,17 @@ def concave_max(phi: sp.Expr, symbols) -> sp.Expr | None:
     if not sol:
         return None
     z = {s: sol[0].get(s, sp.Integer(0)) for s in symbols}
-    return sp.nsimplify(sp.simplify(poly.as_expr().subs(z)))
+    return sp.simplify(poly.as_expr().subs(z))
 
 
 def _is_nonpositive(v: sp.Expr) -> bool:
-    """Exact sign test of an algebraic constant (sympy evaluates with certified precision or refuses)."""
-    v = sp.nsimplify(v)
+    """Sound test v ≤ 0 for a constant: exact for rationals, else a rigorous arb enclosure (False if undecided)."""
+    from .interval import enclose
+
+    v = sp.simplify(sp.sympify(v))
     if v.is_Rational:
-        return v <= 0
-    r = v.is_nonpositive
-    return bool(r)
+        return bool(v <= 0)
+    return bool(enclose(v)[1] < 0)
 
 
 def run_bnb(case, max_boxes: int = 200_000, time_limit: float = 30.0) -> dict:

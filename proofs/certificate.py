@@ -38,6 +38,10 @@ def make_certificate(lemma, params, result: dict) -> dict:
                 proof = {"kind": "bnb", "tree": "".join(t + " " for t in b["tree"]).strip()}
         smt = {e: {k: r.get(k) for k in ("solver", "version", "status", "seconds")}
                for e, r in cr["engines"].items() if e in ("z3", "cvc5")}
+        if proof is not None:
+            proof["engine"] = "proofs.bnb (exact rational interval arithmetic)"
+            proof["seconds"] = round(b.get("seconds", 0.0), 3)
+            proof["boxes"] = b.get("boxes")
         out_cases.append({
             "case": c.name, "variables": list(c.variables), "exact": c.exact,
             "box": {v: [str(c.box[v][0]), str(c.box[v][1])] for v in c.variables},
@@ -45,7 +49,12 @@ def make_certificate(lemma, params, result: dict) -> dict:
             "certificates": [{str(i): str(l) for i, l in cert.items()} for cert in c.certificates],
             "proof": proof, "smt": smt, "note": c.note,
         })
-    return {"format": FORMAT, "lemma": lemma.name, "statement": lemma.statement,
+    import platform
+
+    from .smt import versions
+
+    return {"format": FORMAT, "lemma": lemma.name, "versions": {**versions(), "sympy": sp.__version__,
+                                                                  "python": platform.python_version()}, "statement": lemma.statement,
             "params": {k: value_text(v) for k, v in params.items()}, "status": result["status"],
             "method": result["method"], "reduction": lemma.reduction, "seconds": result["seconds"],
             "counterexample": result.get("counterexample"), "cases": out_cases}

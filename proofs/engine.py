@@ -29,9 +29,12 @@ def exact_point_in_case(case, model: dict) -> bool:
     """All constraints of the case hold at the rational model (exact substitution)."""
     subs = {sp.Symbol(v, real=True): model[v] for v in case.variables}
     for c in case.constraints:
-        val = sp.nsimplify(c.expr.subs(subs))
-        ok = (val > 0) if c.strict else (val >= 0)
-        if not bool(ok):
+        val = sp.simplify(c.expr.subs(subs))
+        try:  # a pre-filter only: the verdict comes from the exact kernel check of the original statement
+            ok = bool((val > 0) if c.strict else (val >= 0))
+        except TypeError:
+            return False
+        if not ok:
             return False
     return True
 
@@ -48,7 +51,7 @@ def try_counterexample(lemma: Lemma, params, case, model_text: dict):
         model[v] = q
     if not exact_point_in_case(case, model):
         return None
-    pts = {k: (str(sp.nsimplify(x)), str(sp.nsimplify(y))) for k, (x, y) in case.lift(model).items()}
+    pts = {k: (str(sp.sympify(x)), str(sp.sympify(y))) for k, (x, y) in case.lift(model).items()}
     ok, _ = lemma.check_counterexample(params, pts)
     return pts if ok else None
 
@@ -88,7 +91,7 @@ def numeric_search(lemma, params, case, seeds=(), tries: int = 40, rng_seed: int
 
 
 def prove(lemma: Lemma, params: dict, engines=("bnb", "z3", "cvc5"), timeout: float = 30.0,
-          search: bool = True, pool: ThreadPoolExecutor | None = None) -> dict:
+          search: bool = True, pool: ThreadPoolExecutor | None = None, bnb_time: float = 5.0) -> dict:
     t0 = time.perf_counter()
     cases = lemma.build(params)
     own_pool = pool is None
@@ -103,7 +106,7 @@ def prove(lemma: Lemma, params: dict, engines=("bnb", "z3", "cvc5"), timeout: fl
     for i, c in enumerate(cases):
         per = {}
         if "bnb" in engines:
-            per["bnb"] = run_bnb(c, time_limit=min(timeout, 5.0))
+            per["bnb"] = run_bnb(c, time_limit=min(timeout, bnb_time))
         results.append(per)
     for (i, e), f in futs.items():
         results[i][e] = f.result()
@@ -159,14 +162,14 @@ def cross_checked(res: dict) -> bool:
 
 
 def sharpness(lemma: Lemma, params: dict, name: str, lo=None, hi=None, steps: int = 14, timeout: float = 10.0,
-              engines=("bnb", "cvc5")) -> dict:
+              engines=("bnb", "z3", "cvc5")) -> dict:
     """Bisect parameter ``name`` between a refuted (lo) and a certified (hi) value; identify a closed form."""
     t0 = time.perf_counter()
     P = dict(params)
 
     def verdict(v):
         P[name] = v
-        return prove(lemma, P, engines=engines, timeout=timeout)
+        return prove(lemma, P, engines=engines, timeout=timeout, bnb_time=1.0)
 
     hi = params[name] if hi is None else hi
     lo = sp.Integer(1) if lo is None else lo
@@ -175,12 +178,12 @@ def sharpness(lemma: Lemma, params: dict, name: str, lo=None, hi=None, steps: in
         return {"param": name, "status": "no bracket", "lo": value_text(lo), "lo_status": rl["status"],
                 "hi": value_text(hi), "hi_status": rh["status"]}
     lo_ce = rl["counterexample"]
-    lo_q, hi_q = sp.Rational(sp.floor(sp.nsimplify(lo) * 2**20), 2**20), sp.nsimplify(hi)
+    lo_q = sp.Rational(sp.floor(sp.sympify(lo) * 2**20), 2**20)
     if verdict(lo_q)["status"] == "refuted":
         lo = lo_q
     unknown_at = []
     for _ in range(steps):
-        mid = sp.Rational(sp.floor((sp.nsimplify(lo) + sp.nsimplify(hi)) / 2 * 2**30), 2**30)
+        mid = sp.Rational(sp.floor((sp.sympify(lo) + sp.sympify(hi)) / 2 * 2**30), 2**30)
         r = verdict(mid)
         if r["status"] == "certified":
             hi = mid
@@ -193,15 +196,19 @@ def sharpness(lemma: Lemma, params: dict, name: str, lo=None, hi=None, steps: in
            "interval": [float(lo), float(hi)], "counterexample_at_refuted": lo_ce, "unknown_at": unknown_at,
            "paper_value": value_text(params[name])}
     # identify the sharp value: a simple closed form inside the bracket that is itself certified
-    guess = sp.nsimplify(float((sp.nsimplify(lo) + sp.nsimplify(hi)) / 2), [sp.sqrt(2), sp.sqrt(3), sp.sqrt(5)],
+    guess = sp.nsimplify(float((sp.sympify(lo) + sp.sympify(hi)) / 2), [sp.sqrt(2), sp.sqrt(3), sp.sqrt(5)],
                          tolerance=float(hi - lo))
     if guess.is_real and lo < guess <= hi:
         g = verdict(guess)
         out["closed_form"] = value_text(guess)
         out["closed_form_status"] = g["status"]
+        below = sp.Rational(sp.floor(guess * 10**6) - 1, 10**6)  # a rational just below the closed form
+        b = verdict(below)
+        out["just_below"] = {"value": value_text(below), "status": b["status"], "counterexample": b["counterexample"]}
     pv = params[name]
-    out["paper_value_sharp"] = bool(out.get("closed_form_status") == "certified"
-                                    and sp.simplify(sp.nsimplify(out["closed_form"]) - pv) == 0 if "closed_form" in out else False)
+    out["paper_value_sharp"] = bool("closed_form" in out and out["closed_form_status"] == "certified"
+                                    and out["just_below"]["status"] == "refuted"
+                                    and sp.simplify(sp.sympify(out["closed_form"]) - pv) == 0)
     out["seconds"] = round(time.perf_counter() - t0, 3)
     return out
 

@@ -100,17 +100,23 @@ def _S(name):
 
 def _ub(v) -> sp.Rational:
     """A rational upper bound of a nonnegative algebraic number (outer boxes need rational corners)."""
-    v = sp.nsimplify(v)
+    from .interval import enclose
+
+    v = sp.simplify(sp.sympify(v))
     if v.is_Rational:
         return v
-    return sp.Rational(int(sp.ceiling(v * 2**20)), 2**20)
+    hi = enclose(v)[1]  # rigorous arb enclosure
+    return sp.Rational(int(hi.numerator), int(hi.denominator))
 
 
 def _lb(v) -> sp.Rational:
-    v = sp.nsimplify(v)
+    from .interval import enclose
+
+    v = sp.simplify(sp.sympify(v))
     if v.is_Rational:
         return v
-    return sp.Rational(int(sp.floor(v * 2**20)), 2**20)
+    lo = enclose(v)[0]
+    return sp.Rational(int(lo.numerator), int(lo.denominator))
 
 
 def _dot(p, q):

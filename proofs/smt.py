@@ -14,10 +14,10 @@ import subprocess
 import sys
 import time
 
-import sympy as sp
-
 
 def _constants(exprs):
+    import sympy as sp
+
     out = set()
     for e in exprs:
         for c in sp.expand(e).atoms(sp.Pow):
@@ -26,8 +26,27 @@ def _constants(exprs):
     return sorted(out, key=sp.sstr)
 
 
+def _tree(e):
+    """sympy polynomial -> prefix JSON tree (so the child needs no sympy)."""
+    import sympy as sp
+
+    if e.is_Symbol:
+        return ["v", e.name]
+    if e.is_Rational:
+        return ["q", f"{e.p}/{e.q}"]
+    if isinstance(e, sp.Add):
+        return ["+"] + [_tree(a) for a in e.args]
+    if isinstance(e, sp.Mul):
+        return ["*"] + [_tree(a) for a in e.args]
+    if isinstance(e, sp.Pow) and e.exp.is_Integer and e.exp > 0:
+        return ["^", _tree(e.base), int(e.exp)]
+    raise ValueError(f"cannot encode {e}")
+
+
 def encode(case) -> dict:
-    """JSON-able job: variables, constraints (sympy srepr), irrational constants with minpoly + isolating interval."""
+    """JSON-able job: variables, constraints (prefix trees), irrational constants with minpoly + isolating interval."""
+    import sympy as sp
+
     exprs = [sp.expand(c.expr) for c in case.constraints]
     consts = []
     subs = {}
@@ -37,53 +56,47 @@ def encode(case) -> dict:
         from .interval import enclose
 
         lo, hi = enclose(c)
-        consts.append({"name": k.name, "minpoly": sp.srepr(mp), "lo": str(lo), "hi": str(hi)})
+        consts.append({"name": k.name, "minpoly": _tree(sp.expand(mp)), "lo": str(lo), "hi": str(hi)})
         subs[c] = k
-    cons = [{"expr": sp.srepr(e.subs(subs)), "strict": c.strict} for e, c in zip(exprs, case.constraints)]
+    cons = [{"expr": _tree(sp.expand(e.subs(subs))), "strict": c.strict} for e, c in zip(exprs, case.constraints)]
     return {"variables": list(case.variables), "constraints": cons, "constants": consts}
 
 
-def _to_z3(e, V, z3):
-    if e.is_Symbol:
-        return V[e.name]
-    if e.is_Rational:
-        return z3.RealVal(f"{e.p}/{e.q}")
-    if isinstance(e, sp.Add):
-        return z3.Sum([_to_z3(a, V, z3) for a in e.args])
-    if isinstance(e, sp.Mul):
-        return z3.Product([_to_z3(a, V, z3) for a in e.args])
-    if isinstance(e, sp.Pow) and e.exp.is_Integer and e.exp > 0:
-        b = _to_z3(e.base, V, z3)
-        out = b
-        for _ in range(int(e.exp) - 1):
-            out = out * b
-        return out
-    raise ValueError(f"cannot encode {e}")
+def _to_z3(t, V, z3):
+    op = t[0]
+    if op == "v":
+        return V[t[1]]
+    if op == "q":
+        return z3.RealVal(t[1])
+    if op == "+":
+        return z3.Sum([_to_z3(a, V, z3) for a in t[1:]])
+    if op == "*":
+        return z3.Product([_to_z3(a, V, z3) for a in t[1:]])
+    b = _to_z3(t[1], V, z3)
+    out = b
+    for _ in range(t[2] - 1):
+        out = out * b
+    return out
 
 
-def _to_cvc5(e, V, tm, K):
-    if e.is_Symbol:
-        return V[e.name]
-    if e.is_Rational:
-        return tm.mkReal(f"{e.p}/{e.q}") if e.q != 1 else tm.mkReal(str(e.p))
-    if isinstance(e, sp.Add):
-        return tm.mkTerm(K.ADD, *[_to_cvc5(a, V, tm, K) for a in e.args])
-    if isinstance(e, sp.Mul):
-        return tm.mkTerm(K.MULT, *[_to_cvc5(a, V, tm, K) for a in e.args])
-    if isinstance(e, sp.Pow) and e.exp.is_Integer and e.exp > 0:
-        b = _to_cvc5(e.base, V, tm, K)
-        return tm.mkTerm(K.MULT, *([b] * int(e.exp))) if int(e.exp) > 1 else b
-    raise ValueError(f"cannot encode {e}")
+def _to_cvc5(t, V, tm, K):
+    op = t[0]
+    if op == "v":
+        return V[t[1]]
+    if op == "q":
+        p, q = t[1].split("/")
+        return tm.mkReal(p) if q == "1" else tm.mkReal(t[1])
+    if op in "+*":
+        args = [_to_cvc5(a, V, tm, K) for a in t[1:]]
+        return args[0] if len(args) == 1 else tm.mkTerm(K.ADD if op == "+" else K.MULT, *args)
+    b = _to_cvc5(t[1], V, tm, K)
+    return b if t[2] == 1 else tm.mkTerm(K.MULT, *([b] * t[2]))
 
 
 def _solve(job: dict, solver: str, timeout_ms: int) -> dict:
     names = job["variables"] + [c["name"] for c in job["constants"]]
-    cons = [(eval(c["expr"], dict(sp.__dict__)), c["strict"])
-            for c in job["constraints"]]
-    pins = []
-    for c in job["constants"]:
-        mp = eval(c["minpoly"], dict(sp.__dict__))
-        pins.append((mp, c["name"], sp.Rational(c["lo"]), sp.Rational(c["hi"])))
+    cons = [(c["expr"], c["strict"]) for c in job["constraints"]]
+    pins = [(c["minpoly"], c["name"], ["q", c["lo"]], ["q", c["hi"]]) for c in job["constants"]]
     t0 = time.perf_counter()
     if solver == "z3":
         import z3
@@ -92,10 +105,10 @@ def _solve(job: dict, solver: str, timeout_ms: int) -> dict:
         s = z3.Solver()
         s.set("timeout", timeout_ms)
         for e, strict in cons:
-            t = _to_z3(sp.expand(e), V, z3)
+            t = _to_z3(e, V, z3)
             s.add(t > 0 if strict else t >= 0)
         for mp, n, lo, hi in pins:
-            s.add(_to_z3(sp.expand(mp), V, z3) == 0, V[n] >= _to_z3(lo, V, z3), V[n] <= _to_z3(hi, V, z3))
+            s.add(_to_z3(mp, V, z3) == 0, V[n] >= _to_z3(lo, V, z3), V[n] <= _to_z3(hi, V, z3))
         r = s.check()
         out = {"solver": "z3", "version": z3.get_version_string(), "status": str(r)}
         if r == z3.sat:
@@ -121,10 +134,10 @@ def _solve(job: dict, solver: str, timeout_ms: int) -> dict:
         V = {n: tm.mkConst(R, n) for n in names}
         zero = tm.mkReal(0)
         for e, strict in cons:
-            t = _to_cvc5(sp.expand(e), V, tm, K)
+            t = _to_cvc5(e, V, tm, K)
             s.assertFormula(tm.mkTerm(K.GT if strict else K.GEQ, t, zero))
         for mp, n, lo, hi in pins:
-            s.assertFormula(tm.mkTerm(K.EQUAL, _to_cvc5(sp.expand(mp), V, tm, K), zero))
+            s.assertFormula(tm.mkTerm(K.EQUAL, _to_cvc5(mp, V, tm, K), zero))
             s.assertFormula(tm.mkTerm(K.GEQ, V[n], _to_cvc5(lo, V, tm, K)))
             s.assertFormula(tm.mkTerm(K.LEQ, V[n], _to_cvc5(hi, V, tm, K)))
         r = s.checkSat()

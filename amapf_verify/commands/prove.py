@@ -158,5 +158,11 @@ def run(args) -> int:
             if "closed_form" in s:
                 print(f"  closed form {s['closed_form']}: {s['closed_form_status']}; paper value {s['paper_value']} "
                       f"{'is' if s['paper_value_sharp'] else 'is not'} sharp")
+                jb = s.get("just_below")
+                if jb:
+                    line = f"  just below, {s['param']}={jb['value']}: {jb['status']}"
+                    if jb.get("counterexample"):
+                        line += " with " + ", ".join(f"{k}=({x}, {y})" for k, (x, y) in jb["counterexample"].items())
+                    print(line)
     sys.stdout.flush()
     return code
