@@ -26,8 +26,8 @@ Shrinking goes towards few agents, no obstacles, the direction (1, 0), radius 1 
 
 Families (all documented below): :func:`near_bound_pairs`, :func:`tight_point_sets`, :func:`hexagonal_packings`,
 :func:`swapped_blocks`, :func:`clearance_instances`, :func:`corner_wrap_instances`, :func:`fig5_instances`
-(configurations aimed at steps 6(a) / 6(b)), :func:`invalid_by_a_hair`, and :func:`instances` (any of the valid
-families).
+(configurations aimed at steps 6(a) / 6(b)), :func:`grazing_instances` (the standalone test of eq. 6 on a knife's
+edge), :func:`invalid_by_a_hair`, and :func:`instances` (any of the valid families).
 """
 
 from __future__ import annotations
@@ -51,7 +51,9 @@ MAX_MARGIN_DIGITS = 18
 
 __all__ = [
     "CLEARANCE_SQ", "MAX_MARGIN_DIGITS", "ORIGINAL_SEPARATION_SQ", "RELAXED_SEPARATION_SQ", "Hair",
-    "clearance_instances", "corner_wrap_instances", "directions", "fig5_instances", "hexagonal_packings",
+    "as_doubles", "clearance_instances", "corner_wrap_instances", "directions", "fig5_instances",
+    "float_representable", "grazing_instances",
+    "hexagonal_packings",
     "instances", "invalid_by_a_hair", "near_bound_pairs", "radii", "sqrt_lower", "sqrt_upper", "swapped_blocks",
     "tight_lengths", "tight_point_sets", "unit_vector",
 ]
@@ -74,11 +76,12 @@ def _floor_isqrt_strict(n: mpq) -> mpz:
     return s
 
 
-def sqrt_upper(x, digits: int, extra: int = 0) -> mpq:
+def sqrt_upper(x, digits: int, extra: int = 0, base: int = 10) -> mpq:
     """A decimal L with ``digits`` decimals, L ≥ √x and L − √x ≤ (extra + 1)·10⁻ᵈⁱᵍⁱᵗˢ (exact).
 
-    L is the ``extra``-th decimal of that grid above the least one ≥ √x; its square is compared with x exactly."""
-    scale = mpz(10) ** digits
+    L is the ``extra``-th decimal of that grid above the least one ≥ √x; its square is compared with x exactly.
+    ``base=2`` gives binary digits instead (a dyadic L, exactly a double when it has ≤ 53 significant bits)."""
+    scale = mpz(base) ** digits
     return mpq(_ceil_isqrt(mpq(x) * scale * scale) + extra, scale)
 
 
@@ -226,12 +229,14 @@ def _hex_sites(rows: int, cols: int, a: mpq, c: mpq) -> list:
     return [(i * a + (a / 2 if k % 2 else 0), k * c) for k in range(rows) for i in range(cols)]
 
 
-def _hex_spacing(bound_sq, r, digits: int, extra: int) -> tuple:
+def _hex_spacing(bound_sq, r, digits: int, extra: int, base: int = 10) -> tuple:
     """Row spacing a and row height c of a hexagonal lattice whose nearest-neighbour distances a and
-    √(a²/4 + c²) both lie in [√(bound_sq)·r, √(bound_sq)·r + 10⁻ᵈⁱᵍⁱᵗˢ] (with the extra ulps used below)."""
+    √(a²/4 + c²) both lie in [√(bound_sq)·r, √(bound_sq)·r + 10⁻ᵈⁱᵍⁱᵗˢ] (with the extra ulps used below).
+    ``base=2``: binary digits (margin ≤ 2⁻ᵈⁱᵍⁱᵗˢ), dyadic a and c."""
     target = mpq(bound_sq) * r * r
-    a = sqrt_upper(target, digits + 1, extra)
-    c = sqrt_upper(target - a * a / 4, digits + 1, extra)
+    shift = 1 if base == 10 else 4
+    a = sqrt_upper(target, digits + shift, extra, base)
+    c = sqrt_upper(target - a * a / 4, digits + shift, extra, base)
     return a, c
 
 
@@ -249,22 +254,24 @@ def _walls_around(sites, r, h, length_pad) -> list:
 
 @st.composite
 def hexagonal_packings(draw, min_agents: int = 2, max_agents: int = 60, separation_sq=RELAXED_SEPARATION_SQ,
-                       radius=None, max_digits: int = MAX_MARGIN_DIGITS, min_digits: int = 1, walls=None) -> Instance:
+                       radius=None, max_digits: int = MAX_MARGIN_DIGITS, min_digits: int = 1, walls=None,
+                       base: int = 10) -> Instance:
     """A dense hexagonal packing at spacing just above √(separation_sq)·r, its sites split between starts and
     goals by a drawn permutation; optionally (``walls``: True/False/None = drawn) inside a corridor whose walls
-    are at clearance in [√5·r, √5·r + 10⁻ᵈ] from the outer rows."""
+    are at clearance in [√5·r, √5·r + 10⁻ᵈ] from the outer rows.  ``base=2``: margins 2⁻ᵈ and dyadic
+    coordinates (every coordinate a double when d ≤ 44 — for float-kernel tests), no walls."""
     r = mpq(radius) if radius is not None else draw(radii())
     m = draw(st.integers(min_agents, max_agents))
     cols = draw(st.integers(1, max(1, min(2 * m, 24))))
     rows = -(-2 * m // cols)
     digits, extra = draw(_margins(max_digits, min_digits))
-    a, c = _hex_spacing(separation_sq, r, digits, extra)
+    a, c = _hex_spacing(separation_sq, r, digits, extra, base)
     sites = _hex_sites(rows, cols, a, c)[: 2 * m]
     order = draw(st.permutations(range(2 * m)))
     starts = [sites[k] for k in order[:m]]
     goals = [sites[k] for k in order[m:]]
     obstacles = []
-    if walls if walls is not None else draw(st.booleans()):
+    if base == 10 and (walls if walls is not None else draw(st.booleans())):
         h = draw(tight_lengths(CLEARANCE_SQ, r, max_digits, min_digits))
         obstacles = _walls_around(sites, r, h, 3 * a)
     return Instance(starts=starts, goals=goals, obstacles=obstacles, radius=r, name="hexagonal packing")
@@ -464,7 +471,7 @@ def fig5_instances(draw, branch: str = "6b", separation_sq=RELAXED_SEPARATION_SQ
 
     if branch not in ("6a", "6b"):
         raise ValueError(f"branch must be '6a' or '6b', got {branch!r}")
-    if branch == "6b" and mpq(separation_sq) >= 16:
+    if branch == "6b" and mpq(separation_sq) >= 16:  # (x−2)² + y² < 4 and x² + y² ≥ 16 exclude each other
         raise ValueError("at separation ≥ 4r the Fig. 5 region is empty: step 6(b) cannot occur")
     EX = get_kernel("exact")
     r = mpq(radius) if radius is not None else draw(radii())
@@ -519,6 +526,63 @@ def fig5_instances(draw, branch: str = "6b", separation_sq=RELAXED_SEPARATION_SQ
         starts.append((far[0] + 2 * k * sep, far[1]))
         goals.append((far[0] + (2 * k + 1) * sep, far[1]))
     return Instance(starts=starts, goals=goals, obstacles=[], radius=r, name=f"step {branch} (Fig. 5)")
+
+
+@st.composite
+def grazing_instances(draw, separation_sq=RELAXED_SEPARATION_SQ, radius=None, max_digits: int = MAX_MARGIN_DIGITS,
+                      min_digits: int = 1, extra_agents: int = 2, base: int = 10) -> Instance:
+    """The standalone test (eq. 6) on a knife's edge: goal 0 (τ) at distance h from the straight path of agent 1,
+    with h ∈ [2r − 10⁻ᵈ, 2r + 10⁻ᵈ] — exactly 2r (touching, still standalone), a hair above, or a hair below (not
+    standalone).  2r is rational, so h is exact.
+
+    Agent 1 goes straight from s₁ = c − L·e to g₁ = c + L·e (goal 1); τ = c + h·n lies beside the middle c of its
+    path; agent 0 starts at s₀ = τ + D·n, beyond τ.  L and D are chosen (exactly) so that exchanging the goals is
+    not shorter, so 0 → τ, 1 → g₁ is an optimal assignment with straight geodesics.  A planner must take τ first
+    only when h ≥ 2r; if it takes τ with h < 2r, agent 1 later passes within 2r of the filled goal.
+    ``base=2``: h = 2r ± k·2⁻ᵈ and the path along (1, 0) (dyadic coordinates, doubles for d ≤ 48)."""
+    from hypothesis import reject
+
+    from .numbers import get_kernel
+
+    EX = get_kernel("exact")
+    r = mpq(radius) if radius is not None else draw(radii() if base == 10 else st.sampled_from(
+        [mpq(1), mpq(1, 2), mpq(2), mpq(3, 4)]))
+    bound_sq = mpq(separation_sq) * r * r
+    sep = sqrt_upper(bound_sq, 6, 0) if base == 10 else sqrt_upper(bound_sq, 20, 0, 2)
+    e = draw(st.one_of(st.just((mpq(1), mpq(0))), directions())) if base == 10 else (mpq(1), mpq(0))
+    nrm = (-e[1], e[0])
+    c = (mpq(draw(st.integers(-10, 10))) * r, mpq(draw(st.integers(-10, 10))) * r)
+    digits, extra = draw(_margins(max_digits, min_digits))
+    side = draw(st.sampled_from([0, 1, -1]))  # exactly 2r, above, below
+    h = 2 * r + side * mpq(extra + 1, mpz(base) ** digits) * r
+
+    def at(along, lateral):
+        return (c[0] + along * e[0] + lateral * nrm[0], c[1] + along * e[1] + lateral * nrm[1])
+
+    def length(p, q):
+        return EX.sqrt(EX.num(_sq(p, q)))
+
+    tau = at(0, h)
+    chosen = None
+    for half in (sep + mpq(k, 2) * r for k in range(draw(st.integers(0, 4)), 12)):
+        s1, g1 = at(-half, 0), at(half, 0)
+        for d_extra in range(0, 8):
+            s0 = at(0, h + sep + d_extra * r)
+            if EX.sign(length(s0, g1) + length(s1, tau) - length(s0, tau) - length(s1, g1)) >= 0:
+                chosen = (s0, s1, g1)
+                break
+        if chosen:
+            break
+    if chosen is None:
+        reject()
+    s0, s1, g1 = chosen
+    starts, goals = [s0, s1], [tau, g1]
+    far = (max(p[0] for p in starts + goals) + 10 * sep, max(p[1] for p in starts + goals) + 10 * sep)
+    for k in range(draw(st.integers(0, extra_agents))):
+        starts.append((far[0] + 2 * k * sep, far[1]))
+        goals.append((far[0] + (2 * k + 1) * sep, far[1]))
+    label = {0: "exactly 2r", 1: "a hair above 2r", -1: "a hair below 2r"}[side]
+    return Instance(starts=starts, goals=goals, obstacles=[], radius=r, name=f"grazing goal ({label})")
 
 
 # ----- invalid by a hair ------------------------------------------------------------------------------------------
@@ -590,6 +654,33 @@ def invalid_by_a_hair(draw, kind=None, separation_sq=RELAXED_SEPARATION_SQ, max_
     return Hair(instance=inst, kind=kind, points=pts, digits=digits, twin=twin)
 
 
+# ----- float-representable instances ------------------------------------------------------------------------------
+def as_doubles(instance: Instance) -> Instance:
+    """The instance with every coordinate (and the radius) rounded to the nearest double — exactly that double's
+    rational value — so a float kernel reads it without rounding."""
+
+    def rd(q):
+        return mpq(*float(q).as_integer_ratio())
+
+    def pts(ps):
+        return [(rd(x), rd(y)) for x, y in ps]
+
+    return Instance(starts=pts(instance.starts), goals=pts(instance.goals),
+                    obstacles=[pts(o) for o in instance.obstacles], radius=rd(instance.radius),
+                    bounds=None if instance.bounds is None else tuple(pts(instance.bounds)), name=instance.name)
+
+
+def float_representable(strategy: st.SearchStrategy, separation="2*sqrt(3)") -> st.SearchStrategy:
+    """Instances of ``strategy`` rounded to doubles (:func:`as_doubles`) that are still valid at ``separation``
+    (checked exactly by :func:`amapf_verify.model.validation.validate`) — inputs for float-kernel planners whose
+    decisions an exact re-check can compare without a rounded input in between.  Margins below the doubles'
+    spacing do not survive rounding; use the ``base=2`` (dyadic) variants of :func:`hexagonal_packings` and
+    :func:`grazing_instances` for margins down to 2⁻⁴⁴."""
+    from .model.validation import validate
+
+    return strategy.map(as_doubles).filter(lambda inst: validate(inst, separation=separation).valid)
+
+
 # ----- everything -------------------------------------------------------------------------------------------------
 def instances(max_agents: int = 12, separation_sq=RELAXED_SEPARATION_SQ, obstacles=None,
               max_digits: int = MAX_MARGIN_DIGITS) -> st.SearchStrategy:
@@ -612,7 +703,8 @@ def instances(max_agents: int = 12, separation_sq=RELAXED_SEPARATION_SQ, obstacl
             hexagonal_packings(2, max(2, max_agents), separation_sq, max_digits=max_digits, walls=False),
             swapped_blocks(rows, max(1, max_agents // rows), separation_sq, max_digits=max_digits, walls=False),
             fig5_instances("6a", separation_sq, max_digits=max_digits, extra_agents=max(0, min(2, max_agents - 2))),
-            fig5_instances("6b", separation_sq, max_digits=max_digits, extra_agents=max(0, min(2, max_agents - 2)))]
+            fig5_instances("6b", separation_sq, max_digits=max_digits, extra_agents=max(0, min(2, max_agents - 2))),
+            grazing_instances(separation_sq, max_digits=max_digits, extra_agents=max(0, min(2, max_agents - 2)))]
     walled = [hexagonal_packings(2, max(2, max_agents), separation_sq, max_digits=max_digits, walls=True),
               swapped_blocks(rows, max(1, max_agents // rows), separation_sq, max_digits=max_digits, walls=True),
               clearance_instances(3, max(2, max_agents), separation_sq, max_digits=max_digits),

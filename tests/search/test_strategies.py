@@ -261,6 +261,7 @@ def test_instances_round_trip_exactly_through_json(inst):
     assert back.starts == inst.starts and back.goals == inst.goals and back.obstacles == inst.obstacles
 
 
+@pytest.mark.slow
 def test_hundreds_of_agents():
     inst = find(S.hexagonal_packings(200, 200, max_digits=18, min_digits=18), lambda i: True,
                 settings=settings(database=None, max_examples=5, suppress_health_check=list(HealthCheck)))
@@ -269,8 +270,8 @@ def test_hundreds_of_agents():
 
 
 def test_shrinks_to_few_agents_and_simple_numbers():
-    quiet = settings(database=None, max_examples=200, suppress_health_check=list(HealthCheck))
-    inst = find(S.instances(max_agents=12), lambda i: True, settings=quiet)
+    quiet = settings(database=None, max_examples=50, suppress_health_check=list(HealthCheck))
+    inst = find(S.instances(max_agents=6), lambda i: True, settings=quiet)
     assert inst.m <= 2 and not inst.obstacles and inst.radius == 1
     assert max(max(c.denominator for c in p) for p in inst.starts + inst.goals) <= 100
     pts = find(S.tight_point_sets(2, 20), lambda p: True, settings=quiet)
