@@ -33,6 +33,8 @@ from .paths import ARC_STEP, Arc, GPath, Seg
 DEGENERATE = 1e-12
 #: memory budget (bytes) of one block of Dijkstra rows
 DIJKSTRA_BLOCK_BYTES = 64 << 20
+#: memory budget (bytes) of the shortest-path trees a graph keeps for rebuilding assigned paths
+PRED_BUDGET_BYTES = 192 << 20
 
 
 class EdgeRejected(Exception):
@@ -318,6 +320,7 @@ class TangentGraph:
         # Dijkstra runs from the goals backwards: the transposed graph
         self.T = csr_matrix((w, (v, u)), shape=(self.N, self.N))
         self._points = {} if point_cache is None else point_cache  # point key -> exact point
+        self._pred, self._pred_bytes = {}, 0  # goal position -> shortest-path tree (predecessors towards it)
 
     # ----- identities that survive rebuilds ------------------------------------------------------------------
     def circle_key(self, c):
@@ -348,19 +351,27 @@ class TangentGraph:
         out = np.full((len(start_rows), len(goal_cols)), np.inf)
         if not len(start_rows) or not len(goal_cols):
             return out
-        block = max(1, DIJKSTRA_BLOCK_BYTES // (8 * max(self.N, 1)))
+        block = max(1, DIJKSTRA_BLOCK_BYTES // (12 * max(self.N, 1)))
         s_nodes = np.asarray(start_rows, dtype=int)
         for lo in range(0, len(goal_cols), block):
             cols = np.asarray(goal_cols[lo:lo + block], dtype=int)
-            dist = dijkstra(self.T, directed=True, indices=self.nS + cols)
+            dist, pred = dijkstra(self.T, directed=True, indices=self.nS + cols, return_predecessors=True)
             out[:, lo:lo + len(cols)] = dist[:, s_nodes].T
+            # keep the shortest-path trees (to rebuild the assigned paths without running Dijkstra again)
+            for k, c in enumerate(cols):
+                if self._pred_bytes + 4 * self.N > PRED_BUDGET_BYTES:
+                    break
+                self._pred[int(c)] = pred[k].astype(np.int32)
+                self._pred_bytes += 4 * self.N
         return out
 
     def node_sequence(self, s_row, g_col, length):
         """Node sequence of a shortest path start → goal (positions in the construction lists)."""
         g_node = self.nS + g_col
-        limit = length * (1 + 1e-9) + 1e-9 if np.isfinite(length) else np.inf
-        _, pred = dijkstra(self.T, directed=True, indices=g_node, return_predecessors=True, limit=limit)
+        pred = self._pred.get(int(g_col))
+        if pred is None:
+            limit = length * (1 + 1e-9) + 1e-9 if np.isfinite(length) else np.inf
+            _, pred = dijkstra(self.T, directed=True, indices=g_node, return_predecessors=True, limit=limit)
         seq = [s_row]
         while seq[-1] != g_node:
             nxt = pred[seq[-1]]
