@@ -160,7 +160,7 @@ def _exact(rec) -> str:
     if not rec:
         return "—"
     text = str(rec["exact"])
-    return text if len(text) <= 48 else text[:45] + "…"
+    return text if len(text) <= 36 else text[:33] + "…"
 
 
 def _status(stage: "dict | None") -> str:
@@ -183,7 +183,7 @@ def instance_rows(report: dict) -> list:
         dis = rec.get("kernel_disagreements")
         by = (rec.get("float_recheck") or {}).get("by_decision") or {}
         if dis and by:
-            dis = f"{dis} (" + ", ".join(f"{k} {v}" for k, v in by.items()) + ")"
+            dis = f"{dis}: " + ", ".join(f"{k} {v}" for k, v in by.items())
         rows.append([rec["name"], str(rec["m"]), str(rec["obstacles"]), valid,
                      f"{steps.get('5', 0)}/{steps.get('6a', 0)}/{steps.get('6b', 0)}" if steps else _status(plan),
                      _num(plan.get("cost"), 8), _num(plan.get("lower_bound"), 8), _num(plan.get("excess"), 6),
@@ -197,6 +197,10 @@ def instance_rows(report: dict) -> list:
 def _gap_cell(rec) -> str:
     if not rec:
         return "—"
+    if rec.get("float") is None:
+        return _exact(rec)
+    if rec["float"] == 0.0:
+        return f"0 (touching: {_exact(rec)})" if rec["exact"] != "0" else "0 (touching)"
     return f"{_exact(rec)} (≈ {rec['float']:.10g})"
 
 
@@ -338,7 +342,7 @@ body{font-family:-apple-system,Segoe UI,Helvetica,Arial,sans-serif;margin:24px a
 line-height:1.4;padding:0 16px}
 h1{font-size:1.6em}h2{border-bottom:1px solid #ddd;padding-bottom:4px;margin-top:1.8em}
 table{border-collapse:collapse;margin:8px 0;font-size:.86em;width:100%}
-th,td{border:1px solid #d0d0d0;padding:4px 6px;vertical-align:top;text-align:left}
+th,td{border:1px solid #d0d0d0;padding:4px 6px;vertical-align:top;text-align:left;overflow-wrap:anywhere}
 th{background:#f2f2f2}tr:nth-child(even) td{background:#fafafa}
 td.num{text-align:right;font-variant-numeric:tabular-nums;white-space:nowrap}
 .badge{display:inline-block;padding:2px 10px;border-radius:10px;color:#fff;font-weight:600}

@@ -54,11 +54,23 @@ def number(x) -> "dict | None":
         raise TypeError("a boolean is not a number")
     if isinstance(x, str):
         K = get_kernel("exact")
-        return {"exact": x, "float": K.to_float(K.num(x))}
+        return {"exact": x, "float": exact_float(K.num(x))}
     K = kernel_of(x)
     if K.name == "exact":
         x = K.num(x)  # int, mpz, Fraction → mpq (the exact kernel's own numbers pass through)
+        return {"exact": K.to_str(x), "float": exact_float(x)}
     return {"exact": K.to_str(x), "float": K.to_float(x)}
+
+
+def exact_float(x) -> float:
+    """The double shown for an exact number; exactly 0.0 when the number is 0 (decided exactly).
+
+    Why: an expression that equals 0 (a path touching an obstacle's r-offset: clearance gap exactly 0) evaluates
+    to a tiny non-zero double such as −7e−24, which would read as a violation."""
+    K = get_kernel("exact")
+    if isinstance(x, exact.Real) and K.sign(x) == 0:
+        return 0.0
+    return K.to_float(x)
 
 
 def to_float(x) -> "float | None":

@@ -34,3 +34,31 @@ def test_number_float_and_text():
 def test_strip_seconds_at_every_depth():
     obj = {"seconds": 1, "a": [{"seconds": 2, "b": 3}, {"c": {"seconds": 4, "d": 5}}]}
     assert strip_seconds(obj) == {"a": [{"b": 3}, {"c": {"d": 5}}]}
+
+
+def test_an_exact_zero_shows_as_zero():
+    """√(x²) − |x| with x irrational is exactly 0 but its double evaluation need not be: the report shows 0.0."""
+    E = get_kernel("exact")
+    x = E.sqrt(E.num(28)) / 29 * 2 - E.num("12") + E.num("343/29")
+    zero = E.sqrt(x * x) - (x if E.sign(x) > 0 else -x)
+    assert E.sign(zero) == 0
+    assert number(zero)["float"] == 0.0
+    assert number(E.to_str(zero))["float"] == 0.0
+    assert number(E.sqrt(E.num(2)) - E.num(1))["float"] > 0
+
+
+def test_comparable_strips_only_what_may_differ():
+    from amapf_verify.report import comparable
+
+    a = {"seconds": 1, "versions": {"x": "1"}, "lemmas": [{"lemma": "lemma2", "status": "certified", "method": "z3",
+                                                          "sharp": {"below_status": "refuted",
+                                                                    "counterexample_below": {"C": [0, 1]}}}],
+         "claims": [{"claim": "Lemma 2", "how": "z3", "verdict": "certified"}]}
+    b = {"seconds": 2, "versions": {"x": "2"}, "lemmas": [{"lemma": "lemma2", "status": "certified", "method": "bnb",
+                                                          "sharp": {"below_status": "refuted",
+                                                                    "counterexample_below": {"C": [0, 2]}}}],
+         "claims": [{"claim": "Lemma 2", "how": "bnb", "verdict": "certified"}]}
+    assert comparable(a) != comparable(b)
+    assert comparable(a, budget_dependent=False) == comparable(b, budget_dependent=False)
+    b["lemmas"][0]["sharp"]["below_status"] = "unknown"
+    assert comparable(a, budget_dependent=False) != comparable(b, budget_dependent=False)
