@@ -78,7 +78,9 @@ def _replay(case, tree: list[str]) -> tuple[bool, str]:
             return False, "proof tree ends early"
         tok = tree[pos]
         pos += 1
-        kind, idx = tok[0], int(tok[1:])
+        kind, idx = tok[0], int(tok[1:]) if tok[1:].isdigit() else -1
+        if kind == "s" and not 0 <= idx < len(names):
+            return False, f"bad split variable {tok!r}"
         if kind == "s":
             v = names[idx]
             lo, hi = box[v]

@@ -23,6 +23,7 @@ def add_arguments(parser) -> None:
     parser.add_argument("--json", action="store_true", help="print {\"results\": [...]} as JSON")
     parser.add_argument("--timeout", type=float, default=30.0, help="per-solver-call budget in seconds (default 30)")
     parser.add_argument("--engines", default="bnb,z3,cvc5", help="comma list of bnb, z3, cvc5 (default all)")
+    parser.add_argument("--no-search", action="store_true", help="no numeric counterexample search (SMT models only)")
     parser.add_argument("--certificate", metavar="DIR", help="write one certificate JSON per lemma into DIR")
     parser.add_argument("--check-certificate", metavar="FILE", help="re-check a certificate file and exit")
     parser.add_argument("--trace", metavar="FILE", help="lemma3: check a planner trace (needs --instance)")
@@ -111,7 +112,7 @@ def run(args) -> int:
     results, sharp = [], []
     with ThreadPoolExecutor(max_workers=2) as pool:
         for lem, P in plans:
-            r = prove(lem, P, engines=engines, timeout=args.timeout, pool=pool)
+            r = prove(lem, P, engines=engines, timeout=args.timeout, pool=pool, search=not args.no_search)
             results.append(r)
             if args.certificate:
                 import os

@@ -1,0 +1,70 @@
+"""`amapf-verify prove` exit codes and JSON."""
+
+import json
+import subprocess
+import sys
+
+import pytest
+
+
+def _run(*args):
+    p = subprocess.run([sys.executable, "-m", "amapf_verify.cli", "prove", *args], capture_output=True, text=True,
+                       timeout=300)
+    return p.returncode, p.stdout, p.stderr
+
+
+def test_certified_exit_0_json():
+    rc, out, _ = _run("lemma2", "--engines", "bnb,z3", "--json")
+    assert rc == 0
+    res = json.loads(out)["results"]
+    assert res[0]["lemma"] == "lemma2" and res[0]["status"] == "certified"
+    assert set(res[0]) >= {"lemma", "status", "method", "seconds", "counterexample"}
+
+
+def test_refuted_exit_1():
+    rc, out, _ = _run("lemma2", "--set", "sep=2.8", "--engines", "bnb,z3", "--json")
+    assert rc == 1
+    r = json.loads(out)["results"][0]
+    assert r["status"] == "refuted" and r["counterexample"]["C"]
+
+
+def test_unknown_exit_3():
+    rc, out, _ = _run("lemma4", "--set", "sep=2.9", "--engines", "bnb", "--no-search", "--timeout", "1")
+    assert rc == 3, out
+
+
+@pytest.mark.parametrize("args", [["lemma9"], ["lemma2", "--set", "nope=1"], ["lemma2", "--set", "sep=abc"],
+                                  ["lemma2", "--set", "sep"], ["lemma2", "--engines", "magic"],
+                                  ["lemma2", "--sharp", "nope"]])
+def test_bad_arguments_exit_2(args):
+    rc, out, err = _run(*args)
+    assert rc == 2
+    assert "Traceback" not in err and len(err.strip().splitlines()) == 1
+
+
+def test_lemma3_skipped_without_traces():
+    rc, out, _ = _run("lemma3", "--json")
+    assert rc == 0
+    assert json.loads(out)["results"][0]["status"] in ("skipped", "certified")
+
+
+def test_check_certificate(tmp_path):
+    rc, _, _ = _run("lemma1", "--engines", "bnb", "--certificate", str(tmp_path))
+    assert rc == 0
+    rc, out, _ = _run("--check-certificate", str(tmp_path / "lemma1.json"))
+    assert rc == 0 and "certificate OK" in out
+    data = json.loads((tmp_path / "lemma1.json").read_text())
+    data["params"]["clearance"] = "2.2"
+    (tmp_path / "bad.json").write_text(json.dumps(data))
+    rc, out, _ = _run("--check-certificate", str(tmp_path / "bad.json"))
+    assert rc == 1 and "REJECTED" in out
+
+
+@pytest.mark.slow
+def test_prove_all_within_budget():
+    import time
+
+    t = time.perf_counter()
+    rc, out, _ = _run("all")
+    assert rc == 0, out
+    assert time.perf_counter() - t < 60
