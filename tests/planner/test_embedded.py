@@ -105,3 +105,24 @@ def test_original_algorithm_on_the_instances_it_accepts():
         else:
             res = planner.plan(inst, "original", "exact")
             assert not res.solved and res.failure == "requirements"
+
+
+def test_filled_goal_wrap_turns_round_a_filled_goal_at_2r(exact_kernel):
+    K = exact_kernel
+    inst = planner.embedded.load("filled_goal_wrap")
+    res = planner.plan(inst, "relaxed", K.name)
+    assert res.solved
+    filled, wraps = [], 0
+    for mv in res.plan.moves:
+        cur = mv.path.start
+        for pc in mv.path.pieces:
+            if type(pc).__name__ == "Arc":
+                for g in filled:
+                    c = (K.num(inst.goals[g][0]), K.num(inst.goals[g][1]))
+                    if K.sign(pc.center[0] - c[0]) == 0 and K.sign(pc.center[1] - c[1]) == 0:
+                        rho_sq = (cur[0] - c[0]) ** 2 + (cur[1] - c[1]) ** 2
+                        assert K.cmp(rho_sq, 4 * K.num(inst.radius) ** 2) == 0
+                        wraps += 1
+            cur = pc.to
+        filled.append(mv.goal)
+    assert wraps >= 1
