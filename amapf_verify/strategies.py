@@ -33,6 +33,7 @@ edge), :func:`invalid_by_a_hair`, and :func:`instances` (any of the valid famili
 from __future__ import annotations
 
 from dataclasses import dataclass
+from functools import lru_cache
 
 import gmpy2
 from gmpy2 import mpq, mpz
@@ -152,22 +153,26 @@ def _separated(p, points, bound_sq) -> bool:
 
 
 # ----- small building blocks --------------------------------------------------------------------------------------
+@lru_cache(maxsize=None)  # strategies are immutable; building them inside draws is costly
 def radii() -> st.SearchStrategy:
     """Disc radii r: shrinks to 1; also 1/2, 2, 3/4 and 7/3 so that nothing silently assumes r = 1."""
     return st.sampled_from([mpq(1), mpq(1, 2), mpq(2), mpq(3, 4), mpq(7, 3)])
 
 
+@lru_cache(maxsize=None)  # strategies are immutable; building them inside draws is costly
 def directions() -> st.SearchStrategy:
     """Rational unit vectors (see :func:`unit_vector`); shrinks to (1, 0)."""
     return st.builds(lambda p, q, quadrant: unit_vector(mpq(p, q) if p <= q else mpq(q, p), quadrant),
                      st.integers(0, 64), st.integers(1, 64), st.integers(0, 3))
 
 
+@lru_cache(maxsize=None)  # strategies are immutable; building them inside draws is costly
 def _margins(max_digits: int = MAX_MARGIN_DIGITS, min_digits: int = 1) -> st.SearchStrategy:
     """(digits, extra): a margin of at most (extra + 1)·10⁻⁽ᵈⁱᵍⁱᵗˢ⁺¹⁾ ≤ 10⁻ᵈⁱᵍⁱᵗˢ; shrinks to the coarsest."""
     return st.tuples(st.integers(min_digits, max_digits), st.integers(0, 9))
 
 
+@lru_cache(maxsize=None)  # strategies are immutable; building them inside draws is costly
 def tight_lengths(bound_sq=RELAXED_SEPARATION_SQ, radius=1, max_digits: int = MAX_MARGIN_DIGITS,
                   min_digits: int = 1) -> st.SearchStrategy:
     """Rational lengths L with √(bound_sq)·r ≤ L ≤ √(bound_sq)·r + 10⁻ᵈ for a drawn d ∈ [min_digits, max_digits].

@@ -104,9 +104,9 @@ def test_sqrt_upper_and_lower_bracket_the_root(num, den, digits, extra):
     x = mpq(num, den)
     up, lo = S.sqrt_upper(x, digits, extra), S.sqrt_lower(x, digits, extra)
     assert up * up >= x and (lo < 0 or lo * lo < x)
-    root = sympy.sqrt(sympy.Rational(num, den))
-    tol = sympy.Rational(extra + 1, 10 ** digits)
-    assert sympy.simplify(Q(up) - root - tol) <= 0 and sympy.simplify(root - Q(lo) - tol) <= 0
+    root = EX.sqrt(EX.num(x))
+    tol = mpq(extra + 1, 10 ** digits)
+    assert EX.sign(up - root - tol) <= 0 and EX.sign(root - lo - tol) <= 0
 
 
 @given(S.directions())
@@ -274,7 +274,7 @@ def test_shrinks_to_few_agents_and_simple_numbers():
     inst = find(S.instances(max_agents=6), lambda i: True, settings=quiet)
     assert inst.m <= 2 and not inst.obstacles and inst.radius == 1
     assert max(max(c.denominator for c in p) for p in inst.starts + inst.goals) <= 100
-    pts = find(S.tight_point_sets(2, 20), lambda p: True, settings=quiet)
+    pts = find(S.tight_point_sets(2, 8), lambda p: True, settings=quiet)
     assert len(pts) == 2 and pts[1] == (mpq(347, 100), 0)  # √12 = 3.464… → 3.47 (margin ≤ 10⁻¹), direction (1, 0)
 
 
