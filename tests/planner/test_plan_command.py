@@ -65,3 +65,19 @@ def test_malformed_input_exits_2(tmp_path, capsys, inst_file, obj):
 
 def test_unknown_embedded_name_exits_2(tmp_path, capsys):
     assert main(["plan", "embedded:nope", "-o", str(tmp_path / "p.json")]) == 2
+
+
+def test_no_standalone_goal_writes_the_state_and_no_plan(tmp_path, capsys, inst_file, monkeypatch):
+    """Reaching Theorem 5's failure needs an input outside the requirements, so the requirement gate is lifted
+    for this test only; the command must then save the state and write no plan."""
+    import planner.algorithm
+
+    monkeypatch.setattr(planner.algorithm, "check_requirements", lambda instance, algorithm: None)
+    path = inst_file({"starts": [[0, 0], [10, 0]], "goals": [[5, "1/2"], [5, "-1/2"]]})
+    out = tmp_path / "plan.json"
+    assert main(["plan", path, "-o", str(out), "--json"]) == 1
+    summary = json.loads(capsys.readouterr().out)
+    assert summary["solved"] is False and "Theorem 5" in summary["error"]
+    state = json.loads((tmp_path / "plan.counterexample.json").read_text())
+    assert state["format"] == "amapf-verify-counterexample/1"
+    assert not out.exists()
