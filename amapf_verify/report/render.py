@@ -342,7 +342,8 @@ body{font-family:-apple-system,Segoe UI,Helvetica,Arial,sans-serif;margin:24px a
 line-height:1.4;padding:0 16px}
 h1{font-size:1.6em}h2{border-bottom:1px solid #ddd;padding-bottom:4px;margin-top:1.8em}
 table{border-collapse:collapse;margin:8px 0;font-size:.86em;width:100%}
-th,td{border:1px solid #d0d0d0;padding:4px 6px;vertical-align:top;text-align:left;overflow-wrap:anywhere}
+th,td{border:1px solid #d0d0d0;padding:4px 6px;vertical-align:top;text-align:left}
+td.x{overflow-wrap:anywhere;min-width:9em}td.nw{white-space:nowrap}
 th{background:#f2f2f2}tr:nth-child(even) td{background:#fafafa}
 td.num{text-align:right;font-variant-numeric:tabular-nums;white-space:nowrap}
 .badge{display:inline-block;padding:2px 10px;border-radius:10px;color:#fff;font-weight:600}
@@ -353,7 +354,7 @@ code{background:#f4f4f4;padding:0 3px}.small{font-size:.85em;color:#555}
 """
 
 
-def _html_table(rows: list, verdict_col: "int | None" = None, numeric=()) -> str:
+def _html_table(rows: list, verdict_col: "int | None" = None, numeric=(), exact_cols=(), nowrap=()) -> str:
     e = html.escape
     out = ["<table><thead><tr>" + "".join(f"<th>{e(str(c))}</th>" for c in rows[0]) + "</tr></thead><tbody>"]
     for r in rows[1:]:
@@ -364,6 +365,10 @@ def _html_table(rows: list, verdict_col: "int | None" = None, numeric=()) -> str
                 cls.append("v-" + VERDICT_CLASS.get(str(c), "warn"))
             if i in numeric:
                 cls.append("num")
+            if i in exact_cols:
+                cls.append("x")  # long exact expressions may break anywhere; words elsewhere never do
+            if i in nowrap or i == verdict_col:
+                cls.append("nw")
             attr = f' class="{" ".join(cls)}"' if cls else ""
             cells.append(f"<td{attr}>{e(str(c))}</td>")
         out.append("<tr>" + "".join(cells) + "</tr>")
@@ -393,14 +398,15 @@ def render_html(report: dict, figs: list, pngs: dict) -> str:
                   for w, s, m in info]
         parts.append("</ul>")
     if report.get("claims"):
-        parts += ["<h2>Claims of the paper</h2>", _html_table(claim_rows(report), verdict_col=2)]
+        parts += ["<h2>Claims of the paper</h2>", _html_table(claim_rows(report), verdict_col=2, nowrap=(0,))]
     if report.get("instances"):
         parts += ["<h2>Instances (relaxed algorithm, exact kernel)</h2>",
-                  _html_table(instance_rows(report), numeric=(1, 2, 5, 6, 7, 8, 11)),
+                  _html_table(instance_rows(report), numeric=(1, 2, 5, 6, 7, 8), exact_cols=(9, 10, 11),
+                               nowrap=(0, 3, 4, 12)),
                   "<p class=\"small\">Kernel disagreements: decisions of the float-kernel run overturned by the exact "
                   "re-check. Gaps and clearances as the certifier reports them: exact text (≈ float).</p>"]
     if report.get("lemmas"):
-        parts += ["<h2>Lemma proofs</h2>", _html_table(lemma_rows(report), numeric=(3,))]
+        parts += ["<h2>Lemma proofs</h2>", _html_table(lemma_rows(report), numeric=(3,), nowrap=(0, 1))]
     if report.get("search") or report.get("instances"):
         parts.append("<h2>Adversarial search</h2>")
         parts += [f"<p>{e(line)}</p>" for line in search_lines(report)]
