@@ -11,7 +11,7 @@ from __future__ import annotations
 import json
 import sys
 
-from ..jsonio import dumps, write_json
+from ..jsonio import write_json
 from . import add_json_argument, add_kernel_argument
 
 
@@ -83,5 +83,3 @@ def _sibling(path, suffix):
     p = str(path)
     return (p[:-5] if p.endswith(".json") else p) + suffix
 
-
-__all__ = ["add_arguments", "run", "dumps"]
