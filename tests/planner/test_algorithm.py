@@ -137,3 +137,11 @@ def test_original_uses_the_blocking_point_even_when_relaxed_would_not():
     inst = planner.embedded.load("fig3_step6b")
     orig = planner.plan(inst, "original", "exact", check=False)
     assert orig.solved and orig.steps["6b"] == 0 and orig.steps["6a"] >= 1
+
+
+@settings(max_examples=10, deadline=None, suppress_health_check=[HealthCheck.too_slow, HealthCheck.data_too_large])
+@given(strategies.instances(max_agents=5))
+def test_float_kernel_solves_valid_instances_too(inst):
+    res = planner.plan(inst, "relaxed", "float")
+    assert res.solved, res.error
+    assert planner.check_moves(inst, res.plan, "float") == []
