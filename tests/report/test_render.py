@@ -43,7 +43,7 @@ def test_html_is_self_contained_and_embeds_the_pngs(tmp_path):
     embedded = {base64.b64decode(s.split(",", 1)[1]) for s in srcs}
     assert embedded == {p.read_bytes() for p in paths["figures"]}
     for claim in ("Lemma 1", "Lemma 4", "Theorem 6"):
-        assert f"<td>{claim}</td>" in html
+        assert re.search(rf"<td[^>]*>{claim}</td>", html)
     assert "CERTIFIED" in html
 
 
