@@ -372,11 +372,11 @@ def lemma_figure() -> Figure:
 
 
 def counterexample_figure(title: str, instance: "Instance | None" = None, points: "dict | None" = None,
-                          plan: "Plan | None" = None) -> Figure:
-    """A counterexample: an instance (with its plan when there is one) or a lemma's named points."""
+                          plan: "Plan | None" = None, trace: "dict | None" = None) -> Figure:
+    """A counterexample: an instance (with its plan and trace when there are) or a lemma's named points."""
     if instance is not None:
         if plan is not None:
-            return plan_figure(instance, plan, None, title)
+            return plan_figure(instance, plan, trace, title)
         return instance_figure(instance, title)
     fig = Figure(figsize=(7, 6))
     ax = fig.add_subplot()

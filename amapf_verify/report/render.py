@@ -132,7 +132,7 @@ def make_figures(report: dict, artifacts: dict, counterexamples: "list | None" =
     for k, ce in enumerate(counterexamples or []):
         out.append((f"counterexample-{k}.png", ce["title"], ce.get("caption", ""),
                     F.counterexample_figure(ce["title"], instance=ce.get("instance"), points=ce.get("points"),
-                                            plan=ce.get("plan"))))
+                                            plan=ce.get("plan"), trace=ce.get("trace"))))
     return out
 
 

@@ -48,6 +48,10 @@ def classify(obj) -> str:
         return "proof"
     if "target" in obj and "counterexamples" in obj:
         return "search"
+    if "target" in obj and "found" in obj and "summary" in obj:
+        return "search verdict"  # one stored counterexample's verdict (search --out …/counterexamples/…)
+    if "checked" in obj and "violations" in obj and "lemma_failures" in obj:
+        return "lemma checks"  # proofs.per_run's report on one trace
     if "moves" in obj:
         return "plan"
     if "starts" in obj and "goals" in obj:
@@ -166,6 +170,14 @@ def load_results(paths: list, title: str = "amapf-verify report"):
                 report["results"].append({"file": rel, "kind": "search", "status": "ok" if not found else "failed",
                                           "detail": f"target {s.get('target')}: {len(found)} counterexamples in "
                                                     f"{s.get('examined')} examined"})
+            elif kind == "lemma checks":
+                bad = list(obj.get("violations") or []) + list(obj.get("lemma_failures") or [])
+                n = sum(int(v) for v in (obj.get("checked") or {}).values())
+                report["results"].append({"file": rel, "kind": "per-run lemma checks",
+                                          "status": "ok" if not bad else "failed",
+                                          "detail": f"{n - len(bad)}/{n} held" + (f": {bad[0]}" if bad else "")})
+            elif kind == "search verdict":
+                folders.setdefault(f.parent, {}).setdefault(kind, []).append((f, obj))
             else:
                 folders.setdefault(f.parent, {}).setdefault(kind, []).append((f, load_exact(f, kind)))
         for folder, kinds in sorted(folders.items(), key=lambda kv: str(kv[0])):
@@ -218,10 +230,14 @@ def _folder_figures(folder: Path, kinds: dict, report: dict) -> list:
     for f, obj in kinds.get("instance", []):
         inst = Instance.from_json(obj, str(f))
         plan = Plan.from_json(plans[0][1], str(plans[0][0])) if len(plans) == 1 else None
-        stored = "counterexample" in str(folder).lower() or "counterexample" in f.name.lower()
+        verdicts = kinds.get("search verdict", [])
+        stored = (any(v.get("found") for _, v in verdicts) or "counterexample" in str(folder).lower()
+                  or "counterexample" in f.name.lower())
         title = f"{'Counterexample' if stored else 'Instance'} {inst.name or f.stem} ({folder.name})"
-        out.append({"title": title, "instance": inst, "plan": plan, "found_counterexample": stored,
-                    "caption": f"From {f}" + (f" with plan {plans[0][0].name}" if plan is not None else "")
+        trace = traces[0][1] if len(traces) == 1 else None
+        out.append({"title": title, "instance": inst, "plan": plan, "trace": trace, "found_counterexample": stored,
+                    "caption": (verdicts[0][1].get("summary", "") + ". " if verdicts else "") + f"From {f}"
+                               + (f" with plan {plans[0][0].name}" if plan is not None else "")
                                + (f"; trace {traces[0][0].name}" if traces else "") + "."})
         report["results"].append({"file": str(f), "kind": "counterexample" if stored else "instance",
                                   "status": "failed" if stored else "ok",

@@ -19,6 +19,8 @@ def test_classify_by_content():
     assert classify({"results": [{"lemma": "lemma2", "status": "certified"}]}) == "proofs"
     assert classify({"lemma": "lemma4", "status": "refuted"}) == "proof"
     assert classify({"target": "collision", "examined": 5, "counterexamples": []}) == "search"
+    assert classify({"target": "lemma", "found": True, "kind": "lemma", "summary": "x"}) == "search verdict"
+    assert classify({"checked": {"lemma4": 1}, "violations": ["v"], "lemma_failures": []}) == "lemma checks"
     assert classify({"moves": []}) == "plan"
     assert classify({"starts": [], "goals": []}) == "instance"
     assert classify({"something": 1}) == "unknown"
@@ -66,14 +68,24 @@ def test_certificates_from_the_certifier(tmp_path):
 
 
 def test_counterexample_folder(tmp_path):
-    ce = tmp_path / "counterexamples" / "ce-0001"
+    ce = tmp_path / "store" / "ce-0001"
     ce.mkdir(parents=True)
     (ce / "instance.json").write_text(json.dumps(small_instance().to_json()))
     (ce / "plan.json").write_text(json.dumps(small_plan().to_json()))
-    assert main(["report", str(tmp_path / "counterexamples"), "--out", str(tmp_path / "o")]) == 1
+    (ce / "verdict.json").write_text(json.dumps({"target": "lemma", "found": True, "kind": "lemma",
+                                                 "summary": "lemma4 hypothesis fails"}))
+    (ce / "lemma_checks.json").write_text(json.dumps({"checked": {"lemma4": 2}, "violations": ["lemma4 hyp"],
+                                                      "lemma_failures": []}))
+    assert main(["report", str(tmp_path / "store"), "--out", str(tmp_path / "o")]) == 1
     rep = json.loads((tmp_path / "o" / "report.json").read_text())
-    assert [r["kind"] for r in rep["results"]] == ["counterexample"]
+    assert sorted(r["kind"] for r in rep["results"]) == ["counterexample", "per-run lemma checks"]
     assert rep["figures"][-1]["file"] == "counterexample-0.png"
+    assert rep["figures"][-1]["caption"].startswith("lemma4 hypothesis fails")
+    # the same instance without a verdict saying "found" is drawn as an instance, not a counterexample
+    plain = tmp_path / "plain"
+    plain.mkdir()
+    (plain / "instance.json").write_text(json.dumps(small_instance().to_json()))
+    assert main(["report", str(plain), "--out", str(tmp_path / "o2")]) == 0
 
 
 def test_malformed_results_exit_2_and_write_nothing(tmp_path, capsys):
