@@ -181,7 +181,7 @@ def load_results(paths: list, title: str = "amapf-verify report"):
             else:
                 folders.setdefault(f.parent, {}).setdefault(kind, []).append((f, load_exact(f, kind)))
         for folder, kinds in sorted(folders.items(), key=lambda kv: str(kv[0])):
-            figures += _folder_figures(folder, kinds, report)
+            figures += _folder_figures(folder, kinds, report, root)
     if searches:
         report["search"] = _merge_searches(searches)
     report["versions"] = versions()
@@ -222,7 +222,7 @@ def _merge_searches(searches: list) -> dict:
             "max_examples": None, "counterexamples": [c for s in searches for c in s.get("counterexamples", [])][:10]}
 
 
-def _folder_figures(folder: Path, kinds: dict, report: dict) -> list:
+def _folder_figures(folder: Path, kinds: dict, report: dict, root: Path) -> list:
     """Instances (with their plan when the folder has exactly one) → figure specs and result rows."""
     out = []
     plans = kinds.get("plan", [])
@@ -231,8 +231,10 @@ def _folder_figures(folder: Path, kinds: dict, report: dict) -> list:
         inst = Instance.from_json(obj, str(f))
         plan = Plan.from_json(plans[0][1], str(plans[0][0])) if len(plans) == 1 else None
         verdicts = kinds.get("search verdict", [])
-        stored = (any(v.get("found") for _, v in verdicts) or "counterexample" in str(folder).lower()
-                  or "counterexample" in f.name.lower())
+        # a counterexample: its search verdict says found, or it sits in a store's counterexamples/ folder (only
+        # the part of the path below the RESULT given counts, never where that RESULT happens to live)
+        below = folder.relative_to(root) if root.is_dir() and folder.is_relative_to(root) else Path()
+        stored = (any(v.get("found") for _, v in verdicts) or "counterexamples" in below.parts)
         title = f"{'Counterexample' if stored else 'Instance'} {inst.name or f.stem} ({folder.name})"
         trace = traces[0][1] if len(traces) == 1 else None
         out.append({"title": title, "instance": inst, "plan": plan, "trace": trace, "found_counterexample": stored,
