@@ -104,12 +104,17 @@ def prove(lemma: Lemma, params: dict, engines=("bnb", "z3", "cvc5"), timeout: fl
     results = []
     counterexample = None
     for i, c in enumerate(cases):
-        per = {}
-        if "bnb" in engines:
+        per = {e: futs[(i, e)].result() for e in engines if (i, e) in futs}
+        if counterexample is None:
+            for e, r in per.items():
+                if r["status"] == "sat":
+                    counterexample = try_counterexample(lemma, params, c, r.get("model"))
+                    if counterexample is not None:
+                        break
+        refuted_here = counterexample is not None and any(r["status"] == "sat" for r in per.values())
+        if "bnb" in engines and not refuted_here:  # no point bisecting a case with a verified counterexample
             per["bnb"] = run_bnb(c, time_limit=min(timeout, bnb_time))
         results.append(per)
-    for (i, e), f in futs.items():
-        results[i][e] = f.result()
     if own_pool:
         pool.shutdown()
     case_reports = []
@@ -119,11 +124,6 @@ def prove(lemma: Lemma, params: dict, engines=("bnb", "z3", "cvc5"), timeout: fl
         sat = [e for e, r in per.items() if r["status"] == "sat"]
         if not proved:
             all_cert = False
-        if counterexample is None:
-            for e in sat:
-                counterexample = try_counterexample(lemma, params, c, per[e].get("model"))
-                if counterexample is not None:
-                    break
         case_reports.append({"case": c.name, "exact": c.exact, "proved_by": proved, "sat_by": sat, "engines": per})
     if not all_cert and counterexample is None and search:
         for i, c in enumerate(cases):
