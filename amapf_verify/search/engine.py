@@ -147,9 +147,11 @@ def run_search(target: str, *, max_examples: "int | None" = None, budget_seconds
     """Hunt counterexamples for ``target`` (one of :data:`TARGETS`) near the bounds.
 
     Stops after ``max_examples`` candidates or ``budget_seconds``, split over ``shards`` (default: one per arm of
-    :func:`target_arms`) run on ``workers`` processes (default: every core).  ``separation``: the pairwise bound the instances are generated at (exact text, e.g. ``2*sqrt(3)``,
-    ``3.3``, ``4``; below the algorithm's requirement the planner is run anyway).  ``out``: folder for the
-    counterexample store and the example database.  Returns the result dict printed by ``search --json``:
+    :func:`target_arms`) run on ``workers`` processes (default: every core).  ``separation``: the pairwise bound
+    the instances are generated at (exact text, e.g. ``2*sqrt(3)``, ``3.3``, ``4``; below the algorithm's
+    requirement the planner is run anyway).  ``out``: folder for the counterexample store and the example
+    database.  ``executor``: see the module docstring (the Dask seam).  Returns the result dict printed by
+    ``search --json``:
     ``{"target", "examined", "seconds", "counterexamples": [...], ...}``."""
     from ..model.validation import parse_bound
     from .store import CounterexampleStore
@@ -219,7 +221,13 @@ def run_search(target: str, *, max_examples: "int | None" = None, budget_seconds
 def _execute(specs, executor, workers, progress, total, budget):
     """Run the shards on the executor (a local process pool by default), with a progress bar on a terminal."""
     if executor is None and (workers <= 1 or len(specs) == 1):
-        return [search_shard(spec) for spec in specs]
+        if not progress:
+            return [search_shard(spec) for spec in specs]
+        from tqdm import tqdm
+
+        with tqdm(total=total, unit="inst", file=sys.stderr, desc="search") as bar:
+            sink = _BarSink(bar)
+            return [search_shard(dict(spec, progress=sink)) for spec in specs]
     own = executor is None
     queue = manager = None
     if own and progress:
@@ -240,6 +248,16 @@ def _execute(specs, executor, workers, progress, total, budget):
             pool.shutdown(wait=True, cancel_futures=True)
         if manager is not None:
             manager.shutdown()
+
+
+class _BarSink:
+    """The in-process stand-in for the progress queue: ``put(n)`` advances the bar."""
+
+    def __init__(self, bar):
+        self.bar = bar
+
+    def put(self, n):
+        self.bar.update(n)
 
 
 def _show_progress(queue, futures, total, budget):

@@ -131,6 +131,12 @@ def _ball(K, x):
     return flint.arb(lo).union(flint.arb(hi))
 
 
+def _sqrt_ball(b):
+    """√ of a ball known to enclose a non-negative number (arb's ``**`` and ``sqrt`` give nan on a ball holding
+    0, so: products, and the root of the ball's non-negative part)."""
+    return b.nonnegative_part().sqrt()
+
+
 def path_length_ball(path: dict):
     """A rigorous arb enclosure of the length of a path (plan/trace JSON): segments √(Δx²+Δy²), arcs ρ·θ with θ
     from atan2 — transcendental, hence arb balls rather than the algebraic exact kernel."""
@@ -147,14 +153,15 @@ def path_length_ball(path: dict):
         if "line" in pc:
             out_pts.append(exact_pair(pc["line"], "line"))
             nxt = [_ball(K, v) for v in out_pts[-1]]
-            total += ((nxt[0] - cur[0]) ** 2 + (nxt[1] - cur[1]) ** 2).sqrt()
+            dx, dy = nxt[0] - cur[0], nxt[1] - cur[1]
+            total += _sqrt_ball(dx * dx + dy * dy)
         else:
             a = pc["arc"]
             c = [_ball(K, v) for v in exact_pair(a["center"], "arc.center")]
             prev = out_pts[-1] if out_pts else exact_pair(path["start"], "path.start")
             nxt = [_ball(K, v) for v in exact_pair(a["to"], "arc.to")]
             u, v = (cur[0] - c[0], cur[1] - c[1]), (nxt[0] - c[0], nxt[1] - c[1])
-            rho = (u[0] ** 2 + u[1] ** 2).sqrt()
+            rho = _sqrt_ball(u[0] * u[0] + u[1] * u[1])
             cross, dot = u[0] * v[1] - u[1] * v[0], u[0] * v[0] + u[1] * v[1]
             theta = flint.arb.atan2(cross if a["ccw"] else -cross, dot)  # turn in the arc's sense, in (−π, π]
             if theta < 0:  # certainly negative: the arc turns more than π

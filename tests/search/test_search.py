@@ -139,6 +139,9 @@ def test_path_length_ball_encloses_the_true_length():
     path["pieces"][1]["arc"]["ccw"] = True
     assert path_length_ball(path).contains(5 + flint.arb.pi() / 2)
     assert path_length_ball(path).rad() < 1e-12
+    # irrational coordinates with a difference of exactly 0 (the ball of Δx holds 0): still finite and tight
+    vertical = {"start": ["sqrt(2)", 0], "pieces": [{"line": ["sqrt(2)", 3]}]}
+    assert path_length_ball(vertical).contains(3) and path_length_ball(vertical).rad() < 1e-12
 
 
 def test_cli_exit_codes_and_json(tmp_path, capsys):
