@@ -107,7 +107,13 @@ def run_bnb(case, max_boxes: int = 200_000, time_limit: float = 30.0) -> dict:
         lo, hi = split(box, names[k])
         stack.append(hi)
         stack.append(lo)  # lo is explored first (DFS order matches the checker)
-    return {"status": "certified", "method": "branch-and-bound", "tree": tree, "boxes": n,
+    from .smt import box_justified
+
+    ok, why = box_justified(case)  # the tree covers the box only: the box must contain the whole case
+    if not ok:
+        return {"status": "unknown", "method": "branch-and-bound", "boxes": n, "tree": None, "reason": why,
+                "seconds": time.perf_counter() - t0}
+    return {"status": "certified", "method": "branch-and-bound", "tree": tree, "boxes": n, "box_check": why,
             "seconds": time.perf_counter() - t0}
 
 

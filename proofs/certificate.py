@@ -9,6 +9,8 @@ answers (solver, version, time).  :func:`check_certificate` re-verifies it **wit
   * symbolic: it recomputes Φ = Σλg, checks Hessian ⪯ 0 and max Φ ≤ 0 with sympy;
   * a refutation: it substitutes the exact counterexample into the original statement (exact kernel).
 SMT answers are recorded for information; the checker does not trust them (they carry no proof object).
+The one exception is stated openly: that a case's outer box contains the whole case is re-checked with z3
+(:func:`proofs.smt.box_justified`, linear-ish and instant) besides the docstring's hand argument.
 """
 
 from __future__ import annotations
@@ -35,7 +37,8 @@ def make_certificate(lemma, params, result: dict) -> dict:
             if b.get("method", "").startswith("symbolic"):
                 proof = {"kind": "symbolic", "certificate": b["certificate"]}
             else:
-                proof = {"kind": "bnb", "tree": "".join(t + " " for t in b["tree"]).strip()}
+                proof = {"kind": "bnb", "tree": "".join(t + " " for t in b["tree"]).strip(),
+                         "box_check": b.get("box_check")}
         smt = {e: {k: r.get(k) for k in ("solver", "version", "status", "seconds")}
                for e, r in cr["engines"].items() if e in ("z3", "cvc5")}
         if proof is not None:
@@ -134,6 +137,11 @@ def check_certificate(cert: dict) -> tuple[bool, list[str]]:
             continue
         if proof["kind"] == "bnb":
             ok, why = _replay(c, proof["tree"].split())
+            if ok:
+                from .smt import box_justified
+
+                ok, why2 = box_justified(c)
+                why = f"{why}; {why2}"
         elif proof["kind"] == "symbolic":
             j = int(proof["certificate"])
             try:

@@ -188,3 +188,32 @@ def versions() -> dict:
 if __name__ == "__main__":
     _job = json.loads(sys.stdin.read())
     print(json.dumps(_solve(_job, sys.argv[1], int(sys.argv[2]))))
+
+
+def box_justified(case, timeout_ms: int = 5000) -> tuple[bool, str]:
+    """Machine check that the case's outer box is implied by its constraints: for every variable and bound,
+    ``constraints ∧ v < lo`` and ``constraints ∧ v > hi`` are unsat (z3, in process).  The B&B only explores the
+    box, so this is what makes 'the box contains every point of the case' a checked fact, not only a docstring."""
+    import sympy as sp
+    import z3
+
+    job = encode(case)
+    names = job["variables"] + [c["name"] for c in job["constants"]]
+    V = {n: z3.Real(n) for n in names}
+    base = []
+    for c in job["constraints"]:
+        t = _to_z3(c["expr"], V, z3)
+        base.append(t > 0 if c["strict"] else t >= 0)
+    for c in job["constants"]:
+        base += [_to_z3(c["minpoly"], V, z3) == 0, V[c["name"]] >= z3.RealVal(c["lo"]),
+                 V[c["name"]] <= z3.RealVal(c["hi"])]
+    for v in case.variables:
+        lo, hi = (sp.Rational(b) for b in case.box[v])
+        for side, extra in (("lo", V[v] < z3.RealVal(f"{lo.p}/{lo.q}")), ("hi", V[v] > z3.RealVal(f"{hi.p}/{hi.q}"))):
+            s = z3.Solver()
+            s.set("timeout", timeout_ms)
+            s.add(*base, extra)
+            r = s.check()
+            if r != z3.unsat:
+                return False, f"box bound {v} {side} not implied ({r})"
+    return True, "z3: every box bound implied by the constraints"
