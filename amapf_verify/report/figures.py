@@ -100,8 +100,8 @@ def _extent(instance: Instance, extra=()) -> tuple:
 
 def _figsize(ext: tuple, width: float = 8.0) -> tuple:
     w, h = ext[1] - ext[0], ext[3] - ext[2]
-    ratio = min(1.6, max(0.45, h / w if w > 0 else 1.0))
-    return (width, width * ratio + 1.4)  # room below for the legend
+    ratio = min(1.6, max(0.3, h / w if w > 0 else 1.0))
+    return (width, width * ratio + 1.3)  # room below for the legend
 
 
 def _draw_world(ax, instance: Instance, margins: bool, labels: bool, faint: bool = False) -> None:
@@ -245,11 +245,13 @@ def plan_figure(instance: Instance, plan: Plan, trace: "dict | None", title: str
                 ax.plot([j[0]], [j[1]], marker="X", ms=7, color="black", mec="white", mew=0.6, zorder=6)
     handles = [Line2D([], [], color=BRANCH_COLORS[b], lw=1.5, label=f"{BRANCH_LABELS[b]} — {counts.get(b, 0)} moves")
                for b in ("5", "6a", "6b")]
-    handles += [Line2D([], [], color="gray", lw=3.2, label="added segment of a 6(a)/6(b) move (thick)"),
-                Line2D([], [], color="#555555", lw=1.0, ls="--", label="γ_j, the path the 6(a)/6(b) mover joins"),
-                Line2D([], [], color=BRANCH_COLORS["6b"], lw=0.9, ls=":", label="6(b): |x − τ| = 2r (eq. 9)"),
-                Line2D([], [], color="black", marker="X", ls="", label="junction γ_j(t) / γ_j(t′)"),
-                Patch(facecolor=START_COLOR, alpha=0.3, label="start disc"),
+    if counts.get("6a", 0) + counts.get("6b", 0):
+        handles += [Line2D([], [], color="gray", lw=3.2, label="added segment of a 6(a)/6(b) move (thick)"),
+                    Line2D([], [], color="#555555", lw=1.0, ls="--", label="γ_j, the path the 6(a)/6(b) mover joins"),
+                    Line2D([], [], color="black", marker="X", ls="", label="junction γ_j(t) / γ_j(t′)")]
+    if counts.get("6b", 0):
+        handles.append(Line2D([], [], color=BRANCH_COLORS["6b"], lw=0.9, ls=":", label="6(b): |x − τ| = 2r (eq. 9)"))
+    handles += [Patch(facecolor=START_COLOR, alpha=0.3, label="start disc"),
                 Patch(facecolor="none", edgecolor=GOAL_COLOR, label="goal disc")]
     if instance.obstacles:
         handles.append(Patch(facecolor=OBSTACLE_COLOR, alpha=0.75, label="obstacle"))
