@@ -195,22 +195,37 @@ def sharpness(lemma: Lemma, params: dict, name: str, lo=None, hi=None, steps: in
     out = {"param": name, "status": "bracketed", "refuted_at": value_text(lo), "certified_at": value_text(hi),
            "interval": [float(lo), float(hi)], "counterexample_at_refuted": lo_ce, "unknown_at": unknown_at,
            "paper_value": value_text(params[name])}
-    # identify the sharp value: a simple closed form inside the bracket that is itself certified
-    guess = sp.nsimplify(float((sp.sympify(lo) + sp.sympify(hi)) / 2), [sp.sqrt(2), sp.sqrt(3), sp.sqrt(5)],
-                         tolerance=float(hi - lo))
-    if guess.is_real and lo < guess <= hi:
+    # identify the sharp value: the simplest p/q·√k inside the bracket that is certified while a rational just
+    # below it is refuted (the bracket's float midpoint only orders the candidates; verdicts are exact)
+    for guess in _closed_forms(lo, hi)[:3]:
         g = verdict(guess)
-        out["closed_form"] = value_text(guess)
-        out["closed_form_status"] = g["status"]
         below = sp.Rational(sp.floor(guess * 10**6) - 1, 10**6)  # a rational just below the closed form
         b = verdict(below)
+        out["closed_form"] = value_text(guess)
+        out["closed_form_status"] = g["status"]
         out["just_below"] = {"value": value_text(below), "status": b["status"], "counterexample": b["counterexample"]}
+        if g["status"] == "certified" and b["status"] == "refuted":
+            break
     pv = params[name]
     out["paper_value_sharp"] = bool("closed_form" in out and out["closed_form_status"] == "certified"
                                     and out["just_below"]["status"] == "refuted"
                                     and sp.simplify(sp.sympify(out["closed_form"]) - pv) == 0)
     out["seconds"] = round(time.perf_counter() - t0, 3)
     return out
+
+
+def _closed_forms(lo, hi):
+    """Simple closed forms p/q·√k in (lo, hi], simplest first."""
+    lo, hi = sp.sympify(lo), sp.sympify(hi)
+    out = []
+    for k in (1, 2, 3, 5, 6, 7, 10):
+        for q in (1, 2, 3, 4):
+            for p in range(1, 17):
+                c = sp.Rational(p, q) * sp.sqrt(k)
+                if bool(c > lo) and bool(c <= hi) and c not in out:
+                    out.append(c)
+    mid = (lo + hi) / 2
+    return sorted(out, key=lambda c: (sp.count_ops(c), abs(float(c - mid))))
 
 
 def get_lemma(name: str) -> Lemma:
