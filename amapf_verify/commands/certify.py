@@ -26,7 +26,7 @@ def add_arguments(parser) -> None:
 
 def run(args) -> int:
     suite = folder_suite(args.suite) if args.suite else None
-    report, artifacts = run_pipeline(suite, kernels=("exact",), prove=not args.no_prove, search=False,
+    report, artifacts = run_pipeline(suite, kernels=("exact",), prove=not args.no_prove, sharp=False, search=False,
                                      progress=Progress(), title="amapf-verify certify")
     if args.out:
         write_report(report, artifacts, args.out)
