@@ -401,15 +401,31 @@ def _arb_eval(x, prec: int, memo: dict):
 
 # ----- conversion -----------------------------------------------------------------------------------------
 def to_float(x) -> float:
-    """Nearest double (display and float-kernel conversion; never used for decisions)."""
+    """The correctly rounded double of x (display and float-kernel conversion; never used for decisions).
+
+    Rounding is monotone, so once both ends of a rigorous ball round to the same double that double is the
+    correctly rounded value; an exact tie between two doubles never settles and gets the ball's midpoint."""
     if isinstance(x, MPQ):
-        return float(x)
+        return float(x)  # gmpy2 rounds mpq → double correctly
     lo, hi = x.iv
     if lo == hi:
         return lo
-    if math.isfinite(lo) and math.isfinite(hi) and hi - lo <= 4 * math.ulp(max(abs(lo), abs(hi))):
-        return (lo + hi) / 2
-    return float(_arb_eval(x, 80, {}).mid())
+    prec = 64
+    while True:
+        ball = _arb_eval(x, prec, {})
+        if ball.is_finite():
+            ends = [_arb_to_float(ball.lower()), _arb_to_float(ball.upper())]
+            if ends[0] == ends[1] or prec >= 4096:
+                return ends[0] if ends[0] == ends[1] else _arb_to_float(ball.mid())
+        elif prec >= 4096:
+            return (lo + hi) / 2
+        prec *= 2
+
+
+def _arb_to_float(ball) -> float:
+    man, exp = ball.mid().man_exp()  # an exact dyadic: man · 2^exp
+    man, exp = int(man), int(exp)
+    return float(mpq(man * 2**exp) if exp >= 0 else mpq(man, 2**-exp))
 
 
 # precedence used by the printer: 1 sums, 2 products/quotients, 3 unary minus, 4 atoms
