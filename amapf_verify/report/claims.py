@@ -171,7 +171,7 @@ def claims(report: dict) -> list:
         "claim": "Theorem 5", "statement": STATEMENTS["Theorem 5"],
         "verdict": rows["Theorem 2"]["verdict"],
         "how": "as Theorem 2, on instances valid at separation 2√3·r (validated exactly)",
-        "evidence": standalone + search_text}
+        "evidence": standalone + (search_text if search.get("target") == "theorem5" else "")}
     rows["Theorem 3"] = {
         "claim": "Theorem 3", "statement": STATEMENTS["Theorem 3"],
         "verdict": _run_verdict(agg, all_certified, steps.get("6a", 0) > 0, ("plan", "certify")),
