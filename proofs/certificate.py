@@ -18,7 +18,6 @@ from __future__ import annotations
 import json
 
 import sympy as sp
-from gmpy2 import mpq
 
 from .bnb import certificate_expr, concave_max, _is_nonpositive
 from .interval import compile_expr, to_mpq
