@@ -68,3 +68,16 @@ def test_prove_all_within_budget():
     rc, out, _ = _run("all")
     assert rc == 0, out
     assert time.perf_counter() - t < 60
+
+
+def test_lemma3_on_a_trace_file(tmp_path):
+    from tests.proofs.test_per_run import GOOD_PATH, _instance, _trace
+
+    (tmp_path / "t.json").write_text(json.dumps(_trace([[-4, 0]], [[7, -4]], GOOD_PATH)))
+    (tmp_path / "i.json").write_text(json.dumps(_instance()))
+    rc, out, _ = _run("lemma3", "--trace", str(tmp_path / "t.json"), "--instance", str(tmp_path / "i.json"), "--json")
+    assert rc == 0
+    r = json.loads(out)["results"][0]
+    assert r["lemma"] == "lemma3" and r["status"] == "certified"
+    rc, _, err = _run("lemma3", "--trace", str(tmp_path / "t.json"))
+    assert rc == 2 and "--instance" in err

@@ -91,3 +91,14 @@ def test_sharpness_lemma2():
     assert s["closed_form"] == "2*sqrt(2)" and s["closed_form_status"] == "certified"
     assert s["just_below"]["status"] == "refuted"
     assert not s["paper_value_sharp"]
+
+
+@pytest.mark.parametrize("name,sets,expected", [
+    ("lemma2", {"sep": "1+sqrt(2)"}, "refuted"),        # 2.414 < 2√2
+    ("lemma1", {"clearance": "1+sqrt(2)"}, "certified"),  # 2.414 > √5; irrational square in every engine
+])
+def test_irrational_parameters(name, sets, expected):
+    r = _prove(name, engines=("bnb", "z3", "cvc5"), **sets)
+    assert r["status"] == expected, r
+    if expected == "certified":
+        assert all(len(c["proved_by"]) == 3 for c in r["cases"]), r["cases"]
