@@ -1,4 +1,4 @@
 import sys
 from pathlib import Path
 
-sys.path.insert(0, str(Path(__file__).parent))  # helpers.py (importlib mode does not add test folders)
+sys.path.insert(0, str(Path(__file__).parent))  # report_helpers.py (importlib mode does not add test folders)

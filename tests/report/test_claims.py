@@ -3,7 +3,7 @@
 from amapf_verify.report.claims import ORDER, claims
 from amapf_verify.report.pipeline import report_certified
 
-from helpers import report_model
+from report_helpers import report_model
 
 
 def verdicts(report):

@@ -7,7 +7,7 @@ import pytest
 from amapf_verify.cli import main
 from amapf_verify.report import check_instance, comparable, strip_seconds
 
-from helpers import small_instance
+from report_helpers import small_instance
 
 
 def _parts_available():

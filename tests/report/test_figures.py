@@ -6,7 +6,7 @@ import pytest
 
 from amapf_verify.report import figures as F
 
-from helpers import small_instance, small_plan
+from report_helpers import small_instance, small_plan
 
 PNG = b"\x89PNG\r\n\x1a\n"
 

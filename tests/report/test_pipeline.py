@@ -8,7 +8,7 @@ from gmpy2 import mpq
 from amapf_verify.model import Line, Move, Path, Plan
 from amapf_verify.report.pipeline import NotAvailable, Progress, _cost_bound, need, run_stage
 
-from helpers import small_instance, small_plan
+from report_helpers import small_instance, small_plan
 
 
 def test_need_missing_module_or_name_is_not_available():

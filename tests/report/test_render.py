@@ -7,7 +7,7 @@ import re
 from amapf_verify.report import InstanceArtifacts, comparable, write_report
 from amapf_verify.report.render import jsonable, render_markdown
 
-from helpers import report_model, small_instance, small_plan
+from report_helpers import report_model, small_instance, small_plan
 
 
 def write(tmp_path, name="out"):

@@ -8,7 +8,7 @@ from amapf_verify.cli import main
 from amapf_verify.report import InstanceArtifacts, write_report
 from amapf_verify.report.results import classify
 
-from helpers import report_model, small_instance, small_plan
+from report_helpers import report_model, small_instance, small_plan
 
 
 def test_classify_by_content():
