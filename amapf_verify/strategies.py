@@ -569,7 +569,14 @@ def grazing_instances(draw, separation_sq=RELAXED_SEPARATION_SQ, radius=None, ma
 
     tau = at(0, h)
     chosen = None
-    for half in (sep + mpq(k, 2) * r for k in range(draw(st.integers(0, 4)), 12)):
+    # half-length of agent 1's path: from the least keeping |s₁ − τ| ≥ √(sep)·r upwards (short paths keep the
+    # exchange of goals unprofitable, which at separation 4r needs the least one)
+    if bound_sq > h * h:
+        least = sqrt_upper(bound_sq - h * h, 6, 0) if base == 10 else sqrt_upper(bound_sq - h * h, 20, 0, 2)
+        least = max(least, sep / 2)
+    else:  # a coarse margin (h far above 2r): any half-length ≥ sep/2 keeps the points apart
+        least = sep / 2
+    for half in (least + mpq(k, 4) * r for k in range(draw(st.integers(0, 4)), 16)):
         s1, g1 = at(-half, 0), at(half, 0)
         for d_extra in range(0, 8):
             s0 = at(0, h + sep + d_extra * r)
@@ -708,7 +715,8 @@ def instances(max_agents: int = 12, separation_sq=RELAXED_SEPARATION_SQ, obstacl
             hexagonal_packings(2, max(2, max_agents), separation_sq, max_digits=max_digits, walls=False),
             swapped_blocks(rows, max(1, max_agents // rows), separation_sq, max_digits=max_digits, walls=False),
             fig5_instances("6a", separation_sq, max_digits=max_digits, extra_agents=max(0, min(2, max_agents - 2))),
-            fig5_instances("6b", separation_sq, max_digits=max_digits, extra_agents=max(0, min(2, max_agents - 2))),
+            *([fig5_instances("6b", separation_sq, max_digits=max_digits,
+                              extra_agents=max(0, min(2, max_agents - 2)))] if mpq(separation_sq) < 16 else []),
             grazing_instances(separation_sq, max_digits=max_digits, extra_agents=max(0, min(2, max_agents - 2)))]
     walled = [hexagonal_packings(2, max(2, max_agents), separation_sq, max_digits=max_digits, walls=True),
               swapped_blocks(rows, max(1, max_agents // rows), separation_sq, max_digits=max_digits, walls=True),

@@ -56,10 +56,10 @@ def add_arguments(parser) -> None:
                         help=f"examine N candidate instances (default {DEFAULT_MAX_EXAMPLES}; deterministic "
                              "for a seed)")
     parser.add_argument("--seed", type=int, default=0, help="seed of every random choice (default 0)")
-    parser.add_argument("--separation", default="2*sqrt(3)", metavar="VALUE",
-                        help="pairwise bound (units of r) the instances are generated at, exact: 2sqrt3 "
-                             "(default), 4, 3.3 (below the bound, to see what breaks), 7/2, ...; its square must "
-                             "be rational")
+    parser.add_argument("--separation", default=None, metavar="VALUE",
+                        help="pairwise bound (units of r) the instances are generated at, exact: 2sqrt3, 4, 3.3 "
+                             "(below the bound, to see what breaks), 7/2, ...; its square must be rational "
+                             "(default: the algorithm's requirement, 2sqrt3 relaxed, 4 original)")
     parser.add_argument("--algorithm", choices=("relaxed", "original"), default="relaxed",
                         help="planner algorithm (default relaxed)")
     add_kernel_argument(parser, default="exact")
@@ -78,9 +78,10 @@ def run(args) -> int:
     max_examples = args.max_examples
     if args.budget_seconds is None and max_examples is None:
         max_examples = DEFAULT_MAX_EXAMPLES
+    separation = args.separation or {"relaxed": "2*sqrt(3)", "original": "4"}[args.algorithm]
     try:
         result = run_search(args.target, max_examples=max_examples, budget_seconds=args.budget_seconds,
-                            seed=args.seed, separation=args.separation, algorithm=args.algorithm,
+                            seed=args.seed, separation=separation, algorithm=args.algorithm,
                             kernel=args.kernel, out=args.out, workers=args.workers)
     except TargetUnavailable as exc:
         raise MalformedInput(str(exc), "--target") from None

@@ -34,7 +34,7 @@ class _BudgetSpent(BaseException):
     """Stops a shard when its time is up (a BaseException, so hypothesis does not treat it as a failure)."""
 
 
-def target_arms(target: str, separation_sq, separation_text: str = "2*sqrt(3)") -> list:
+def target_arms(target: str, separation_sq, separation_text: str = "2*sqrt(3)", kernel: str = "exact") -> list:
     """The instance strategies ("arms") each target searches — where its counterexamples are most likely.  Each
     shard searches one arm (shard k → arm k mod len(arms)), so every family gets its share of the budget rather
     than what hypothesis's mutator happens to favour in one mixed run:
@@ -45,7 +45,11 @@ def target_arms(target: str, separation_sq, separation_text: str = "2*sqrt(3)") 
     * ``theorem5``: goals next to obstacle corners where paths wrap round, clearance-tight obstacles, the rest;
     * ``decision``: float-representable instances — dyadic grazing goals and packings down to 2⁻⁴⁶, Fig. 5, the
       rest (rounded to doubles, still valid);
-    * ``lemma``: the 6(a)/6(b) configurations, grazing goals, the rest."""
+    * ``lemma``: the 6(a)/6(b) configurations, grazing goals, the rest.
+
+    With ``kernel="float"`` (the planner's kernel) every arm is rounded to doubles (still valid), so that the
+    float planner reads the instance without rounding and a certifier's verdict is about the plan, not about the
+    input's rounding."""
     from hypothesis import strategies as st
 
     from .. import strategies as S
@@ -54,14 +58,21 @@ def target_arms(target: str, separation_sq, separation_text: str = "2*sqrt(3)") 
     fig5 = [S.fig5_instances("6a", sq)] + ([S.fig5_instances("6b", sq)] if sq < 16 else [])
     small = [S.instances(max_agents=5, separation_sq=sq, obstacles=False),
              S.instances(max_agents=5, separation_sq=sq, obstacles=True)]
+    if kernel == "float" and target != "decision":
+        return [S.float_representable(a, separation_text)
+                for a in target_arms(target, separation_sq, separation_text, "exact")]
+    # at separation ≥ 4r a goal within a hair of 2r from the middle of another agent's path is (almost) never in
+    # an optimal assignment (exchanging the goals is shorter), so the deep grazing arm would be unsatisfiable
+    deep = [S.grazing_instances(sq, min_digits=15)] if sq < 16 else []
     if target in ("collision", "cost-bound"):
-        return [S.grazing_instances(sq), S.grazing_instances(sq, min_digits=15), *fig5, *small]
+        return [S.grazing_instances(sq), *deep, *fig5, *small]
     if target == "theorem5":
         return [S.corner_wrap_instances(6, sq), S.corner_wrap_instances(4, sq), S.clearance_instances(2, 6, sq),
                 st.one_of(*small)]
     if target == "decision":
         return [S.float_representable(a, separation_text) for a in (
-            S.grazing_instances(sq, max_digits=46, base=2), S.hexagonal_packings(2, 12, sq, max_digits=44, base=2),
+            S.grazing_instances(sq, max_digits=46, min_digits=8, base=2),
+            S.hexagonal_packings(2, 12, sq, max_digits=44, min_digits=8, base=2),
             st.one_of(*fig5), st.one_of(*small))]
     if target == "lemma":
         return [*fig5, S.grazing_instances(sq), st.one_of(*small)]
@@ -84,10 +95,12 @@ def search_shard(spec: dict) -> dict:
     from hypothesis import HealthCheck, Phase, Verbosity, given, settings
     from hypothesis import target as htarget
     from hypothesis.database import DirectoryBasedExampleDatabase
+    from hypothesis.errors import Unsatisfiable
 
     target = spec["target"]
     options = spec.get("options", {})
-    arms = target_arms(target, mpq(spec["separation_sq"]), spec.get("separation", "2*sqrt(3)"))
+    arms = target_arms(target, mpq(spec["separation_sq"]), spec.get("separation", "2*sqrt(3)"),
+                       options.get("kernel", "exact"))
     strategy = arms[spec.get("arm", 0) % len(arms)]
     deadline = time.time() + spec["budget_seconds"] if spec.get("budget_seconds") else None
     progress = spec.get("progress")
@@ -133,6 +146,8 @@ def search_shard(spec: dict) -> dict:
         probe()
     except CounterexampleFound:
         pass
+    except Unsatisfiable:
+        pass  # this arm draws no valid instance at this separation: it examined nothing, which the result says
     except _BudgetSpent:
         pass  # time is up: keep the smallest counterexample seen (hypothesis accepts only smaller ones)
     report(force=True)
@@ -173,7 +188,7 @@ def run_search(target: str, *, max_examples: "int | None" = None, budget_seconds
     if not get_kernel("exact").is_rational(sep_sq):
         raise ValueError(f"the separation's square must be rational, got ({sep_text})² = {sep_sq_text}")
     workers = workers or os.cpu_count() or 1
-    n_arms = len(target_arms(target, sep_sq, sep_text))
+    n_arms = len(target_arms(target, sep_sq, sep_text, kernel))
     shards = shards or n_arms  # fixed by the target, not the machine: the same seed gives the same result anywhere
     if budget_seconds is not None:
         # the shards share the workers: each gets its slice of workers × budget

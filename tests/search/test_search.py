@@ -214,3 +214,21 @@ def test_lemma_target_needs_its_checker():
     else:
         res = run_search("lemma", max_examples=6, seed=1, workers=1)
         assert res["examined"] >= 6
+
+
+@pytest.mark.parametrize("separation,algorithm", [("4", "original"), ("3.3", "relaxed")])
+def test_every_arm_draws_at_other_separations(separation, algorithm):
+    """No arm may be unsatisfiable or raise at the separations the command offers."""
+    from hypothesis import HealthCheck, given, settings
+
+    from amapf_verify.model.validation import parse_bound
+    from amapf_verify.search.engine import target_arms
+
+    text, sq = parse_bound(separation)
+    for target in TARGETS:
+        for arm in target_arms(target, mpq(sq), text):
+            @settings(max_examples=8, database=None, deadline=None, suppress_health_check=list(HealthCheck))
+            @given(arm)
+            def inner(inst):
+                assert inst.m >= 1
+            inner()
