@@ -232,3 +232,14 @@ def test_every_arm_draws_at_other_separations(separation, algorithm):
             def inner(inst):
                 assert inst.m >= 1
             inner()
+
+
+def test_external_executor_seam():
+    """run_search takes any concurrent.futures-style executor (the seam a Dask client plugs into)."""
+    from concurrent.futures import ProcessPoolExecutor
+
+    with ProcessPoolExecutor(max_workers=2) as pool:
+        res = run_search("collision", max_examples=12, seed=3, workers=2, executor=pool, out=None, progress=False)
+    local = run_search("collision", max_examples=12, seed=3, workers=1, out=None, progress=False)
+    assert res["examined"] == local["examined"] == 12
+    assert res["counterexamples"] == local["counterexamples"] == []
