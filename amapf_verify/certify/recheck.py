@@ -247,7 +247,7 @@ def recheck_trace(instance, trace, kernel="exact") -> DecisionReport:
         gamma = paths[assigned[j][1]]
         for a, (ga, pk) in assigned.items():  # the assigned paths must join their start and goal
             P = paths[pk]
-            if not P or not same_point(K, P[0].a, starts[a]) or not same_point(K, P[-1].b, goals[ga]):
+            if not P or not close(P[0].a, starts[a]) or not close(P[-1].b, goals[ga]):
                 disagree(it_index, "assignment", f"path {pk} of agent {a} does not run from s_{a} to goal {ga}")
 
         # eq. 6: the standalone test of τ against every other assigned path

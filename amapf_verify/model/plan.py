@@ -155,8 +155,12 @@ class Plan:
         return cls(moves=moves, radius=radius, kind=kind, algorithm=obj.get("algorithm"), kernel=obj.get("kernel"))
 
 
-def snap_to_exact(plan: Plan) -> Plan:
+def snap_to_exact(plan: Plan, instance=None) -> Plan:
     """The plan with every number made exact and every arc ending exactly on its circle.
+
+    With ``instance``, a move's first point and last point are also replaced by its agent's exact start and its
+    goal's exact position when they are the doubles nearest to them (a float planner cannot write 1/3 or 2√3-ish
+    input coordinates exactly): the first and last pieces are then straight or arc pieces to the exact points.
 
     A float planner's arc end is off its circle by rounding (~10⁻¹⁶), which makes the path discontinuous in exact
     terms.  Here each number becomes the exact rational of its double, and each arc's ``to`` is moved radially onto
@@ -169,12 +173,20 @@ def snap_to_exact(plan: Plan) -> Plan:
     def pt(p):
         return (K.num(p[0]), K.num(p[1]))
 
+    def snapped(p, exact_point):
+        if exact_point is not None and all(float(v) == float(e) for v, e in zip(p, exact_point)):
+            return (K.num(exact_point[0]), K.num(exact_point[1]))
+        return pt(p)
+
     moves = []
     for mv in plan.moves:
-        cur = pt(mv.path.start)
+        s_exact = g_exact = None
+        if instance is not None and mv.agent < len(instance.starts) and mv.goal < len(instance.goals):
+            s_exact, g_exact = instance.starts[mv.agent], instance.goals[mv.goal]
+        cur = snapped(mv.path.start, s_exact)
         start, pieces = cur, []
-        for pc in mv.path.pieces:
-            to = pt(pc.to)
+        for k, pc in enumerate(mv.path.pieces):
+            to = snapped(pc.to, g_exact) if k == len(mv.path.pieces) - 1 else pt(pc.to)
             if isinstance(pc, Arc):
                 c = pt(pc.center)
                 rho_sq = (cur[0] - c[0]) ** 2 + (cur[1] - c[1]) ** 2

@@ -146,3 +146,16 @@ def test_snapping_puts_float_arc_ends_exactly_on_their_circles(reference):
     assert S.sign(S.num(E.to_str(t[0])) ** 2 + S.num(E.to_str(t[1])) ** 2 - rho_sq) == 0
     assert abs(float(t[0]) - to[0]) < 1e-12 and abs(float(t[1]) - to[1]) < 1e-12
     assert off != 0 or t == arc.to  # either it was off (and is now on) or already on
+
+
+def test_snapping_restores_exact_starts_and_goals():
+    from amapf_verify.model import snap_to_exact
+
+    inst = load_instance({"starts": [["1/3", "2/3"]], "goals": [["10/3", "7.1"]]})
+    plan = Plan(moves=[Move(0, 0, Path((1 / 3, 2 / 3), [Line((2.0, 2.0)), Line((10 / 3, 7.1))]))], kernel="float")
+    snapped = snap_to_exact(plan, inst)
+    assert snapped.moves[0].path.start == inst.starts[0]
+    assert snapped.moves[0].path.end == inst.goals[0]
+    assert snapped.moves[0].path.pieces[0].to == (2, 2)
+    far = Plan(moves=[Move(0, 0, Path((0.5, 2 / 3), [Line((10 / 3, 7.1))]))], kernel="float")
+    assert snap_to_exact(far, inst).moves[0].path.start != inst.starts[0]  # not the double nearest: kept as written
