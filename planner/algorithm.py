@@ -131,6 +131,7 @@ class _Planner:
         self.rem_starts = list(range(m))
         self.rem_goals = list(range(m))
         self.D = np.full((m, m), np.inf)
+        self.exact = np.zeros((m, m), dtype=bool)  # D[s, g] is the current true length (else a lower bound)
         self.stale = None  # None: never computed; else filled goals not yet accounted for in D
         self.graph = None
         self.candidates = None
@@ -138,6 +139,7 @@ class _Planner:
         self.graph_filled = -1
         self.banned = set()
         self.path_cache = {}  # (agent, goal) -> GPath valid for the current D entry
+        self.col_tree = {}  # goal -> (graph, shortest-path tree) its D column was computed from
         self.assign = None  # agent -> goal
         self.moves = []
         self.plan_moves = []
@@ -168,39 +170,66 @@ class _Planner:
 
     # ----- steps 1–2 -----------------------------------------------------------------------------------------
     def refresh_lengths(self):
-        """Step 1: bring D up to date for the remaining pairs (only what a new filled disc may have changed)."""
+        """Step 1, lazily: find the pairs whose geodesic a newly filled disc may have changed and mark their D
+        entries as lower bounds only (F shrank, so the old length is a lower bound of the new one); the first
+        time (and after a banned edge) every column is computed."""
         t0 = time.perf_counter()
         S, T = self.rem_starts, self.rem_goals
         if self.stale is None:
-            cols = list(range(len(T)))
-        else:
-            cols = set()
-            if self.stale:
-                sub = self.D[np.ix_(S, T)]
-                sf, gf = self.starts_f[S], self.goals_f[T]
-                for tau in self.stale:
-                    tf = self.goals_f[tau]
-                    ell = (np.hypot(*(sf - tf).T)[:, None] + np.hypot(*(gf - tf).T)[None, :] - 4 * self.rf
-                           - self.fs.margin)
-                    hit = np.nonzero((sub >= ell).any(axis=0))[0]
-                    cols.update(hit.tolist())
-            cols = sorted(cols)
-        if cols:
-            g = self._graph()
-            rows = [g.starts.index(s) for s in S]
-            lengths = g.lengths(rows, cols)
-            for k, c in enumerate(cols):
-                goal = T[c]
-                self.D[S, goal] = lengths[:, k]
-                for s in S:
-                    self.path_cache.pop((s, goal), None)
+            self.col_tree = {}
+            self.compute_columns(list(T))
+        elif self.stale:
+            centres = self.goals_f[self.stale]
+            sf, gf = self.starts_f[S], self.goals_f[T]
+            S_arr = np.asarray(S)
+            for c, goal in enumerate(T):
+                tree = self.col_tree.get(goal)
+                if tree is not None:
+                    # the stored shortest-path tree: does the path of some start come near a new disc?
+                    graph, pred = tree
+                    hit = graph.tree_meets_discs(pred, [graph.starts.index(s_) for s_ in S], centres)
+                else:
+                    # no tree kept: the ellipse test (a path within 2r of τ is ≥ |s − τ| + |τ − g| − 4r long)
+                    hit = np.zeros(len(S), dtype=bool)
+                    for tf in centres:
+                        ell = np.hypot(*(sf - tf).T) + np.hypot(*(gf[c] - tf)) - 4 * self.rf - self.fs.margin
+                        hit |= self.D[S_arr, goal] >= ell
+                for s_ in S_arr[hit]:
+                    self.exact[s_, goal] = False
+                    self.path_cache.pop((int(s_), goal), None)
         self.stale = []
         self.phases["geodesics"] += time.perf_counter() - t0
 
+    def compute_columns(self, goals):
+        """True geodesic lengths from every remaining start to these goals (Dijkstra in the current graph)."""
+        if not goals:
+            return
+        t0 = time.perf_counter()
+        S = self.rem_starts
+        g = self._graph()
+        rows = [g.starts.index(s) for s in S]
+        cols = [g.goals.index(goal) for goal in goals]
+        lengths = g.lengths(rows, cols)
+        for k, goal in enumerate(goals):
+            self.D[S, goal] = lengths[:, k]
+            self.exact[S, goal] = True
+            for s in S:
+                self.path_cache.pop((s, goal), None)
+            pred = g.tree(cols[k])
+            if pred is None:
+                self.col_tree.pop(goal, None)
+            else:
+                self.col_tree[goal] = (g, pred)
+        self.phases["geodesics"] += time.perf_counter() - t0
+
     def solve_assignment(self):
-        """Step 2: min-sum assignment on the current lengths, and the exact paths of the assigned pairs."""
+        """Step 2: min-sum assignment on the current lengths, and the exact paths of the assigned pairs.
+
+        Entries marked inexact are lower bounds; an assignment that uses only exact entries is optimal for the
+        true lengths (its cost is exact, every other assignment costs at least its lower bound), so the columns
+        of inexact chosen pairs are computed and the assignment solved again until none is chosen."""
+        self.refresh_lengths()
         while True:
-            self.refresh_lengths()
             t0 = time.perf_counter()
             S, T = self.rem_starts, self.rem_goals
             sub = self.D[np.ix_(S, T)]
@@ -208,6 +237,10 @@ class _Planner:
             big = (np.max(sub[finite]) if finite.any() else 1.0) * 10 * len(S) + 1.0
             rows, cols = linear_sum_assignment(np.where(finite, sub, big))
             self.phases["assignment"] += time.perf_counter() - t0
+            inexact = sorted({T[c] for r, c in zip(rows, cols) if not self.exact[S[r], T[c]]})
+            if inexact:
+                self.compute_columns(inexact)
+                continue
             if not finite[rows, cols].all():
                 bad = [S[r] for r, c in zip(rows, cols) if not finite[r, c]]
                 raise PlannerError(f"no path in the free space for agent(s) {bad[:5]}: the free space is "
@@ -223,6 +256,7 @@ class _Planner:
                 self.stale = None  # the graph changed: recompute every remaining pair
                 self.path_cache.clear()
                 self.phases["geodesics"] += time.perf_counter() - t0
+                self.refresh_lengths()
                 continue
             self.phases["geodesics"] += time.perf_counter() - t0
             self.assign = assign

@@ -365,6 +365,50 @@ class TangentGraph:
                 self._pred_bytes += 4 * self.N
         return out
 
+    def tree(self, g_col):
+        """The kept shortest-path tree towards goal position g_col (predecessors), or None."""
+        return self._pred.get(int(g_col))
+
+    def tree_meets_discs(self, pred, start_rows, centres) -> np.ndarray:
+        """For each start (position), whether its path in the shortest-path tree ``pred`` may come within
+        2r (+ margin) of one of the ``centres`` — conservatively: segments by their float distance, arcs by the
+        distance to their whole circle.  A path that does not is still a shortest path after those discs are
+        filled (F only shrank and the path stayed in it), so its length need not be recomputed."""
+        fs = self.fs
+        N = self.N
+        par = pred.astype(np.int64)
+        has = par >= 0
+        u = np.nonzero(has)[0]
+        v = par[u]
+        pts = np.concatenate([self.term, self.P[np.repeat(np.arange(self.nP), 2)]]) if self.nP else self.term
+        A, B = pts[u], pts[v]
+        Pc = self.Pc if self.nP else np.zeros(1, dtype=np.int64)
+        cu = np.where(u >= self.nT, Pc[np.maximum(u - self.nT, 0) // 2], -1)
+        cv = np.where(v >= self.nT, Pc[np.maximum(v - self.nT, 0) // 2], -1)
+        arc = (cu >= 0) & (cu == cv)
+        bound = 2 * fs.rf + fs.margin
+        hit = np.zeros(len(u), dtype=bool)
+        d = B - A
+        L = np.einsum("ij,ij->i", d, d)
+        for c in np.asarray(centres).reshape(-1, 2):
+            w = c[None, :] - A
+            t = np.clip(np.divide(np.einsum("ij,ij->i", w, d), L, out=np.zeros_like(L), where=L > 0), 0, 1)
+            seg_d = np.hypot(*(w - t[:, None] * d).T)
+            if arc.any():
+                cc = cu[arc]
+                seg_d[arc] = np.abs(np.hypot(*(self.C[cc] - c).T) - self.R[cc])
+            hit |= seg_d < bound
+        aff = np.zeros(N, dtype=bool)
+        aff[u] = hit
+        anc = np.where(has, par, np.arange(N))
+        for _ in range(64):  # pointer jumping: a node is affected if an edge on its way to the root is
+            aff = aff | aff[anc]
+            nxt = anc[anc]
+            if np.array_equal(nxt, anc):
+                break
+            anc = nxt
+        return aff[np.asarray(start_rows, dtype=np.int64)]
+
     def node_sequence(self, s_row, g_col, length):
         """Node sequence of a shortest path start → goal (positions in the construction lists)."""
         g_node = self.nS + g_col

@@ -50,13 +50,41 @@ def test_kernels_make_the_same_decisions_on_generic_inputs(seed):
 
 @pytest.mark.parametrize("seed", range(4))
 def test_incremental_bookkeeping_changes_no_decision(seed):
-    """Recomputing every pair and re-solving the assignment at every iteration gives the same moves."""
+    """Recomputing every pair and re-solving the assignment at every iteration gives the same moves — or, where
+    two optimal assignments tie (geodesics sharing a tangent point make exact ties common), an assignment of the
+    same cost at the first iteration where they part."""
     inst = generic_instance(100 + seed, m=8)
     fast = planner.plan(inst, "relaxed", "exact")
     slow = planner.plan(inst, "relaxed", "exact", incremental=False)
     assert fast.solved and slow.solved
+    _same_or_tied(fast, slow)
+
+
+def _same_or_tied(fast, slow):
+    for a, b in zip(fast.trace["iterations"], slow.trace["iterations"]):
+        assert a["assignment_cost"] == pytest.approx(b["assignment_cost"], rel=1e-12, abs=1e-9)
+        if decisions_of(a) != decisions_of(b):
+            return
     assert decisions(fast) == decisions(slow)
     assert fast.cost == pytest.approx(slow.cost, rel=1e-12)
+
+
+def decisions_of(it):
+    return (it["standalone_goal"], it["standalone_agent"], it["blocker"], it["branch"], it["move"]["agent"],
+            it["move"]["goal"])
+
+
+@pytest.mark.slow
+def test_incremental_bookkeeping_on_an_obstacle_map():
+    import importlib.util
+    from pathlib import Path
+
+    spec = importlib.util.spec_from_file_location(
+        "bench_planner", Path(__file__).resolve().parents[2] / "bench" / "bench_planner.py")
+    bench = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(bench)
+    inst = bench.random_instance(60, 3)
+    _same_or_tied(planner.plan(inst, "relaxed", "float"), planner.plan(inst, "relaxed", "float", incremental=False))
 
 
 @settings(max_examples=12, deadline=None, suppress_health_check=[HealthCheck.too_slow, HealthCheck.data_too_large])
