@@ -183,7 +183,14 @@ def _collision(instance, options):
     if not res.solved:
         return _verdict("collision", False, None, f"not solved ({res.failure}): {res.error}", 1e9,
                         {"failure": res.failure})
-    cert = certify(instance, res.plan, kernel="exact")
+    plan = res.plan
+    if res.kernel == "float":
+        # a float plan's arc ends are off their circles by rounding; snap it exactly (model.snap_to_exact) so the
+        # certifier judges the motion, not the last bits of the written doubles
+        from ..model import snap_to_exact
+
+        plan = snap_to_exact(plan, instance)
+    cert = certify(instance, plan, kernel="exact")
     r = float(instance.radius)
     gaps = [max(g["gap_float"], 0.0) / r for g in (cert.min_agent_gap, cert.min_clearance)
             if g and g.get("gap_float") is not None]
@@ -192,8 +199,9 @@ def _collision(instance, options):
     summary = (f"{len(cert.violations)} violation(s) in the {res.algorithm} plan: {cert.violations[0].to_json()}"
                if found else f"certified (min gap {margin:.3g} r)")
     return _verdict("collision", found, "collision", summary, -1.0 if found else margin,
-                    {"steps": res.steps, "violations": len(cert.violations)},
-                    plan=res.plan.to_json(res.kernel), trace=res.trace, certificate=cert.to_json())
+                    {"steps": res.steps, "violations": len(cert.violations), "snapped": plan is not res.plan},
+                    plan=plan.to_json("exact" if plan is not res.plan else res.kernel), trace=res.trace,
+                    certificate=cert.to_json())
 
 
 def _theorem5(instance, options):
