@@ -243,3 +243,17 @@ def test_external_executor_seam():
     local = run_search("collision", max_examples=12, seed=3, workers=1, out=None, progress=False)
     assert res["examined"] == local["examined"] == 12
     assert res["counterexamples"] == local["counterexamples"] == []
+
+
+def test_float_plans_are_snapped_before_certifying():
+    from amapf_verify import strategies as S
+
+    inst = S.as_doubles(planner.embedded.load(planner.embedded.names()[0]))
+    v = examine("collision", inst.to_json(), {"algorithm": "relaxed", "kernel": "float"})
+    assert v["details"].get("snapped") is True or not v["details"].get("steps")
+    # the verdict agrees with certifying the snapped plan directly
+    from amapf_verify.model import snap_to_exact
+
+    res = planner.plan(inst, "relaxed", "float", check=False)
+    if res.solved:
+        assert v["found"] == (not certify(inst, snap_to_exact(res.plan, inst)).certified)
