@@ -410,6 +410,8 @@ def to_float(x) -> float:
     lo, hi = x.iv
     if lo == hi:
         return lo
+    if lo <= 0.0 <= hi and sign(x) == 0:
+        return 0.0  # a ball round an exact zero never rounds to one double
     prec = 64
     while True:
         ball = _arb_eval(x, prec, {})
