@@ -15,15 +15,14 @@ the kernel) because ``amapf_verify.geometry``'s API was still moving when this w
 
 from __future__ import annotations
 
-import json
-
 from amapf_verify.numbers import get_kernel
 
 K = get_kernel("exact")
 
 
 def _pt(p):
-    return (K.num(str(p[0])), K.num(str(p[1])))
+    """A trace/instance point as exact numbers (ints, exact mpq from the exact JSON reader, or number text)."""
+    return (K.num(p[0]), K.num(p[1]))
 
 
 def _d2(p, q):
@@ -280,15 +279,14 @@ def as_result(rep) -> dict:
 
 
 def check_files(trace_path, instance_path) -> dict:
+    """Check a trace file against its instance file; both are read exactly (JSON numbers as written)."""
     from amapf_verify.errors import MalformedInput
+    from amapf_verify.jsonio import load_exact
 
-    try:
-        with open(trace_path) as fh:
-            trace = json.load(fh)
-        with open(instance_path) as fh:
-            inst = json.load(fh)
-    except (OSError, ValueError) as exc:
-        raise MalformedInput(f"cannot read: {exc}", where=str(trace_path)) from None
-    if trace.get("format") != "amapf-verify-trace/1":
+    trace = load_exact(trace_path, "trace file")
+    inst = load_exact(instance_path, "instance file")
+    if not isinstance(trace, dict) or trace.get("format") != "amapf-verify-trace/1":
         raise MalformedInput("not an amapf-verify-trace/1 file", where=str(trace_path))
+    if not isinstance(inst, dict) or "goals" not in inst or "starts" not in inst:
+        raise MalformedInput("not an instance (needs starts and goals)", where=str(instance_path))
     return check_trace(trace, inst)

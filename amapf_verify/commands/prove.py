@@ -55,7 +55,7 @@ def _lemma3(args) -> dict:
         from planner import embedded
 
         hook = getattr(embedded, "traces", None)
-    except Exception:  # planner not importable or broken: lemma 3 cannot be run
+    except ImportError:  # planner not installed: lemma 3 cannot be run on its traces
         hook = None
     if hook is None:
         return {"lemma": "lemma3", "status": "skipped", "method": "skipped: no traces", "seconds": 0.0,
