@@ -177,17 +177,24 @@ class _Planner:
         S, T = self.rem_starts, self.rem_goals
         if self.stale is None:
             self.col_tree = {}
+            self.stale = []
             self.compute_columns(list(T))
-        elif self.stale:
+            return
+        if self.stale:
             centres = self.goals_f[self.stale]
             sf, gf = self.starts_f[S], self.goals_f[T]
             S_arr = np.asarray(S)
+            hit_keys = {}  # graph → its edges that may meet a new disc
             for c, goal in enumerate(T):
                 tree = self.col_tree.get(goal)
                 if tree is not None:
                     # the stored shortest-path tree: does the path of some start come near a new disc?
                     graph, pred = tree
-                    hit = graph.tree_meets_discs(pred, [graph.starts.index(s_) for s_ in S], centres)
+                    if id(graph) not in hit_keys:
+                        hit_keys[id(graph)] = (graph.edges_meeting(centres),
+                                               [graph.starts.index(s_) for s_ in S])
+                    keys, rows = hit_keys[id(graph)]
+                    hit = graph.tree_meets(pred, rows, keys)
                 else:
                     # no tree kept: the ellipse test (a path within 2r of τ is ≥ |s − τ| + |τ − g| − 4r long)
                     hit = np.zeros(len(S), dtype=bool)

@@ -369,37 +369,51 @@ class TangentGraph:
         """The kept shortest-path tree towards goal position g_col (predecessors), or None."""
         return self._pred.get(int(g_col))
 
-    def tree_meets_discs(self, pred, start_rows, centres) -> np.ndarray:
-        """For each start (position), whether its path in the shortest-path tree ``pred`` may come within
-        2r (+ margin) of one of the ``centres`` — conservatively: segments by their float distance, arcs by the
-        distance to their whole circle.  A path that does not is still a shortest path after those discs are
-        filled (F only shrank and the path stayed in it), so its length need not be recomputed."""
+    def edges_meeting(self, centres) -> np.ndarray:
+        """Sorted keys u·N + v of the graph's edges u → v that may come within 2r (+ margin) of one of the
+        ``centres`` — conservatively: segments by their float distance, arcs by the distance to their circle."""
         fs = self.fs
-        N = self.N
-        par = pred.astype(np.int64)
-        has = par >= 0
-        u = np.nonzero(has)[0]
-        v = par[u]
+        u, v, _, kind = self.edges
+        if not len(u) or not len(centres):
+            return np.zeros(0, dtype=np.int64)
         pts = np.concatenate([self.term, self.P[np.repeat(np.arange(self.nP), 2)]]) if self.nP else self.term
         A, B = pts[u], pts[v]
-        Pc = self.Pc if self.nP else np.zeros(1, dtype=np.int64)
-        cu = np.where(u >= self.nT, Pc[np.maximum(u - self.nT, 0) // 2], -1)
-        cv = np.where(v >= self.nT, Pc[np.maximum(v - self.nT, 0) // 2], -1)
-        arc = (cu >= 0) & (cu == cv)
-        bound = 2 * fs.rf + fs.margin
-        hit = np.zeros(len(u), dtype=bool)
         d = B - A
         L = np.einsum("ij,ij->i", d, d)
-        for c in np.asarray(centres).reshape(-1, 2):
-            w = c[None, :] - A
-            t = np.clip(np.divide(np.einsum("ij,ij->i", w, d), L, out=np.zeros_like(L), where=L > 0), 0, 1)
-            seg_d = np.hypot(*(w - t[:, None] * d).T)
-            if arc.any():
-                cc = cu[arc]
-                seg_d[arc] = np.abs(np.hypot(*(self.C[cc] - c).T) - self.R[cc])
-            hit |= seg_d < bound
-        aff = np.zeros(N, dtype=bool)
-        aff[u] = hit
+        arc = kind == 1
+        cu = np.where(arc, self.Pc[np.maximum(u - self.nT, 0) // 2] if self.nP else 0, 0)
+        bound = 2 * fs.rf + fs.margin
+        hit = np.zeros(len(u), dtype=bool)
+        for c in np.asarray(centres, dtype=float).reshape(-1, 2):
+            # cheap box test first: only edges whose bounding box comes within the bound
+            lo, hi = np.minimum(A, B), np.maximum(A, B)
+            near = np.all((lo - bound <= c) & (c <= hi + bound), axis=1)
+            near |= arc  # arcs bulge out of their chord's box: always measured
+            idx = np.nonzero(near)[0]
+            if not len(idx):
+                continue
+            w = c[None, :] - A[idx]
+            dd, LL = d[idx], L[idx]
+            t = np.clip(np.divide(np.einsum("ij,ij->i", w, dd), LL, out=np.zeros_like(LL), where=LL > 0), 0, 1)
+            dist = np.hypot(*(w - t[:, None] * dd).T)
+            a_ = arc[idx]
+            if a_.any():
+                cc = cu[idx][a_]
+                dist[a_] = np.abs(np.hypot(*(self.C[cc] - c).T) - self.R[cc])
+            hit[idx] |= dist < bound
+        return np.sort(u[hit].astype(np.int64) * self.N + v[hit])
+
+    def tree_meets(self, pred, start_rows, hit_keys) -> np.ndarray:
+        """For each start (position), whether its path in the shortest-path tree ``pred`` uses one of the edges
+        ``hit_keys`` (:meth:`edges_meeting`).  A path that does not is still a shortest path after those discs
+        are filled (F only shrank and the path stayed in it), so its length need not be recomputed."""
+        N = self.N
+        if not len(hit_keys):
+            return np.zeros(len(start_rows), dtype=bool)
+        par = pred.astype(np.int64)
+        has = par >= 0
+        keys = np.where(has, np.arange(N, dtype=np.int64) * N + np.maximum(par, 0), -1)
+        aff = np.isin(keys, hit_keys)
         anc = np.where(has, par, np.arange(N))
         for _ in range(64):  # pointer jumping: a node is affected if an edge on its way to the root is
             aff = aff | aff[anc]
