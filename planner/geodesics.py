@@ -412,8 +412,9 @@ class TangentGraph:
             return np.zeros(len(start_rows), dtype=bool)
         par = pred.astype(np.int64)
         has = par >= 0
-        keys = np.where(has, np.arange(N, dtype=np.int64) * N + np.maximum(par, 0), -1)
-        aff = np.isin(keys, hit_keys)
+        hu, hv = hit_keys // N, hit_keys % N
+        aff = np.zeros(N, dtype=bool)
+        aff[hu[par[hu] == hv]] = True  # the node's tree edge is one of the hit edges
         anc = np.where(has, par, np.arange(N))
         for _ in range(64):  # pointer jumping: a node is affected if an edge on its way to the root is
             aff = aff | aff[anc]
