@@ -129,7 +129,8 @@ def main(argv=None) -> int:
             print(f"m={m:5d} {kernel:6s} solved={res.solved} plan {row['seconds']:8.2f}s  first-iter "
                   f"{row['first_iteration_seconds']:7.2f}s  ratio {row['ratio']}  geodesics {ph.get('geodesics')}"
                   f"  requirements {ph.get('requirements')}  assignment {ph.get('assignment')}  standalone/blocker {ph.get('standalone_blocker')}  "
-                  f"constructions {ph.get('constructions')}  steps {res.steps}", flush=True)
+                  f"constructions {ph.get('constructions')}  steps {res.steps}  cost≤lb+4mr {res.cost_bound_ok}",
+                  flush=True)
     return 0
 
 
