@@ -8,6 +8,7 @@ from __future__ import annotations
 
 import json
 import sys
+import time
 from concurrent.futures import ThreadPoolExecutor
 
 from amapf_verify.errors import EXIT_FAILED, EXIT_OK, EXIT_UNKNOWN, MalformedInput
@@ -52,16 +53,24 @@ def _lemma3(args) -> dict:
         rep = per_run.check_files(args.trace, args.instance)
         return per_run.as_result(rep)
     try:
-        from planner import embedded
-
-        hook = getattr(embedded, "traces", None)
+        from planner import embedded, plan
     except ImportError:  # planner not installed: lemma 3 cannot be run on its traces
-        hook = None
-    if hook is None:
-        return {"lemma": "lemma3", "status": "skipped", "method": "skipped: no traces", "seconds": 0.0,
+        return {"lemma": "lemma3", "status": "skipped", "method": "skipped: no planner", "seconds": 0.0,
                 "counterexample": None}
+
+    def hook():
+        """The exact-kernel traces of the relaxed algorithm on every embedded instance."""
+        for name in embedded.names():
+            inst = embedded.load(name)
+            result = plan(inst, algorithm="relaxed", kernel="exact")
+            if result.trace is not None:
+                yield inst.to_json(), result.trace
+
+    started = time.perf_counter()
     reps = [per_run.check_trace(trace, inst) for inst, trace in hook()]
-    return per_run.as_result(per_run.merge(reps))
+    result = per_run.as_result(per_run.merge(reps))
+    result["seconds"] = round(time.perf_counter() - started, 3)
+    return result
 
 
 def run(args) -> int:
