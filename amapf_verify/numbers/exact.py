@@ -205,30 +205,54 @@ def _node(op, a, b, ivl):
     return Real(op, a, b, ivl, ra | rb, log_u, log_l)
 
 
+# Rational factors and summands are folded into one rational at the top of a node, so that chains like
+# (x/(13/2))/2 or 1 + (2 + x) stay one level deep: canonical scaled nodes are ("*", q, X) and shifted nodes
+# ("+", q, X) with q rational.  Smaller DAGs print shorter, evaluate faster and have smaller separation bounds.
+def _split_scale(x):
+    """(q, X) with x = q·X, q rational."""
+    if isinstance(x, Real):
+        if x.op == "*" and isinstance(x.a, MPQ):
+            return x.a, x.b
+        if x.op == "neg":
+            q, inner = _split_scale(x.a)
+            return -q, inner
+    return mpq(1), x
+
+
+def _split_shift(x):
+    """(q, X) with x = q + X, q rational."""
+    if isinstance(x, Real) and x.op == "+" and isinstance(x.a, MPQ):
+        return x.a, x.b
+    return mpq(0), x
+
+
 def add(a, b):
     a, b = _coerce(a), _coerce(b)
-    if isinstance(a, MPQ):
-        if isinstance(b, MPQ):
-            return a + b
-        if a == 0:
-            return b
-    elif isinstance(b, MPQ) and b == 0:
-        return a
-    return _node("+", a, b, iv.add(_interval_of(a), _interval_of(b)))
+    if isinstance(a, MPQ) and isinstance(b, MPQ):
+        return a + b
+    qa, xa = _split_shift(a) if isinstance(a, Real) else (a, None)
+    qb, xb = _split_shift(b) if isinstance(b, Real) else (b, None)
+    q = qa + qb
+    if xa is None or xb is None:
+        x = xa if xb is None else xb
+    else:
+        x = _node("+", xa, xb, iv.add(xa.iv, xb.iv))
+    if q == 0:
+        return x
+    return _node("+", q, x, iv.add(rational_interval(q), x.iv))
 
 
 def sub(a, b):
     a, b = _coerce(a), _coerce(b)
-    if isinstance(a, MPQ):
-        if isinstance(b, MPQ):
-            return a - b
-        if a == 0:
-            return neg(b)
-    elif isinstance(b, MPQ) and b == 0:
-        return a
+    if isinstance(a, MPQ) and isinstance(b, MPQ):
+        return a - b
     if a is b:
         return mpq(0)
-    return _node("-", a, b, iv.sub(_interval_of(a), _interval_of(b)))
+    if isinstance(b, MPQ):
+        return add(a, -b)
+    if isinstance(a, MPQ) or (isinstance(a, Real) and a.op == "+" and isinstance(a.a, MPQ)):
+        return add(a, neg(b))
+    return _node("-", a, b, iv.sub(a.iv, b.iv))
 
 
 def neg(a):
@@ -237,26 +261,38 @@ def neg(a):
         return -a
     if a.op == "neg":
         return a.a
+    if a.op == "*" and isinstance(a.a, MPQ):
+        return _scaled(-a.a, a.b)
+    if a.op == "+" and isinstance(a.a, MPQ):
+        return add(-a.a, neg(a.b))
     return _node("neg", a, None, iv.neg(a.iv))
+
+
+def _scaled(q, x):
+    """q·X for a rational q and a Real X, canonically."""
+    if q == 0:
+        return mpq(0)
+    if q == 1:
+        return x
+    if q == -1 and x.op != "neg":
+        return _node("neg", x, None, iv.neg(x.iv))
+    return _node("*", q, x, iv.mul(rational_interval(q), x.iv))
 
 
 def mul(a, b):
     a, b = _coerce(a), _coerce(b)
-    if isinstance(a, MPQ):
-        if isinstance(b, MPQ):
-            return a * b
-        if a == 0:
-            return a
-        if a == 1:
-            return b
-    elif isinstance(b, MPQ):
-        if b == 0:
-            return b
-        if b == 1:
-            return a
-    if a is b and a.op == "sqrt":
-        return a.a  # √x·√x = x exactly
-    return _node("*", a, b, iv.mul(_interval_of(a), _interval_of(b)))
+    if isinstance(a, MPQ) and isinstance(b, MPQ):
+        return a * b
+    qa, xa = _split_scale(a) if isinstance(a, Real) else (a, None)
+    qb, xb = _split_scale(b) if isinstance(b, Real) else (b, None)
+    q = qa * qb
+    if q == 0:
+        return mpq(0)
+    if xa is None or xb is None:
+        return _scaled(q, xa if xb is None else xb)
+    if xa is xb and xa.op == "sqrt":
+        return q * xa.a  # √x·√x = x exactly
+    return _scaled(q, _node("*", xa, xb, iv.mul(xa.iv, xb.iv)))
 
 
 def div(a, b):
@@ -264,15 +300,18 @@ def div(a, b):
     if isinstance(b, MPQ):
         if b == 0:
             raise ZeroDivisionError("exact division by zero")
-        if isinstance(a, MPQ):
-            return a / b
-        if b == 1:
-            return a
-    elif sign(b) == 0:
+        return a / b if isinstance(a, MPQ) else mul(a, 1 / b)
+    if sign(b) == 0:
         raise ZeroDivisionError("exact division by an expression equal to zero")
     if isinstance(a, MPQ) and a == 0:
         return a
-    return _node("/", a, b, iv.div(_interval_of(a), _interval_of(b)))
+    qb, xb = _split_scale(b)
+    if isinstance(a, MPQ):
+        return _scaled(a / qb, _node("/", mpq(1), xb, iv.div((1.0, 1.0), xb.iv)))
+    qa, xa = _split_scale(a)
+    if xa is xb:
+        return qa / qb
+    return _scaled(qa / qb, _node("/", xa, xb, iv.div(xa.iv, xb.iv)))
 
 
 _SQRT_OF_RATIONAL: dict = {}  # intern √q so that equal radicands count once in the separation bound
@@ -447,8 +486,19 @@ def _text(x) -> tuple[str, int]:
     if op == "neg":
         s, p = _text(x.a)
         return (f"-{s}" if p >= 3 else f"-({s})"), 3
+    if op == "*" and isinstance(x.a, MPQ):  # q·X printed as X/den, num*X/den
+        s, p = _text(x.b)
+        num, den = int(x.a.numerator), int(x.a.denominator)
+        if p < 2:
+            s = f"({s})"
+        body = s if abs(num) == 1 else f"{abs(num)}*{s}"
+        if den != 1:
+            body += f"/{den}"
+        return (f"-{body}", 3) if num < 0 else (body, 2)
     left, lp = _text(x.a)
     right, rp = _text(x.b)
+    if op == "+" and rp == 3 and right.startswith("-"):  # a + (−b) reads better as a − b
+        op, right, rp = "-", right[1:], (2 if right[1:2] != "(" else 4)
     prec = 1 if op in "+-" else 2
     if lp < prec:
         left = f"({left})"
