@@ -12,6 +12,7 @@ import json
 import sys
 
 from ..jsonio import write_json
+from ..model import plan_output_json
 from . import add_json_argument, add_kernel_argument
 
 
@@ -69,7 +70,7 @@ def run(args) -> int:
         return 1
     if args.trace:
         write_json(args.trace, res.trace)
-    write_json(args.output, plan_json(instance, res.plan, args.kernel))
+    write_json(args.output, plan_output_json(res.plan, instance))
     if args.json:
         print(json.dumps(summary))
     else:
@@ -77,17 +78,6 @@ def run(args) -> int:
               f"cost ≤ lower bound + 4mr: {res.cost_bound_ok}), steps 5/6a/6b = {res.steps['5']}/"
               f"{res.steps['6a']}/{res.steps['6b']}, {res.seconds:.3f} s", file=sys.stderr)
     return 0
-
-
-def plan_json(instance, plan, kernel: str) -> dict:
-    """The plan's JSON.  A float plan is written snapped exactly (``model.snap_to_exact``): arc ends exactly on their
-    circles, path ends on the exact starts and goals — so the certifier judges the motion, not the rounding of an
-    end point; its ``"kernel"`` field still says ``float``."""
-    if kernel == "float":
-        from ..model import snap_to_exact
-
-        return snap_to_exact(plan, instance).to_json("exact")
-    return plan.to_json(kernel)
 
 
 def _sibling(path, suffix):

@@ -203,6 +203,16 @@ def snap_to_exact(plan: Plan, instance=None) -> Plan:
     return Plan(moves=moves, radius=K.num(plan.radius), kind=plan.kind, algorithm=plan.algorithm, kernel=plan.kernel)
 
 
+def plan_output_json(plan: Plan, instance=None) -> dict:
+    """The JSON a planner writes for ``plan``: exact and symbolic plans with their own exact numbers; a float plan
+    snapped exactly (:func:`snap_to_exact`) — arc ends on their circles, path ends on the exact starts and goals — so
+    that a certifier judges the float planner's motion, not the rounding of its end points.  ``"kernel"`` still
+    names the kernel that planned."""
+    if plan.kernel == "float":
+        return snap_to_exact(plan, instance).to_json("exact")
+    return plan.to_json(plan.kernel or "exact")
+
+
 def exact_number(value, where: str):
     """A plan number as an exact-kernel number: int, exact-decimal mpq, or number-grammar text."""
     if isinstance(value, bool) or value is None:

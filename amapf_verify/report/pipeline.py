@@ -25,7 +25,7 @@ from dataclasses import dataclass, field
 from pathlib import Path
 
 from ..errors import MalformedInput
-from ..model import Instance, Plan, load_instance
+from ..model import Instance, Plan, load_instance, snap_to_exact
 from .values import get, number, strip_seconds, to_json_value, versions
 
 REPORT_FORMAT = "amapf-verify-report/1"
@@ -217,6 +217,8 @@ def _certify(instance: Instance, plan: "Plan | None", artifacts: "InstanceArtifa
     certify = need("amapf_verify.certify", "certify")
     if plan is None:
         return {"status": "failed", "certified": False, "message": "no plan to certify"}
+    if plan.kernel == "float":  # certify what the planner writes: the float plan snapped exactly
+        plan = snap_to_exact(plan, instance)
     cert = certify(instance, plan, kernel="exact")
     if artifacts is not None:
         artifacts.certificates[key] = cert

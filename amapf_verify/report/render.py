@@ -15,6 +15,7 @@ import re
 from pathlib import Path
 
 from ..jsonio import dumps, write_atomic
+from ..model import plan_output_json
 from . import figures as F
 from .claims import sharp_text
 from .values import kernel_of
@@ -57,7 +58,7 @@ def write_artifacts(report: dict, artifacts: dict, out: Path) -> None:
         write_atomic(out / files["instance"], dumps(art.instance.to_json()))
         for kernel, plan in sorted(art.plans.items()):
             files[f"plan_{kernel}"] = str(base / f"plan-{kernel}.json")
-            write_atomic(out / files[f"plan_{kernel}"], dumps(plan.to_json(plan.kernel or kernel)))
+            write_atomic(out / files[f"plan_{kernel}"], dumps(plan_output_json(plan, art.instance)))
         for kernel, trace in sorted(art.traces.items()):
             files[f"trace_{kernel}"] = str(base / f"trace-{kernel}.json")
             write_atomic(out / files[f"trace_{kernel}"], dumps(jsonable(trace)))
