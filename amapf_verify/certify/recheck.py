@@ -339,13 +339,13 @@ def recheck_trace(instance, trace, kernel="exact") -> DecisionReport:
             expected = [Seg(starts[mover], junction)] + tail_after(K, gamma, jpiece, junction)
             if branch == "6a" and it.get("lemma2"):
                 A, B = pt(it["lemma2"].get("A"), f"{w}.lemma2.A"), pt(it["lemma2"].get("B"), f"{w}.lemma2.B")
-                if not (close(A, junction) and same_point(K, B, starts[mover])):
+                if not (close(A, junction) and close(B, starts[mover])):
                     disagree(it_index, "lemma2", "recorded A, B are not γ_j(t), s_i", recorded=[show(A), show(B)],
                              exact=[show(junction), show(starts[mover])])
             if branch == "6b" and it.get("lemma4"):
                 L4 = it["lemma4"]
                 A, B, C = (pt(L4.get(n), f"{w}.lemma4.{n}") for n in "ABC")
-                if not (same_point(K, A, tau) and close(B, junction) and same_point(K, C, starts[mover])):
+                if not (close(A, tau) and close(B, junction) and close(C, starts[mover])):
                     disagree(it_index, "lemma4", "recorded A, B, C are not τ, γ_j(t'), s_i",
                              recorded=[show(A), show(B), show(C)], exact=[show(tau), show(junction),
                                                                           show(starts[mover])])
@@ -363,7 +363,7 @@ def recheck_trace(instance, trace, kernel="exact") -> DecisionReport:
             filled = [goals[_index(q, len(goals), f"{w}.filled_goals")] for q in it.get("filled_goals", [])]
             want = [starts[k] for k in remaining if k != mover] + filled
             got = [pt(q, f"{w}.standing[{n}]") for n, q in enumerate(it["standing"])]
-            if len(got) != len(want) or any(not any(same_point(K, a, b) for b in want) for a in got):
+            if len(got) != len(want) or any(not any(close(a, b) for b in want) for a in got):
                 disagree(it_index, "standing", "recorded standing centres are not the other remaining starts "
                          "and the filled goals")
     report.checked = counts
