@@ -25,7 +25,7 @@ from dataclasses import dataclass, field
 from ..errors import MalformedInput
 from ..geometry import (ArcPiece, arc_circle_crossings, arc_points_at_distance, point_on_arc, point_on_segment,
                         point_on_segment_at_distance, segment_circle_crossings)
-from ..model.plan import Arc, Line, exact_pair
+from ..model.plan import Arc, exact_pair, read_path
 from ..numbers import get_kernel
 from .distance import sq_dist_point_piece
 from .motion import ArcP, Seg, same_point, sq
@@ -54,24 +54,6 @@ class DecisionReport:
 
 
 # ----- reading the trace -----------------------------------------------------------------------------------
-def _path(raw, where):
-    if not isinstance(raw, dict) or not isinstance(raw.get("pieces"), list):
-        raise MalformedInput("a path is {\"start\": [x, y], \"pieces\": [...]}", where)
-    start = exact_pair(raw.get("start"), f"{where}.start")
-    pieces = []
-    for k, pc in enumerate(raw["pieces"]):
-        w = f"{where}.pieces[{k}]"
-        if isinstance(pc, dict) and set(pc) == {"line"}:
-            pieces.append(Line(exact_pair(pc["line"], f"{w}.line")))
-        elif isinstance(pc, dict) and set(pc) == {"arc"} and isinstance(pc["arc"], dict):
-            a = pc["arc"]
-            pieces.append(Arc(exact_pair(a.get("center"), f"{w}.arc.center"), exact_pair(a.get("to"), f"{w}.arc.to"),
-                              bool(a.get("ccw"))))
-        else:
-            raise MalformedInput("a piece is {\"line\": …} or {\"arc\": …}", w)
-    return start, pieces
-
-
 def _kpieces(K, start, pieces):
     out, cur = [], (K.num(start[0]), K.num(start[1]))
     for pc in pieces:
@@ -196,7 +178,7 @@ def recheck_trace(instance, trace, kernel="exact") -> DecisionReport:
     raw_paths = trace.get("paths")
     if not isinstance(raw_paths, list):
         raise MalformedInput("missing list field 'paths'", "trace")
-    paths = [_kpieces(K, *_path(p, f"trace: paths[{k}]")) for k, p in enumerate(raw_paths)]
+    paths = [_kpieces(K, *read_path(p, f"trace: paths[{k}]")) for k, p in enumerate(raw_paths)]
     iterations = trace.get("iterations")
     if not isinstance(iterations, list):
         raise MalformedInput("missing list field 'iterations'", "trace")

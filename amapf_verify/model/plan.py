@@ -126,23 +126,7 @@ class Plan:
             for key, val in (("agent", agent), ("goal", goal)):
                 if not isinstance(val, int) or isinstance(val, bool) or val < 0:
                     raise MalformedInput(f"{key} must be a non-negative integer index, got {val!r}", f"{w}.{key}")
-            path = raw.get("path")
-            if not isinstance(path, dict) or "start" not in path or not isinstance(path.get("pieces"), list):
-                raise MalformedInput("path must be {\"start\": [x, y], \"pieces\": [...]}", f"{w}.path")
-            start = exact_pair(path["start"], f"{w}.path.start")
-            pieces = []
-            for k, pc in enumerate(path["pieces"]):
-                pw = f"{w}.path.pieces[{k}]"
-                if isinstance(pc, dict) and set(pc) == {"line"}:
-                    pieces.append(Line(exact_pair(pc["line"], f"{pw}.line")))
-                elif isinstance(pc, dict) and set(pc) == {"arc"} and isinstance(pc["arc"], dict):
-                    a = pc["arc"]
-                    if not isinstance(a.get("ccw"), bool):
-                        raise MalformedInput("arc needs \"ccw\": true|false", f"{pw}.arc.ccw")
-                    pieces.append(Arc(exact_pair(a.get("center"), f"{pw}.arc.center"),
-                                      exact_pair(a.get("to"), f"{pw}.arc.to"), a["ccw"]))
-                else:
-                    raise MalformedInput("a piece is {\"line\": [x, y]} or {\"arc\": {\"center\", \"to\", \"ccw\"}}", pw)
+            start, pieces = read_path(raw.get("path"), f"{w}.path")
             times = None
             if kind == "timed":
                 raw_times = raw.get("times")
@@ -211,6 +195,27 @@ def plan_output_json(plan: Plan, instance=None) -> dict:
     if plan.kernel == "float":
         return snap_to_exact(plan, instance).to_json("exact")
     return plan.to_json(plan.kernel or "exact")
+
+
+def read_path(raw, where: str) -> tuple:
+    """A path JSON object ``{"start": [x, y], "pieces": [...]}`` as (start, pieces), numbers exact."""
+    if not isinstance(raw, dict) or "start" not in raw or not isinstance(raw.get("pieces"), list):
+        raise MalformedInput("path must be {\"start\": [x, y], \"pieces\": [...]}", where)
+    start = exact_pair(raw["start"], f"{where}.start")
+    pieces = []
+    for k, pc in enumerate(raw["pieces"]):
+        pw = f"{where}.pieces[{k}]"
+        if isinstance(pc, dict) and set(pc) == {"line"}:
+            pieces.append(Line(exact_pair(pc["line"], f"{pw}.line")))
+        elif isinstance(pc, dict) and set(pc) == {"arc"} and isinstance(pc["arc"], dict):
+            a = pc["arc"]
+            if not isinstance(a.get("ccw"), bool):
+                raise MalformedInput("arc needs \"ccw\": true|false", f"{pw}.arc.ccw")
+            pieces.append(Arc(exact_pair(a.get("center"), f"{pw}.arc.center"),
+                              exact_pair(a.get("to"), f"{pw}.arc.to"), a["ccw"]))
+        else:
+            raise MalformedInput("a piece is {\"line\": [x, y]} or {\"arc\": {\"center\", \"to\", \"ccw\"}}", pw)
+    return start, pieces
 
 
 def exact_number(value, where: str):
