@@ -361,6 +361,25 @@ def _clearance_points(draw, poly, w, h, rot, r, max_digits: int, min_digits: int
     return pts
 
 
+def _instance_from_candidates(draw, cands, obstacles, r, bound_sq, clear_sq, max_agents, pad_at, name) -> Instance:
+    """Keep the candidate points that stay separated and clear (greedily, in order), pad with a row of points far
+    from the obstacles to an even count of at least 4, and draw which are starts and which goals."""
+    accepted = []
+    for p in cands:
+        if _separated(p, accepted, bound_sq) and all(_sq_clearance(p, o) >= clear_sq for o in obstacles):
+            accepted.append(p)
+    accepted = accepted[: 2 * max_agents]
+    spacing = sqrt_upper(bound_sq, 0, 1)
+    x, y = pad_at
+    while len(accepted) < 4 or len(accepted) % 2:
+        accepted.append((x, y))
+        x -= spacing
+    order = draw(st.permutations(range(len(accepted))))
+    m = len(accepted) // 2
+    return Instance(starts=[accepted[i] for i in order[:m]], goals=[accepted[i] for i in order[m:]],
+                    obstacles=obstacles, radius=r, name=name)
+
+
 @st.composite
 def clearance_instances(draw, max_obstacles: int = 3, max_agents: int = 12, separation_sq=RELAXED_SEPARATION_SQ,
                         radius=None, max_digits: int = MAX_MARGIN_DIGITS, min_digits: int = 1) -> Instance:
@@ -378,20 +397,8 @@ def clearance_instances(draw, max_obstacles: int = 3, max_agents: int = 12, sepa
         poly, w, h, rot = draw(_rotated_rectangles(center, r))
         obstacles.append(poly)
         cands += draw(_clearance_points(poly, w, h, rot, r, max_digits, min_digits))
-    accepted = []
-    for p in cands:
-        if _separated(p, accepted, bound_sq) and all(_sq_clearance(p, o) >= clear_sq for o in obstacles):
-            accepted.append(p)
-    accepted = accepted[: 2 * max_agents]
-    spacing = sqrt_upper(bound_sq, 0, 1)
-    x = -10 * r
-    while len(accepted) < 4 or len(accepted) % 2:
-        accepted.append((x, -20 * r))
-        x -= spacing
-    order = draw(st.permutations(range(len(accepted))))
-    m = len(accepted) // 2
-    return Instance(starts=[accepted[i] for i in order[:m]], goals=[accepted[i] for i in order[m:]],
-                    obstacles=obstacles, radius=r, name="tight clearance")
+    return _instance_from_candidates(draw, cands, obstacles, r, bound_sq, clear_sq, max_agents,
+                                     pad_at=(-10 * r, -20 * r), name="tight clearance")
 
 
 @st.composite
@@ -435,20 +442,8 @@ def corner_wrap_instances(draw, max_agents: int = 6, separation_sq=RELAXED_SEPAR
                 # and one further out, beyond the corner along the edge's line (paths from there wrap round b)
                 out = mpq(draw(st.integers(4, 16)), 2) * r
                 cands.append((b[0] - out * ex + dist * n[0], b[1] - out * ey + dist * n[1]))
-    accepted = []
-    for p in cands:
-        if _separated(p, accepted, bound_sq) and all(_sq_clearance(p, o) >= clear_sq for o in obstacles):
-            accepted.append(p)
-    accepted = accepted[: 2 * max_agents]
-    spacing = sqrt_upper(bound_sq, 0, 1)
-    x = -20 * r
-    while len(accepted) < 4 or len(accepted) % 2:
-        accepted.append((x, -30 * r))
-        x -= spacing
-    order = draw(st.permutations(range(len(accepted))))
-    m = len(accepted) // 2
-    return Instance(starts=[accepted[i] for i in order[:m]], goals=[accepted[i] for i in order[m:]],
-                    obstacles=obstacles, radius=r, name="corner wrap")
+    return _instance_from_candidates(draw, cands, obstacles, r, bound_sq, clear_sq, max_agents,
+                                     pad_at=(-20 * r, -30 * r), name="corner wrap")
 
 
 # ----- steps 6(a) and 6(b) ----------------------------------------------------------------------------------------
