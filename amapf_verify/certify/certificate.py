@@ -40,6 +40,15 @@ def measure(K, sq, required):
     return d, d - required
 
 
+def gap_violation(K, kind, describe, where: dict, sq, required) -> "Violation":
+    """A violation at squared distance ``sq`` where ``required`` is needed; ``describe(distance_text)`` says what
+    came too close, e.g. ``lambda d: f"agent 3 comes within {d} of standing agent 5"``."""
+    d, gap = measure(K, sq, required)
+    return Violation(kind, f"{describe(f'{K.to_float(d):.17g}')} (needs {K.to_str(required)})", **where,
+                     distance=K.to_str(d), distance_float=K.to_float(d), required=K.to_str(required),
+                     gap=K.to_str(gap), gap_float=K.to_float(gap))
+
+
 class Minimum:
     """The smallest squared distance offered so far, exactly, with where it occurs.  ``hi`` is a double upper
     bound of it (for the filter: a candidate whose lower bound exceeds ``hi`` cannot become the minimum)."""

@@ -10,7 +10,7 @@ from __future__ import annotations
 import numpy as np
 
 from ..numbers import get_kernel
-from .certificate import Certificate, Minimum, Violation, measure
+from .certificate import Certificate, Minimum, Violation, gap_violation
 from .clearance import Obstacles, check_clearance
 from .decide import judge
 from .filter import points_ia
@@ -108,10 +108,7 @@ def _pairwise_points(K, agents, pts, px, py, bound, required, minimum, out) -> i
         return {"agent": agents[i], "other_agent": agents[j]}
 
     def violated(i, j, sq):
-        d, gap = measure(K, sq, required)
-        out.append(Violation("agent_gap", f"standing agents {agents[i]} and {agents[j]} are "
-                             f"{K.to_float(d):.17g} apart (need {K.to_str(required)})", **where(i, j),
-                             distance=K.to_str(d), distance_float=K.to_float(d), required=K.to_str(required),
-                             gap=K.to_str(gap), gap_float=K.to_float(gap)))
+        out.append(gap_violation(K, "agent_gap", lambda d: f"standing agents {agents[i]} and {agents[j]} are {d} "
+                                 "apart", where(i, j), sq, required))
 
     return judge(K, enc, bound, exact_sq, violated, minimum, where)

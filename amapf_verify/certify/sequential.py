@@ -3,7 +3,7 @@ at distance ≥ 2r from every standing centre (eq. 2 of the paper for one moving
 
 from __future__ import annotations
 
-from .certificate import Violation, measure
+from .certificate import gap_violation
 from .decide import judge
 from .distance import sq_dist_point_piece
 from .filter import PieceBatch, points_ia, sq_dist_to_points
@@ -29,10 +29,7 @@ def check_move_against_standing(K, move_index, agent, pieces, usable, standing, 
         return {"move": move_index, "agent": agent, "piece": keep[i], "other_agent": int(standing[j])}
 
     def violated(i, j, sq):
-        d, gap = measure(K, sq, required)
-        out.append(Violation("agent_gap", f"agent {agent} comes within {K.to_float(d):.17g} of standing agent "
-                             f"{int(standing[j])} (needs {K.to_str(required)})", **where(i, j),
-                             distance=K.to_str(d), distance_float=K.to_float(d), required=K.to_str(required),
-                             gap=K.to_str(gap), gap_float=K.to_float(gap)))
+        out.append(gap_violation(K, "agent_gap", lambda d: f"agent {agent} comes within {d} of standing agent "
+                                 f"{int(standing[j])}", where(i, j), sq, required))
 
     return judge(K, enclosure, bound, exact_sq, violated, minimum, where)

@@ -386,18 +386,14 @@ def render_html(report: dict, figs: list, pngs: dict) -> str:
              f"<span class=\"badge {'ok' if ok else 'bad'}\">{verdict_line(report)}</span></h1>",
              "<p class=\"small\">Every verdict is decided in exact arithmetic (floats are shown for reading only). "
              "Machine-readable: <code>report.json</code>; the figures are also PNG files beside this page.</p>"]
-    problems = stage_problems(report)
-    if problems:
-        parts.append("<h2>What did not pass</h2><ul>")
-        parts += [f"<li><b>{e(str(w))}</b>: {e(str(s))}" + (f" — {e(str(m))}" if m else "") + "</li>"
-                  for w, s, m in problems]
-        parts.append("</ul>")
-    info = informative_problems(report)
-    if info:
-        parts.append("<h2>The float-kernel run (informative, not part of the verdict)</h2><ul>")
-        parts += [f"<li><b>{e(str(w))}</b>: {e(str(s))}" + (f" — {e(str(m))}" if m else "") + "</li>"
-                  for w, s, m in info]
-        parts.append("</ul>")
+    for title, problems in (("What did not pass", stage_problems(report)),
+                            ("The float-kernel run (informative, not part of the verdict)",
+                             informative_problems(report))):
+        if problems:
+            parts.append(f"<h2>{title}</h2><ul>")
+            parts += [f"<li><b>{e(str(w))}</b>: {e(str(s))}" + (f" — {e(str(m))}" if m else "") + "</li>"
+                      for w, s, m in problems]
+            parts.append("</ul>")
     if report.get("claims"):
         parts += ["<h2>Claims of the paper</h2>", _html_table(claim_rows(report), verdict_col=2, nowrap=(0,))]
     if report.get("instances"):
