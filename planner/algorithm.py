@@ -27,15 +27,17 @@ import time
 from dataclasses import dataclass, field
 
 import numpy as np
-from scipy.optimize import linear_sum_assignment
 
 from amapf_verify import geometry as G
 from amapf_verify.model import Move, Plan
 from amapf_verify.numbers import get_kernel
 
+from .assignment import IncrementalAssignment, Infeasible
+from .columns import columns, path_clear_of
 from .freespace import FreeSpace
 from .geodesics import EdgeRejected, SegmentCandidates, TangentGraph
 from .paths import GPath, Seg
+from .progress import Progress
 
 ALGORITHMS = ("relaxed", "original")
 #: separation requirement (in units of r) of each algorithm; clearance is √5 r for both
@@ -43,6 +45,31 @@ SEPARATION = {"original": "4", "relaxed": "2*sqrt(3)"}
 CLEARANCE = "sqrt(5)"
 TRACE_FORMAT = "amapf-verify-trace/1"
 COUNTEREXAMPLE_FORMAT = "amapf-verify-counterexample/1"
+#: the first computation of a column reaches its FIRST_NEAREST nearest starts (Euclidean) times FIRST_SLACK, + 4r
+FIRST_NEAREST = 8
+FIRST_SLACK = 1.5
+#: the float lengths and limits are recorded in the certificate lowered by this (relative to the instance scale):
+#: far above the rounding of a float Dijkstra sum, far below any difference the assignment decides on
+CERTIFICATE_MARGIN = 1e-9
+
+
+def tree_budget_bytes() -> int:
+    """Memory for the kept shortest-path trees: an eighth of what the machine has available now (Linux
+    /proc/meminfo; 192 MB where that cannot be read)."""
+    try:
+        with open("/proc/meminfo") as fh:
+            for line in fh:
+                if line.startswith("MemAvailable:"):
+                    return int(line.split()[1]) * 1024 // 8
+    except OSError:
+        pass
+    return 192 << 20
+
+
+def _fl(x) -> str:
+    """A float as its shortest round-trip decimal (the certificate's numbers are whatever is written: the
+    certifier checks them as the rationals they spell)."""
+    return repr(float(x))
 
 
 class PlannerError(Exception):
@@ -84,6 +111,8 @@ class PlanResult:
     #: seconds per phase: requirements, geodesics, assignment, standalone_blocker, constructions
     phases: dict = field(default_factory=dict)
     moves: list = field(default_factory=list)  # the GPaths moved, in order (kernel numbers)
+    #: work done: columns computed / recomputed, graph builds, assignment rounds, dual widenings, … (_Planner)
+    counters: dict = field(default_factory=dict)
     kernel: str = "exact"
     algorithm: str = "relaxed"
 
@@ -130,24 +159,38 @@ class _Planner:
         self.rf = self.fs.rf
         self.rem_starts = list(range(m))
         self.rem_goals = list(range(m))
-        self.D = np.full((m, m), np.inf)
-        self.exact = np.zeros((m, m), dtype=bool)  # D[s, g] is the current true length (else a lower bound)
-        self.stale = None  # None: never computed; else filled goals not yet accounted for in D
         self.graph = None
         self.candidates = None
         self.point_cache = {}  # exact tangent points, shared by every graph version
         self.graph_filled = -1
         self.banned = set()
-        self.path_cache = {}  # (agent, goal) -> GPath valid for the current D entry
-        self.col_tree = {}  # goal -> (graph, shortest-path tree) its D column was computed from
-        self.assign = None  # agent -> goal
+        self.tree_budget = tree_budget_bytes()
+        self._reset_lengths()
         self.moves = []
         self.plan_moves = []
         self.steps = {"5": 0, "6a": 0, "6b": 0}
-        self.phases = {"geodesics": 0.0, "assignment": 0.0, "standalone_blocker": 0.0, "constructions": 0.0}
+        self.phases = {"geodesics": 0.0, "graph_builds": 0.0, "assignment": 0.0, "paths": 0.0,
+                       "standalone_blocker": 0.0, "constructions": 0.0}
+        self.counters = {"columns_computed": 0, "columns_recomputed": 0, "graph_builds": 0, "assignment_rounds": 0,
+                         "dual_widenings": 0, "stale_pairs_verified": 0, "augmentations": 0, "trees_dropped": 0}
         self.trace_paths = []
         self.iterations = []
+        self.certificates = []
         self.lower_bound = None
+
+    def _reset_lengths(self):
+        """Every pair back to its Euclidean lower bound (start of the run, or the reference mode's every step)."""
+        m = self.m
+        # D[s, g]: a lower bound of the geodesic length in the current F; the true length when exact_at[s, g] is
+        # the current number of filled goals (F only shrinks, so an old true length stays a lower bound)
+        self.D = np.hypot(*(self.starts_f[:, None, :] - self.goals_f[None, :, :]).transpose(2, 0, 1)).reshape(m, m)
+        self.exact_at = np.full((m, m), -1, dtype=np.int32)
+        self.limit = np.zeros(m)  # column g was computed with this Dijkstra limit: starts not reached are farther
+        self.col_tree = {}  # goal -> PathTree of its last computation (None once dropped for memory)
+        self.tree_bytes = 0
+        self.path_cache = {}  # (agent, goal) -> GPath valid while D[agent, goal] stays exact
+        self.assign = None  # agent -> goal
+        self.lap = IncrementalAssignment(self.D, self.rem_starts, self.rem_goals, tol=1e-12 * self.fs.scale)
 
     # ----- helpers -------------------------------------------------------------------------------------------
     def jpt(self, p):
@@ -161,126 +204,203 @@ class _Planner:
 
     def _graph(self):
         if self.graph is None or self.graph_filled != len(self.fs.filled):
+            t0 = time.perf_counter()
             if self.candidates is None or not self.incremental:
                 self.candidates = SegmentCandidates(self.fs)
+            old = self.graph
             self.graph = TangentGraph(self.fs, self.rem_starts, self.rem_goals, frozenset(self.banned),
                                       self.candidates, self.point_cache)
+            if old is not None:
+                # an old version only rebuilds kept paths from now on (points, circles): its matrix can go
+                old.T = None
+                old.edges = None
+                old._pred = {}
             self.graph_filled = len(self.fs.filled)
+            self.counters["graph_builds"] += 1
+            self.phases["graph_builds"] += time.perf_counter() - t0
         return self.graph
 
     # ----- steps 1–2 -----------------------------------------------------------------------------------------
-    def refresh_lengths(self):
-        """Step 1, lazily: find the pairs whose geodesic a newly filled disc may have changed and mark their D
-        entries as lower bounds only (F shrank, so the old length is a lower bound of the new one); the first
-        time (and after a banned edge) every column is computed."""
-        t0 = time.perf_counter()
-        S, T = self.rem_starts, self.rem_goals
-        if self.stale is None:
-            self.col_tree = {}
-            self.stale = []
-            self.compute_columns(list(T))
-            return
-        if self.stale:
-            centres = self.goals_f[self.stale]
-            sf, gf = self.starts_f[S], self.goals_f[T]
-            S_arr = np.asarray(S)
-            hit_keys = {}  # graph → its edges that may meet a new disc
-            for c, goal in enumerate(T):
-                tree = self.col_tree.get(goal)
-                if tree is not None:
-                    # the stored shortest-path tree: does the path of some start come near a new disc?
-                    graph, pred = tree
-                    if id(graph) not in hit_keys:
-                        hit_keys[id(graph)] = (graph.edges_meeting(centres),
-                                               [graph.starts.index(s_) for s_ in S])
-                    keys, rows = hit_keys[id(graph)]
-                    hit = graph.tree_meets(pred, rows, keys)
-                else:
-                    # no tree kept: the ellipse test (a path within 2r of τ is ≥ |s − τ| + |τ − g| − 4r long)
-                    hit = np.zeros(len(S), dtype=bool)
-                    for tf in centres:
-                        ell = np.hypot(*(sf - tf).T) + np.hypot(*(gf[c] - tf)) - 4 * self.rf - self.fs.margin
-                        hit |= self.D[S_arr, goal] >= ell
-                for s_ in S_arr[hit]:
-                    self.exact[s_, goal] = False
-                    self.path_cache.pop((int(s_), goal), None)
-        self.stale = []
-        self.phases["geodesics"] += time.perf_counter() - t0
-
-    def compute_columns(self, goals):
-        """True geodesic lengths from every remaining start to these goals (Dijkstra in the current graph)."""
+    def compute_columns(self, goals, needed=None):
+        """Geodesic lengths from every remaining start to these goals in the current F (Dijkstra in the
+        current graph, rebuilt first if F changed since).  ``needed[g]``: a length the column must reach
+        exactly (the picked pair's lower bound); the limit is then at least twice the column's last one."""
         if not goals:
             return
+        g = self._graph()
         t0 = time.perf_counter()
         S = self.rem_starts
-        g = self._graph()
+        S_arr = np.asarray(S)
         rows = [g.starts.index(s) for s in S]
-        cols = [g.goals.index(goal) for goal in goals]
-        lengths = g.lengths(rows, cols)
-        for k, goal in enumerate(goals):
-            self.D[S, goal] = lengths[:, k]
-            self.exact[S, goal] = True
-            for s in S:
-                self.path_cache.pop((s, goal), None)
-            pred = g.tree(cols[k])
-            if pred is None:
-                self.col_tree.pop(goal, None)
+        cur = len(self.fs.filled)
+        limits = {}
+        for goal in goals:
+            if not self.incremental:
+                limits[goal] = np.inf
+            elif needed is not None and goal in needed:
+                limits[goal] = self._widened(goal, needed[goal])
             else:
-                self.col_tree[goal] = (g, pred)
+                limits[goal] = self._first_limit(goal)
+        # batches of similar limits share one Dijkstra call (its limit is the batch's largest)
+        order = sorted(goals, key=lambda q: limits[q])
+        for lo in range(0, len(order), 32):
+            batch = order[lo:lo + 32]
+            lim = max(limits[q] for q in batch)
+            lengths, trees = columns(g, rows, [g.goals.index(q) for q in batch], lim)
+            for k, goal in enumerate(batch):
+                col = lengths[:, k]
+                reached = np.isfinite(col)
+                if self.exact_at[S_arr, goal].max(initial=-1) >= 0 or self.limit[goal] > 0:
+                    self.counters["columns_recomputed"] += 1
+                self.counters["columns_computed"] += 1
+                bound = np.inf if not np.isfinite(lim) else lim
+                # reached: the true length now; not reached: longer than the limit (and than any old bound)
+                self.D[S_arr, goal] = np.where(reached, col, np.maximum(self.D[S_arr, goal], bound))
+                self.exact_at[S_arr, goal] = np.where(reached | ~np.isfinite(bound), cur, -1)
+                self.limit[goal] = lim
+                for s in S:
+                    self.path_cache.pop((s, goal), None)
+                self._keep_tree(goal, trees[k])
+            self.lap.cost_changed(batch)
         self.phases["geodesics"] += time.perf_counter() - t0
 
-    def solve_assignment(self):
-        """Step 2: min-sum assignment on the current lengths, and the exact paths of the assigned pairs.
+    def _first_limit(self, goal):
+        """Enough for the goal's few nearest starts (their Euclidean distance, with room for detours)."""
+        S = self.rem_starts
+        d = self.D[S, goal] if self.limit[goal] == 0 else np.hypot(*(self.starts_f[S] - self.goals_f[goal]).T)
+        k = min(len(S), FIRST_NEAREST) - 1
+        return float(np.partition(d, k)[k]) * FIRST_SLACK + 4 * self.rf
 
-        Entries marked inexact are lower bounds; an assignment that uses only exact entries is optimal for the
-        true lengths (its cost is exact, every other assignment costs at least its lower bound), so the columns
-        of inexact chosen pairs are computed and the assignment solved again until none is chosen."""
-        self.refresh_lengths()
+    def _widened(self, goal, need):
+        lim = max(2 * self.limit[goal], FIRST_SLACK * need + 4 * self.rf)
+        if lim > 8 * self.fs.scale * max(1, len(self.fs.wrap_vertices) ** 0.5):
+            return np.inf  # longer than any reasonable detour: settle the column (unreachable starts → inf)
+        return lim
+
+    def _keep_tree(self, goal, tree):
+        old = self.col_tree.pop(goal, None)
+        if old is not None:
+            self.tree_bytes -= old.nbytes
+        if self.tree_bytes + tree.nbytes > self.tree_budget:
+            self.counters["trees_dropped"] += 1
+            self.col_tree[goal] = None
+            return
+        self.col_tree[goal] = tree
+        self.tree_bytes += tree.nbytes
+
+    def _still_exact(self, agent, goal) -> bool:
+        """A stale pair whose length was true once: is its path clear of every disc filled since?  (Then it is
+        still a shortest path — F only shrank and the path stayed in it.)  Decided in floats with the margin."""
+        since = int(self.exact_at[agent, goal])
+        if since < 0:
+            return False
+        tree = self.col_tree.get(goal)
+        if tree is None:
+            return False
+        seq = tree.sequence(tree.graph.starts.index(agent))
+        if seq is None:
+            return False
+        centres = self.goals_f[self.fs.filled[since:]]
+        return path_clear_of(tree.graph, seq, centres, 2 * self.rf + self.fs.margin)
+
+    def solve_assignment(self):
+        """Step 2: a min-sum assignment for the true lengths, with its duals, and the exact assigned paths.
+
+        The assignment is solved on D, whose entries are lower bounds; one that uses only exact entries is
+        optimal for the true lengths (its cost is exact, every other assignment costs at least its lower bound —
+        the duals prove it).  A picked pair that is not exact is first tested (its kept path clear of the discs
+        filled since?); failing that its column is computed — widened when the pair lay beyond the column's
+        last limit — and the assignment repaired.  Nothing else is ever recomputed."""
+        if not self.incremental:
+            self._reset_lengths()
+            self.graph = None
+        if self.lap.free_rows() and self.limit[self.rem_goals].min(initial=1) == 0:
+            # the first round: every column once, each only as far as its nearest starts
+            self.compute_columns([q for q in self.rem_goals if self.limit[q] == 0])
         while True:
             t0 = time.perf_counter()
-            S, T = self.rem_starts, self.rem_goals
-            sub = self.D[np.ix_(S, T)]
-            finite = np.isfinite(sub)
-            big = (np.max(sub[finite]) if finite.any() else 1.0) * 10 * len(S) + 1.0
-            rows, cols = linear_sum_assignment(np.where(finite, sub, big))
+            self.counters["assignment_rounds"] += 1
+            try:
+                assign = self.lap.solve()
+            except Infeasible as exc:
+                raise PlannerError(f"no path in the free space for agent {exc.row}: the free space is "
+                                   "disconnected for this assignment") from None
+            self.counters["augmentations"] = self.lap.augmentations
             self.phases["assignment"] += time.perf_counter() - t0
-            inexact = sorted({T[c] for r, c in zip(rows, cols) if not self.exact[S[r], T[c]]})
-            if inexact:
-                self.compute_columns(inexact)
+            cur = len(self.fs.filled)
+            needed = {}
+            for a, q in assign.items():
+                if self.exact_at[a, q] == cur:
+                    continue
+                if self._still_exact(a, q):
+                    self.exact_at[a, q] = cur
+                    self.counters["stale_pairs_verified"] += 1
+                    continue
+                if self.exact_at[a, q] < 0 and self.limit[q] > 0 and self.D[a, q] >= self.limit[q]:
+                    self.counters["dual_widenings"] += 1
+                needed[q] = max(needed.get(q, 0.0), float(self.D[a, q]))
+            if needed:
+                self.compute_columns(sorted(needed), needed)
                 continue
-            if not finite[rows, cols].all():
-                bad = [S[r] for r, c in zip(rows, cols) if not finite[r, c]]
+            if not all(np.isfinite(self.D[a, q]) for a, q in assign.items()):
+                bad = [a for a, q in assign.items() if not np.isfinite(self.D[a, q])]
                 raise PlannerError(f"no path in the free space for agent(s) {bad[:5]}: the free space is "
                                    "disconnected for this assignment")
-            assign = {S[r]: T[c] for r, c in zip(rows, cols)}
             t0 = time.perf_counter()
             try:
-                for a, g in assign.items():
-                    self.path_for(a, g)
+                for a, q in assign.items():
+                    self.path_for(a, q)
             except EdgeRejected as exc:
+                # the accelerator admitted an edge the exact test rejects: without it every length can only
+                # grow, so the entries stay lower bounds — none is exact any more
                 self.banned.add(exc.key)
                 self.graph = None
-                self.stale = None  # the graph changed: recompute every remaining pair
+                self.exact_at[:] = -1
                 self.path_cache.clear()
-                self.phases["geodesics"] += time.perf_counter() - t0
-                self.refresh_lengths()
+                self.phases["paths"] += time.perf_counter() - t0
                 continue
-            self.phases["geodesics"] += time.perf_counter() - t0
+            self.phases["paths"] += time.perf_counter() - t0
             self.assign = assign
+            if self.record_trace:
+                self._record_certificate()
             return
 
     def path_for(self, agent, goal) -> GPath:
         key = (agent, goal)
         path = self.path_cache.get(key)
         if path is None:
-            g = self._graph()
-            s_row = g.starts.index(agent)
-            g_col = g.goals.index(goal)
-            seq = g.node_sequence(s_row, g_col, self.D[agent, goal])
-            path = g.exact_path(seq, agent, goal)
+            tree = self.col_tree.get(goal)
+            seq = tree.sequence(tree.graph.starts.index(agent)) if tree is not None else None
+            if seq is None:  # tree dropped for memory: the column once more (this pair is exact in it)
+                self.compute_columns([goal], {goal: float(self.D[agent, goal])})
+                tree = self.col_tree[goal] or self._tree_now(goal)
+                seq = tree.sequence(tree.graph.starts.index(agent))
+            path = tree.graph.exact_path(seq, agent, goal)
             self.path_cache[key] = path
         return path
 
+    def _tree_now(self, goal):
+        g = self._graph()
+        _, trees = columns(g, [g.starts.index(s) for s in self.rem_starts], [g.goals.index(goal)],
+                           self.limit[goal])
+        return trees[0]
+
+    def _record_certificate(self):
+        """The assignment's LP duals and the lower bounds they lean on (trace format, docs/formats.md)."""
+        rows, u, cols, v = self.lap.duals()
+        S, T = np.asarray(rows), np.asarray(cols)
+        sub = self.D[np.ix_(S, T)]
+        euclid = np.hypot(*(self.starts_f[S][:, None, :] - self.goals_f[T][None, :, :]).transpose(2, 0, 1))
+        slack = CERTIFICATE_MARGIN * self.fs.scale
+        # the planner's float lengths are lower bounds up to rounding: recorded lowered by the margin, and the
+        # duals lowered so that they stay below the lowered bounds
+        u = u - 2 * slack
+        need = (u[:, None] + v[None, :] > euclid - slack) & (sub > euclid)
+        ii, jj = np.nonzero(need)
+        bounds = [[int(S[i]), int(T[j]), _fl(sub[i, j] - slack)] for i, j in zip(ii, jj)]
+        self.certificates.append({"agents": [int(a) for a in S], "u": [_fl(x) for x in u],
+                                  "goals": [int(q) for q in T], "v": [_fl(x) for x in v],
+                                  "lower_bounds": bounds})
     # ----- step 3 ----------------------------------------------------------------------------------------------
     def standalone_goal(self):
         """Eq. 6: the smallest goal τ such that |x − τ| ≥ 2r for every x on every other assigned path."""
@@ -364,8 +484,8 @@ class _Planner:
     # ----- the main loop ---------------------------------------------------------------------------------------
     def run(self):
         K, fs = self.K, self.fs
-        r = fs.r
         it = 0
+        meter = Progress(self.m, "planned") if self.progress else None
         while self.rem_starts:
             if self.assign is None:
                 self.solve_assignment()
@@ -429,26 +549,30 @@ class _Planner:
                                if lemma3 else None),
                     "lemma4": {k: self.jpt(v) for k, v in lemma4.items()} if lemma4 else None,
                     "standing": [self.jpt(p) for p in standing],
+                    "assignment_certificate": len(self.certificates) - 1,
                 })
                 self.iterations.append(rec)
             # bookkeeping: τ filled, the mover's start and τ leave the sets
             self.rem_starts.remove(mover)
             self.rem_goals.remove(tau)
             fs.fill(tau)
-            self.stale.append(tau)
-            if not self.incremental:  # reference mode: recompute every pair, re-solve every iteration
-                self.assign, self.stale, self.graph = None, None, None
-                self.path_cache.clear()
-            elif branch == "5":
-                del self.assign[j]  # the rest of Γ stays valid and optimal
-            else:
-                self.assign = None
+            self.lap.remove(mover, tau)
+            self.path_cache.pop((mover, tau), None)
+            del self.assign[j]
+            if mover != j:
+                del self.assign[mover]
+            # τ was standalone: every other assigned path keeps ≥ 2r from it, stays in F and stays shortest
+            cur = len(fs.filled)
+            for a, q in self.assign.items():
+                self.exact_at[a, q] = cur
+            if not self.incremental or branch != "5":
+                self.assign = None  # step 6: j lost its goal — repaired by one augmentation (all, in reference mode)
             self.phases["constructions"] += time.perf_counter() - t0
             it += 1
-            if self.progress:
-                print(f"\r  planned {it}/{self.m} moves", end="", file=sys.stderr, flush=True)
-        if self.progress:
-            print(file=sys.stderr)
+            if meter is not None:
+                meter.update(it)
+        if meter is not None:
+            meter.close()
 
     def _points_at_2r(self, gamma: GPath, tau_pt):
         """Every point of γ_j at distance exactly 2r from τ (Lemma 3's crossings), in order along γ_j, a point
@@ -511,7 +635,8 @@ class _Planner:
         K = self.K
         return {"format": TRACE_FORMAT, "algorithm": self.algorithm, "kernel": K.name,
                 "radius": K.to_json(K.num(self.inst.radius)),
-                "paths": [_path_json(K, p) for p in self.trace_paths], "iterations": self.iterations}
+                "paths": [_path_json(K, p) for p in self.trace_paths], "iterations": self.iterations,
+                "assignment_certificates": self.certificates}
 
 
 def _path_json(K, path: GPath) -> dict:
@@ -558,11 +683,13 @@ def plan(instance, algorithm: str = "relaxed", kernel: str = "exact", *, trace: 
                           time.perf_counter() - t_start, error=str(exc),
                           failure=failure,
                           counterexample=instance if state is not None else None, counterexample_state=state,
-                          phases=planner.phases if planner else {}, kernel=K.name, algorithm=algorithm)
+                          phases=planner.phases if planner else {}, kernel=K.name, algorithm=algorithm,
+                          counters=planner.counters if planner else {})
     seconds = time.perf_counter() - t_start
     cost = float(sum(p.length for p in planner.moves))
     res = PlanResult(True, planner.plan(), planner.trace() if trace else None, cost,
                      planner.lower_bound if planner.lower_bound is not None else 0.0, planner.steps, seconds,
-                     phases=planner.phases, moves=planner.moves, kernel=K.name, algorithm=algorithm)
+                     phases=planner.phases, moves=planner.moves, kernel=K.name, algorithm=algorithm,
+                     counters=planner.counters)
     res._radius = float(instance.radius)
     return res
