@@ -50,7 +50,7 @@ FIRST_NEAREST = 8
 FIRST_SLACK = 1.5
 #: the float lengths and limits are recorded in the certificate lowered by this (relative to the instance scale):
 #: far above the rounding of a float Dijkstra sum, far below any difference the assignment decides on
-CERTIFICATE_MARGIN = 1e-9
+CERTIFICATE_MARGIN = 1e-10
 
 
 def tree_budget_bytes() -> int:

@@ -43,6 +43,8 @@ class DecisionReport:
     iterations: int = 0
     disagreements: list = field(default_factory=list)
     checked: dict = field(default_factory=dict)
+    #: the assignments' optimality certificates (:mod:`.optimality`); None when the trace records none
+    optimality: "dict | None" = None
 
     @property
     def agrees(self) -> bool:
@@ -50,7 +52,8 @@ class DecisionReport:
 
     def to_json(self) -> dict:
         return {"agrees": self.agrees, "trace_kernel": self.trace_kernel, "kernel": self.kernel,
-                "iterations": self.iterations, "checked": self.checked, "disagreements": self.disagreements}
+                "iterations": self.iterations, "checked": self.checked, "disagreements": self.disagreements,
+                "optimality": self.optimality}
 
 
 # ----- reading the trace -----------------------------------------------------------------------------------
@@ -349,4 +352,28 @@ def recheck_trace(instance, trace, kernel="exact") -> DecisionReport:
                 disagree(it_index, "standing", "recorded standing centres are not the other remaining starts "
                          "and the filled goals")
     report.checked = counts
+    _recheck_optimality(instance, trace, report, disagree)
     return report
+
+
+def _recheck_optimality(instance, trace, report, disagree) -> None:
+    """The assignment certificates (duals against rigorous length bounds): a rejected certificate or an
+    iteration without a valid one is a disagreement; a tie the bounds cannot separate is reported, not one."""
+    from .optimality import check_trace_certificates
+
+    opt = check_trace_certificates(instance, trace)
+    if opt.get("absent"):
+        return
+    for p in opt["problems"]:
+        disagree(p["iteration"], "assignment_optimality", p["message"])
+    for rep in opt["reports"]:
+        if rep["verdict"] == "rejected":
+            disagree(rep["iteration"], "assignment_optimality",
+                     f"certificate {rep['certificate']} rejected: u + v exceeds the lower bound of "
+                     f"{len(rep['violations'])} pair(s), e.g. agent/goal {rep['violations'][0]}")
+    report.optimality = {k: opt[k] for k in ("certified", "undecided", "rejected")}
+    report.optimality["ties"] = [{"certificate": r["certificate"], "iteration": r["iteration"], "pairs": r["ties"]}
+                                 for r in opt["reports"] if r["verdict"] == "undecided"]
+    report.optimality["max_gap"] = max((r["gap"][1] for r in opt["reports"] if r["gap"][1] is not None),
+                                       default=None)
+    report.optimality["attested_bounds_used"] = sum(r["attested_bounds_used"] for r in opt["reports"])

@@ -81,3 +81,7 @@ def _summary(cert, out) -> None:
               + ("every decision confirmed" if r.agrees else f"{len(r.disagreements)} disagreement(s)"))
         for d in r.disagreements[:20]:
             print(f"  iteration {d['iteration']} [{d['decision']}]: {d['message']}")
+        if r.optimality is not None:
+            o = r.optimality
+            print(f"assignment optimality: {o['certified']} certificate(s) proved optimal, {o['undecided']} "
+                  f"undecided (ties), {o['rejected']} rejected; largest gap {o['max_gap']}")
