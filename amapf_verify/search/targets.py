@@ -30,6 +30,7 @@ import math
 import time
 import traceback
 
+from ..certify.optimality import path_length_ball  # noqa: F401  (the cost-bound target's rigorous lengths)
 from ..model import Instance
 
 TARGETS = ("collision", "theorem5", "decision", "cost-bound", "lemma")
@@ -120,59 +121,6 @@ def standalone_slack(trace_or_state: dict, goals, radius: float, iterations=None
 
 def _goals_float(instance: Instance):
     return [(float(x), float(y)) for x, y in instance.goals]
-
-
-# ----- rigorous lengths (cost-bound) --------------------------------------------------------------------------
-def _ball(K, x):
-    """An arb ball enclosing the exact number x (from its rigorous double enclosure)."""
-    import flint
-
-    lo, hi = K.interval(x)
-    return flint.arb(lo).union(flint.arb(hi))
-
-
-def _sqrt_ball(b):
-    """√ of a ball known to enclose a non-negative number (arb's ``**`` and ``sqrt`` give nan on a ball holding
-    0, so: products, and the root of the ball's non-negative part)."""
-    return b.nonnegative_part().sqrt()
-
-
-def path_length_ball(path: dict):
-    """A rigorous arb enclosure of the length of a path (plan/trace JSON): segments √(Δx²+Δy²), arcs ρ·θ with θ
-    from atan2 — transcendental, hence arb balls rather than the algebraic exact kernel."""
-    import flint
-
-    from ..model.plan import exact_pair
-    from ..numbers import get_kernel
-
-    K = get_kernel("exact")
-    cur = [_ball(K, v) for v in exact_pair(path["start"], "path.start")]
-    total = flint.arb(0)
-    out_pts = []  # exact end points so far (for the zero-arc test)
-    for pc in path["pieces"]:
-        if "line" in pc:
-            out_pts.append(exact_pair(pc["line"], "line"))
-            nxt = [_ball(K, v) for v in out_pts[-1]]
-            dx, dy = nxt[0] - cur[0], nxt[1] - cur[1]
-            total += _sqrt_ball(dx * dx + dy * dy)
-        else:
-            a = pc["arc"]
-            c = [_ball(K, v) for v in exact_pair(a["center"], "arc.center")]
-            prev = out_pts[-1] if out_pts else exact_pair(path["start"], "path.start")
-            nxt = [_ball(K, v) for v in exact_pair(a["to"], "arc.to")]
-            u, v = (cur[0] - c[0], cur[1] - c[1]), (nxt[0] - c[0], nxt[1] - c[1])
-            rho = _sqrt_ball(u[0] * u[0] + u[1] * u[1])
-            cross, dot = u[0] * v[1] - u[1] * v[0], u[0] * v[0] + u[1] * v[1]
-            theta = flint.arb.atan2(cross if a["ccw"] else -cross, dot)  # turn in the arc's sense, in (−π, π]
-            if theta < 0:  # certainly negative: the arc turns more than π
-                theta += 2 * flint.arb.pi()
-            elif not theta > 0:  # the ball holds 0: a zero arc if the ends coincide exactly, else either way
-                same = all(K.sign(p - q) == 0 for p, q in zip(exact_pair(a["to"], "arc.to"), prev))
-                theta = flint.arb(0) if same else theta.union(theta + 2 * flint.arb.pi())
-            total += rho * theta
-            out_pts.append(exact_pair(a["to"], "arc.to"))
-        cur = nxt
-    return total
 
 
 # ----- the targets --------------------------------------------------------------------------------------------
