@@ -142,6 +142,10 @@ def check_requirements(instance, algorithm: str) -> None:
                                    res.violations)
 
 
+class _Recomputed(Exception):
+    """A column had to be computed again while the assigned paths were built: solve the assignment again."""
+
+
 class _Planner:
     def __init__(self, instance, algorithm, kernel, record_trace, progress, incremental=True):
         self.incremental = incremental
@@ -186,6 +190,7 @@ class _Planner:
         self.D = np.hypot(*(self.starts_f[:, None, :] - self.goals_f[None, :, :]).transpose(2, 0, 1)).reshape(m, m)
         self.exact_at = np.full((m, m), -1, dtype=np.int32)
         self.limit = np.zeros(m)  # column g was computed with this Dijkstra limit: starts not reached are farther
+        self.col_version = np.full(m, -1)  # the F (number of filled goals) of the graph column g was computed in
         self.col_tree = {}  # goal -> PathTree of its last computation (None once dropped for memory)
         self.tree_bytes = 0
         self.path_cache = {}  # (agent, goal) -> GPath valid while D[agent, goal] stays exact
@@ -221,18 +226,20 @@ class _Planner:
         return self.graph
 
     # ----- steps 1–2 -----------------------------------------------------------------------------------------
-    def compute_columns(self, goals, needed=None):
-        """Geodesic lengths from every remaining start to these goals in the current F (Dijkstra in the
-        current graph, rebuilt first if F changed since).  ``needed[g]``: a length the column must reach
-        exactly (the picked pair's lower bound); the limit is then at least twice the column's last one."""
+    def compute_columns(self, goals, needed=None, fresh=True):
+        """Geodesic lengths from every remaining start to these goals.  ``fresh``: in the current F (the graph
+        rebuilt first if F changed since); otherwise in the last graph built, whatever F it was built for —
+        its lengths are then exact for that F and lower bounds now, and the paths of the pairs the assignment
+        picks are tested against the discs filled since (most pass: no rebuild).  ``needed[g]``: a length the
+        column must reach (the picked pair's lower bound); the limit is then at least twice the last one."""
         if not goals:
             return
-        g = self._graph()
+        g = self._graph() if fresh or self.graph is None else self.graph
         t0 = time.perf_counter()
         S = self.rem_starts
         S_arr = np.asarray(S)
         rows = [g.starts.index(s) for s in S]
-        cur = len(self.fs.filled)
+        cur = self.graph_filled  # the F the graph was built for
         limits = {}
         for goal in goals:
             if not self.incremental:
@@ -258,6 +265,7 @@ class _Planner:
                 self.D[S_arr, goal] = np.where(reached, col, np.maximum(self.D[S_arr, goal], bound))
                 self.exact_at[S_arr, goal] = np.where(reached | ~np.isfinite(bound), cur, -1)
                 self.limit[goal] = lim
+                self.col_version[goal] = cur
                 for s in S:
                     self.path_cache.pop((s, goal), None)
                 self._keep_tree(goal, trees[k])
@@ -328,7 +336,7 @@ class _Planner:
             self.counters["augmentations"] = self.lap.augmentations
             self.phases["assignment"] += time.perf_counter() - t0
             cur = len(self.fs.filled)
-            needed = {}
+            needed, rebuild = {}, {}
             for a, q in assign.items():
                 if self.exact_at[a, q] == cur:
                     continue
@@ -338,9 +346,14 @@ class _Planner:
                     continue
                 if self.exact_at[a, q] < 0 and self.limit[q] > 0 and self.D[a, q] >= self.limit[q]:
                     self.counters["dual_widenings"] += 1
-                needed[q] = max(needed.get(q, 0.0), float(self.D[a, q]))
-            if needed:
-                self.compute_columns(sorted(needed), needed)
+                # a column from an older graph, or a pair beyond its limit: the last graph will do; a pair whose
+                # path in the last graph is blocked: only a graph of the current F will
+                older = self.col_version[q] < self.graph_filled or self.exact_at[a, q] < 0
+                target = needed if older and self.graph is not None else rebuild
+                target[q] = max(target.get(q, 0.0), float(self.D[a, q]))
+            if needed or rebuild:
+                self.compute_columns(sorted(needed), needed, fresh=False)
+                self.compute_columns(sorted(rebuild), rebuild, fresh=True)
                 continue
             if not all(np.isfinite(self.D[a, q]) for a, q in assign.items()):
                 bad = [a for a, q in assign.items() if not np.isfinite(self.D[a, q])]
@@ -350,6 +363,9 @@ class _Planner:
             try:
                 for a, q in assign.items():
                     self.path_for(a, q)
+            except _Recomputed:
+                self.phases["paths"] += time.perf_counter() - t0
+                continue
             except EdgeRejected as exc:
                 # the accelerator admitted an edge the exact test rejects: without it every length can only
                 # grow, so the entries stay lower bounds — none is exact any more
@@ -371,19 +387,12 @@ class _Planner:
         if path is None:
             tree = self.col_tree.get(goal)
             seq = tree.sequence(tree.graph.starts.index(agent)) if tree is not None else None
-            if seq is None:  # tree dropped for memory: the column once more (this pair is exact in it)
+            if seq is None:  # tree dropped for memory: the column once more, and the assignment checked again
                 self.compute_columns([goal], {goal: float(self.D[agent, goal])})
-                tree = self.col_tree[goal] or self._tree_now(goal)
-                seq = tree.sequence(tree.graph.starts.index(agent))
+                raise _Recomputed()
             path = tree.graph.exact_path(seq, agent, goal)
             self.path_cache[key] = path
         return path
-
-    def _tree_now(self, goal):
-        g = self._graph()
-        _, trees = columns(g, [g.starts.index(s) for s in self.rem_starts], [g.goals.index(goal)],
-                           self.limit[goal])
-        return trees[0]
 
     def _record_certificate(self):
         """The assignment's LP duals and the lower bounds they lean on (trace format, docs/formats.md)."""
