@@ -45,9 +45,11 @@ def run(args) -> int:
     import planner
 
     instance = _load(args.instance)
-    res = planner.plan(instance, algorithm=args.algorithm, kernel=args.kernel, trace=bool(args.trace))
+    # progress: a bar on a terminal, a line every few seconds otherwise (planner.progress)
+    res = planner.plan(instance, algorithm=args.algorithm, kernel=args.kernel, trace=bool(args.trace), progress=True)
     summary = {"solved": res.solved, "cost": res.cost, "lower_bound": res.lower_bound, "steps": res.steps,
-               "seconds": round(res.seconds, 6), "cost_bound_ok": res.cost_bound_ok}
+               "seconds": round(res.seconds, 6), "cost_bound_ok": res.cost_bound_ok,
+               "phases": {k: round(v, 6) for k, v in res.phases.items()}, "counters": dict(res.counters)}
     if not res.solved:
         if res.failure == "no_standalone_goal":
             path = args.counterexample or _sibling(args.output, ".counterexample.json")
