@@ -149,6 +149,7 @@ class _Recomputed(Exception):
 class _Planner:
     def __init__(self, instance, algorithm, kernel, record_trace, progress, incremental=True):
         self.incremental = incremental
+        self.t_created = time.perf_counter()
         self.inst = instance
         self.algorithm = algorithm
         self.K = K = get_kernel(kernel)
@@ -578,6 +579,8 @@ class _Planner:
                 self.assign = None  # step 6: j lost its goal — repaired by one augmentation (all, in reference mode)
             self.phases["constructions"] += time.perf_counter() - t0
             it += 1
+            if it == 1:
+                self.phases["first_iteration"] = time.perf_counter() - self.t_created
             if meter is not None:
                 meter.update(it)
         if meter is not None:
