@@ -215,6 +215,7 @@ def check_trace_certificates(instance, trace) -> dict:
     paths = trace.get("paths") or []
     out = {"certified": 0, "undecided": 0, "rejected": 0, "problems": [], "reports": []}
     first = {}  # certificate index -> (report, its assignment)
+    balls = {}  # path index -> arb enclosure of its length (most paths serve several certificates)
     for it_index, it in enumerate(trace.get("iterations") or []):
         w = f"trace: iterations[{it_index}]"
         c = it.get("assignment_certificate")
@@ -246,7 +247,9 @@ def check_trace_certificates(instance, trace) -> dict:
                 p = e.get("path")
                 if not isinstance(p, int) or not 0 <= p < len(paths):
                     raise MalformedInput("assignment path index out of range", w)
-                lengths[int(e["agent"])] = path_length_ball(paths[p])
+                if p not in balls:
+                    balls[p] = path_length_ball(paths[p])
+                lengths[int(e["agent"])] = balls[p]
             rep = check_assignment(starts, goals, assign, lengths, u, v, att)
             first[c] = (rep, dict(assign))
             out[{"optimal": "certified", "undecided": "undecided", "rejected": "rejected"}[rep.verdict]] += 1
