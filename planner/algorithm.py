@@ -418,17 +418,27 @@ class _Planner:
         agents = sorted(self.assign)
         paths = [self.path_cache[(a, self.assign[a])] for a in agents]
         goals = sorted(self.assign.values())
-        M = np.stack([p.float_distance(self.goals_f, key="goals") for p in paths])  # paths × all goals
         two_r, margin = 2 * self.rf, fs.margin
+        # each path's goals within 2r + margin, kept with the path (a path's float distances never change):
+        # an iteration costs the near pairs, not paths × goals
+        near_paths = {}  # goal -> [(path position, float distance)]
+        for k, p in enumerate(paths):
+            near_goals = p._dist_cache.get("near_goals")
+            if near_goals is None:
+                d = p.float_distance(self.goals_f)
+                idx = np.nonzero(d < two_r + margin)[0]
+                near_goals = p._dist_cache["near_goals"] = list(zip(idx.tolist(), d[idx].tolist()))
+            for q, dq in near_goals:
+                near_paths.setdefault(q, []).append((k, dq))
         owner = {g: a for a, g in self.assign.items()}
         conflicts = {}
         for g in goals:
-            col = M[:, g]
             own = agents.index(owner[g])
-            near = [k for k in np.nonzero(col < two_r + margin)[0] if k != own]
-            if any(col[k] < two_r - margin for k in near):
-                conflicts[g] = [agents[k] for k in near if col[k] < two_r - margin][:1]
+            near = [(k, dq) for k, dq in near_paths.get(g, ()) if k != own]
+            if any(dq < two_r - margin for _, dq in near):
+                conflicts[g] = [agents[k] for k, dq in near if dq < two_r - margin][:1]
                 continue
+            near = [k for k, _ in near]
             bad = None
             for k in near:
                 for pc in paths[k].pieces:
