@@ -56,7 +56,8 @@ class FreeSpace:
             self.four_r_sq_check = (2 * self.rf - self.tol) ** 2
         self.polygons = [[(K.num(x), K.num(y)) for x, y in poly] for poly in instance.obstacles]
         self.polygons_f = [np.array([[float(x), float(y)] for x, y in poly]) for poly in instance.obstacles]
-        self.shapes = shapely.polygons(self.polygons_f) if self.polygons_f else np.array([], dtype=object)
+        # one shapely polygon per obstacle: rings of different lengths cannot go through one vectorised call
+        self.shapes = np.array([shapely.polygons(pf) for pf in self.polygons_f], dtype=object)
         self.tree = shapely.STRtree(self.shapes) if len(self.shapes) else None
         self.bounds = None
         if instance.bounds is not None:
