@@ -3,9 +3,15 @@
 JSON format (README, "Instance format")::
 
     {"radius": 1,                                   // optional, default 1; all bounds scale with it
-     "obstacles": [[[x, y], [x, y], ...], ...],     // simple polygons, either orientation
+     "obstacles": [[[x, y], [x, y], ...],           // simple polygons, either orientation, or
+                   {"shell": [[x, y], ...], "holes": [[[x, y], ...], ...]}, ...],   // polygons with holes
      "starts": [[x, y], ...], "goals": [[x, y], ...],
-     "bounds": [[xmin, ymin], [xmax, ymax]]}        // optional workspace box; outside it is obstacle
+     "bounds": [[xmin, ymin], [xmax, ymax]],        // optional workspace box; outside it is obstacle
+     "source": {...}}                               // optional provenance (importers), carried through unchanged
+
+Obstacles may touch or overlap; the obstacle region is their union.  A polygon with holes is held, for every
+consumer of :attr:`Instance.obstacles`, as the union of a few simple polygons cut from it exactly
+(:mod:`amapf_verify.geometry.holes`); the shapes as given are kept in :attr:`Instance.shapes` for output.
 
 Every coordinate is held as an exact rational (``gmpy2.mpq``): JSON numbers are read as the decimal written,
 strings may hold a decimal or ``p/q``.  Structural problems raise :class:`MalformedInput` naming the place;
@@ -66,9 +72,49 @@ def _points(value, where: str) -> list[Point]:
     return [exact_point(p, f"{where}[{i}]") for i, p in enumerate(value)]
 
 
+def _ring(value, where: str) -> list[Point]:
+    """A polygon ring: ≥ 3 points, a closing repeat of the first point dropped (WKT/GeoJSON habit)."""
+    pts = _points(value, where)
+    if len(pts) >= 2 and pts[0] == pts[-1]:
+        pts = pts[:-1]
+    if len(pts) < 3:
+        raise MalformedInput(f"a polygon needs at least 3 vertices, got {len(pts)}", where)
+    return pts
+
+
+def _shape(value, where: str) -> "Shape":
+    """An obstacle entry: a vertex list, or ``{"shell": ring, "holes": [ring, ...]}``."""
+    if isinstance(value, dict):
+        unknown = sorted(set(value) - {"shell", "holes"})
+        if unknown:
+            raise MalformedInput(f"unknown field {unknown[0]!r} in a polygon with holes (fields: holes, shell)",
+                                 where)
+        if "shell" not in value:
+            raise MalformedInput("a polygon with holes needs a 'shell'", where)
+        holes = value.get("holes", [])
+        if not isinstance(holes, list):
+            raise MalformedInput(f"holes must be a list of rings, got {_short(holes)}", f"{where}: holes")
+        return Shape(_ring(value["shell"], f"{where}: shell"),
+                     [_ring(h, f"{where}: holes[{i}]") for i, h in enumerate(holes)])
+    return Shape(_ring(value, where))
+
+
+@dataclass(frozen=True)
+class Shape:
+    """One obstacle as given: a shell and its holes (vertex lists, no closing repeat)."""
+
+    shell: list
+    holes: list = field(default_factory=list)
+
+
 @dataclass(frozen=True)
 class Instance:
-    """An AMAPF-LA instance with exact rational data.  ``obstacles`` are vertex lists (either orientation)."""
+    """An AMAPF-LA instance with exact rational data.
+
+    ``obstacles`` are simple polygons (vertex lists, either orientation) whose union is the obstacle region — what
+    every consumer reads.  ``shapes`` (optional) are the obstacles as given, polygons with holes included;
+    ``piece_origin[k]`` is the index in ``shapes`` of the shape that ``obstacles[k]`` was cut from.  Build
+    instances with holes through :meth:`from_shapes` (or JSON / GeoJSON / WKT / shapely)."""
 
     starts: list
     goals: list
@@ -76,17 +122,56 @@ class Instance:
     radius: mpq = mpq(1)
     bounds: tuple | None = None
     name: str | None = None
+    shapes: tuple | None = None
+    piece_origin: tuple | None = None
+    source: dict | None = None
 
     @property
     def m(self) -> int:
         return len(self.starts)
+
+    def obstacle_shapes(self) -> list:
+        """The obstacles as given (:class:`Shape` list): ``shapes``, or one hole-free shape per obstacle."""
+        if self.shapes is not None:
+            return list(self.shapes)
+        return [Shape(list(p)) for p in self.obstacles]
+
+    def shape_of(self, k: int) -> int:
+        """The index of the given obstacle (shape) that simple piece ``obstacles[k]`` belongs to."""
+        return k if self.piece_origin is None else self.piece_origin[k]
+
+    @classmethod
+    def from_shapes(cls, shapes, starts, goals, where: str = "instance", **kw) -> "Instance":
+        """An instance from :class:`Shape` obstacles (exact coordinates): shapes with holes are checked
+        (:func:`~amapf_verify.geometry.holes.rings_defect`, MalformedInput naming the obstacle) and cut into simple
+        pieces."""
+        from ..geometry.holes import decompose_polygon_with_holes, rings_defect
+        from ..numbers import get_kernel
+
+        K = get_kernel("exact")
+        shapes = tuple(shapes)
+        obstacles, origin = [], []
+        for k, shape in enumerate(shapes):
+            if not shape.holes:
+                obstacles.append(list(shape.shell))
+                origin.append(k)
+                continue
+            bad = rings_defect(K, shape.shell, shape.holes)
+            if bad is not None:
+                raise MalformedInput(f"{bad[0]}: {bad[1]}", f"{where}: obstacles[{k}]")
+            for piece in decompose_polygon_with_holes(K, shape.shell, shape.holes):
+                obstacles.append(piece)
+                origin.append(k)
+        has_holes = any(s.holes for s in shapes)
+        return cls(starts=list(starts), goals=list(goals), obstacles=obstacles,
+                   shapes=shapes if has_holes else None, piece_origin=tuple(origin) if has_holes else None, **kw)
 
     # ----- JSON -----------------------------------------------------------------------------------------------
     @classmethod
     def from_json(cls, obj, where: str = "instance") -> "Instance":
         if not isinstance(obj, dict):
             raise MalformedInput("an instance is a JSON object", where)
-        known = {"radius", "obstacles", "starts", "goals", "bounds", "name"}
+        known = {"radius", "obstacles", "starts", "goals", "bounds", "name", "source"}
         unknown = sorted(set(obj) - known)
         if unknown:
             raise MalformedInput(f"unknown field {unknown[0]!r} (fields: {', '.join(sorted(known))})", where)
@@ -103,14 +188,7 @@ class Instance:
         raw_obstacles = obj.get("obstacles", [])
         if not isinstance(raw_obstacles, list):
             raise MalformedInput("obstacles must be a list of polygons", f"{where}: obstacles")
-        obstacles = []
-        for k, poly in enumerate(raw_obstacles):
-            pts = _points(poly, f"{where}: obstacles[{k}]")
-            if len(pts) >= 2 and pts[0] == pts[-1]:
-                pts = pts[:-1]  # accept closed rings (WKT/GeoJSON habit)
-            if len(pts) < 3:
-                raise MalformedInput(f"a polygon needs at least 3 vertices, got {len(pts)}", f"{where}: obstacles[{k}]")
-            obstacles.append(pts)
+        shapes = [_shape(poly, f"{where}: obstacles[{k}]") for k, poly in enumerate(raw_obstacles)]
         bounds = None
         if obj.get("bounds") is not None:
             b = obj["bounds"]
@@ -123,7 +201,10 @@ class Instance:
         name = obj.get("name")
         if name is not None and not isinstance(name, str):
             raise MalformedInput("name must be a string", f"{where}: name")
-        return cls(starts=starts, goals=goals, obstacles=obstacles, radius=radius, bounds=bounds, name=name)
+        source = obj.get("source")
+        if source is not None and not isinstance(source, dict):
+            raise MalformedInput("source must be a JSON object", f"{where}: source")
+        return cls.from_shapes(shapes, starts, goals, where, radius=radius, bounds=bounds, name=name, source=source)
 
     def to_json(self) -> dict:
         """Exact JSON: integers as JSON integers, other rationals as ``"p/q"`` strings."""
@@ -138,81 +219,91 @@ class Instance:
         if self.name is not None:
             out["name"] = self.name
         out["radius"] = num(self.radius)
-        out["obstacles"] = [pts(p) for p in self.obstacles]
+        out["obstacles"] = [{"shell": pts(s.shell), "holes": [pts(h) for h in s.holes]} if s.holes else pts(s.shell)
+                            for s in self.obstacle_shapes()]
         out["starts"] = pts(self.starts)
         out["goals"] = pts(self.goals)
         if self.bounds is not None:
             out["bounds"] = pts(self.bounds)
+        if self.source is not None:
+            out["source"] = self.source
         return out
 
-    # ----- other sources --------------------------------------------------------------------------------------
+    # ----- other sources (:mod:`.geo`) -------------------------------------------------------------------------
     @classmethod
     def from_shapely(cls, obstacles, starts, goals, radius=1, bounds=None, name=None) -> "Instance":
-        """Obstacles as shapely Polygons/MultiPolygons (their float coordinates are taken exactly as the doubles
-        they are); starts/goals as points or (x, y) pairs."""
-        from shapely.geometry import MultiPolygon, Polygon
+        """Obstacles as shapely Polygons/MultiPolygons (holes kept; their double coordinates are taken exactly as
+        the binary values they are); starts/goals as a shapely (Multi)Point, a list of Points or (x, y) pairs, or
+        POINT/MULTIPOINT WKT text.  Z or M coordinates are rejected."""
+        from .geo import points_from_any, shapes_from_shapely
 
-        polys = []
-        for k, g in enumerate(obstacles):
-            parts = list(g.geoms) if isinstance(g, MultiPolygon) else [g]
-            for part in parts:
-                if not isinstance(part, Polygon):
-                    raise MalformedInput(f"expected a Polygon, got {part.geom_type}", f"obstacles[{k}]")
-                if len(part.interiors):
-                    raise MalformedInput("polygons with holes are not supported: give the hole's complement as "
-                                         "separate polygons", f"obstacles[{k}]")
-                polys.append([[x, y] for x, y in list(part.exterior.coords)[:-1]])
-
-        def xy(p):
-            return [p.x, p.y] if hasattr(p, "x") else list(p)
-
-        obj = {"radius": radius, "obstacles": polys, "starts": [xy(p) for p in starts],
-               "goals": [xy(p) for p in goals]}
-        if bounds is not None:
-            obj["bounds"] = [list(bounds[0]), list(bounds[1])]
-        if name is not None:
-            obj["name"] = name
-        return cls.from_json(obj, "shapely input")
+        return cls._from_parts(shapes_from_shapely(obstacles), points_from_any(starts, "starts"),
+                               points_from_any(goals, "goals"), radius, bounds, name, "shapely input")
 
     @classmethod
     def from_wkt(cls, obstacles_wkt: str, starts, goals, radius=1, bounds=None, name=None) -> "Instance":
-        """Obstacles from WKT (POLYGON / MULTIPOLYGON / GEOMETRYCOLLECTION of polygons).  The coordinates are read
-        exactly from the WKT text: shapely checks the syntax and the ring structure, and the decimal literals of
-        the text are re-read as exact rationals in the same order."""
-        import re
+        """Obstacles from WKT (POLYGON / MULTIPOLYGON / GEOMETRYCOLLECTION of polygons, holes kept), starts/goals
+        as for :meth:`from_shapely` (MULTIPOINT WKT text included).  Coordinates are read exactly from the text;
+        Z or M coordinates are rejected (MalformedInput)."""
+        from .geo import points_from_any, shapes_from_wkt
 
-        import shapely.wkt
-        from shapely.errors import ShapelyError
+        return cls._from_parts(shapes_from_wkt(obstacles_wkt), points_from_any(starts, "starts"),
+                               points_from_any(goals, "goals"), radius, bounds, name, "WKT input")
 
-        try:
-            geom = shapely.wkt.loads(obstacles_wkt)
-        except (ShapelyError, ValueError) as exc:
-            raise MalformedInput(f"invalid WKT: {exc}", "obstacles") from None
-        literals = re.findall(r"[-+]?(?:\d+\.?\d*|\.\d+)(?:[eE][-+]?\d+)?", obstacles_wkt)
-        values = iter(decimal_to_rational(t) for t in literals)
-        polys = []
-        geoms = list(getattr(geom, "geoms", [geom]))
-        for k, g in enumerate(geoms):
-            if g.geom_type != "Polygon":
-                raise MalformedInput(f"expected polygons, got {g.geom_type}", f"obstacles[{k}]")
-            if len(g.interiors):
-                raise MalformedInput("polygons with holes are not supported", f"obstacles[{k}]")
-            ring = [[next(values), next(values)] for _ in g.exterior.coords]
-            polys.append(ring)
-        obj = {"radius": radius, "obstacles": polys, "starts": [list(p) for p in starts],
-               "goals": [list(p) for p in goals]}
+    @classmethod
+    def _from_parts(cls, shapes, starts, goals, radius, bounds, name, where) -> "Instance":
+        obj = {"radius": radius, "obstacles": [], "starts": starts, "goals": goals}
         if bounds is not None:
             obj["bounds"] = [list(bounds[0]), list(bounds[1])]
         if name is not None:
             obj["name"] = name
-        return cls.from_json(obj, "WKT input")
+        base = cls.from_json(obj, where)
+        exact_shapes = [Shape(_ring(s.shell, f"{where}: obstacles[{k}]: shell"),
+                              [_ring(h, f"{where}: obstacles[{k}]: holes[{i}]") for i, h in enumerate(s.holes)])
+                        for k, s in enumerate(shapes)]
+        return cls.from_shapes(exact_shapes, base.starts, base.goals, where, radius=base.radius, bounds=base.bounds,
+                               name=base.name)
+
+    @classmethod
+    def from_geojson(cls, obj, where: str = "GeoJSON") -> "Instance":
+        """From a GeoJSON FeatureCollection (dict or text, numbers exact) — layout in :mod:`.geo`."""
+        from .geo import instance_from_geojson
+
+        return instance_from_geojson(obj, where)
+
+    def to_geojson(self) -> dict:
+        """GeoJSON FeatureCollection with exact numbers (integers, else ``"p/q"`` text)."""
+        from .geo import to_geojson
+
+        return to_geojson(self)
+
+    @property
+    def __geo_interface__(self) -> dict:
+        """The GeoJSON FeatureCollection in doubles (the protocol shapely and GIS tools read)."""
+        from .geo import geo_interface
+
+        return geo_interface(self)
+
+    def to_shapely(self):
+        """``(obstacles MultiPolygon, starts MultiPoint, goals MultiPoint)`` in doubles, holes kept."""
+        from .geo import to_shapely
+
+        return to_shapely(self)
 
 
 def load_instance(source: "str | os.PathLike | dict") -> Instance:
-    """Read an instance from a JSON file path, JSON text or an already-parsed dict (exactly)."""
+    """Read an instance from a JSON file path, JSON text or an already-parsed dict (exactly): the instance format
+    or a GeoJSON FeatureCollection."""
     if isinstance(source, dict):
-        return Instance.from_json(source)
+        return _from_object(source, "instance")
     text = str(source)
     if text.lstrip().startswith("{"):
-        return Instance.from_json(loads_exact(text, "<instance text>"))
-    return Instance.from_json(load_exact(source, "instance file"), str(source))
+        return _from_object(loads_exact(text, "<instance text>"), "instance")
+    return _from_object(load_exact(source, "instance file"), str(source))
+
+
+def _from_object(obj, where: str) -> Instance:
+    """The instance format, or a GeoJSON FeatureCollection (:meth:`Instance.from_geojson`)."""
+    if isinstance(obj, dict) and obj.get("type") == "FeatureCollection":
+        return Instance.from_geojson(obj, where)
+    return Instance.from_json(obj, where)

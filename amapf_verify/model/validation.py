@@ -127,7 +127,7 @@ def check_well_formed(K, instance: Instance, where: str = "instance") -> None:
         defect = G.polygon_defect(K, pts)
         if defect is not None:
             raise MalformedInput(f"obstacle is not a simple non-degenerate polygon: {defect}",
-                                 f"{where}: obstacles[{k}]")
+                                 f"{where}: obstacles[{instance.shape_of(k)}]")
 
 
 def validate(instance, separation=DEFAULT_SEPARATION, clearance=DEFAULT_CLEARANCE, kernel="exact",
@@ -164,7 +164,8 @@ def validate(instance, separation=DEFAULT_SEPARATION, clearance=DEFAULT_CLEARANC
         violations.append(Violation("separation", (labels[i], labels[j]), d, df, E.to_str(sep_req),
                                     E.to_float(sep_req)))
     polys = [[(K.num(x), K.num(y)) for x, y in poly] for poly in instance.obstacles]
-    for i, k, sq, inside in _clearance_violations(K, points, polys, clr_sq, stats):
+    for i, k, sq, inside in _by_shape(K, instance, points, polys, _clearance_violations(K, points, polys, clr_sq,
+                                                                                         stats)):
         d, df = dist(sq)
         violations.append(Violation("clearance", (labels[i],), d, df, E.to_str(clr_req), E.to_float(clr_req),
                                     obstacle=k, inside=inside))
@@ -207,6 +208,29 @@ def _separation_violations(K, points, sep_sq, stats):
         if G.compare_sq(K, G.squared_distance(K, points[i], points[j]), sep_sq) < 0:
             bad[i, j] = True
     return [(i, j, G.squared_distance(K, points[i], points[j])) for i, j in np.argwhere(bad).tolist()]
+
+
+def _by_shape(K, instance, points, polys, found):
+    """Clearance violations per (point, obstacle as given): a polygon with holes is held as several simple pieces
+    (:mod:`amapf_verify.geometry.holes`), so a point near it may be near several; the least distance is kept,
+    and a point at distance 0 is inside when it is interior to the union of the shape's pieces (a point on a cut
+    between two pieces is inside the shape although on the boundary of both)."""
+    if instance.piece_origin is None:
+        return found
+    best = {}
+    for i, k, sq, inside in found:
+        key = (i, instance.shape_of(k))
+        if key not in best or K.cmp(sq, best[key][0]) < 0:
+            best[key] = (sq, inside or (key in best and best[key][1]))
+        elif inside:
+            best[key] = (best[key][0], True)
+    out = []
+    for (i, shape), (sq, inside) in sorted(best.items()):
+        if not inside and K.sign(sq) == 0:
+            pieces = [polys[k] for k in range(len(polys)) if instance.shape_of(k) == shape]
+            inside = G.point_in_region(K, points[i], pieces) < 0
+        out.append((i, shape, sq, inside))
+    return out
 
 
 def _near_obstacle_pairs(K, P, polys, bound_sq):
