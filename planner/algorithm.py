@@ -363,9 +363,12 @@ class _Planner:
 
     # ----- the main loop ---------------------------------------------------------------------------------------
     def run(self):
+        from .components import check_balanced  # (components imports this module's PlannerError)
+
         K, fs = self.K, self.fs
         r = fs.r
         it = 0
+        check_balanced(self._graph())  # every component of F holds as many goals as starts
         while self.rem_starts:
             if self.assign is None:
                 self.solve_assignment()
