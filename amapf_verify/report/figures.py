@@ -106,9 +106,24 @@ def _figsize(ext: tuple, width: float = 8.0) -> tuple:
 
 def _draw_world(ax, instance: Instance, margins: bool, labels: bool, faint: bool = False) -> None:
     r = fnum(instance.radius)
-    for k, poly in enumerate(instance.obstacles):
-        ax.add_patch(Polygon([fpt(p) for p in poly], closed=True, facecolor=OBSTACLE_COLOR, edgecolor="#404040",
-                             alpha=0.75, lw=0.8, zorder=1, label="obstacle" if k == 0 else None))
+    for k, shape in enumerate(instance.obstacle_shapes()):  # as given: holes drawn as holes, not cut pieces
+        style = dict(facecolor=OBSTACLE_COLOR, edgecolor="#404040", alpha=0.75, lw=0.8, zorder=1,
+                     label="obstacle" if k == 0 else None)
+        if not shape.holes:
+            ax.add_patch(Polygon([fpt(p) for p in shape.shell], closed=True, **style))
+            continue
+        from matplotlib.path import Path as MplPath
+        from matplotlib.patches import PathPatch
+
+        verts, codes = [], []
+        for h, ring in enumerate([shape.shell] + list(shape.holes)):
+            pts = [fpt(p) for p in ring]
+            area2 = sum(a[0] * b[1] - a[1] * b[0] for a, b in zip(pts, pts[1:] + pts[:1]))
+            if (area2 > 0) == (h > 0):  # shell counter-clockwise, holes clockwise: matplotlib's fill rule
+                pts = pts[::-1]
+            verts += pts + [pts[0]]
+            codes += [MplPath.MOVETO] + [MplPath.LINETO] * (len(pts) - 1) + [MplPath.CLOSEPOLY]
+        ax.add_patch(PathPatch(MplPath(verts, codes), **style))
     if instance.bounds is not None:
         (x0, y0), (x1, y1) = fpt(instance.bounds[0]), fpt(instance.bounds[1])
         ax.add_patch(Rectangle((x0, y0), x1 - x0, y1 - y0, fill=False, edgecolor="black", lw=1.2, zorder=1,
@@ -148,6 +163,9 @@ def _clearance_band(ax, instance: Instance, r: float) -> None:
         xs, ys = g.exterior.xy
         ax.plot(list(xs), list(ys), color="#8c564b", lw=0.8, ls="--", zorder=1,
                 label="√5·r from obstacles (starts/goals must stay outside)" if k == 0 else None)
+        for hole in g.interiors:  # the band inside a polygon's hole
+            xs, ys = hole.xy
+            ax.plot(list(xs), list(ys), color="#8c564b", lw=0.8, ls="--", zorder=1)
 
 
 def _finish(ax, ext, title: str, legend_loc: str = "upper left") -> None:
