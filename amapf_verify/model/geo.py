@@ -105,8 +105,12 @@ def _read_wkt(text, where):
         raise MalformedInput(f"expected WKT text, got {type(text).__name__}", where)
     if _DIMENSION_TAG.search(text):
         raise MalformedInput("WKT with Z or M coordinates; only planar (x, y) coordinates are accepted", where)
+    import warnings
+
     try:
-        geom = shapely.wkt.loads(text)
+        with warnings.catch_warnings():
+            warnings.simplefilter("ignore", RuntimeWarning)  # GEOS warns on nan; the count check below rejects it
+            geom = shapely.wkt.loads(text)
     except (ShapelyError, ValueError) as exc:
         raise MalformedInput(f"invalid WKT: {exc}", where) from None
     _no_z_or_m(geom, where)
