@@ -1,4 +1,5 @@
-"""The ``amapf-verify`` command line.  Each subcommand lives in ``amapf_verify/commands/<name>.py`` and provides
+"""The ``amapf-verify`` command line.  Each subcommand lives in ``amapf_verify/commands/<name>.py`` (or the module
+:data:`COMMAND_MODULES` names) and provides
 ``add_arguments(parser)`` and ``run(args) -> int`` (the exit code).
 
 Exit codes (every command): 0 success/certified; 1 a constraint violated, not certified, refuted or a
@@ -24,7 +25,11 @@ COMMANDS = {
     "search": "hunt counterexamples near the constraint bounds",
     "report": "render a report from stored certificates and counterexamples",
     "certify": "CI certification run over a suite of instances",
+    "import": "turn a MovingAI map (+ scenario) or a DiscoPygal scene into an instance",
 }
+
+#: commands whose module is not named after them (``import`` is a Python keyword)
+COMMAND_MODULES = {"import": "import_scene"}
 
 
 DESCRIPTION = ("Exact-arithmetic verification for anonymous multi-agent path finding with large (disc) agents: "
@@ -45,7 +50,7 @@ def build_parser() -> argparse.ArgumentParser:
     sub = parser.add_subparsers(dest="command", metavar="COMMAND", parser_class=_Parser)
     for name, help_text in COMMANDS.items():
         p = sub.add_parser(name, help=help_text, description=help_text)
-        module = importlib.import_module(f"amapf_verify.commands.{name}")
+        module = importlib.import_module(f"amapf_verify.commands.{COMMAND_MODULES.get(name, name)}")
         module.add_arguments(p)
         p.set_defaults(_module=module)
     return parser

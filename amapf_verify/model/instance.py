@@ -5,7 +5,8 @@ JSON format (README, "Instance format")::
     {"radius": 1,                                   // optional, default 1; all bounds scale with it
      "obstacles": [[[x, y], [x, y], ...], ...],     // simple polygons, either orientation
      "starts": [[x, y], ...], "goals": [[x, y], ...],
-     "bounds": [[xmin, ymin], [xmax, ymax]]}        // optional workspace box; outside it is obstacle
+     "bounds": [[xmin, ymin], [xmax, ymax]],        // optional workspace box; outside it is obstacle
+     "source": {"format": "movingai", ...}}          // optional provenance (importers), carried through unchanged
 
 Every coordinate is held as an exact rational (``gmpy2.mpq``): JSON numbers are read as the decimal written,
 strings may hold a decimal or ``p/q``.  Structural problems raise :class:`MalformedInput` naming the place;
@@ -60,6 +61,17 @@ def _short(value) -> str:
     return text if len(text) <= 60 else text[:57] + "..."
 
 
+def _plain_json(value):
+    """``value`` with the exact rationals the JSON reader made of decimals written back as JSON-ready numbers."""
+    if isinstance(value, dict):
+        return {k: _plain_json(v) for k, v in value.items()}
+    if isinstance(value, list):
+        return [_plain_json(v) for v in value]
+    if isinstance(value, type(mpq(0))):
+        return int(value) if value.denominator == 1 else exact.to_str(value)
+    return value
+
+
 def _points(value, where: str) -> list[Point]:
     if not isinstance(value, list):
         raise MalformedInput(f"expected a list of points, got {_short(value)}", where)
@@ -76,6 +88,8 @@ class Instance:
     radius: mpq = mpq(1)
     bounds: tuple | None = None
     name: str | None = None
+    #: provenance written by an importer (``{"format": "movingai", "map": ..., ...}``), carried through unchanged
+    source: dict | None = None
 
     @property
     def m(self) -> int:
@@ -86,7 +100,7 @@ class Instance:
     def from_json(cls, obj, where: str = "instance") -> "Instance":
         if not isinstance(obj, dict):
             raise MalformedInput("an instance is a JSON object", where)
-        known = {"radius", "obstacles", "starts", "goals", "bounds", "name"}
+        known = {"radius", "obstacles", "starts", "goals", "bounds", "name", "source"}
         unknown = sorted(set(obj) - known)
         if unknown:
             raise MalformedInput(f"unknown field {unknown[0]!r} (fields: {', '.join(sorted(known))})", where)
@@ -123,7 +137,11 @@ class Instance:
         name = obj.get("name")
         if name is not None and not isinstance(name, str):
             raise MalformedInput("name must be a string", f"{where}: name")
-        return cls(starts=starts, goals=goals, obstacles=obstacles, radius=radius, bounds=bounds, name=name)
+        source = obj.get("source")
+        if source is not None and not isinstance(source, dict):
+            raise MalformedInput("source must be a JSON object", f"{where}: source")
+        return cls(starts=starts, goals=goals, obstacles=obstacles, radius=radius, bounds=bounds, name=name,
+                   source=source)
 
     def to_json(self) -> dict:
         """Exact JSON: integers as JSON integers, other rationals as ``"p/q"`` strings."""
@@ -143,6 +161,8 @@ class Instance:
         out["goals"] = pts(self.goals)
         if self.bounds is not None:
             out["bounds"] = pts(self.bounds)
+        if self.source is not None:
+            out["source"] = _plain_json(self.source)
         return out
 
     # ----- other sources --------------------------------------------------------------------------------------
