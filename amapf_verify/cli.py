@@ -26,6 +26,7 @@ COMMANDS = {
     "report": "render a report from stored certificates and counterexamples",
     "certify": "CI certification run over a suite of instances",
     "import": "turn a MovingAI map (+ scenario) or a DiscoPygal scene into an instance",
+    "export": "write an instance (and a plan's assignment) as a DiscoPygal scene",
 }
 
 #: commands whose module is not named after them (``import`` is a Python keyword)
