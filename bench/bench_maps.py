@@ -1,0 +1,193 @@
+"""Benchmark on MovingAI maps (issue 10, item 6): import → plan (exact kernel) → certify, end to end.
+
+Cases: ``room100`` (room-64-64-8, 100 agents), ``berlin20`` and ``berlin100`` (Berlin_1_256, 20 and 100 agents),
+agents from the first rows of each map's ``-random-1.scen`` in order, radius 1/5 (the importer's default).  For each
+case it reports the time of every phase — import (map + scenario → instance JSON), read (the instance parsed
+exactly), plan (with the planner's own phases), the planner's pre-write safety check, write, certify (instance and
+plan read back from the files, then the independent exact certifier) — each phase's share of the case, the case
+against the 60 s target, and the ratios between cases measured in this run (berlin100 / berlin20 is the agent
+scaling on one map; berlin20 / room100 the map-size effect).
+
+Each case runs in a child process so that one over ``--time-limit`` is stopped and reported with the phase it was
+in, instead of hanging the run.  The maps are not in the repository: bench/maps/README.md says where they come
+from.
+
+    .venv/bin/python bench/bench_maps.py [--cases room100 berlin20 berlin100] [--time-limit 900] [--json]
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import subprocess
+import sys
+import time
+from pathlib import Path
+
+ROOT = Path(__file__).resolve().parents[1]
+sys.path.insert(0, str(ROOT))
+
+MAPS = ROOT / "bench" / "maps"
+CASES = {"room100": ("room-64-64-8", 100), "berlin20": ("Berlin_1_256", 20), "berlin100": ("Berlin_1_256", 100)}
+TARGET_SECONDS = 60.0
+
+
+# ----- one case (child process) -------------------------------------------------------------------------------
+def run_case(name: str, maps: Path, out: Path) -> None:
+    """Run one case, printing one JSON line per finished phase on stdout (the parent reads them as they come)."""
+
+    def report(**row):
+        print(json.dumps(row), flush=True)
+
+    import planner
+    from amapf_verify.certify import certify
+    from amapf_verify.importers.movingai import import_movingai
+    from amapf_verify.jsonio import write_json
+    from amapf_verify.model import load_instance, load_plan, plan_output_json
+
+    stem, agents = CASES[name]
+    out.mkdir(parents=True, exist_ok=True)
+    inst_path, plan_path = out / f"{name}.instance.json", out / f"{name}.plan.json"
+
+    t = time.perf_counter()
+    obj = import_movingai(maps / f"{stem}.map", maps / f"{stem}-random-1.scen", agents=agents)
+    write_json(inst_path, obj)
+    obstacles = obj["obstacles"]
+    rings = [o if isinstance(o, list) else o["shell"] for o in obstacles]
+    holes = [h for o in obstacles if isinstance(o, dict) for h in o["holes"]]
+    report(phase="import", seconds=time.perf_counter() - t, polygons=len(obstacles), holes=len(holes),
+           vertices=sum(map(len, rings)) + sum(map(len, holes)), agents=len(obj["starts"]),
+           skipped=obj["source"]["skipped"])
+
+    t = time.perf_counter()
+    instance = load_instance(inst_path)
+    report(phase="read", seconds=time.perf_counter() - t)
+
+    t = time.perf_counter()
+    res = planner.plan(instance, algorithm="relaxed", kernel="exact", trace=False)
+    report(phase="plan", seconds=time.perf_counter() - t, solved=res.solved, error=res.error,
+           planner_phases={k: round(v, 3) for k, v in res.phases.items()}, steps=res.steps)
+    if not res.solved:
+        return
+
+    t = time.perf_counter()
+    violations = planner.check_moves(instance, res.plan, "exact")
+    report(phase="safety check", seconds=time.perf_counter() - t, violations=len(violations))
+
+    t = time.perf_counter()
+    write_json(plan_path, plan_output_json(res.plan, instance))
+    report(phase="write", seconds=time.perf_counter() - t)
+
+    t = time.perf_counter()
+    cert = certify(load_instance(inst_path), load_plan(plan_path), kernel="exact")
+    report(phase="certify", seconds=time.perf_counter() - t, certified=cert.certified,
+           violations=len(cert.violations))
+
+
+# ----- the run (parent) ---------------------------------------------------------------------------------------
+def run_child(name: str, maps: Path, out: Path, time_limit: float) -> dict:
+    """The case's phases as the child reported them; ``timed_out`` names the phase it was in when stopped."""
+    cmd = [sys.executable, str(Path(__file__).resolve()), "--run-case", name, "--maps", str(maps), "--out", str(out)]
+    start = time.perf_counter()
+    child = subprocess.Popen(cmd, stdout=subprocess.PIPE, text=True, cwd=ROOT)
+    phases = []
+    result = {"case": name, "phases": phases}
+    try:
+        import selectors
+
+        sel = selectors.DefaultSelector()
+        sel.register(child.stdout, selectors.EVENT_READ)
+        buffer = ""
+        while True:
+            left = time_limit - (time.perf_counter() - start)
+            if left <= 0:
+                raise subprocess.TimeoutExpired(cmd, time_limit)
+            if not sel.select(timeout=min(left, 5.0)):
+                print(f"  {name}: {time.perf_counter() - start:7.1f} s, after {phases[-1]['phase'] if phases else 'start'}",
+                      file=sys.stderr, flush=True)
+                continue
+            chunk = child.stdout.readline()
+            if not chunk:
+                break
+            buffer += chunk
+            if buffer.endswith("\n"):
+                row = json.loads(buffer)
+                buffer = ""
+                phases.append(row)
+                print(f"  {name}: {row['phase']} {row['seconds']:.2f} s", file=sys.stderr, flush=True)
+        child.wait()
+        result["exit"] = child.returncode
+    except subprocess.TimeoutExpired:
+        child.kill()  # our own child, by its handle
+        child.wait()
+        done = phases[-1]["phase"] if phases else None
+        result["timed_out"] = {"after_seconds": time_limit, "last_finished_phase": done}
+    result["wall_seconds"] = time.perf_counter() - start
+    return result
+
+
+def summarize(results: list) -> list:
+    lines = []
+    totals = {}
+    for r in results:
+        phases = r["phases"]
+        total = sum(p["seconds"] for p in phases)
+        totals[r["case"]] = total if not r.get("timed_out") and r.get("exit") == 0 else None
+        head = phases[0] if phases else {}
+        lines.append(f"{r['case']}: {head.get('agents', '?')} agents, {head.get('polygons', '?')} obstacle polygons "
+                     f"({head.get('vertices', '?')} vertices, {head.get('holes', '?')} holes), "
+                     f"{head.get('skipped', '?')} scenario rows skipped")
+        for p in phases:
+            share = f"{100 * p['seconds'] / total:5.1f} %" if total else ""
+            extra = {k: v for k, v in p.items() if k not in ("phase", "seconds", "polygons", "holes", "vertices",
+                                                             "agents", "skipped")}
+            lines.append(f"  {p['phase']:13s} {p['seconds']:9.2f} s  {share}  {json.dumps(extra) if extra else ''}")
+        if r.get("timed_out"):
+            t = r["timed_out"]
+            lines.append(f"  STOPPED after {t['after_seconds']:.0f} s (last finished phase: {t['last_finished_phase']})")
+        elif r.get("exit") != 0:
+            lines.append(f"  FAILED (exit {r.get('exit')}): not planned or not certified, no verdict")
+        else:
+            verdict = phases[-1].get("certified")
+            lines.append(f"  end to end {total:.2f} s = {total / TARGET_SECONDS:.2f} × the {TARGET_SECONDS:.0f} s target"
+                         f"; certified: {verdict}")
+    for a, b, what in (("berlin100", "berlin20", "agents ×5 on Berlin"), ("berlin20", "room100", "Berlin/20 vs room/100"),
+                       ("berlin100", "room100", "Berlin vs room, 100 agents")):
+        if totals.get(a) and totals.get(b):
+            lines.append(f"ratio {a} / {b} ({what}): {totals[a] / totals[b]:.2f}")
+    return lines
+
+
+def main(argv=None) -> int:
+    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    ap.add_argument("--cases", nargs="+", choices=sorted(CASES), default=list(CASES))
+    ap.add_argument("--maps", type=Path, default=MAPS, help="folder with the .map and .scen files")
+    ap.add_argument("--out", type=Path, default=ROOT / "out" / "bench_maps",
+                    help="where the instances and plans are written")
+    ap.add_argument("--time-limit", type=float, default=900.0, metavar="SECONDS", help="per case (default 900)")
+    ap.add_argument("--json", action="store_true", help="print the results as JSON")
+    ap.add_argument("--run-case", help=argparse.SUPPRESS)
+    args = ap.parse_args(argv)
+    if args.run_case:
+        try:
+            run_case(args.run_case, args.maps, args.out)
+        except Exception as exc:  # reported as the case's result (a failure, never a verdict), then exit 1
+            print(json.dumps({"phase": "error", "seconds": 0.0, "error": f"{type(exc).__name__}: {exc}"[:300]}),
+                  flush=True)
+            return 1
+        return 0
+    missing = sorted({f"{CASES[c][0]}{ext}" for c in args.cases for ext in (".map", "-random-1.scen")
+                      if not (args.maps / f"{CASES[c][0]}{ext}").is_file()})
+    if missing:
+        print(f"bench_maps: missing in {args.maps}: {', '.join(missing)} (see bench/maps/README.md)", file=sys.stderr)
+        return 2
+    results = [run_child(c, args.maps, args.out, args.time_limit) for c in args.cases]
+    if args.json:
+        print(json.dumps(results, indent=1))
+    else:
+        print("\n".join(summarize(results)))
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
