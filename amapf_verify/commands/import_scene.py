@@ -72,4 +72,4 @@ def _run_discopygal(args):
 
 def _obstacle_text(obstacles) -> str:
     holes = sum(len(o["holes"]) for o in obstacles if isinstance(o, dict))
-    return f"{len(obstacles)} obstacle polygons" + (f" ({holes} holes)" if holes else "")
+    return f"{len(obstacles)} obstacle polygons" + (f" ({holes} hole{'s' if holes > 1 else ''})" if holes else "")

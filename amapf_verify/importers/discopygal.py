@@ -8,7 +8,8 @@ A DiscoPygal scene file is the JSON of its ``Scene.to_dict()``::
      "metadata": {...}}
 
 Reading: ``ObstaclePolygon`` obstacles become obstacles, ``RobotDisc`` robots become starts (``start``) and goals
-(``end``, in robot order); ``data`` and ``metadata`` are ignored (the metadata is kept in ``source``).  As
+(``end``, in robot order); ``data`` and ``metadata`` are ignored (the metadata is kept in ``source``, a non-integer number in it as its exact
+decimal text).  As
 DiscoPygal's own reader does, a polygon's repeated points are dropped (the first occurrence kept) and either
 orientation is accepted.  ``ObstacleDisc`` obstacles, ``RobotPolygon`` / ``RobotRod`` robots and robots of unequal
 radius are malformed here (exit 2): the instances of this toolkit are equal discs among polygons.
@@ -118,13 +119,25 @@ def scene_to_instance(scene, where: str = "scene", name: str | None = None) -> d
     if name is not None:
         source["scene"] = name
     if isinstance(scene.get("metadata"), dict) and scene["metadata"]:
-        source["metadata"] = scene["metadata"]
+        source["metadata"] = _plain_metadata(scene["metadata"])
     out = {}
     if name is not None:
         out["name"] = Path(name).stem
     out.update({"radius": json_number(radii[0]) if radii else 1, "obstacles": obstacles, "starts": starts,
                 "goals": goals, "source": source})
     return out
+
+
+def _plain_metadata(value):
+    """Metadata with every non-integer number as its exact decimal text: instance JSON is written and re-read by
+    every consumer (traces embed the instance), and a decimal there is only carried exactly as text."""
+    if isinstance(value, dict):
+        return {k: _plain_metadata(v) for k, v in value.items()}
+    if isinstance(value, list):
+        return [_plain_metadata(v) for v in value]
+    if isinstance(value, type(mpq(0))):
+        return int(value) if value.denominator == 1 else str(decimal_literal(value, "metadata"))
+    return value
 
 
 def import_discopygal(path: "str | os.PathLike") -> dict:

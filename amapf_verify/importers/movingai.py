@@ -253,7 +253,12 @@ def _oriented(ring: list, ccw: bool) -> list:
 
 def merged_obstacles(grid: Grid) -> list:
     """The blocked cells merged into rectilinear polygons: a list of ``(shell, holes)``, integer vertices, shells
-    counter-clockwise, holes clockwise, sorted — checked against the grid cell by cell (module docstring)."""
+    counter-clockwise, holes clockwise, sorted — checked against the grid cell by cell (module docstring).
+
+    A hole that touches its shell or another hole at a corner (free cells meeting only diagonally) is not a
+    polygon with holes the instance format takes (its rings must not touch), so such a polygon is cut by the
+    vertical grid line along the hole's left side: the hole opens into a notch of the piece on the right, the
+    pieces touch along the cut (obstacles may touch), and the cut repeats until no ring touches another."""
     import shapely
     from shapely.geometry import MultiPolygon, Polygon
 
@@ -263,11 +268,16 @@ def merged_obstacles(grid: Grid) -> list:
     h = grid.height
     boxes = shapely.box(x0s, h - 1 - ys, x1s, h - ys)
     union = shapely.union_all(boxes)
-    parts = list(union.geoms) if isinstance(union, MultiPolygon) else [union]
+    pending = list(union.geoms) if isinstance(union, MultiPolygon) else [union]
     polygons = []
-    for part in parts:
+    while pending:
+        part = pending.pop()
         if not isinstance(part, Polygon):
             raise RuntimeError(f"merging the blocked cells gave a {part.geom_type}")
+        touching = _touching_hole(part)
+        if touching is not None:
+            pending.extend(_cut_at(part, int(min(x for x, _ in touching.coords))))
+            continue
         shell = _oriented(_clean_ring(list(part.exterior.coords)), ccw=True)
         holes = sorted(_oriented(_clean_ring(list(r.coords)), ccw=False) for r in part.interiors)
         polygons.append((shell, holes))
@@ -276,15 +286,42 @@ def merged_obstacles(grid: Grid) -> list:
     return polygons
 
 
+def _touching_hole(part):
+    """A hole ring of ``part`` that meets the shell or another hole (exact: integer coordinates), or None."""
+    from shapely.geometry import LinearRing
+
+    rings = [LinearRing(part.exterior.coords)] + [LinearRing(r.coords) for r in part.interiors]
+    for i in range(1, len(rings)):
+        if any(rings[i].intersects(rings[j]) for j in range(len(rings)) if j != i):
+            return part.interiors[i - 1]
+    return None
+
+
+def _cut_at(part, x: int) -> list:
+    """The polygon pieces of ``part`` left and right of the vertical line at integer ``x`` (new vertices are
+    crossings of that line with horizontal integer edges: integers, checked by the caller's ring cleaning)."""
+    import shapely
+
+    x0, y0, x1, y1 = part.bounds
+    pieces = []
+    for lo, hi in ((x0 - 1, x), (x, x1 + 1)):
+        cut = part.intersection(shapely.box(lo, y0 - 1, hi, y1 + 1))
+        pieces += [g for g in getattr(cut, "geoms", [cut]) if g.geom_type == "Polygon" and not g.is_empty]
+    return pieces
+
+
 def _check_against_grid(grid: Grid, polygons: list) -> None:
     import shapely
-    from shapely.geometry import MultiPolygon, Polygon
+    from shapely.geometry import Polygon
 
-    geom = MultiPolygon([Polygon(s, holes) for s, holes in polygons])
-    if not geom.is_valid:
-        raise RuntimeError(f"merged obstacles are not valid polygons: {shapely.is_valid_reason(geom)}")
     yy, xx = np.mgrid[0:grid.height, 0:grid.width]
-    inside = shapely.contains_xy(geom, xx + 0.5, grid.height - yy - 0.5)
+    cx, cy = xx + 0.5, grid.height - yy - 0.5
+    inside = np.zeros(grid.blocked.shape, dtype=bool)
+    for shell, holes in polygons:
+        geom = Polygon(shell, holes)
+        if not geom.is_valid:
+            raise RuntimeError(f"a merged obstacle is not a valid polygon: {shapely.is_valid_reason(geom)}")
+        inside |= shapely.contains_xy(geom, cx, cy)
     if not np.array_equal(inside, grid.blocked):
         y, x = np.argwhere(inside != grid.blocked)[0]
         raise RuntimeError(f"merged obstacles disagree with the map at cell ({x}, {y})")

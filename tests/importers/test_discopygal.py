@@ -10,6 +10,7 @@ import pytest
 from hypothesis import given
 from hypothesis import strategies as st
 
+import planner
 from amapf_verify.cli import main
 from amapf_verify.errors import MalformedInput
 from amapf_verify.importers import discopygal as D
@@ -19,8 +20,8 @@ from amapf_verify.model import Instance, validate
 
 from .test_movingai import POCKET, blocked_cells_of, rasterise
 
-DATA = Path(__file__).parent / "data"
-SCENE = DATA / "room_scene.json"  # walls, a triangle, an L given as a closed ring, three robots of radius 0.25
+# the embedded DiscoPygal scene: walls, a triangle, an L given as a closed ring, three robots of radius 0.25
+SCENE = Path(planner.embedded.__file__).parent / "instances" / "discopygal_room.discopygal.json"
 
 
 def exact_json(obj):
@@ -38,7 +39,7 @@ def test_import_reads_the_decimals_written():
     assert obj["starts"][0] == ["3/4", "3/4"] and obj["goals"][0] == ["71/10", "51/10"]  # 7.1 is 71/10, not a double
     assert obj["obstacles"][4] == [[3, "5/2"], ["41/10", "5/2"], ["71/20", "7/2"]]
     assert len(obj["obstacles"][5]) == 6  # the closing repeat dropped, as DiscoPygal's reader drops repeats
-    assert obj["source"] == {"format": "discopygal", "scene": "room_scene.json",
+    assert obj["source"] == {"format": "discopygal", "scene": "discopygal_room.discopygal.json",
                              "metadata": {"version": "1.4.5", "details": "hand-made test scene of amapf-verify"}}
     inst = Instance.from_json(exact_json(obj))
     assert validate(inst, kernel="exact").valid

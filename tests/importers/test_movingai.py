@@ -146,6 +146,20 @@ def test_merge_is_exact_on_random_grids(rows):
         for i in range(n):  # no collinear (or repeated) vertex
             (ax, ay), (bx, by), (cx, cy) = ring[i - 1], ring[i], ring[(i + 1) % n]
             assert (bx - ax) * (cy - by) - (by - ay) * (cx - bx) != 0
+    # the instance reader (polygons with holes: rings must not touch) takes every obstacle as written
+    inst = Instance.from_json({"obstacles": obstacles, "starts": [], "goals": [],
+                               "bounds": [[0, 0], [grid.width, grid.height]]})
+    assert len(inst.obstacle_shapes()) == len(obstacles)
+
+
+def test_a_hole_touching_its_shell_is_cut_open():
+    # the free cells (1, 1) and (2, 2) meet only at a corner: as one polygon, the hole would touch the shell there
+    text = "type octile\nheight 4\nwidth 4\nmap\n@@@@\n@.@@\n@@.@\n@@@@\n"
+    grid = M.parse_map(text)
+    obstacles = [M.obstacle_json(s, h) for s, h in M.merged_obstacles(grid)]
+    assert rasterise(obstacles, 4, 4) == blocked_cells_of(text)
+    assert len(obstacles) >= 2 and all(isinstance(o, list) for o in obstacles)
+    Instance.from_json({"obstacles": obstacles, "starts": [], "goals": []})
 
 
 # ----- agents ---------------------------------------------------------------------------------------------------

@@ -10,7 +10,7 @@ from amapf_verify.model.validation import validate
 from planner.algorithm import SEPARATION
 
 NAMES = planner.embedded.names()
-SLOW_SYMBOLIC = {"warehouse", "corridor"}  # sympy decisions on nested radicals: a few seconds each
+SLOW_SYMBOLIC = {"warehouse", "corridor", "movingai_rooms"}  # sympy decisions on nested radicals: seconds each
 
 
 def test_the_issue_s_families_are_shipped():
