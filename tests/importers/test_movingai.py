@@ -113,6 +113,12 @@ def test_blocked_cells_become_exactly_the_obstacles_with_y_up(path):
         assert all(isinstance(c, int) for p in ring for c in p)
 
 
+def test_windows_line_ends_read_the_same():
+    text = POCKET.read_text()
+    a, b = M.parse_map(text), M.parse_map(text.replace("\n", "\r\n"))
+    assert (a.width, a.height) == (b.width, b.height) and (a.blocked == b.blocked).all()
+
+
 def test_the_cell_square_of_a_named_cell():
     # pocket.map row 1 has a tree at column 6: cell (6, 1) is the square [6, 7] × [8−1−1, 8−1] = [6, 7] × [6, 7]
     obj = M.import_movingai(POCKET, agents=1)
@@ -209,8 +215,9 @@ def test_imported_instance_reads_back_and_validates_exactly():
 
 
 # ----- the default radius, and the exact per-cell tests for others (ground truth: the exact validator) ----------
-def test_default_radius_makes_every_free_centre_valid():
-    _, _, obj = free_centres_instance(CORNERS, M.DEFAULT_RADIUS)
+@pytest.mark.parametrize("path", [CORNERS, POCKET])  # diagonal-only blocked neighbours; a hole; the box sides
+def test_default_radius_makes_every_free_centre_valid(path):
+    _, _, obj = free_centres_instance(path, M.DEFAULT_RADIUS)
     result = validate(obj, kernel="exact")
     assert result.valid, [v.message() for v in result.violations][:3]
 
