@@ -1,0 +1,33 @@
+"""Imported scenes go through the CLI like any instance: import → plan (exact) → check, exit 0 at every step."""
+
+from pathlib import Path
+
+import pytest
+
+import planner
+from amapf_verify.cli import main
+from amapf_verify.jsonio import load_exact
+from amapf_verify.model.instance import exact_point
+
+INSTANCES = Path(planner.embedded.__file__).parent / "instances"
+
+
+@pytest.mark.parametrize("importer", [
+    ["movingai", str(INSTANCES / "movingai_rooms.map"), str(INSTANCES / "movingai_rooms.scen")],
+    ["discopygal", str(INSTANCES / "discopygal_room.discopygal.json")],
+])
+def test_import_plan_check(tmp_path, capsys, importer):
+    inst, plan = tmp_path / "instance.json", tmp_path / "plan.json"
+    assert main(["import", *importer, "-o", str(inst)]) == 0
+    assert main(["plan", str(inst), "--kernel", "exact", "-o", str(plan)]) == 0
+    assert main(["check", str(inst), str(plan)]) == 0
+    assert "CERTIFIED" in capsys.readouterr().out
+    scene = tmp_path / "scene.json"
+    assert main(["export", "discopygal", str(inst), str(plan), "-o", str(scene)]) == 0
+    moves = load_exact(plan)["moves"]
+    robots = load_exact(scene)["robots"]
+    instance = load_exact(inst)
+    assert len(robots) == len(moves) == len(instance["starts"])
+    for robot, move in zip(robots, moves):  # robot k: the k-th move's start and goal, as exact decimals
+        assert tuple(robot["start"]) == exact_point(instance["starts"][move["agent"]], "start")
+        assert tuple(robot["end"]) == exact_point(instance["goals"][move["goal"]], "goal")
