@@ -103,8 +103,8 @@ def run_child(name: str, maps: Path, out: Path, time_limit: float) -> dict:
             if left <= 0:
                 raise subprocess.TimeoutExpired(cmd, time_limit)
             if not sel.select(timeout=min(left, 5.0)):
-                print(f"  {name}: {time.perf_counter() - start:7.1f} s, after {phases[-1]['phase'] if phases else 'start'}",
-                      file=sys.stderr, flush=True)
+                after = phases[-1]["phase"] if phases else "start"
+                print(f"  {name}: {time.perf_counter() - start:7.1f} s, after {after}", file=sys.stderr, flush=True)
                 continue
             chunk = child.stdout.readline()
             if not chunk:
@@ -144,14 +144,16 @@ def summarize(results: list) -> list:
             lines.append(f"  {p['phase']:13s} {p['seconds']:9.2f} s  {share}  {json.dumps(extra) if extra else ''}")
         if r.get("timed_out"):
             t = r["timed_out"]
-            lines.append(f"  STOPPED after {t['after_seconds']:.0f} s (last finished phase: {t['last_finished_phase']})")
+            lines.append(f"  STOPPED after {t['after_seconds']:.0f} s "
+                         f"(last finished phase: {t['last_finished_phase']})")
         elif r.get("exit") != 0:
             lines.append(f"  FAILED (exit {r.get('exit')}): not planned or not certified, no verdict")
         else:
             verdict = phases[-1].get("certified")
-            lines.append(f"  end to end {total:.2f} s = {total / TARGET_SECONDS:.2f} × the {TARGET_SECONDS:.0f} s target"
-                         f"; certified: {verdict}")
-    for a, b, what in (("berlin100", "berlin20", "agents ×5 on Berlin"), ("berlin20", "room100", "Berlin/20 vs room/100"),
+            lines.append(f"  end to end {total:.2f} s = {total / TARGET_SECONDS:.2f} × the "
+                         f"{TARGET_SECONDS:.0f} s target; certified: {verdict}")
+    for a, b, what in (("berlin100", "berlin20", "agents ×5 on Berlin"),
+                       ("berlin20", "room100", "Berlin/20 vs room/100"),
                        ("berlin100", "room100", "Berlin vs room, 100 agents")):
         if totals.get(a) and totals.get(b):
             lines.append(f"ratio {a} / {b} ({what}): {totals[a] / totals[b]:.2f}")

@@ -57,7 +57,8 @@ def _run_movingai(args):
     src = obj["source"]
     if args.scen is not None:
         reasons = ", ".join(f"{n} {why}" for why, n in src["skipped_by_reason"].items())
-        how = f"{len(src['rows'])} agents from {args.scen} ({src['skipped']} rows skipped{': ' + reasons if reasons else ''})"
+        why = f": {reasons}" if reasons else ""
+        how = f"{len(src['rows'])} agents from {args.scen} ({src['skipped']} rows skipped{why})"
     else:
         how = f"{args.agents} agents drawn with seed {args.seed}"
     return obj, f"{src['map']}: {_obstacle_text(obj['obstacles'])}; {how}"

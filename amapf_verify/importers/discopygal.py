@@ -8,8 +8,8 @@ A DiscoPygal scene file is the JSON of its ``Scene.to_dict()``::
      "metadata": {...}}
 
 Reading: ``ObstaclePolygon`` obstacles become obstacles, ``RobotDisc`` robots become starts (``start``) and goals
-(``end``, in robot order); ``data`` and ``metadata`` are ignored (the metadata is kept in ``source``, a non-integer number in it as its exact
-decimal text).  As
+(``end``, in robot order); ``data`` and ``metadata`` are ignored (the metadata is kept in ``source``, a
+non-integer number in it as its exact decimal text).  As
 DiscoPygal's own reader does, a polygon's repeated points are dropped (the first occurrence kept) and either
 orientation is accepted.  ``ObstacleDisc`` obstacles, ``RobotPolygon`` / ``RobotRod`` robots and robots of unequal
 radius are malformed here (exit 2): the instances of this toolkit are equal discs among polygons.

@@ -85,7 +85,8 @@ def centre_cell(point, height):
 
 
 def write_scen(path, map_name, width, height, rows):
-    lines = ["version 1"] + [f"0\t{map_name}\t{width}\t{height}\t{sx}\t{sy}\t{gx}\t{gy}\t1.5" for sx, sy, gx, gy in rows]
+    lines = ["version 1"] + [f"0\t{map_name}\t{width}\t{height}\t{sx}\t{sy}\t{gx}\t{gy}\t1.5"
+                             for sx, sy, gx, gy in rows]
     path.write_text("\n".join(lines) + "\n")
     return path
 
