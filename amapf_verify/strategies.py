@@ -52,11 +52,12 @@ MAX_MARGIN_DIGITS = 18
 
 __all__ = [
     "CLEARANCE_SQ", "MAX_MARGIN_DIGITS", "ORIGINAL_SEPARATION_SQ", "RELAXED_SEPARATION_SQ", "Hair",
-    "as_doubles", "clearance_instances", "corner_wrap_instances", "directions", "fig5_instances",
+    "as_doubles", "clearance_instances", "convex_polygons", "corner_wrap_instances", "directions", "fig5_instances",
     "float_representable", "grazing_instances",
     "hexagonal_packings",
-    "instances", "invalid_by_a_hair", "near_bound_pairs", "radii", "sqrt_lower", "sqrt_upper", "swapped_blocks",
-    "tight_lengths", "tight_point_sets", "unit_vector",
+    "instances", "invalid_by_a_hair", "near_bound_pairs", "obstacle_groups", "radii", "rectilinear_polygons",
+    "scene_instances", "sqrt_lower", "sqrt_upper", "swapped_blocks",
+    "tight_lengths", "tight_point_sets", "touching_obstacles", "unit_vector",
 ]
 
 
@@ -128,21 +129,24 @@ def _sq_dist_point_segment(p, a, b) -> mpq:
     return _sq(p, foot)
 
 
-def _inside_convex(p, poly) -> bool:
-    """p strictly inside or on the boundary of the convex polygon ``poly`` (either orientation)."""
-    signs = set()
+def _inside_polygon(p, poly) -> bool:
+    """p inside or on the boundary of the simple polygon ``poly`` (any shape, either orientation): the crossing
+    number of the ray towards +x, with the boundary tested first — plain rational arithmetic."""
     n = len(poly)
+    inside = False
     for k in range(n):
         a, b = poly[k], poly[(k + 1) % n]
         cross = (b[0] - a[0]) * (p[1] - a[1]) - (b[1] - a[1]) * (p[0] - a[0])
-        if cross != 0:
-            signs.add(cross > 0)
-    return len(signs) <= 1
+        if cross == 0 and min(a[0], b[0]) <= p[0] <= max(a[0], b[0]) and min(a[1], b[1]) <= p[1] <= max(a[1], b[1]):
+            return True
+        if (a[1] > p[1]) != (b[1] > p[1]) and (cross > 0) == (b[1] > a[1]):
+            inside = not inside
+    return inside
 
 
 def _sq_clearance(p, poly) -> mpq:
-    """Squared distance from p to the convex polygon (0 inside)."""
-    if _inside_convex(p, poly):
+    """Squared distance from p to the polygon (0 inside; any simple polygon)."""
+    if _inside_polygon(p, poly):
         return mpq(0)
     n = len(poly)
     return min(_sq_dist_point_segment(p, poly[k], poly[(k + 1) % n]) for k in range(n))
@@ -155,13 +159,33 @@ def _separated(p, points, bound_sq) -> bool:
 # ----- small building blocks --------------------------------------------------------------------------------------
 @lru_cache(maxsize=None)  # strategies are immutable; building them inside draws is costly
 def radii() -> st.SearchStrategy:
-    """Disc radii r: shrinks to 1; also 1/2, 2, 3/4 and 7/3 so that nothing silently assumes r = 1."""
+    """Disc radii r: shrinks to 1; also 1/2, 2, 3/4 and 7/3 so that nothing silently assumes r = 1.
+
+    Example::
+
+        >>> from hypothesis import given, settings
+        >>> @settings(max_examples=5)
+        ... @given(radii())
+        ... def check(r):
+        ...     assert r > 0
+        >>> check()
+    """
     return st.sampled_from([mpq(1), mpq(1, 2), mpq(2), mpq(3, 4), mpq(7, 3)])
 
 
 @lru_cache(maxsize=None)  # strategies are immutable; building them inside draws is costly
 def directions() -> st.SearchStrategy:
-    """Rational unit vectors (see :func:`unit_vector`); shrinks to (1, 0)."""
+    """Rational unit vectors (see :func:`unit_vector`); shrinks to (1, 0).
+
+    Example::
+
+        >>> from hypothesis import given, settings
+        >>> @settings(max_examples=5)
+        ... @given(directions())
+        ... def check(d):
+        ...     assert d[0] ** 2 + d[1] ** 2 == 1  # exactly
+        >>> check()
+    """
     return st.builds(lambda p, q, quadrant: unit_vector(mpq(p, q) if p <= q else mpq(q, p), quadrant),
                      st.integers(0, 64), st.integers(1, 64), st.integers(0, 3))
 
@@ -177,7 +201,17 @@ def tight_lengths(bound_sq=RELAXED_SEPARATION_SQ, radius=1, max_digits: int = MA
                   min_digits: int = 1) -> st.SearchStrategy:
     """Rational lengths L with √(bound_sq)·r ≤ L ≤ √(bound_sq)·r + 10⁻ᵈ for a drawn d ∈ [min_digits, max_digits].
 
-    E.g. ``tight_lengths(12)`` gives lengths just above 2√3·r, ``tight_lengths(5)`` just above √5·r."""
+    E.g. ``tight_lengths(12)`` gives lengths just above 2√3·r, ``tight_lengths(5)`` just above √5·r.
+
+    Example::
+
+        >>> from hypothesis import given, settings
+        >>> @settings(max_examples=5)
+        ... @given(tight_lengths(12, max_digits=18))
+        ... def check(length):
+        ...     assert 12 <= length ** 2 and length - sqrt_upper(12, 1) <= 1
+        >>> check()
+    """
     target = mpq(bound_sq) * mpq(radius) ** 2
     return _margins(max_digits, min_digits).map(lambda m: sqrt_upper(target, m[0] + 1, m[1]))
 
@@ -187,7 +221,18 @@ def near_bound_pairs(draw, separation_sq=RELAXED_SEPARATION_SQ, radius=None,
                      max_digits: int = MAX_MARGIN_DIGITS, min_digits: int = 1) -> tuple:
     """Two rational points p, q with |p − q| ∈ [√(separation_sq)·r, √(separation_sq)·r + 10⁻ᵈ].
 
-    Returns ``(p, q, radius)``; p has small rational coordinates, q = p + L·direction."""
+    Returns ``(p, q, radius)``; p has small rational coordinates, q = p + L·direction.
+
+    Example::
+
+        >>> from hypothesis import given, settings
+        >>> @settings(max_examples=5)
+        ... @given(near_bound_pairs())
+        ... def check(pair):
+        ...     p, q, r = pair
+        ...     assert _sq(p, q) >= 12 * r * r
+        >>> check()
+    """
     r = mpq(radius) if radius is not None else draw(radii())
     p = (mpq(draw(st.integers(-20, 20)), draw(st.integers(1, 8))),
          mpq(draw(st.integers(-20, 20)), draw(st.integers(1, 8))))
@@ -204,7 +249,17 @@ def tight_point_sets(draw, min_size: int = 2, max_size: int = 24, separation_sq=
     drawn earlier point: a random tree of near-bound edges.  Size in [min_size, max_size]; shrinks to min_size.
 
     A candidate too close to another point is dropped (exact rational test); if the drawn attempts run out, the
-    remaining points are put on a far line so the size is always reached."""
+    remaining points are put on a far line so the size is always reached.
+
+    Example::
+
+        >>> from hypothesis import given, settings
+        >>> @settings(max_examples=5)
+        ... @given(tight_point_sets(2, 6))
+        ... def check(points):
+        ...     assert all(_sq(p, q) >= 12 for i, p in enumerate(points) for q in points[:i])
+        >>> check()
+    """
     r = mpq(radius)
     bound_sq = mpq(separation_sq) * r * r
     n = draw(st.integers(min_size, max_size))
@@ -264,7 +319,17 @@ def hexagonal_packings(draw, min_agents: int = 2, max_agents: int = 60, separati
     """A dense hexagonal packing at spacing just above √(separation_sq)·r, its sites split between starts and
     goals by a drawn permutation; optionally (``walls``: True/False/None = drawn) inside a corridor whose walls
     are at clearance in [√5·r, √5·r + 10⁻ᵈ] from the outer rows.  ``base=2``: margins 2⁻ᵈ and dyadic
-    coordinates (every coordinate a double when d ≤ 44 — for float-kernel tests), no walls."""
+    coordinates (every coordinate a double when d ≤ 44 — for float-kernel tests), no walls.
+
+    Example::
+
+        >>> from hypothesis import given, settings
+        >>> @settings(max_examples=5)
+        ... @given(hexagonal_packings(2, 8))
+        ... def check(instance):
+        ...     assert 2 <= instance.m <= 8
+        >>> check()
+    """
     r = mpq(radius) if radius is not None else draw(radii())
     m = draw(st.integers(min_agents, max_agents))
     cols = draw(st.integers(1, max(1, min(2 * m, 24))))
@@ -287,7 +352,17 @@ def swapped_blocks(draw, max_rows: int = 6, max_cols: int = 6, separation_sq=REL
                    max_digits: int = MAX_MARGIN_DIGITS, min_digits: int = 1, walls=None) -> Instance:
     """Two adjacent blocks of a tight hexagonal packing that swap: in the upper rows the agents of the left block
     go to the right block, in the lower rows the right block goes left — two dense streams that must pass each
-    other.  rows × 2·cols sites, m = rows·cols agents; shrinks to one row of one column (a 1-agent shift)."""
+    other.  rows × 2·cols sites, m = rows·cols agents; shrinks to one row of one column (a 1-agent shift).
+
+    Example::
+
+        >>> from hypothesis import given, settings
+        >>> @settings(max_examples=5)
+        ... @given(swapped_blocks(2, 2))
+        ... def check(instance):
+        ...     assert instance.m <= 4
+        >>> check()
+    """
     r = mpq(radius) if radius is not None else draw(radii())
     rows = draw(st.integers(1, max_rows))
     cols = draw(st.integers(1, max_cols))
@@ -386,7 +461,17 @@ def clearance_instances(draw, max_obstacles: int = 3, max_agents: int = 12, sepa
     """Rectangular obstacles (rational sizes, rational rotations) with starts and goals at clearance in
     [√5·r, √5·r + 10⁻ᵈ] from their edges and corners, pairwise separated (candidates too close to an accepted
     point are dropped, exactly).  Obstacles sit in cells 24·r apart, so a point's clearance is set by its own
-    obstacle; at least 2 agents (extra points on a far row if the tight ones are too few)."""
+    obstacle; at least 2 agents (extra points on a far row if the tight ones are too few).
+
+    Example::
+
+        >>> from hypothesis import given, settings
+        >>> @settings(max_examples=5)
+        ... @given(clearance_instances(2, 4))
+        ... def check(instance):
+        ...     assert instance.obstacles and instance.m >= 2
+        >>> check()
+    """
     r = mpq(radius) if radius is not None else draw(radii())
     bound_sq = mpq(separation_sq) * r * r
     clear_sq = CLEARANCE_SQ * r * r
@@ -410,7 +495,17 @@ def corner_wrap_instances(draw, max_agents: int = 6, separation_sq=RELAXED_SEPAR
     One or two rectangles; for each of their corners a point off the corner at clearance just above √5·r (a path
     wrapping that corner passes at about (√5 − 1)·r < 2r from it, so it blocks the standalone test), and points
     beside the two edges meeting there, a drawn distance along them, so that paths between them wrap the corner.
-    Roles (start/goal) are drawn; pairwise separation and clearance hold exactly."""
+    Roles (start/goal) are drawn; pairwise separation and clearance hold exactly.
+
+    Example::
+
+        >>> from hypothesis import given, settings
+        >>> @settings(max_examples=5)
+        ... @given(corner_wrap_instances(4))
+        ... def check(instance):
+        ...     assert instance.obstacles
+        >>> check()
+    """
     r = mpq(radius) if radius is not None else draw(radii())
     bound_sq = mpq(separation_sq) * r * r
     clear_sq = CLEARANCE_SQ * r * r
@@ -446,6 +541,257 @@ def corner_wrap_instances(draw, max_agents: int = 6, separation_sq=RELAXED_SEPAR
                                      pad_at=(-20 * r, -30 * r), name="corner wrap")
 
 
+# ----- any polygon: convex, non-convex, touching ------------------------------------------------------------------
+def _place(local, rot, at) -> list:
+    """Vertices in local coordinates turned by the rational unit vector ``rot`` and moved to ``at``."""
+    return [(at[0] + q[0], at[1] + q[1]) for q in (_rotate(v, rot) for v in local)]
+
+
+@st.composite
+def convex_polygons(draw, center=(0, 0), radius=None, min_vertices: int = 3, max_vertices: int = 12) -> list:
+    """A convex polygon (counter-clockwise vertex list, exact rationals) inscribed in the circle of rational
+    radius R ∈ [r, 6r] round ``center``: its vertices are c + R·u for distinct rational unit vectors u in angular
+    order, so it is convex for every draw, and the direction u is in the normal cone at c + R·u (the polygon
+    lies in the disc) — which makes exact tight clearances off its corners easy (:func:`scene_instances`).
+    Shrinks towards a triangle of radius r.
+
+    Example::
+
+        >>> from hypothesis import given, settings
+        >>> @settings(max_examples=5)
+        ... @given(convex_polygons(max_vertices=6))
+        ... def check(poly):
+        ...     assert 3 <= len(poly) <= 6
+        >>> check()
+    """
+    r = mpq(radius) if radius is not None else mpq(1)
+    R = mpq(draw(st.integers(2, 12)), 2) * r
+    # rational unit vectors, one per quadrant-sector: angle 2·atan(u) with u = p/q in [0, 1), turned by quadrants
+    keys = draw(st.lists(st.tuples(st.integers(0, 3), st.integers(0, 15)), min_size=min_vertices,
+                         max_size=max_vertices, unique=True))
+    dirs = sorted(keys)  # (quadrant, u-index): increasing angle
+    cx, cy = mpq(center[0]), mpq(center[1])
+    poly = []
+    for quadrant, k in dirs:
+        u = unit_vector(mpq(k, 16), quadrant)
+        poly.append((cx + R * u[0], cy + R * u[1]))
+    # distinct points of a circle in angular order: a convex polygon even when they span less than a half turn
+    return poly
+
+
+def _l_shape(a, b, t):
+    return [(0, 0), (a, 0), (a, t), (t, t), (t, b), (0, b)]
+
+
+def _u_shape(a, b, t):
+    return [(0, 0), (a, 0), (a, b), (a - t, b), (a - t, t), (t, t), (t, b), (0, b)]
+
+
+def _comb(teeth, t, gap, h):
+    """A comb with ``teeth`` teeth of width t, gaps ``gap``, height h and back t (counter-clockwise)."""
+    width = teeth * t + (teeth - 1) * gap
+    pts = [(0, 0), (width, 0), (width, h)]
+    for i in range(teeth - 1, 0, -1):
+        x = i * (t + gap)
+        pts += [(x, h), (x, t), (x - gap, t), (x - gap, h)]
+    return pts + [(0, h)]
+
+
+@st.composite
+def rectilinear_polygons(draw, kind=None, center=(0, 0), radius=None) -> list:
+    """A non-convex polygon — an L, a U (with a notch an agent fits in) or a comb of 2–4 teeth — with rational
+    sizes in units of r, turned by a rational unit vector (so edge lengths stay rational and edge normals exact)
+    and moved to ``center``.  Counter-clockwise.  ``kind``: "L", "U", "comb" or None (drawn; shrinks to "L").
+
+    Example::
+
+        >>> from hypothesis import given, settings
+        >>> @settings(max_examples=5)
+        ... @given(rectilinear_polygons(kind="U"))
+        ... def check(poly):
+        ...     assert len(poly) == 8
+        >>> check()
+    """
+    r = mpq(radius) if radius is not None else mpq(1)
+    kind = kind or draw(st.sampled_from(["L", "U", "comb"]))
+    half = lambda lo, hi: mpq(draw(st.integers(2 * lo, 2 * hi)), 2) * r  # noqa: E731
+    if kind == "L":
+        t = half(1, 3)
+        local = _l_shape(t + half(1, 8), t + half(1, 8), t)
+    elif kind == "U":
+        t = half(1, 2)
+        local = _u_shape(2 * t + half(5, 9), t + half(2, 8), t)  # the notch is ≥ 5r wide: an agent fits
+    elif kind == "comb":
+        t = half(1, 2)
+        local = _comb(draw(st.integers(2, 4)), t, half(5, 8), t + half(2, 7))
+    else:
+        raise ValueError(f"kind must be 'L', 'U' or 'comb', got {kind!r}")
+    rot = draw(st.one_of(st.just((mpq(1), mpq(0))), directions()))
+    local = [(mpq(x), mpq(y)) for x, y in local]
+    return _place(local, rot, (mpq(center[0]), mpq(center[1])))
+
+
+@st.composite
+def touching_obstacles(draw, center=(0, 0), radius=None) -> list:
+    """A group of obstacles that touch or overlap — the free space is the complement of their union:
+
+    * ``"cells"``: 2–6 squares of side s on grid cells reached by a random walk (shared edges, shared corners,
+      a grid map's blocked cells);
+    * ``"stacked"``: a rectangle with a second one flush on its top edge, shifted (a partly shared edge);
+    * ``"overlap"``: a rectangle and a convex polygon overlapping it.
+
+    Turned by a rational unit vector, moved to ``center``; each polygon counter-clockwise.
+
+    Example::
+
+        >>> from hypothesis import given, settings
+        >>> @settings(max_examples=5)
+        ... @given(touching_obstacles())
+        ... def check(polys):
+        ...     assert len(polys) >= 2
+        >>> check()
+    """
+    r = mpq(radius) if radius is not None else mpq(1)
+    kind = draw(st.sampled_from(["cells", "stacked", "overlap"]))
+    rot = draw(st.one_of(st.just((mpq(1), mpq(0))), directions()))
+    at = (mpq(center[0]), mpq(center[1]))
+
+    def rect(x0, y0, x1, y1):
+        return [(x0, y0), (x1, y0), (x1, y1), (x0, y1)]
+
+    if kind == "cells":
+        s = mpq(draw(st.integers(2, 6)), 2) * r
+        cells = [(0, 0)]
+        steps = {"R": (1, 0), "L": (-1, 0), "U": (0, 1), "D": (0, -1), "UR": (1, 1), "DR": (1, -1)}
+        for step in draw(st.lists(st.sampled_from(sorted(steps)), min_size=1, max_size=5)):
+            dx, dy = steps[step]
+            nxt = (cells[-1][0] + dx, cells[-1][1] + dy)
+            if nxt not in cells:
+                cells.append(nxt)
+        if len(cells) < 2:
+            cells.append((cells[0][0] + 1, cells[0][1]))
+        local = [rect(i * s, j * s, (i + 1) * s, (j + 1) * s) for i, j in cells]
+    elif kind == "stacked":
+        w, h = mpq(draw(st.integers(2, 12)), 2) * r, mpq(draw(st.integers(1, 6)), 2) * r
+        w2, h2 = mpq(draw(st.integers(2, 12)), 2) * r, mpq(draw(st.integers(1, 6)), 2) * r
+        shift = mpq(draw(st.integers(-4, 8)), 2) * r
+        local = [rect(0, 0, w, h), rect(shift, h, shift + w2, h + h2)]
+    else:
+        w, h = mpq(draw(st.integers(4, 12)), 2) * r, mpq(draw(st.integers(2, 6)), 2) * r
+        poly = draw(convex_polygons((w, h), r, 3, 8))
+        local = [rect(0, 0, w, h), poly]
+    return [_place(p, rot, at) for p in local]
+
+
+def _tight_candidates(draw, poly, r, max_digits, min_digits, convex_center=None) -> list:
+    """Candidate centres at clearance in [√5·r, √5·r + 10⁻ᵈ] from the polygon (counter-clockwise) if nothing
+    else is nearer: beside edges of rational length (along the outward normal, exact), off convex corners whose
+    edges have rational lengths (inside the corner's normal cone), and — for a polygon inscribed in a circle
+    round ``convex_center`` — radially off its vertices.  The exact clearance filter keeps the true ones."""
+    cands = []
+    n = len(poly)
+    lengths = []
+    for k in range(n):
+        a, b = poly[k], poly[(k + 1) % n]
+        sq = _sq(a, b)
+        root = gmpy2.isqrt(sq.numerator), gmpy2.isqrt(sq.denominator)
+        lengths.append(mpq(root[0], root[1]) if root[0] ** 2 == sq.numerator and root[1] ** 2 == sq.denominator
+                       else None)
+    for k in range(n):
+        a, b, c = poly[k], poly[(k + 1) % n], poly[(k + 2) % n]
+        if lengths[k] is not None and draw(st.booleans()):
+            t = mpq(draw(st.integers(1, 7)), 8)
+            nrm = _edge_normal(a, b, lengths[k])
+            foot = (a[0] + t * (b[0] - a[0]), a[1] + t * (b[1] - a[1]))
+            dist = draw(tight_lengths(CLEARANCE_SQ, r, max_digits, min_digits))
+            cands.append((foot[0] + dist * nrm[0], foot[1] + dist * nrm[1]))
+        convex = (b[0] - a[0]) * (c[1] - b[1]) - (b[1] - a[1]) * (c[0] - b[0]) > 0
+        if not convex or not draw(st.booleans()):
+            continue
+        if convex_center is not None:
+            # radially: b = centre + R·u with u a rational unit vector, so u = (b − centre)/R with R rational
+            d = (b[0] - convex_center[0], b[1] - convex_center[1])
+            rr = _sq(b, convex_center)
+            root = gmpy2.isqrt(rr.numerator), gmpy2.isqrt(rr.denominator)
+            if root[0] ** 2 != rr.numerator or root[1] ** 2 != rr.denominator:
+                continue
+            R = mpq(root[0], root[1])
+            u = (d[0] / R, d[1] / R)
+        elif lengths[k] is not None and (b[0] - a[0]) * (c[0] - b[0]) + (b[1] - a[1]) * (c[1] - b[1]) == 0:
+            # a right-angled convex corner: the normal cone spans the normal of edge k turned by 0°..90°
+            p, q = draw(st.integers(0, 16)), draw(st.integers(1, 16))
+            u = _rotate(unit_vector(mpq(min(p, q), max(p, q))), _edge_normal(a, b, lengths[k]))
+        else:
+            continue
+        dist = draw(tight_lengths(CLEARANCE_SQ, r, max_digits, min_digits))
+        cands.append((b[0] + dist * u[0], b[1] + dist * u[1]))
+    return cands
+
+
+@st.composite
+def obstacle_groups(draw, center=(0, 0), radius=None) -> tuple:
+    """``(polygons, candidate_points)``: one obstacle group of a drawn family — a rotated rectangle, a convex
+    polygon of 3–12 vertices, an L / U / comb, or touching / overlapping polygons — and centres at tight clearance
+    round it (not yet filtered against each other).  Shrinks to a rectangle.
+
+    Example::
+
+        >>> from hypothesis import given, settings
+        >>> @settings(max_examples=5)
+        ... @given(obstacle_groups())
+        ... def check(group):
+        ...     polys, points = group
+        ...     assert polys and all(len(p) >= 3 for p in polys)
+        >>> check()
+    """
+    r = mpq(radius) if radius is not None else mpq(1)
+    at = (mpq(center[0]), mpq(center[1]))
+    kind = draw(st.sampled_from(["rectangle", "convex", "rectilinear", "touching"]))
+    digits = (1, MAX_MARGIN_DIGITS)
+    if kind == "rectangle":
+        poly, w, h, rot = draw(_rotated_rectangles(at, r))
+        return [poly], draw(_clearance_points(poly, w, h, rot, r, digits[1], digits[0]))
+    if kind == "convex":
+        poly = draw(convex_polygons(at, r))
+        return [poly], _tight_candidates(draw, poly, r, digits[1], digits[0], convex_center=at)
+    polys = [draw(rectilinear_polygons(None, at, r))] if kind == "rectilinear" else draw(touching_obstacles(at, r))
+    cands = []
+    for p in polys:
+        cands += _tight_candidates(draw, p, r, digits[1], digits[0])
+    return polys, cands
+
+
+@st.composite
+def scene_instances(draw, max_groups: int = 3, max_agents: int = 8, separation_sq=RELAXED_SEPARATION_SQ,
+                    radius=None) -> Instance:
+    """Scenes of any obstacle shape: 1–``max_groups`` obstacle groups (:func:`obstacle_groups` — rotated
+    rectangles, convex polygons, L / U / comb shapes, touching and overlapping polygons) 30·r apart, with starts
+    and goals at clearance in [√5·r, √5·r + 10⁻ᵈ] from edges and corners where nothing else is nearer, pairwise
+    separated — every constraint checked exactly with plain rational arithmetic (clearance to the union: the
+    least distance to any polygon, 0 inside one).  Roles are drawn; at least 2 agents.
+
+    Example::
+
+        >>> from hypothesis import given, settings
+        >>> from amapf_verify.model import validate
+        >>> @settings(max_examples=3, deadline=None)
+        ... @given(scene_instances(max_groups=2, max_agents=4))
+        ... def check(instance):
+        ...     assert validate(instance).valid
+        >>> check()
+    """
+    r = mpq(radius) if radius is not None else draw(radii())
+    bound_sq = mpq(separation_sq) * r * r
+    clear_sq = CLEARANCE_SQ * r * r
+    obstacles, cands = [], []
+    for j in range(draw(st.integers(1, max_groups))):
+        polys, pts = draw(obstacle_groups((30 * r * j, mpq(0)), r))
+        obstacles += polys
+        cands += pts
+    return _instance_from_candidates(draw, cands, obstacles, r, bound_sq, clear_sq, max_agents,
+                                     pad_at=(-30 * r, -40 * r), name="any polygons")
+
+
 # ----- steps 6(a) and 6(b) ----------------------------------------------------------------------------------------
 @st.composite
 def fig5_instances(draw, branch: str = "6b", separation_sq=RELAXED_SEPARATION_SQ, radius=None,
@@ -464,7 +810,17 @@ def fig5_instances(draw, branch: str = "6b", separation_sq=RELAXED_SEPARATION_SQ
     ≥ 2.1r (τ is standalone for it, eq. 6) and exchanging the two goals does not shorten the sum of the two
     segments — so with straight geodesics 0 → τ, 1 → g₁ is an optimal assignment, and if a planner picks τ as
     its standalone goal it must take step 6(b) (resp. 6(a)) with blocker 1.  Up to ``extra_agents`` further agents
-    stand far away, each beside its own goal.  Coordinates are rational and pairwise separated."""
+    stand far away, each beside its own goal.  Coordinates are rational and pairwise separated.
+
+    Example::
+
+        >>> from hypothesis import given, settings
+        >>> @settings(max_examples=5)
+        ... @given(fig5_instances("6b", extra_agents=0))
+        ... def check(instance):
+        ...     assert instance.m == 2
+        >>> check()
+    """
     from hypothesis import reject
 
     from .numbers import get_kernel
@@ -539,7 +895,17 @@ def grazing_instances(draw, separation_sq=RELAXED_SEPARATION_SQ, radius=None, ma
     path; agent 0 starts at s₀ = τ + D·n, beyond τ.  L and D are chosen (exactly) so that exchanging the goals is
     not shorter, so 0 → τ, 1 → g₁ is an optimal assignment with straight geodesics.  A planner must take τ first
     only when h ≥ 2r; if it takes τ with h < 2r, agent 1 later passes within 2r of the filled goal.
-    ``base=2``: h = 2r ± k·2⁻ᵈ and the path along (1, 0) (dyadic coordinates, doubles for d ≤ 48)."""
+    ``base=2``: h = 2r ± k·2⁻ᵈ and the path along (1, 0) (dyadic coordinates, doubles for d ≤ 48).
+
+    Example::
+
+        >>> from hypothesis import given, settings
+        >>> @settings(max_examples=5)
+        ... @given(grazing_instances(extra_agents=0))
+        ... def check(instance):
+        ...     assert instance.m == 2
+        >>> check()
+    """
     from hypothesis import reject
 
     from .numbers import get_kernel
@@ -616,7 +982,18 @@ def invalid_by_a_hair(draw, kind=None, separation_sq=RELAXED_SEPARATION_SQ, max_
     every one (and accept the same configuration moved out by the hair, which the tests also build).
 
     * separation: goal 0 at distance just *below* √(sep)·r from start 0, every other pair well separated;
-    * clearance: start 0 just below √5·r from an edge (or a corner) of a rectangle."""
+    * clearance: start 0 just below √5·r from an edge (or a corner) of a rectangle.
+
+    Example::
+
+        >>> from hypothesis import given, settings
+        >>> @settings(max_examples=5, deadline=None)
+        ... @given(invalid_by_a_hair("clearance"))
+        ... def check(hair):
+        ...     from amapf_verify.model import validate
+        ...     assert not validate(hair.instance).valid and validate(hair.twin).valid
+        >>> check()
+    """
     kind = kind or draw(st.sampled_from(["separation", "clearance"]))
     r = draw(radii())
     bound_sq = mpq(separation_sq) * r * r
@@ -682,7 +1059,17 @@ def float_representable(strategy: st.SearchStrategy, separation="2*sqrt(3)") -> 
     (checked exactly by :func:`amapf_verify.model.validation.validate`) — inputs for float-kernel planners whose
     decisions an exact re-check can compare without a rounded input in between.  Margins below the doubles'
     spacing do not survive rounding; use the ``base=2`` (dyadic) variants of :func:`hexagonal_packings` and
-    :func:`grazing_instances` for margins down to 2⁻⁴⁴."""
+    :func:`grazing_instances` for margins down to 2⁻⁴⁴.
+
+    Example::
+
+        >>> from hypothesis import given, settings
+        >>> @settings(max_examples=5, deadline=None)
+        ... @given(float_representable(hexagonal_packings(2, 4, base=2, walls=False)))
+        ... def check(instance):
+        ...     assert all(float(x) == x for p in instance.starts for x in p)
+        >>> check()
+    """
     from .model.validation import validate
 
     return strategy.map(as_doubles).filter(lambda inst: validate(inst, separation=separation).valid)
@@ -692,7 +1079,18 @@ def float_representable(strategy: st.SearchStrategy, separation="2*sqrt(3)") -> 
 def instances(max_agents: int = 12, separation_sq=RELAXED_SEPARATION_SQ, obstacles=None,
               max_digits: int = MAX_MARGIN_DIGITS) -> st.SearchStrategy:
     """Any valid near-bound instance of the families above, up to ``max_agents`` agents (hundreds are fine for
-    the packings).  ``obstacles``: None (either), True (only families with obstacles) or False (none)."""
+    the packings).  ``obstacles``: None (either), True (only families with obstacles) or False (none).
+
+    Example::
+
+        >>> from hypothesis import given, settings
+        >>> @settings(max_examples=5, deadline=None)
+        ... @given(instances(max_agents=4))
+        ... def check(instance):
+        ...     from amapf_verify.model import validate
+        ...     assert validate(instance).valid
+        >>> check()
+    """
 
     @st.composite
     def free_sets(draw):
@@ -716,9 +1114,21 @@ def instances(max_agents: int = 12, separation_sq=RELAXED_SEPARATION_SQ, obstacl
     walled = [hexagonal_packings(2, max(2, max_agents), separation_sq, max_digits=max_digits, walls=True),
               swapped_blocks(rows, max(1, max_agents // rows), separation_sq, max_digits=max_digits, walls=True),
               clearance_instances(3, max(2, max_agents), separation_sq, max_digits=max_digits),
-              corner_wrap_instances(max(2, max_agents), separation_sq, max_digits=max_digits)]
+              corner_wrap_instances(max(2, max_agents), separation_sq, max_digits=max_digits),
+              scene_instances(3, max(2, max_agents), separation_sq)]
     if obstacles is True:
         return st.one_of(walled)
     if obstacles is False:
         return st.one_of(free)
     return st.one_of(free + walled)
+
+
+# ----- st.from_type(Instance) -------------------------------------------------------------------------------------
+def _register_instance_strategy() -> None:
+    """``st.from_type(Instance)`` draws a valid near-bound instance of any family, obstacles of every shape
+    included (:func:`instances` with up to 6 agents).  Registered when this module is imported, and through the
+    ``hypothesis`` entry point (pyproject.toml) whenever hypothesis starts, so plain ``st.from_type`` works."""
+    st.register_type_strategy(Instance, st.deferred(lambda: instances(max_agents=6)))
+
+
+_register_instance_strategy()

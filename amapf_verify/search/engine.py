@@ -57,7 +57,8 @@ def target_arms(target: str, separation_sq, separation_text: str = "2*sqrt(3)", 
     sq = separation_sq
     fig5 = [S.fig5_instances("6a", sq)] + ([S.fig5_instances("6b", sq)] if sq < 16 else [])
     small = [S.instances(max_agents=5, separation_sq=sq, obstacles=False),
-             S.instances(max_agents=5, separation_sq=sq, obstacles=True)]
+             S.instances(max_agents=5, separation_sq=sq, obstacles=True),
+             S.scene_instances(2, 5, sq)]  # obstacles of any shape: convex, L/U/comb, touching, overlapping
     if kernel == "float" and target != "decision":
         return [S.float_representable(a, separation_text)
                 for a in target_arms(target, separation_sq, separation_text, "exact")]
@@ -68,7 +69,7 @@ def target_arms(target: str, separation_sq, separation_text: str = "2*sqrt(3)", 
         return [S.grazing_instances(sq), *deep, *fig5, *small]
     if target == "theorem5":
         return [S.corner_wrap_instances(6, sq), S.corner_wrap_instances(4, sq), S.clearance_instances(2, 6, sq),
-                st.one_of(*small)]
+                S.scene_instances(3, 6, sq), st.one_of(*small)]
     if target == "decision":
         return [S.float_representable(a, separation_text) for a in (
             S.grazing_instances(sq, max_digits=46, min_digits=8, base=2),
