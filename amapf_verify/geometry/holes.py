@@ -24,7 +24,8 @@ from functools import cmp_to_key
 
 import numpy as np
 
-from .polygons import _direction_cmp, point_in_polygon, polygon_defect, polygon_orientation, signed_area2
+from .polygons import (_direction_cmp, overlapping_box_pairs, point_in_polygon, polygon_defect, polygon_orientation,
+                       signed_area2)
 from .predicates import segments_intersect
 
 
@@ -47,20 +48,6 @@ def _edge_boxes(K, rings):
     return edges, np.array(boxes, dtype=float).reshape(-1, 4)
 
 
-def _overlapping_box_pairs(boxes):
-    """Index pairs i < j of boxes that overlap (closed): an STRtree query on the boxes' envelopes (comparisons of
-    the doubles as given, so exact)."""
-    import shapely
-
-    if len(boxes) < 2:
-        return np.zeros((0, 2), dtype=np.int64)
-    geoms = shapely.box(boxes[:, 0], boxes[:, 1], boxes[:, 2], boxes[:, 3])
-    tree = shapely.STRtree(geoms)
-    i, j = tree.query(geoms)
-    keep = i < j
-    return np.stack([i[keep], j[keep]], axis=1)
-
-
 def rings_defect(K, shell, holes) -> "tuple[str, str] | None":
     """``(where, why)`` when shell and holes do not form a polygon with holes this toolkit accepts, else None.
 
@@ -74,17 +61,33 @@ def rings_defect(K, shell, holes) -> "tuple[str, str] | None":
         if why is not None:
             return name, f"not a simple non-degenerate polygon: {why}"
     edges, boxes = _edge_boxes(K, rings)
-    for i, j in _overlapping_box_pairs(boxes).tolist():
+    for i, j in overlapping_box_pairs(boxes).tolist():
         (ka, ia, a, b), (kb, ib, c, d) = edges[i], edges[j]
         if ka != kb and segments_intersect(K, a, b, c, d):
             return names[kb], f"edge {ib} meets edge {ia} of the {names[ka]} (rings must not touch)"
+    # rings do not meet, so one vertex tells whether a hole lies inside another ring; only rings whose box holds
+    # (an enclosure of) that vertex are asked
+    ring_boxes = _ring_boxes(edges, boxes, len(rings))
     for h, hole in enumerate(holes):
         if point_in_polygon(K, hole[0], shell) >= 0:
             return f"holes[{h}]", "the hole is not inside the shell"
-        for g, other in enumerate(holes):
-            if g != h and point_in_polygon(K, hole[0], other) < 0:
+        (xlo, xhi), (ylo, yhi) = K.interval(hole[0][0]), K.interval(hole[0][1])
+        b = ring_boxes[1:]
+        near = np.nonzero((b[:, 0] <= xhi) & (b[:, 2] >= xlo) & (b[:, 1] <= yhi) & (b[:, 3] >= ylo))[0].tolist()
+        for g in near:
+            if g != h and point_in_polygon(K, hole[0], holes[g]) < 0:
                 return f"holes[{h}]", f"the hole lies inside holes[{g}]"
     return None
+
+
+def _ring_boxes(edges, boxes, n_rings):
+    """Per ring, the union of its edges' boxes ``[xmin, ymin, xmax, ymax]``."""
+    ring_of = np.array([e[0] for e in edges])
+    out = np.empty((n_rings, 4))
+    for k in range(n_rings):
+        bk = boxes[ring_of == k]
+        out[k] = (bk[:, 0].min(), bk[:, 1].min(), bk[:, 2].max(), bk[:, 3].max())
+    return out
 
 
 def _cut_end(K, v, up, edges, boxes):

@@ -143,17 +143,38 @@ def polygon_defect(K, poly) -> "str | None":
     return None
 
 
+def overlapping_box_pairs(boxes):
+    """Index pairs i < j of closed boxes ``[xmin, ymin, xmax, ymax]`` (rows) that overlap, in (i, j) order: an
+    STRtree query on their envelopes — comparisons of the doubles as given, so exact for the boxes."""
+    import shapely
+
+    boxes = np.asarray(boxes, dtype=float).reshape(-1, 4)
+    if len(boxes) < 2:
+        return np.zeros((0, 2), dtype=np.int64)
+    geoms = shapely.box(boxes[:, 0], boxes[:, 1], boxes[:, 2], boxes[:, 3])
+    i, j = shapely.STRtree(geoms).query(geoms)
+    keep = i < j
+    pairs = np.stack([i[keep], j[keep]], axis=1)
+    return pairs[np.lexsort((pairs[:, 1], pairs[:, 0]))]
+
+
 def _first_crossing_edges(K, poly):
-    """The first pair (i, j) of non-adjacent edges that meet, or None."""
+    """The first pair (i, j) of non-adjacent edges that meet, or None (edge pairs found through their
+    outward-rounded boxes: all pairs in numpy for small polygons, an STRtree for large ones)."""
     n = len(poly)
     box = _edge_boxes(K, poly)
     lo_x = np.minimum(box[0], box[2])
     hi_x = np.maximum(box[1], box[3])
     lo_y = np.minimum(box[4], box[6])
     hi_y = np.maximum(box[5], box[7])
-    overlap = ((lo_x[:, None] <= hi_x[None, :]) & (lo_x[None, :] <= hi_x[:, None])
-               & (lo_y[:, None] <= hi_y[None, :]) & (lo_y[None, :] <= hi_y[:, None]))
-    ii, jj = np.nonzero(np.triu(overlap, 2))
+    if n > 512:  # the n × n tables below would take n² memory
+        pairs = overlapping_box_pairs(np.stack([lo_x, lo_y, hi_x, hi_y], axis=1))
+        pairs = pairs[pairs[:, 1] - pairs[:, 0] >= 2]
+        ii, jj = pairs[:, 0], pairs[:, 1]
+    else:
+        overlap = ((lo_x[:, None] <= hi_x[None, :]) & (lo_x[None, :] <= hi_x[:, None])
+                   & (lo_y[:, None] <= hi_y[None, :]) & (lo_y[None, :] <= hi_y[:, None]))
+        ii, jj = np.nonzero(np.triu(overlap, 2))
     for i, j in zip(ii.tolist(), jj.tolist()):
         if i == 0 and j == n - 1:
             continue  # adjacent through the closing edge
@@ -278,6 +299,27 @@ class ObstacleRegion:
             boxes.append((min(x[0] for x in xs), max(x[1] for x in xs), min(y[0] for y in ys),
                           max(y[1] for y in ys)))
         self.boxes = np.array(boxes, dtype=float).reshape(-1, 4)
+        self._orientation = {}
+        try:  # exact point → vertex index, per polygon: sectors at a polygon's own vertex need no point location
+            self._vertex_index = [{(v[0], v[1]): i for i, v in enumerate(poly)} for poly in self.polygons]
+        except TypeError:  # unhashable numbers: always locate
+            self._vertex_index = None
+
+    def sectors_at(self, v, k):
+        """:func:`polygon_sectors_at` of polygon k at v, directly when v is one of its vertices."""
+        idx = None
+        if self._vertex_index is not None:
+            try:
+                idx = self._vertex_index[k].get((v[0], v[1]))
+            except TypeError:
+                idx = None
+        if idx is None:
+            return polygon_sectors_at(self.K, v, self.polygons[k])
+        poly = self.polygons[k]
+        if k not in self._orientation:
+            self._orientation[k] = polygon_orientation(self.K, poly) > 0
+        e_next, e_prev = vsub(poly[(idx + 1) % len(poly)], v), vsub(poly[idx - 1], v)
+        return [(e_next, e_prev) if self._orientation[k] else (e_prev, e_next)]
 
     def candidates(self, p):
         """Indices of the polygons whose box contains (an enclosure of) p."""
@@ -292,7 +334,7 @@ class ObstacleRegion:
         """−1 in the interior of the union, 0 on its boundary, 1 outside (see module docstring)."""
         sectors = []
         for k in self.candidates(p):
-            sec = polygon_sectors_at(self.K, p, self.polygons[k])
+            sec = self.sectors_at(p, k)
             if sec == "interior":
                 return -1
             sectors.extend(sec)
@@ -373,7 +415,7 @@ class ObstacleRegion:
                 sectors = []
                 interior = False
                 for k in self.candidates(v):
-                    sec = polygon_sectors_at(K, v, self.polygons[k])
+                    sec = self.sectors_at(v, k)
                     if sec == "interior":
                         interior = True
                         break
