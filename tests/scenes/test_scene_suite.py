@@ -94,3 +94,16 @@ def test_wrap_vertices_are_the_convex_corners_of_the_union():
     assert wraps("overlapping") == cross
     hole = wraps("hole")
     assert hole == {(0, 0), (14, 0), (14, 14), (0, 14)}  # the hole's corners are reflex for the region; cuts none
+
+
+@pytest.mark.parametrize("start,end", [((-4, -4), (18, 18)),      # straight across the ring and its hole
+                                       ((12, -4), (12, 1)),       # into the ring along the cut below the hole
+                                       ((-4, 7), (1, 7))])        # into the ring's wall from outside
+def test_certifier_judges_the_polygon_with_holes(start, end):
+    """A single move through the ring's material — including exactly along the cut between two of its pieces — is
+    rejected; the same instance's planned moves are certified (above)."""
+    inst = load_instance({"obstacles": SCENES["hole"]["obstacles"], "starts": [list(start)], "goals": [list(end)]})
+    plan = load_plan({"radius": 1, "kind": "sequential",
+                      "moves": [{"agent": 0, "goal": 0, "path": {"start": list(start), "pieces": [{"line": list(end)}]}}]})
+    cert = certify(inst, plan, kernel="exact")
+    assert not cert.certified and {v.check for v in cert.violations} == {"clearance"}
