@@ -407,7 +407,9 @@ class _Planner:
         u = u - 2 * slack
         need = (u[:, None] + v[None, :] > euclid - slack) & (sub > euclid)
         ii, jj = np.nonzero(need)
-        bounds = [[int(S[i]), int(T[j]), _fl(sub[i, j] - slack)] for i, j in zip(ii, jj)]
+        # (an infinite bound: the pair lies in another component of F — no path at all)
+        bounds = [[int(S[i]), int(T[j]), _fl(sub[i, j] - slack) if np.isfinite(sub[i, j]) else "inf"]
+                  for i, j in zip(ii, jj)]
         self.certificates.append({"agents": [int(a) for a in S], "u": [_fl(x) for x in u],
                                   "goals": [int(q) for q in T], "v": [_fl(x) for x in v],
                                   "lower_bounds": bounds})
@@ -503,8 +505,21 @@ class _Planner:
 
     # ----- the main loop ---------------------------------------------------------------------------------------
     def run(self):
+        from .components import check_balanced  # (components imports this module's PlannerError)
+
         K, fs = self.K, self.fs
         it = 0
+        comps = check_balanced(self._graph())  # every component of F holds as many goals as starts
+        if len(comps) > 1:
+            # a pair in different components has no path: its length is exactly infinite, never a column to widen
+            label_s, label_g = np.zeros(self.m, dtype=np.int64), np.zeros(self.m, dtype=np.int64)
+            for c in comps:
+                label_s[c["starts"]] = c["component"]
+                label_g[c["goals"]] = c["component"]
+            apart = label_s[:, None] != label_g[None, :]
+            self.D[apart] = np.inf
+            self.exact_at[apart] = 0
+            self.lap.cost_changed(range(self.m))
         meter = Progress(self.m, "planned") if self.progress else None
         while self.rem_starts:
             if self.assign is None:

@@ -104,6 +104,11 @@ def path_length_ball(path: dict):
     return total
 
 
+def _bound(b):
+    """An attested lower bound: a rational, or "inf" — the planner found no path (another component of F)."""
+    return math.inf if b == "inf" else Fraction(str(b))
+
+
 def _q(x) -> Fraction:
     return Fraction(int(x.numerator), int(x.denominator))
 
@@ -123,7 +128,8 @@ def check_assignment(starts, goals, assignment: dict, lengths: dict, u: dict, v:
     """Check the certificate of ``assignment`` {agent: goal} over the agents of ``u`` and the goals of ``v``.
 
     ``starts`` / ``goals``: the instance's points as exact rationals; ``lengths`` {agent: arb ball of ℓ};
-    ``u`` {agent: Fraction}, ``v`` {goal: Fraction}; ``attested`` {(agent, goal): Fraction} lower bounds."""
+    ``u`` {agent: Fraction}, ``v`` {goal: Fraction}; ``attested`` {(agent, goal): Fraction or math.inf} lower
+    bounds."""
     import flint
 
     attested = attested or {}
@@ -235,7 +241,7 @@ def check_trace_certificates(instance, trace) -> dict:
             try:
                 u = {int(a): Fraction(str(x)) for a, x in zip(cert["agents"], cert["u"])}
                 v = {int(g): Fraction(str(x)) for g, x in zip(cert["goals"], cert["v"])}
-                att = {(int(a), int(g)): Fraction(str(b)) for a, g, b in cert.get("lower_bounds", [])}
+                att = {(int(a), int(g)): _bound(b) for a, g, b in cert.get("lower_bounds", [])}
             except (KeyError, TypeError, ValueError, ZeroDivisionError) as exc:
                 raise MalformedInput(f"unreadable certificate ({exc})", wc) from None
             if sorted(assign) != sorted(u) or sorted(assign.values()) != sorted(v):
