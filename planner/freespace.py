@@ -3,8 +3,8 @@ walls, and ≥ 2r from every filled goal (a goal τ, once filled, is the obstacl
 
 Two views of the same set:
 
-* a float *accelerator* (shapely STRtree over the obstacle polygons and the filled goals, numpy for the walls)
-  that admits batches of candidate points and curves with a slack — it may admit a curve that is not in F, never
+* a float *accelerator* (numpy tests on grids of the obstacle edges and the filled goals, :mod:`planner.bulk`;
+  numpy for the walls) that admits batches of candidate points and curves with a slack — it may admit a curve that is not in F, never
   the reverse (up to the slack), so it only prunes;
 * the exact membership test :meth:`FreeSpace.piece_in_free_space` through the kernel's predicates
   (:mod:`amapf_verify.geometry`), with a float pre-filter whose margin (:data:`MARGIN`, relative to the instance's
@@ -19,6 +19,7 @@ import shapely
 from amapf_verify import geometry as G
 from amapf_verify.numbers import get_kernel
 
+from .bulk import BlockerGrid
 from .paths import Arc
 
 #: accelerator slack, relative to the instance scale: the accelerator admits what is within this of F
@@ -57,7 +58,6 @@ class FreeSpace:
         self.polygons = [[(K.num(x), K.num(y)) for x, y in poly] for poly in instance.obstacles]
         self.polygons_f = [np.array([[float(x), float(y)] for x, y in poly]) for poly in instance.obstacles]
         self.shapes = shapely.polygons(self.polygons_f) if self.polygons_f else np.array([], dtype=object)
-        self.tree = shapely.STRtree(self.shapes) if len(self.shapes) else None
         self.bounds = None
         if instance.bounds is not None:
             (x0, y0), (x1, y1) = instance.bounds
@@ -68,7 +68,11 @@ class FreeSpace:
         self.filled: list[int] = []
         self._edge_cache = {}
         self._verdicts = {}  # piece key -> (filled goals accounted for, verdict)
-        self._filled_tree = None
+        self._filled_grid = None
+        # obstacle edges as blockers of bound r (the accelerator's index; the exact test reads self.polygons)
+        edges = [np.stack([pf, np.roll(pf, -1, axis=0)], axis=1) for pf in self.polygons_f]
+        edges = np.concatenate(edges) if edges else np.zeros((0, 2, 2))
+        self.edge_grid = BlockerGrid(edges[:, 0], edges[:, 1], self.rf, scale=self.scale) if len(edges) else None
         # the vertices a geodesic can bend round (obstacle region locally convex), decided once, exactly, on the
         # instance's rationals so that every kernel builds the same circles
         Kx = get_kernel("exact")
@@ -80,41 +84,67 @@ class FreeSpace:
     def fill(self, goal: int) -> None:
         """Mark a goal filled: B_2r(τ) leaves F."""
         self.filled.append(goal)
-        self._filled_tree = None
+        self._filled_grid = None
 
     @property
-    def filled_tree(self):
-        if self._filled_tree is None and self.filled:
-            self._filled_tree = shapely.STRtree(shapely.points(self.goals_f[self.filled]))
-        return self._filled_tree
+    def filled_grid(self):
+        """The filled goals as point blockers of bound 2r (owner: the goal), rebuilt after a fill."""
+        if self._filled_grid is None and self.filled:
+            pts = self.goals_f[self.filled]
+            self._filled_grid = BlockerGrid(pts, pts, 2 * self.rf, self.filled, scale=self.scale)
+        return self._filled_grid
 
     # ----- accelerator ----------------------------------------------------------------------------------------
-    def admit(self, geoms, extra_slack=None, own_goal=None) -> np.ndarray:
-        """Boolean mask over shapely geometries (points / linestrings): True unless the geometry is clearly out
-        of F, i.e. nearer than r − slack to an obstacle or than 2r − slack to a filled goal (``own_goal[k]`` ≥ 0
-        is the filled goal whose circle geometry k lies on and is exempt), or outside the walls by more than the
-        slack.  ``extra_slack[k]`` widens the slack (polylines standing for arcs: their sagitta).  (A coarse
-        first stage against prepared buffer polygons was tried and measured slower than these STRtree queries.)"""
-        n = len(geoms)
+    def admit_segments(self, A, B, extra_slack=None, own_goal=None) -> np.ndarray:
+        """Boolean mask over the segments [A_k, B_k] (points when A_k = B_k): True unless the segment is clearly
+        out of F, i.e. nearer than r − slack to an obstacle edge or than 2r − slack to a filled goal
+        (``own_goal[k]`` ≥ 0 is the filled goal whose circle segment k lies on and is exempt), or outside the walls
+        by more than the slack.  ``extra_slack[k]`` widens the slack (chords standing for arcs: their sagitta).
+        Obstacle interiors need no test of their own: every candidate's ends lie outside the obstacles (terminals,
+        points at distance r of a wrap vertex, at distance 2r of a goal of clearance √5 r), so a segment that enters
+        one crosses an edge.  Tested in bulk on grids (:mod:`planner.bulk`); only prunes."""
+        A = np.asarray(A, dtype=float).reshape(-1, 2)
+        B = np.asarray(B, dtype=float).reshape(-1, 2)
+        n = len(A)
         ok = np.ones(n, dtype=bool)
         if n == 0:
             return ok
-        slack = self.slack if extra_slack is None else self.slack + np.asarray(extra_slack, dtype=float)
+        slack = np.full(n, self.slack) if extra_slack is None else self.slack + np.asarray(extra_slack, float)
         if self.bounds is not None:
             x0, y0, x1, y1 = self.bounds_f
-            b = shapely.bounds(geoms)
-            ok &= (b[:, 0] >= x0 - slack) & (b[:, 1] >= y0 - slack) & (b[:, 2] <= x1 + slack) & (b[:, 3] <= y1 + slack)
-        if self.tree is not None:
-            hit = self.tree.query(geoms, predicate="dwithin", distance=np.maximum(self.rf - slack, 0.0))
-            ok[hit[0]] = False
+            lo, hi = np.minimum(A, B), np.maximum(A, B)
+            ok &= ((lo[:, 0] >= x0 - slack) & (lo[:, 1] >= y0 - slack) & (hi[:, 0] <= x1 + slack)
+                   & (hi[:, 1] <= y1 + slack))
+        if self.edge_grid is not None:
+            idx = np.nonzero(ok)[0]
+            ok[idx[self.edge_grid.blocked(A[idx], B[idx], slack[idx])]] = False
         if self.filled:
             idx = np.nonzero(ok)[0]
-            sub_slack = slack[idx] if np.ndim(slack) else slack
-            hit_i, tree_i = self.filled_tree.query(geoms[idx], predicate="dwithin", distance=2 * self.rf - sub_slack)
-            if own_goal is not None:
-                own = np.asarray(own_goal)[idx][hit_i]
-                hit_i = hit_i[own != np.asarray(self.filled)[tree_i]]
-            ok[idx[hit_i]] = False
+            own = None if own_goal is None else np.asarray(own_goal, dtype=np.int64)[idx]
+            ok[idx[self.filled_grid.blocked(A[idx], B[idx], slack[idx], own)]] = False
+        return ok
+
+    def admit_points(self, P, own_goal=None) -> np.ndarray:
+        """:meth:`admit_segments` for points."""
+        return self.admit_segments(P, P, own_goal=own_goal)
+
+    def admit(self, geoms, extra_slack=None, own_goal=None) -> np.ndarray:
+        """:meth:`admit_segments` for shapely points and linestrings (a linestring is admitted when all its
+        segments are; ``extra_slack`` and ``own_goal`` are per geometry)."""
+        n = len(geoms)
+        if n == 0:
+            return np.ones(0, dtype=bool)
+        xy, which = shapely.get_coordinates(geoms, return_index=True)
+        nxt = np.r_[which[1:] == which[:-1], False]
+        single = np.bincount(which, minlength=n) == 1  # points
+        seg_from = np.nonzero(nxt | single[which])[0]
+        seg_to = np.where(nxt[seg_from], seg_from + 1, seg_from)
+        g = which[seg_from]
+        es = None if extra_slack is None else np.broadcast_to(np.asarray(extra_slack, float), (n,))[g]
+        og = None if own_goal is None else np.asarray(own_goal, dtype=np.int64)[g]
+        ok_seg = self.admit_segments(xy[seg_from], xy[seg_to], es, og)
+        ok = np.ones(n, dtype=bool)
+        np.logical_and.at(ok, g, ok_seg)
         return ok
 
     def _edges(self, k):

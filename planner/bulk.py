@@ -1,0 +1,181 @@
+"""Bulk float tests of candidate edges against the obstacles and the filled goals: a uniform grid of *blockers*.
+
+A blocker is a segment (an obstacle edge) or a point (a filled goal) with a bound b: a candidate piece closer than b
+to it is out of F.  The grid registers each blocker in every cell its bounding box, widened by b, meets; a candidate
+segment is cut into pieces no longer than a cell, each piece meets at most 2 × 2 cells, and the distances of the
+(piece, blocker) pairs found there are computed with numpy — millions of pairs per second, where shapely's STRtree
+``dwithin`` pays one GEOS distance per envelope hit of a long segment (measured 3–5× slower on the warehouse
+benchmark).  The pieces of a segment are tested in order from its start and a segment is dropped as soon as one of
+its pieces is blocked, so a blocked edge — most candidates are — costs a few pieces, not its whole length.
+Hand-written because no library offers vectorised segment–segment distances with an early exit per segment.
+
+Exactness: the grid only prunes.  A pair is called blocked when its computed distance is below b − slack, where the
+slack (≥ 1e-9 × the instance's scale) exceeds the rounding error of these few double operations on coordinates of
+that scale (≈ 1e-15 × scale) by orders of magnitude; the distance used is an upper bound of the true one (the least
+endpoint-to-segment distance, 0 only for a crossing whose four orientations clear their own error bound), so
+"blocked" is always true of the exact geometry.  What the grid admits is decided by the exact test
+(:meth:`planner.freespace.FreeSpace.piece_in_free_space`).
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+#: most (piece, blocker) pairs measured in one numpy batch (memory ~ 200 bytes each)
+PAIR_BATCH = 1 << 21
+#: pieces of each live segment tested in the first round of the march (doubling each round, up to MAX_ROUND)
+FIRST_ROUND = 1
+MAX_ROUND = 64
+#: cell side in units of the mean spacing of the blockers (sqrt(area / count))
+CELL_FACTOR = 0.5
+#: relative error bound (× scale²) of a float orientation on coordinates of size ≤ scale
+ORIENT_ERROR = 1e-12
+
+
+def point_segment_distance(P, A, B):
+    """Float distance from points P to segments [A, B] (row-wise; A = B allowed)."""
+    d = B - A
+    L = np.einsum("ij,ij->i", d, d)
+    w = P - A
+    t = np.clip(np.divide(np.einsum("ij,ij->i", w, d), L, out=np.zeros_like(L), where=L > 0), 0.0, 1.0)
+    return np.hypot(*(w - t[:, None] * d).T)
+
+
+def segment_distance_upper(P0, P1, Q0, Q1, scale):
+    """Row-wise float distance between segments [P0, P1] and [Q0, Q1], never below the true distance beyond
+    rounding: 0 only for a robust proper crossing (all four orientations larger than their error bound), else the
+    least endpoint-to-segment distance (which bounds the distance from above)."""
+    dist = np.minimum(np.minimum(point_segment_distance(P0, Q0, Q1), point_segment_distance(P1, Q0, Q1)),
+                      np.minimum(point_segment_distance(Q0, P0, P1), point_segment_distance(Q1, P0, P1)))
+    dp, dq = P1 - P0, Q1 - Q0
+
+    def orient(o, d, x):
+        return d[:, 0] * (x[:, 1] - o[:, 1]) - d[:, 1] * (x[:, 0] - o[:, 0])
+
+    eps = ORIENT_ERROR * scale * scale
+    o1, o2 = orient(P0, dp, Q0), orient(P0, dp, Q1)
+    o3, o4 = orient(Q0, dq, P0), orient(Q0, dq, P1)
+    crossing = ((np.abs(o1) > eps) & (np.abs(o2) > eps) & (np.abs(o3) > eps) & (np.abs(o4) > eps)
+                & ((o1 > 0) != (o2 > 0)) & ((o3 > 0) != (o4 > 0)))
+    dist[crossing] = 0.0
+    return dist
+
+
+class BlockerGrid:
+    """Blockers (segments [A_k, B_k], points when A_k = B_k) with bounds b_k and owner ids, on a uniform grid."""
+
+    def __init__(self, A, B, bound, owner=None, *, scale, cell=None):
+        A = np.asarray(A, dtype=float).reshape(-1, 2)
+        B = np.asarray(B, dtype=float).reshape(-1, 2)
+        self.A, self.B = A, B
+        self.n = len(A)
+        self.bound = np.broadcast_to(np.asarray(bound, dtype=float), (self.n,)).copy()
+        self.owner = (np.full(self.n, -1, dtype=np.int64) if owner is None
+                      else np.asarray(owner, dtype=np.int64).reshape(self.n))
+        self.scale = float(scale)
+        if self.n == 0:
+            return
+        lo = np.minimum(A, B) - self.bound[:, None]
+        hi = np.maximum(A, B) + self.bound[:, None]
+        self.box = (lo[:, 0].copy(), lo[:, 1].copy(), hi[:, 0].copy(), hi[:, 1].copy())
+        self.origin = lo.min(axis=0)
+        extent = hi.max(axis=0) - self.origin
+        if cell is None:
+            # about one blocker per cell, never finer than the widest bound (so a blocker meets few cells)
+            cell = max(2 * float(self.bound.max()),
+                       CELL_FACTOR * float(np.sqrt(max(extent[0] * extent[1], 1e-300) / self.n)), 1e-9 * self.scale)
+        self.cell = float(cell)
+        self.shape = (np.floor(extent / self.cell).astype(np.int64) + 1)
+        c_lo = self._cells(lo)
+        c_hi = self._cells(hi)
+        span = c_hi - c_lo + 1
+        counts = span[:, 0] * span[:, 1]
+        item = np.repeat(np.arange(self.n), counts)
+        local = np.arange(counts.sum()) - np.repeat(np.cumsum(counts) - counts, counts)
+        ix = c_lo[item, 0] + local % span[item, 0]
+        iy = c_lo[item, 1] + local // span[item, 0]
+        cid = iy * self.shape[0] + ix
+        order = np.argsort(cid, kind="stable")
+        self.cell_items = item[order]
+        self.cell_start = np.searchsorted(cid[order], np.arange(self.shape[0] * self.shape[1] + 1))
+
+    def _cells(self, P):
+        return np.clip(np.floor((P - self.origin) / self.cell).astype(np.int64), 0, self.shape - 1)
+
+    def _pairs(self, P0, P1):
+        """(piece, blocker) candidate pairs: blockers registered in the ≤ 2 × 2 cells the pieces' boxes meet."""
+        c_lo, c_hi = self._cells(np.minimum(P0, P1)), self._cells(np.maximum(P0, P1))
+        pieces, cells = [], []
+        for dx in (0, 1):
+            for dy in (0, 1):
+                ix, iy = c_lo[:, 0] + dx, c_lo[:, 1] + dy
+                ok = (ix <= c_hi[:, 0]) & (iy <= c_hi[:, 1])
+                idx = np.nonzero(ok)[0]
+                pieces.append(idx)
+                cells.append(iy[idx] * self.shape[0] + ix[idx])
+        pieces, cells = np.concatenate(pieces), np.concatenate(cells)
+        a, b = self.cell_start[cells], self.cell_start[cells + 1]
+        counts = b - a
+        piece = np.repeat(pieces, counts)
+        pos = np.arange(counts.sum()) - np.repeat(np.cumsum(counts) - counts, counts) + np.repeat(a, counts)
+        return piece, self.cell_items[pos]
+
+    def _blocked_pieces(self, P0, P1, slack, own):
+        """Mask over pieces: some blocker (other than the piece's own) is provably closer than its bound."""
+        out = np.zeros(len(P0), dtype=bool)
+        if not len(P0):
+            return out
+        # batches small enough that the pair arrays stay within PAIR_BATCH (about 8 pairs per piece expected)
+        step = max(1, PAIR_BATCH // 8)
+        for lo in range(0, len(P0), step):
+            sl = slice(lo, lo + step)
+            piece, item = self._pairs(P0[sl], P1[sl])
+            if not len(piece):
+                continue
+            if own is not None:
+                keep = self.owner[item] != own[sl][piece]
+                piece, item = piece[keep], item[keep]
+            # boxes first: most pairs sharing a cell are farther apart than the bound along x or y
+            sk = slack[sl][piece]
+            bx0, by0, bx1, by1 = self.box
+            p0, p1 = P0[sl], P1[sl]
+            px0, px1 = np.minimum(p0[:, 0], p1[:, 0]), np.maximum(p0[:, 0], p1[:, 0])
+            py0, py1 = np.minimum(p0[:, 1], p1[:, 1]), np.maximum(p0[:, 1], p1[:, 1])
+            near = np.nonzero((px0[piece] < bx1[item] - sk) & (px1[piece] > bx0[item] + sk)
+                              & (py0[piece] < by1[item] - sk) & (py1[piece] > by0[item] + sk))[0]
+            piece, item, sk = piece[near], item[near], sk[near]
+            d = segment_distance_upper(p0[piece], p1[piece], self.A[item], self.B[item], self.scale)
+            out[lo + piece[d < self.bound[item] - sk]] = True
+        return out
+
+    def blocked(self, A, B, slack, own=None) -> np.ndarray:
+        """Mask over segments [A_i, B_i] (points when equal): some piece of it is provably closer than a blocker's
+        bound minus ``slack[i]`` to that blocker; ``own[i]`` ≥ 0 exempts the blockers owned by it."""
+        A = np.asarray(A, dtype=float).reshape(-1, 2)
+        B = np.asarray(B, dtype=float).reshape(-1, 2)
+        k = len(A)
+        out = np.zeros(k, dtype=bool)
+        if self.n == 0 or k == 0:
+            return out
+        slack = np.broadcast_to(np.asarray(slack, dtype=float), (k,))
+        own = None if own is None else np.broadcast_to(np.asarray(own, dtype=np.int64), (k,))
+        D = B - A
+        n_pieces = np.maximum(1, np.ceil(np.hypot(*D.T) / self.cell)).astype(np.int64)
+        live = np.arange(k)
+        first, step = 0, FIRST_ROUND
+        while len(live):
+            # the next few pieces of every live segment, from its start (more each round: the survivors are
+            # mostly admitted edges, tested to their end)
+            per = np.minimum(n_pieces[live] - first, step)
+            seg = np.repeat(live, per)
+            j = first + np.arange(per.sum()) - np.repeat(np.cumsum(per) - per, per)
+            t0 = (j / n_pieces[seg])[:, None]
+            t1 = ((j + 1) / n_pieces[seg])[:, None]
+            P0 = A[seg] + t0 * D[seg]
+            P1 = np.where(j[:, None] + 1 == n_pieces[seg][:, None], B[seg], A[seg] + t1 * D[seg])
+            hit = self._blocked_pieces(P0, P1, slack[seg], None if own is None else own[seg])
+            out[seg[hit]] = True
+            first += step
+            step = min(2 * step, MAX_ROUND)
+            live = live[~out[live] & (n_pieces[live] > first)]
+        return out

@@ -1,0 +1,56 @@
+"""The bulk float edge tests (planner.bulk) only prune: whatever they call blocked is closer than the bound in exact
+arithmetic, and they miss nothing that is clearly closer.  Ground truth: the exact kernel's squared distances on the
+floats' exact values."""
+
+from fractions import Fraction
+
+import numpy as np
+from hypothesis import given, settings
+from hypothesis import strategies as st
+
+from amapf_verify import geometry as G
+from amapf_verify.numbers import get_kernel
+from planner.bulk import BlockerGrid
+
+EXACT = get_kernel("exact")
+coord = st.integers(-400, 400).map(lambda k: k / 16)  # a lattice: touching and collinear cases are frequent
+point = st.tuples(coord, coord)
+
+
+def exact_sq_distance(p0, p1, q0, q1):
+    q = lambda p: (EXACT.num(Fraction(p[0])), EXACT.num(Fraction(p[1])))  # noqa: E731
+    return G.sq_dist_segment_segment(EXACT, q(p0), q(p1), q(q0), q(q1))
+
+
+@settings(max_examples=60)
+@given(st.lists(st.tuples(point, point), min_size=1, max_size=12), st.lists(st.tuples(point, point), min_size=1,
+       max_size=12), st.sampled_from([0.5, 1.0, 3.0]), st.sampled_from([None, 1.0, 40.0]))
+def test_blocked_means_exactly_closer_and_clear_misses_nothing(blockers, queries, bound, cell):
+    A = np.array([b[0] for b in blockers])
+    B = np.array([b[1] for b in blockers])
+    grid = BlockerGrid(A, B, bound, scale=30.0, cell=cell)
+    P0 = np.array([q[0] for q in queries])
+    P1 = np.array([q[1] for q in queries])
+    slack = 1e-9 * 30.0
+    got = grid.blocked(P0, P1, slack)
+    for i, (p0, p1) in enumerate(queries):
+        d2 = [exact_sq_distance(p0, p1, a, b) for a, b in blockers]
+        closest = min(d2, key=lambda x: EXACT.to_float(x))
+        if got[i]:  # blocked: exactly closer than the bound to some blocker
+            assert any(EXACT.cmp(x, EXACT.num(Fraction(bound)) ** 2) < 0 for x in d2)
+        elif EXACT.to_float(closest) < (bound - 1e-6) ** 2:  # clearly closer: the grid must not miss it
+            raise AssertionError(f"query {i} is {EXACT.to_float(closest) ** 0.5} from a blocker but was admitted")
+
+
+def test_owner_exempts_its_own_blocker_only():
+    pts = np.array([[0.0, 0.0], [10.0, 0.0]])
+    grid = BlockerGrid(pts, pts, 2.0, owner=[7, 8], scale=10.0)
+    P = np.array([[1.0, 0.0], [1.0, 0.0], [9.0, 0.0]])
+    assert grid.blocked(P, P, 1e-8, own=[7, 8, 7]).tolist() == [False, True, True]
+
+
+def test_a_long_segment_is_blocked_far_from_its_start():
+    """The march reaches the last piece of a segment much longer than a cell."""
+    grid = BlockerGrid([[999.0, 0.5]], [[999.0, 0.5]], 1.0, scale=1000.0, cell=1.0)
+    A, B = np.array([[0.0, 0.0], [0.0, 3.0]]), np.array([[1000.0, 0.0], [1000.0, 3.0]])
+    assert grid.blocked(A, B, 1e-6).tolist() == [True, False]
