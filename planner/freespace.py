@@ -57,7 +57,7 @@ class FreeSpace:
             self.four_r_sq_check = (2 * self.rf - self.tol) ** 2
         self.polygons = [[(K.num(x), K.num(y)) for x, y in poly] for poly in instance.obstacles]
         self.polygons_f = [np.array([[float(x), float(y)] for x, y in poly]) for poly in instance.obstacles]
-        self.shapes = shapely.polygons(self.polygons_f) if self.polygons_f else np.array([], dtype=object)
+        self.shapes = np.array([shapely.polygons(pf) for pf in self.polygons_f], dtype=object)  # any vertex counts
         self.bounds = None
         if instance.bounds is not None:
             (x0, y0), (x1, y1) = instance.bounds
@@ -76,9 +76,12 @@ class FreeSpace:
         # the vertices a geodesic can bend round (obstacle region locally convex), decided once, exactly, on the
         # instance's rationals so that every kernel builds the same circles
         Kx = get_kernel("exact")
-        wraps = G.wrap_vertices(Kx, [list(p) for p in instance.obstacles]) if instance.obstacles else []
-        self.wrap_vertices = [(K.num(v[0]), K.num(v[1])) for v in wraps]
-        self.wrap_vertices_f = np.array([[float(v[0]), float(v[1])] for v in wraps]).reshape(-1, 2)
+        wraps = G.wrap_vertices(Kx, [list(p) for p in instance.obstacles], detailed=True) if instance.obstacles else []
+        self.wrap_vertices = [(K.num(v[0]), K.num(v[1])) for v, _, _ in wraps]
+        self.wrap_vertices_f = np.array([[float(v[0]), float(v[1])] for v, _, _ in wraps]).reshape(-1, 2)
+        # the two obstacle edges bounding each wrap vertex's cone, as vectors from the vertex (floats, for the
+        # accelerator's cheap first test of the points on its circle)
+        self.wrap_edges_f = np.array([[[float(d[0]), float(d[1])] for d in (a, b)] for _, a, b in wraps]).reshape(-1, 2, 2)
 
     # ----- the run --------------------------------------------------------------------------------------------
     def fill(self, goal: int) -> None:

@@ -20,17 +20,19 @@ from __future__ import annotations
 import math
 
 import numpy as np
-import shapely
 from scipy.sparse import csr_matrix
 from scipy.sparse.csgraph import dijkstra
 
 from amapf_verify import geometry as G
 
+from .bulk import point_segment_distance
 from .paths import ARC_STEP, Arc, GPath, Seg
 
 #: float graph nodes whose bitangent radicand is this close to 0 (relative to scale²) are left out: the exact
 #: kernel could find the tangent degenerate (touching circles), and a zero-length bitangent is never needed
 DEGENERATE = 1e-12
+#: candidate pairs generated per numpy batch (tangents, bitangents)
+BATCH = 1 << 20
 #: memory budget (bytes) of one block of Dijkstra rows
 DIJKSTRA_BLOCK_BYTES = 64 << 20
 #: memory budget (bytes) of the shortest-path trees a graph keeps for rebuilding assigned paths
@@ -126,7 +128,7 @@ class SegmentCandidates:
                 si, gi = np.meshgrid(s_codes, g_codes, indexing="ij")
                 si, gi = si.ravel(), gi.ravel()
                 A, B = self._term_points(si), self._term_points(m + gi)
-                ok = fs.admit(shapely.linestrings(np.stack([A, B], axis=1)))
+                ok = fs.admit_segments(A, B)
                 self.direct = {"s": si[ok], "g": gi[ok]}
         new_c = np.arange(old_nC, nC)
         if len(new_c):
@@ -141,60 +143,87 @@ class SegmentCandidates:
             self._tp = np.array([[float(x), float(y)] for x, y in list(inst.starts) + list(inst.goals)]).reshape(-1, 2)
         return self._tp[codes]
 
+    def _cone_clear(self, P, circles):
+        """Float mask: points P on the circles (positions) are not provably closer than r − slack to one of the two
+        obstacle edges that bound their wrap vertex's cone — the cheap first test of a tangent point (a point on a
+        vertex circle is in F only where the circle leaves the vertex's normal cone); goal circles pass."""
+        fs = self.fs
+        ok = np.ones(len(P), dtype=bool)
+        wrap = np.nonzero(circles < self.nV)[0]
+        if len(wrap):
+            c = circles[wrap]
+            V = fs.wrap_vertices_f[c]
+            for k in (0, 1):
+                d = point_segment_distance(P[wrap], V, V + fs.wrap_edges_f[c, k])
+                ok[wrap[d < fs.rf - fs.slack]] = False
+        return ok
+
     def _add_tangents(self, codes, circles):
         fs = self.fs
         T = self._term_points(codes)
         C, R = self.C[circles], self.R[circles]
-        D = T[:, None, :] - C[None, :, :]
-        d2 = np.einsum("ijk,ijk->ij", D, D)
-        ti, ci = np.nonzero(d2 > (R[None, :] ** 2) * (1 + 1e-12))
-        if not len(ti):
-            return
-        Dv, d2v, Rv = D[ti, ci], d2[ti, ci], R[ci]
-        base = C[ci] + (Rv ** 2 / d2v)[:, None] * Dv
-        off = (Rv * np.sqrt(d2v - Rv ** 2) / d2v)[:, None] * _perp(Dv)
-        for which, P in ((0, base + off), (1, base - off)):
-            cc = circles[ci]
-            ok = fs.admit(shapely.points(P), own_goal=self.own_goal[cc])
-            idx = np.nonzero(ok)[0]
-            ok2 = fs.admit(shapely.linestrings(np.stack([T[ti[idx]], P[idx]], axis=1)))
-            idx = idx[ok2]
-            tt = self.tangent
-            self.tangent = {"t": np.concatenate([tt["t"], codes[ti[idx]]]), "c": np.concatenate([tt["c"], cc[idx]]),
-                            "which": np.concatenate([tt["which"], np.full(len(idx), which, np.int64)]),
-                            "P": np.concatenate([tt["P"], P[idx]])}
+        parts = {"t": [self.tangent["t"]], "c": [self.tangent["c"]], "which": [self.tangent["which"]],
+                 "P": [self.tangent["P"]]}
+        step = max(1, BATCH // max(1, len(circles)))
+        for lo in range(0, len(T), step):
+            D = T[lo:lo + step, None, :] - C[None, :, :]
+            d2 = np.einsum("ijk,ijk->ij", D, D)
+            ti, ci = np.nonzero(d2 > (R[None, :] ** 2) * (1 + 1e-12))
+            if not len(ti):
+                continue
+            Dv, d2v, Rv = D[ti, ci], d2[ti, ci], R[ci]
+            base = C[ci] + (Rv ** 2 / d2v)[:, None] * Dv
+            off = (Rv * np.sqrt(d2v - Rv ** 2) / d2v)[:, None] * _perp(Dv)
+            ti = ti + lo
+            for which, P in ((0, base + off), (1, base - off)):
+                cc = circles[ci]
+                idx = np.nonzero(self._cone_clear(P, cc))[0]
+                idx = idx[fs.admit_points(P[idx], own_goal=self.own_goal[cc[idx]])]
+                idx = idx[fs.admit_segments(T[ti[idx]], P[idx])]
+                parts["t"].append(codes[ti[idx]])
+                parts["c"].append(cc[idx])
+                parts["which"].append(np.full(len(idx), which, np.int64))
+                parts["P"].append(P[idx])
+        self.tangent = {k: np.concatenate(v) for k, v in parts.items()}
 
     def _add_bitangents(self, new_c):
-        """Bitangents of each new circle with every circle before it (old and new)."""
+        """Bitangents of each new circle with every circle before it (old and new), in batches of pairs."""
         fs = self.fs
         scale_sq = fs.scale * fs.scale
-        jj = np.concatenate([np.full(c, c, dtype=np.int64) for c in new_c]) if len(new_c) else np.zeros(0, np.int64)
-        ii = np.concatenate([np.arange(c, dtype=np.int64) for c in new_c]) if len(new_c) else np.zeros(0, np.int64)
-        if not len(ii):
-            return
         C, R = self.C, self.R
-        D = C[jj] - C[ii]
-        d2 = np.einsum("ij,ij->i", D, D)
-        for kind_idx, (kfun, s2) in enumerate(((lambda a, b: a - b, 1.0), (lambda a, b: a + b, -1.0))):
-            k = kfun(R[ii], R[jj])
-            rest = d2 - k * k
-            sel = rest > DEGENERATE * scale_sq
-            i_, j_, Ds, d2s, ks, rs = ii[sel], jj[sel], D[sel], d2[sel], k[sel], rest[sel]
-            along = (ks / d2s)[:, None] * Ds
-            off = (np.sqrt(rs) / d2s)[:, None] * _perp(Ds)
-            for sgn_idx, n in enumerate((along + off, along - off)):
-                which = 2 * kind_idx + sgn_idx  # position in geometry.bitangents' list
-                t1 = C[i_] + R[i_][:, None] * n
-                t2 = C[j_] + (s2 * R[j_])[:, None] * n
-                ok = (fs.admit(shapely.points(t1), own_goal=self.own_goal[i_])
-                      & fs.admit(shapely.points(t2), own_goal=self.own_goal[j_]))
-                idx = np.nonzero(ok)[0]
-                ok2 = fs.admit(shapely.linestrings(np.stack([t1[idx], t2[idx]], axis=1)))
-                idx = idx[ok2]
-                bt = self.bitangent
-                self.bitangent = {"c1": np.concatenate([bt["c1"], i_[idx]]), "c2": np.concatenate([bt["c2"], j_[idx]]),
-                                  "which": np.concatenate([bt["which"], np.full(len(idx), which, np.int64)]),
-                                  "P1": np.concatenate([bt["P1"], t1[idx]]), "P2": np.concatenate([bt["P2"], t2[idx]])}
+        parts = {k: [v] for k, v in self.bitangent.items()}
+        new_c = np.asarray(new_c, dtype=np.int64)
+        # pairs (i, j), i < j, j new: consecutive runs of j with their count of partners j
+        per_j = np.maximum(1, BATCH // max(1, int(new_c.max()) if len(new_c) else 1))
+        for lo in range(0, len(new_c), per_j):
+            js = new_c[lo:lo + per_j]
+            jj = np.repeat(js, js)
+            ii = np.arange(len(jj)) - np.repeat(np.cumsum(js) - js, js)
+            if not len(ii):
+                continue
+            D = C[jj] - C[ii]
+            d2 = np.einsum("ij,ij->i", D, D)
+            for kind_idx, s2 in ((0, 1.0), (1, -1.0)):
+                k = R[ii] - R[jj] if kind_idx == 0 else R[ii] + R[jj]
+                rest = d2 - k * k
+                sel = rest > DEGENERATE * scale_sq
+                i_, j_, Ds, d2s, ks, rs = ii[sel], jj[sel], D[sel], d2[sel], k[sel], rest[sel]
+                along = (ks / d2s)[:, None] * Ds
+                off = (np.sqrt(rs) / d2s)[:, None] * _perp(Ds)
+                for sgn_idx, n in enumerate((along + off, along - off)):
+                    which = 2 * kind_idx + sgn_idx  # position in geometry.bitangents' list
+                    t1 = C[i_] + R[i_][:, None] * n
+                    t2 = C[j_] + (s2 * R[j_])[:, None] * n
+                    idx = np.nonzero(self._cone_clear(t1, i_) & self._cone_clear(t2, j_))[0]
+                    idx = idx[fs.admit_points(t1[idx], own_goal=self.own_goal[i_[idx]])]
+                    idx = idx[fs.admit_points(t2[idx], own_goal=self.own_goal[j_[idx]])]
+                    idx = idx[fs.admit_segments(t1[idx], t2[idx])]
+                    parts["c1"].append(i_[idx])
+                    parts["c2"].append(j_[idx])
+                    parts["which"].append(np.full(len(idx), which, np.int64))
+                    parts["P1"].append(t1[idx])
+                    parts["P2"].append(t2[idx])
+        self.bitangent = {k: np.concatenate(v) for k, v in parts.items()}
 
 
 class TangentGraph:
@@ -234,7 +263,30 @@ class TangentGraph:
             np.stack([zeros_b + 1, bt["c1"], bt["c2"], bt["which"], zeros_b + 1], 1)]).reshape(-1, 5).astype(np.int64)
         nP = len(self.P)
         self.nT, self.nS, self.nP = nT, nS, nP
-        self.N = nT + 2 * nP  # tangent point p: node nT + 2p (travelling ccw), nT + 2p + 1 (cw)
+        # ----- nodes: a tangent point once per sense of travel a geodesic can have there ---------------------
+        # (0 ccw, 1 cw): a start's tangent point only in the sense of arrival, a goal's only in the sense of
+        # departure, a bitangent's end in both (one sense leaves along it, the other arrives); the other sense of a
+        # terminal's point would only pass along the circle, and the arc chains skip it
+        sense_a = np.zeros(nP, dtype=np.int64)  # the sense of a terminal tangent point
+        if nTT:
+            p_idx = np.arange(nTT)
+            A, B = term[t_idx], self.P[p_idx]
+            rad = B - self.C[self.Pc[p_idx]]
+            is_start = t_idx < nS
+            # start → tangent point: arrive turning ccw iff (T − c) × (T − s) > 0; tangent point → goal: leave
+            # turning ccw iff (T − c) × (g − T) > 0
+            cr = rad[:, 0] * (B - A)[:, 1] - rad[:, 1] * (B - A)[:, 0]
+            sense_a[:nTT] = np.where(is_start, cr <= 0, -cr <= 0)
+        has = np.zeros((nP, 2), dtype=bool)
+        has[np.arange(nTT), sense_a[:nTT]] = True
+        has[nTT:] = True
+        node_of = np.full((nP, 2), -1, dtype=np.int64)
+        node_of[has] = nT + np.arange(int(has.sum()))
+        pp, ss = np.nonzero(has)
+        self.node_p = np.concatenate([np.full(nT, -1, dtype=np.int64), pp])
+        self.node_s = np.concatenate([np.full(nT, -1, dtype=np.int64), ss])
+        self.node_of = node_of
+        self.N = nT + len(pp)
 
         us, vs, ws, kinds = [], [], [], []  # kinds: 0 segment, 1 arc
 
@@ -249,61 +301,82 @@ class TangentGraph:
             si, gi = tpos[dd["s"]], tpos[m + dd["g"]]
             add(si, gi, np.hypot(*(term[gi] - term[si]).T), 0)
         if nTT:
-            p_idx = np.arange(nTT)
-            A, B = term[t_idx], self.P[p_idx]
-            rad = B - self.C[self.Pc[p_idx]]
             length = np.hypot(*(B - A).T)
-            is_start = t_idx < nS
-            # start → tangent point: arrive turning ccw iff (T − c) × (T − s) > 0
-            cr = rad[:, 0] * (B - A)[:, 1] - rad[:, 1] * (B - A)[:, 0]
-            node_arrive = nT + 2 * p_idx + (cr <= 0)
-            add(t_idx[is_start], node_arrive[is_start], length[is_start], 0)
-            # tangent point → goal: leave turning ccw iff (T − c) × (g − T) > 0
-            cr2 = rad[:, 0] * (A - B)[:, 1] - rad[:, 1] * (A - B)[:, 0]
-            node_leave = nT + 2 * p_idx + (cr2 <= 0)
-            add(node_leave[~is_start], t_idx[~is_start], length[~is_start], 0)
+            node = node_of[p_idx, sense_a[:nTT]]
+            add(t_idx[is_start], node[is_start], length[is_start], 0)
+            add(node[~is_start], t_idx[~is_start], length[~is_start], 0)
         if nBT:
             p1, p2 = nTT + np.arange(nBT), nTT + nBT + np.arange(nBT)
             A, B = self.P[p1], self.P[p2]
             d = B - A
             r1 = A - self.C[self.Pc[p1]]
             r2 = B - self.C[self.Pc[p2]]
-            o1 = (r1[:, 0] * d[:, 1] - r1[:, 1] * d[:, 0]) > 0  # leave t1 turning ccw
-            o2 = (r2[:, 0] * d[:, 1] - r2[:, 1] * d[:, 0]) > 0  # arrive at t2 turning ccw
+            o1 = ((r1[:, 0] * d[:, 1] - r1[:, 1] * d[:, 0]) <= 0).astype(np.int64)  # sense leaving t1 (0 ccw)
+            o2 = ((r2[:, 0] * d[:, 1] - r2[:, 1] * d[:, 0]) <= 0).astype(np.int64)  # sense arriving at t2
             length = np.hypot(*d.T)
-            add(nT + 2 * p1 + (~o1), nT + 2 * p2 + (~o2), length, 0)
-            add(nT + 2 * p2 + o2, nT + 2 * p1 + o1, length, 0)  # the way back, senses flipped
-        # ----- arcs between consecutive tangent points of a circle -------------------------------------------
+            add(node_of[p1, o1], node_of[p2, o2], length, 0)
+            add(node_of[p2, 1 - o2], node_of[p1, 1 - o1], length, 0)  # the way back, senses flipped
+        # ----- arcs between consecutive nodes of a sense on a circle -----------------------------------------
         if nP:
             ang = np.arctan2(*(self.P - self.C[self.Pc]).T[::-1])
             order = np.lexsort((ang, self.Pc))
             c_sorted = self.Pc[order]
-            # successor of each point in ccw order round its circle (cyclic)
             first = np.r_[True, c_sorted[1:] != c_sorted[:-1]]
             last = np.r_[c_sorted[1:] != c_sorted[:-1], True]
-            group_start = np.maximum.accumulate(np.where(first, np.arange(len(order)), 0))
-            nxt_pos = np.where(last, group_start, np.arange(len(order)) + 1)
+            group_start = np.maximum.accumulate(np.where(first, np.arange(nP), 0))
+            group_end = np.minimum.accumulate(np.where(last, np.arange(nP), nP)[::-1])[::-1] + 1
+            nxt_pos = np.where(last, group_start, np.arange(nP) + 1)
+            # elementary arcs: from each point to the next round its circle (ccw), tested once as chords
+            elem_ok = np.zeros(nP, dtype=bool)
             multi = ~(first & last)  # circles holding at least two points
-            pa, pb = order[multi], order[nxt_pos[multi]]
-            if len(pa):
+            pos = np.nonzero(multi)[0]
+            if len(pos):
+                pa, pb = order[pos], order[nxt_pos[pos]]
                 sw = np.mod(ang[pb] - ang[pa], 2 * math.pi)
                 c = self.Pc[pa]
-                # polylines standing for the arcs, all at once: steps+1 samples each, sagitta added to the slack
                 steps = np.maximum(1, np.ceil(sw / ARC_STEP)).astype(np.int64)
-                counts = steps + 1
-                which = np.repeat(np.arange(len(pa)), counts)
-                offsets = np.cumsum(counts) - counts
-                local = np.arange(counts.sum()) - offsets[which]
-                th = ang[pa][which] + sw[which] * local / steps[which]
-                rad = self.R[c][which]
-                samples = self.C[c][which] + rad[:, None] * np.stack([np.cos(th), np.sin(th)], axis=1)
-                sag = self.R[c] * (1 - np.cos(sw / steps / 2))
-                lines = shapely.linestrings(samples, indices=which)
-                ok = fs.admit(lines, extra_slack=sag, own_goal=self.own_goal[c])
-                pa, pb, sw, c = pa[ok], pb[ok], sw[ok], c[ok]
-                length = np.maximum(self.R[c] * sw, 1e-300)  # explicit zeros would vanish from the sparse graph
-                add(nT + 2 * pa, nT + 2 * pb, length, 1)  # ccw: pa → pb
-                add(nT + 2 * pb + 1, nT + 2 * pa + 1, length, 1)  # cw: the other way
+                which = np.repeat(np.arange(len(pa)), steps)
+                local = np.arange(steps.sum()) - np.repeat(np.cumsum(steps) - steps, steps)
+                th0 = ang[pa][which] + sw[which] * local / steps[which]
+                th1 = ang[pa][which] + sw[which] * (local + 1) / steps[which]
+                rad = self.R[c][which][:, None]
+                cen = self.C[c][which]
+                Q0 = cen + rad * np.stack([np.cos(th0), np.sin(th0)], axis=1)
+                Q1 = cen + rad * np.stack([np.cos(th1), np.sin(th1)], axis=1)
+                sag = (self.R[c] * (1 - np.cos(sw / steps / 2)))[which]
+                chord_ok = fs.admit_segments(Q0, Q1, extra_slack=sag, own_goal=self.own_goal[c][which])
+                ok = np.ones(len(pa), dtype=bool)
+                np.logical_and.at(ok, which, chord_ok)
+                elem_ok[pos] = ok
+            blocked_before = np.r_[0, np.cumsum(~elem_ok)]  # blocked elementary arcs at sorted positions < k
+
+            def clear(i, j):  # every elementary arc from sorted position i ccw to position j is admitted
+                direct = blocked_before[j] - blocked_before[i]
+                wrapped = (blocked_before[group_end[i]] - blocked_before[i]
+                           + blocked_before[j] - blocked_before[group_start[i]])
+                return np.where(j > i, direct, wrapped) == 0
+
+            for sense in (0, 1):
+                # the nodes of this sense in ccw order round each circle, linked cyclically
+                sel = np.nonzero(has[order, sense])[0]
+                if not len(sel):
+                    continue
+                cs = c_sorted[sel]
+                f = np.r_[True, cs[1:] != cs[:-1]]
+                la = np.r_[cs[1:] != cs[:-1], True]
+                gs = np.maximum.accumulate(np.where(f, np.arange(len(sel)), 0))
+                nx = np.where(la, gs, np.arange(len(sel)) + 1)
+                mm = ~(f & la)
+                i, j = sel[mm], sel[nx[mm]]
+                okc = clear(i, j)
+                i, j = i[okc], j[okc]
+                pa, pb = order[i], order[j]
+                c = self.Pc[pa]
+                length = np.maximum(self.R[c] * np.mod(ang[pb] - ang[pa], 2 * math.pi), 1e-300)
+                if sense == 0:
+                    add(node_of[pa, 0], node_of[pb, 0], length, 1)  # ccw: pa → pb
+                else:
+                    add(node_of[pb, 1], node_of[pa, 1], length, 1)  # cw: the other way
         if us:
             u, v, w = np.concatenate(us), np.concatenate(vs), np.concatenate(ws)
             kind = np.concatenate(kinds)
@@ -333,7 +406,7 @@ class TangentGraph:
         n = int(n)
         if n < self.nT:
             return ("T",) + self.terminal_key(n)
-        p, sense = divmod(n - self.nT, 2)
+        p, sense = int(self.node_p[n]), int(self.node_s[n])
         kind, a, b, which, end = (int(x) for x in self.Prec[p])
         if kind == 0:
             return ("PT", self.terminal_key(a), self.circle_key(b), which, sense)
@@ -376,12 +449,12 @@ class TangentGraph:
         u, v, _, kind = self.edges
         if not len(u) or not len(centres):
             return np.zeros(0, dtype=np.int64)
-        pts = np.concatenate([self.term, self.P[np.repeat(np.arange(self.nP), 2)]]) if self.nP else self.term
+        pts = np.concatenate([self.term, self.P[self.node_p[self.nT:]]]) if self.nP else self.term
         A, B = pts[u], pts[v]
         d = B - A
         L = np.einsum("ij,ij->i", d, d)
         arc = kind == 1
-        cu = np.where(arc, self.Pc[np.maximum(u - self.nT, 0) // 2] if self.nP else 0, 0)
+        cu = np.where(arc, self.Pc[np.maximum(self.node_p[u], 0)] if self.nP else 0, 0)
         bound = 2 * fs.rf + fs.margin
         hit = np.zeros(len(u), dtype=bool)
         for c in np.asarray(centres, dtype=float).reshape(-1, 2):
@@ -447,7 +520,7 @@ class TangentGraph:
         if n < self.nT:
             q = inst.starts[self.starts[n]] if n < self.nS else inst.goals[self.goals[n - self.nS]]
             return (K.num(q[0]), K.num(q[1]))
-        p = (n - self.nT) // 2
+        p = int(self.node_p[n])
         pkey = self.point_key(n)
         if pkey in self._points:
             return self._points[pkey]
@@ -477,10 +550,10 @@ class TangentGraph:
         return fs.goals[int(self.own_goal[c])], 2 * fs.r
 
     def float_point(self, n):
-        return self.term[n] if n < self.nT else self.P[(n - self.nT) // 2]
+        return self.term[n] if n < self.nT else self.P[self.node_p[n]]
 
     def circle_of(self, n):
-        return -1 if n < self.nT else int(self.Pc[(n - self.nT) // 2])
+        return -1 if n < self.nT else int(self.Pc[self.node_p[n]])
 
     def exact_path(self, seq, agent, goal) -> GPath:
         """The path of a node sequence with exact pieces, each checked exactly in F (EdgeRejected if not)."""
@@ -494,7 +567,7 @@ class TangentGraph:
                 continue
             if cu >= 0 and cu == cv:
                 c, rho = self.exact_circle(cu)
-                ccw = (u - self.nT) % 2 == 0
+                ccw = self.node_s[u] == 0
                 piece = Arc(K, c, pu, pv, ccw, rho, self.C[cu], fu, fv, self.R[cu])
             else:
                 piece = Seg(K, pu, pv, fu, fv)
