@@ -25,7 +25,6 @@ from scipy.sparse.csgraph import dijkstra
 
 from amapf_verify import geometry as G
 
-from .bulk import point_segment_distance
 from .paths import ARC_STEP, Arc, GPath, Seg
 
 #: float graph nodes whose bitangent radicand is this close to 0 (relative to scale²) are left out: the exact
@@ -143,19 +142,30 @@ class SegmentCandidates:
             self._tp = np.array([[float(x), float(y)] for x, y in list(inst.starts) + list(inst.goals)]).reshape(-1, 2)
         return self._tp[codes]
 
-    def _cone_clear(self, P, circles):
-        """Float mask: points P on the circles (positions) are not provably closer than r − slack to one of the two
-        obstacle edges that bound their wrap vertex's cone — the cheap first test of a tangent point (a point on a
-        vertex circle is in F only where the circle leaves the vertex's normal cone); goal circles pass."""
+    def _cone_clear(self, n, circles):
+        """Float mask over points c + R·n (n unit normals) on the given circles (positions): False when the point
+        is provably closer than r − slack to one of the two obstacle edges bounding the wrap vertex's cone — the
+        cheap first test of a tangent point (a point of a vertex circle is in F only where the circle leaves the
+        vertex's normal cone).  With the unit edge direction ê (edge length ≥ r), n·ê = t > 0 puts the projection
+        of the point on the edge and its distance at r·sqrt(1 − t²), below r − slack once t > κ; goal circles and
+        edges shorter than r are never pruned here."""
         fs = self.fs
-        ok = np.ones(len(P), dtype=bool)
+        if not hasattr(self, "_cone"):
+            E = fs.wrap_edges_f.reshape(-1, 2, 2)
+            L = np.hypot(E[..., 0], E[..., 1])
+            U = np.where((L >= fs.rf * (1 + 1e-9))[..., None], E / np.maximum(L, 1e-300)[..., None], 0.0)
+            # r·sqrt(1 − κ²) < r − 2·slack (the second slack covers the rounding of n and of the products)
+            kappa = math.sqrt(1 - (1 - 2 * fs.slack / fs.rf) ** 2) * (1 + 1e-6) if fs.rf > 2 * fs.slack else 2.0
+            self._cone = (U, kappa)
+        U, kappa = self._cone
+        ok = np.ones(len(n), dtype=bool)
         wrap = np.nonzero(circles < self.nV)[0]
         if len(wrap):
             c = circles[wrap]
-            V = fs.wrap_vertices_f[c]
+            nw = n[wrap]
             for k in (0, 1):
-                d = point_segment_distance(P[wrap], V, V + fs.wrap_edges_f[c, k])
-                ok[wrap[d < fs.rf - fs.slack]] = False
+                t = nw[:, 0] * U[c, k, 0] + nw[:, 1] * U[c, k, 1]
+                ok[wrap[t > kappa]] = False
         return ok
 
     def _add_tangents(self, codes, circles):
@@ -177,7 +187,7 @@ class SegmentCandidates:
             ti = ti + lo
             for which, P in ((0, base + off), (1, base - off)):
                 cc = circles[ci]
-                idx = np.nonzero(self._cone_clear(P, cc))[0]
+                idx = np.nonzero(self._cone_clear((P - C[ci]) / Rv[:, None], cc))[0]
                 idx = idx[fs.admit_points(P[idx], own_goal=self.own_goal[cc[idx]])]
                 idx = idx[fs.admit_segments(T[ti[idx]], P[idx])]
                 parts["t"].append(codes[ti[idx]])
@@ -214,7 +224,7 @@ class SegmentCandidates:
                     which = 2 * kind_idx + sgn_idx  # position in geometry.bitangents' list
                     t1 = C[i_] + R[i_][:, None] * n
                     t2 = C[j_] + (s2 * R[j_])[:, None] * n
-                    idx = np.nonzero(self._cone_clear(t1, i_) & self._cone_clear(t2, j_))[0]
+                    idx = np.nonzero(self._cone_clear(n, i_) & self._cone_clear(s2 * n, j_))[0]
                     idx = idx[fs.admit_points(t1[idx], own_goal=self.own_goal[i_[idx]])]
                     idx = idx[fs.admit_points(t2[idx], own_goal=self.own_goal[j_[idx]])]
                     idx = idx[fs.admit_segments(t1[idx], t2[idx])]
