@@ -19,6 +19,8 @@ endpoint-to-segment distance, 0 only for a crossing whose four orientations clea
 
 from __future__ import annotations
 
+import math
+
 import numpy as np
 
 #: most (piece, blocker) pairs measured in one numpy batch (memory ~ 200 bytes each)
@@ -178,4 +180,71 @@ class BlockerGrid:
             first += step
             step = min(2 * step, MAX_ROUND)
             live = live[~out[live] & (n_pieces[live] > first)]
+        return out
+
+
+class DeepRaster:
+    """Square cells of side h each of which lies wholly closer than a bound to the obstacles: a cell whose centre is
+    in the obstacle region when h/√2 is below the bound (minus slack and the rounding of the float region).  A
+    segment with a sample point in such a cell is out of F — decided by one array lookup per sample, so the many
+    candidate edges that run into a building are dropped before any distance is computed.  Samples are taken every
+    h along the segment, from its start, in rounds that double (an early exit per segment, as in
+    :meth:`BlockerGrid.blocked`); the raster only prunes (a sample that misses a deep cell proves nothing)."""
+
+    def __init__(self, origin, cell, deep):
+        self.origin = np.asarray(origin, dtype=float)
+        self.cell = float(cell)
+        self.deep = np.asarray(deep, dtype=bool)  # indexed [ix, iy]
+        self.shape = np.array(self.deep.shape, dtype=np.int64)
+
+    @classmethod
+    def of_region(cls, shapes, lo, hi, bound, max_cells=1 << 22):
+        """The raster of the union of shapely polygons over the box [lo, hi], for the bound (already reduced by
+        the slack); None when it would need more than max_cells cells."""
+        import shapely
+
+        cell = bound * math.sqrt(2) * (1 - 1e-9)
+        lo, hi = np.asarray(lo, dtype=float), np.asarray(hi, dtype=float)
+        if not len(shapes) or cell <= 0:
+            return None
+        shape = np.ceil((hi - lo) / cell).astype(np.int64)
+        if np.any(shape <= 0) or shape[0] * shape[1] > max_cells:
+            return None
+        xs = lo[0] + (np.arange(shape[0]) + 0.5) * cell
+        ys = lo[1] + (np.arange(shape[1]) + 0.5) * cell
+        X, Y = np.meshgrid(xs, ys, indexing="ij")
+        region = shapely.union_all(shapes)
+        shapely.prepare(region)
+        deep = shapely.contains_xy(region, X.ravel(), Y.ravel()).reshape(X.shape)
+        return cls(lo, cell, deep)
+
+    def hits(self, A, B) -> np.ndarray:
+        """Mask over segments [A_i, B_i]: some sample point lies in a deep cell."""
+        A = np.asarray(A, dtype=float).reshape(-1, 2)
+        B = np.asarray(B, dtype=float).reshape(-1, 2)
+        k = len(A)
+        out = np.zeros(k, dtype=bool)
+        if not k or not self.deep.any():
+            return out
+        ax, ay, dx, dy = A[:, 0], A[:, 1], B[:, 0] - A[:, 0], B[:, 1] - A[:, 1]
+        n = np.ceil(np.hypot(dx, dy) / self.cell).astype(np.int64) + 1  # samples, both ends included
+        inv = 1.0 / self.cell
+        ox, oy = self.origin
+        nx, ny = int(self.shape[0]), int(self.shape[1])
+        flat = self.deep.ravel()
+        live = np.arange(k)
+        first, step = 0, 4
+        while len(live):
+            per = np.minimum(n[live] - first, step)
+            seg = np.repeat(live, per)
+            j = first + np.arange(len(seg)) - np.repeat(np.cumsum(per) - per, per)
+            t = j / np.maximum(n[seg] - 1, 1)
+            ix = np.floor((ax[seg] + t * dx[seg] - ox) * inv).astype(np.int64)
+            iy = np.floor((ay[seg] + t * dy[seg] - oy) * inv).astype(np.int64)
+            valid = (ix >= 0) & (ix < nx) & (iy >= 0) & (iy < ny)
+            hit = flat[np.where(valid, ix * ny + iy, 0)] & valid
+            out[seg[hit]] = True
+            first += step
+            step = min(2 * step, 256)
+            live = live[~out[live] & (n[live] > first)]
         return out

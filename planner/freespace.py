@@ -19,7 +19,7 @@ import shapely
 from amapf_verify import geometry as G
 from amapf_verify.numbers import get_kernel
 
-from .bulk import BlockerGrid
+from .bulk import BlockerGrid, DeepRaster
 from .paths import Arc
 
 #: accelerator slack, relative to the instance scale: the accelerator admits what is within this of F
@@ -74,6 +74,14 @@ class FreeSpace:
         edges = [np.stack([pf, np.roll(pf, -1, axis=0)], axis=1) for pf in self.polygons_f]
         edges = np.concatenate(edges) if edges else np.zeros((0, 2, 2))
         self.edge_grid = BlockerGrid(edges[:, 0], edges[:, 1], self.rf, scale=self.scale) if len(edges) else None
+        # cells wholly within r − slack of the obstacles (3 slacks: the float union's rounding, the samples')
+        self.deep = None
+        if len(edges):
+            if instance.bounds is not None:
+                lo, hi = np.array(self.bounds_f[:2]) - self.rf, np.array(self.bounds_f[2:]) + self.rf
+            else:
+                lo, hi = edges.reshape(-1, 2).min(axis=0), edges.reshape(-1, 2).max(axis=0)
+            self.deep = DeepRaster.of_region(self.shapes, lo, hi, self.rf - 3 * self.slack)
         # the vertices a geodesic can bend round (obstacle region locally convex), decided once, exactly, on the
         # instance's rationals so that every kernel builds the same circles
         Kx = get_kernel("exact")
@@ -119,6 +127,9 @@ class FreeSpace:
             lo, hi = np.minimum(A, B), np.maximum(A, B)
             ok &= ((lo[:, 0] >= x0 - slack) & (lo[:, 1] >= y0 - slack) & (hi[:, 0] <= x1 + slack)
                    & (hi[:, 1] <= y1 + slack))
+        if self.deep is not None and extra_slack is None:  # chords standing for arcs are not sampled
+            idx = np.nonzero(ok)[0]
+            ok[idx[self.deep.hits(A[idx], B[idx])]] = False
         if self.edge_grid is not None:
             idx = np.nonzero(ok)[0]
             ok[idx[self.edge_grid.blocked(A[idx], B[idx], slack[idx])]] = False
