@@ -54,3 +54,39 @@ def test_a_long_segment_is_blocked_far_from_its_start():
     grid = BlockerGrid([[999.0, 0.5]], [[999.0, 0.5]], 1.0, scale=1000.0, cell=1.0)
     A, B = np.array([[0.0, 0.0], [0.0, 3.0]]), np.array([[1000.0, 0.0], [1000.0, 3.0]])
     assert grid.blocked(A, B, 1e-6).tolist() == [True, False]
+
+
+def _region_sq_distance(p, polys):
+    q = (EXACT.num(Fraction(p[0])), EXACT.num(Fraction(p[1])))
+    rings = [[(EXACT.num(Fraction(x)), EXACT.num(Fraction(y))) for x, y in poly] for poly in polys]
+    if any(G.point_in_polygon(EXACT, q, ring) <= 0 for ring in rings):
+        return EXACT.num(0)
+    return min((G.sq_dist_point_segment(EXACT, q, ring[i], ring[(i + 1) % len(ring)])
+                for ring in rings for i in range(len(ring))), key=EXACT.to_float)
+
+
+rect = st.tuples(st.integers(0, 12), st.integers(0, 12), st.integers(1, 6), st.integers(1, 6)).map(
+    lambda t: [(t[0], t[1]), (t[0] + t[2], t[1]), (t[0] + t[2], t[1] + t[3]), (t[0], t[1] + t[3])])
+
+
+@settings(max_examples=25)
+@given(st.lists(rect, min_size=1, max_size=5), st.lists(st.tuples(point, point), min_size=1, max_size=8),
+       st.sampled_from([0.25, 1.0]))
+def test_deep_raster_hit_means_a_point_exactly_within_the_bound(polys, queries, bound):
+    """A segment the raster drops has a point exactly closer than the bound to the obstacles (the sample found)."""
+    import shapely
+
+    from planner.bulk import DeepRaster
+
+    shapes = [shapely.polygons(np.array(p, dtype=float)) for p in polys]
+    raster = DeepRaster.of_region(shapes, (-1.0, -1.0), (20.0, 20.0), bound)
+    A = np.array([q[0] for q in queries])
+    B = np.array([q[1] for q in queries])
+    hits = raster.hits(A, B)
+    for i in np.nonzero(hits)[0]:
+        # the sample points the raster looks at, rebuilt: one of them is within the bound
+        n = int(np.ceil(np.hypot(*(B[i] - A[i])) / raster.cell)) + 1
+        ts = np.arange(n) / max(n - 1, 1)
+        close = [t for t in ts if EXACT.cmp(_region_sq_distance(A[i] + t * (B[i] - A[i]), polys),
+                                            EXACT.num(Fraction(bound)) ** 2) < 0]
+        assert close, f"segment {i} dropped but no sample is within {bound} of the obstacles"

@@ -121,3 +121,32 @@ def test_an_edge_the_accelerator_admits_but_the_exact_check_rejects_is_banned(ex
     assert length2 >= 10.0 and any(isinstance(p, Arc) for p in path.pieces)
     for pc in path.pieces:
         assert fs.piece_in_free_space(pc) is None
+
+
+def test_every_tangent_node_is_one_a_geodesic_can_use():
+    """Only nodes a geodesic can use: each tangent-point node is entered or left along a segment (a terminal's
+    tangent or a bitangent) — a terminal's tangent point has the one sense of travel a path has there, so no node
+    only passes along its circle — and the lengths do not depend on it: every start–goal length is at least the
+    straight distance and the graph reaches every goal in this connected scene."""
+    import numpy as np
+
+    from amapf_verify.numbers import get_kernel
+
+    inst = Instance.from_json({
+        "starts": [[0, 0], [0, 12], [14, 1]], "goals": [[14, 12], [7, 6], [0, 6]], "radius": "1/2",
+        "obstacles": [[[3, 2], [5, 2], [5, 9], [3, 9]], [[9, 3], [11, 3], [10, 10]],
+                      [[6, 10], [8, 10], [8, 11], [7, 11], [7, 13], [6, 13]]],
+        "bounds": [[-2, -2], [16, 15]]})
+    fs = FreeSpace(get_kernel("float"), inst)
+    g = TangentGraph(fs, [0, 1, 2], [0, 1, 2])
+    u, v, _, kind = g.edges
+    seg = kind == 0
+    carried = np.zeros(g.N, dtype=bool)
+    carried[u[seg]] = True
+    carried[v[seg]] = True
+    assert carried[g.nT:].all()
+    assert g.N - g.nT < 2 * g.nP  # some senses were left out
+    D = g.lengths([0, 1, 2], [0, 1, 2])
+    T = np.array([[float(x), float(y)] for x, y in inst.starts]), np.array([[float(x), float(y)] for x, y in inst.goals])
+    straight = np.hypot(*(T[0][:, None, :] - T[1][None, :, :]).transpose(2, 0, 1))
+    assert np.isfinite(D).all() and (D >= straight - 1e-9).all()
