@@ -428,9 +428,10 @@ class TangentGraph:
         return key if n < self.nT else key[:-1]
 
     # ----- shortest paths --------------------------------------------------------------------------------------
-    def lengths(self, start_rows, goal_cols) -> np.ndarray:
+    def lengths(self, start_rows, goal_cols, limit=np.inf) -> np.ndarray:
         """Geodesic lengths (floats, inf when unreachable) from the starts to the goals (positions in the lists
-        given at construction) as a len(start_rows) × len(goal_cols) matrix."""
+        given at construction) as a len(start_rows) × len(goal_cols) matrix; with a ``limit``, lengths above it
+        are inf (Dijkstra stops there — a start it did not reach is farther than the limit in F)."""
         out = np.full((len(start_rows), len(goal_cols)), np.inf)
         if not len(start_rows) or not len(goal_cols):
             return out
@@ -438,7 +439,8 @@ class TangentGraph:
         s_nodes = np.asarray(start_rows, dtype=int)
         for lo in range(0, len(goal_cols), block):
             cols = np.asarray(goal_cols[lo:lo + block], dtype=int)
-            dist, pred = dijkstra(self.T, directed=True, indices=self.nS + cols, return_predecessors=True)
+            dist, pred = dijkstra(self.T, directed=True, indices=self.nS + cols, return_predecessors=True,
+                                  limit=limit)
             out[:, lo:lo + len(cols)] = dist[:, s_nodes].T
             # keep the shortest-path trees (to rebuild the assigned paths without running Dijkstra again)
             for k, c in enumerate(cols):
@@ -446,6 +448,22 @@ class TangentGraph:
                     break
                 self._pred[int(c)] = pred[k].astype(np.int32)
                 self._pred_bytes += 4 * self.N
+        return out
+
+    def from_starts(self, start_rows, goal_cols, limit=np.inf) -> np.ndarray:
+        """:meth:`lengths` computed forwards, one Dijkstra per start (stopping at ``limit``): the way to find each
+        start's nearest goals without a column per goal.  No shortest-path trees are kept."""
+        out = np.full((len(start_rows), len(goal_cols)), np.inf)
+        if not len(start_rows) or not len(goal_cols):
+            return out
+        if not hasattr(self, "_forward"):
+            self._forward = self.T.T.tocsr()
+        block = max(1, DIJKSTRA_BLOCK_BYTES // (8 * max(self.N, 1)))
+        g_nodes = self.nS + np.asarray(goal_cols, dtype=int)
+        for lo in range(0, len(start_rows), block):
+            rows = np.asarray(start_rows[lo:lo + block], dtype=int)
+            dist = dijkstra(self._forward, directed=True, indices=rows, limit=limit)
+            out[lo:lo + len(rows)] = dist[:, g_nodes]
         return out
 
     def tree(self, g_col):

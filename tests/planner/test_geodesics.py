@@ -150,3 +150,20 @@ def test_every_tangent_node_is_one_a_geodesic_can_use():
     T = np.array([[float(x), float(y)] for x, y in inst.starts]), np.array([[float(x), float(y)] for x, y in inst.goals])
     straight = np.hypot(*(T[0][:, None, :] - T[1][None, :, :]).transpose(2, 0, 1))
     assert np.isfinite(D).all() and (D >= straight - 1e-9).all()
+
+
+def test_lengths_forwards_backwards_and_within_a_limit_agree():
+    """Dijkstra from the goals (columns) and from the starts (rows) give the same matrix; a limit keeps exactly the
+    lengths at most the limit."""
+    import numpy as np
+
+    from amapf_verify.numbers import get_kernel
+
+    inst = Instance.from_json({"starts": [[0, 0], [0, 8], [9, 1]], "goals": [[9, 8], [4, 4], [0, 4]],
+                               "obstacles": [[[2, 1], [3, 1], [3, 6], [2, 6]], [[5, 2], [7, 2], [6, 7]]]})
+    g = TangentGraph(FreeSpace(get_kernel("float"), inst), [0, 1, 2], [0, 1, 2])
+    D = g.lengths([0, 1, 2], [0, 1, 2])
+    assert np.allclose(g.from_starts([0, 1, 2], [0, 1, 2]), D, rtol=0, atol=1e-9)
+    limit = float(np.median(D))
+    assert np.array_equal(np.isfinite(g.lengths([0, 1, 2], [0, 1, 2], limit=limit)), D <= limit)
+    assert np.array_equal(np.isfinite(g.from_starts([0, 1, 2], [0, 1, 2], limit=limit)), D <= limit)
