@@ -564,7 +564,6 @@ class _Planner:
                     lemma4 = {"A": tau_pt, "B": junction, "C": s_i}
                 move_path = self._joined(s_i, gamma, junction_piece, junction, mover, tau)
             self.steps[branch] += 1
-            standing = [self.starts[a] for a in self.rem_starts if a != mover] + [fs.goals[g] for g in fs.filled]
             self.moves.append(move_path)
             self.plan_moves.append(Move(mover, tau, move_path.to_plan(), info={"branch": branch}))
             if rec is not None:
@@ -583,7 +582,7 @@ class _Planner:
                                 if lemma3["final_segment"] else None, "holds": lemma3["holds"]}
                                if lemma3 else None),
                     "lemma4": {k: self.jpt(v) for k, v in lemma4.items()} if lemma4 else None,
-                    "standing": [self.jpt(p) for p in standing],
+                    "standing": self._standing_json(mover),
                     "assignment_certificate": len(self.certificates) - 1,
                 })
                 self.iterations.append(rec)
@@ -610,6 +609,14 @@ class _Planner:
                 meter.update(it)
         if meter is not None:
             meter.close()
+
+    def _standing_json(self, mover):
+        """The standing centres (the other remaining starts, then the filled goals) as trace JSON; each point's
+        JSON is made once (a trace lists every standing agent at every iteration)."""
+        if not hasattr(self, "_point_json"):
+            self._point_json = ([self.jpt(p) for p in self.starts], [self.jpt(p) for p in self.fs.goals])
+        sj, gj = self._point_json
+        return [sj[a] for a in self.rem_starts if a != mover] + [gj[g] for g in self.fs.filled]
 
     def _points_at_2r(self, gamma: GPath, tau_pt):
         """Every point of γ_j at distance exactly 2r from τ (Lemma 3's crossings), in order along γ_j, a point
