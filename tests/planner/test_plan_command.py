@@ -24,6 +24,9 @@ def test_solved_writes_plan_and_trace(tmp_path, capsys):
     summary = json.loads(capsys.readouterr().out)
     assert set(summary) >= {"solved", "cost", "lower_bound", "steps", "seconds", "cost_bound_ok"}
     assert summary["solved"] and summary["steps"]["6b"] == 1 and summary["cost_bound_ok"]
+    # the work done and where the time went
+    assert summary["counters"]["columns_computed"] >= 4 and summary["counters"]["graph_builds"] >= 1
+    assert {"geodesics", "assignment", "paths", "first_iteration"} <= set(summary["phases"])
     plan = load_plan(str(out))
     assert plan.kernel == "exact" and plan.algorithm == "relaxed" and len(plan.moves) == 4
     assert json.loads(tr.read_text())["format"] == "amapf-verify-trace/1"
