@@ -24,6 +24,7 @@ COMMANDS = {
     "search": "hunt counterexamples near the constraint bounds",
     "report": "render a report from stored certificates and counterexamples",
     "certify": "CI certification run over a suite of instances",
+    "sweep": "plan and certify a grid of instances (or a folder, or a MovingAI map) on processes or Dask",
 }
 
 

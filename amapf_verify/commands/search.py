@@ -3,6 +3,7 @@
     amapf-verify search --target collision|theorem5|decision|cost-bound|lemma
                         [--budget-seconds S | --max-examples N] [--seed N] [--separation VALUE]
                         [--algorithm relaxed|original] [--kernel ...] [--out DIR] [--json]
+                        [--engine local|processes|dask] [--scheduler ADDRESS] [--workers N]
 
 Exit codes: 0 no counterexample found, 1 counterexample(s) found (stored under ``--out``), 2 bad arguments.
 """
@@ -66,8 +67,9 @@ def add_arguments(parser) -> None:
     parser.add_argument("--out", default="search-results", metavar="DIR",
                         help="folder for counterexamples and hypothesis's example database (default "
                              "./search-results)")
-    parser.add_argument("--workers", type=_positive_int, default=None,
-                        help="processes (default: every core)")
+    from ..engines import add_engine_arguments
+
+    add_engine_arguments(parser)
     add_json_argument(parser)
 
 
@@ -78,17 +80,25 @@ def run(args) -> int:
     max_examples = args.max_examples
     if args.budget_seconds is None and max_examples is None:
         max_examples = DEFAULT_MAX_EXAMPLES
+    from ..engines import engine_from_args, start
+
     separation = args.separation or {"relaxed": "2*sqrt(3)", "original": "4"}[args.algorithm]
+    engine = engine_from_args(args)
+    # processes: run_search sizes the pool itself (one process per shard at most, in-process for one worker)
+    executor = start(engine) if args.engine == "dask" else None
+    workers = 1 if args.engine == "local" else args.workers
     try:
         result = run_search(args.target, max_examples=max_examples, budget_seconds=args.budget_seconds,
                             seed=args.seed, separation=separation, algorithm=args.algorithm,
-                            kernel=args.kernel, out=args.out, workers=args.workers)
+                            kernel=args.kernel, out=args.out, workers=workers, executor=executor)
     except TargetUnavailable as exc:
         raise MalformedInput(str(exc), "--target") from None
     except ValueError as exc:
         if isinstance(exc, MalformedInput):
             raise
         raise MalformedInput(str(exc), "--separation" if "separation" in str(exc) else "arguments") from None
+    finally:
+        engine.close()
     if args.json:
         print(result_json(result))
     else:

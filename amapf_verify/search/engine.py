@@ -1,12 +1,12 @@
 """The search engine: hypothesis's targeted search and shrinking, spread over processes in *shards*.
 
 A shard is one hypothesis run (its own seed, its share of the examples or the time budget) described by a plain
-dict; :func:`search_shard` turns that dict into a result dict and is a pure function of it apart from the
-optional example database.  :func:`run_search` makes the shards, hands them to an *executor* — anything with the
-``concurrent.futures`` ``submit(fn, *args) -> future`` / ``future.result()`` interface: a local
-``ProcessPoolExecutor`` by default, a ``dask.distributed.Client`` to spread a sweep over a cluster without changing
-this code (give ``database=None`` or a shared path then, and no progress queue) — collects the counterexamples
-and writes them to the :class:`~.store.CounterexampleStore`.
+JSON dict; :func:`search_shard` turns that dict into a JSON result dict and is a pure function of it apart from the
+optional example database.  :func:`run_search` makes the shards, hands them to an *executor* — an
+:class:`amapf_verify.engines.Engine` (``local``, a process pool, or ``dask.distributed``: a LocalCluster or a
+running scheduler; give ``use_database=False`` or a path every worker shares then) — collects the
+counterexamples and writes them to the :class:`~.store.CounterexampleStore`.  The shards are fixed by the target
+and the seed, not by the engine or the number of workers, so the same seed gives the same answer on every engine.
 
 Inside a shard, every candidate instance is decided by :func:`~.targets.examine`; the verdict's ``margin`` feeds
 ``hypothesis.target()`` (steering generation towards the bound) and a found counterexample fails the test, so
@@ -21,8 +21,6 @@ import json
 import os
 import sys
 import time
-from concurrent.futures import ProcessPoolExecutor
-
 from ..jsonio import dumps
 from .targets import TARGETS, TargetUnavailable, examine
 
@@ -87,8 +85,8 @@ def instance_key(instance_json: dict) -> str:
 def search_shard(spec: dict) -> dict:
     """Run one shard (see the module docstring).  ``spec``: target, options (algorithm, kernel), separation_sq
     (text of a rational), separation (text), arm (index into :func:`target_arms`), seed, max_examples or
-    budget_seconds (counted from the shard's start), database (a folder or None), progress (a queue-like object
-    with ``put`` or None).
+    budget_seconds (counted from the shard's start), database (a folder or None).  Progress (examined instances)
+    goes to :func:`amapf_verify.engines.task_progress`.
 
     Returns ``{"examined", "found": [{"instance", "verdict"}], "closest": {"margin", "instance"}}``."""
     from gmpy2 import mpq
@@ -103,12 +101,13 @@ def search_shard(spec: dict) -> dict:
                        options.get("kernel", "exact"))
     strategy = arms[spec.get("arm", 0) % len(arms)]
     deadline = time.time() + spec["budget_seconds"] if spec.get("budget_seconds") else None
-    progress = spec.get("progress")
+    from ..engines import task_progress
+
     state = {"examined": 0, "last": None, "closest": None, "unreported": 0, "reported_at": time.time()}
 
     def report(force=False):
-        if progress is not None and state["unreported"] and (force or time.time() - state["reported_at"] > 0.2):
-            progress.put(state["unreported"])
+        if state["unreported"] and (force or time.time() - state["reported_at"] > 0.2):
+            task_progress(state["unreported"])
             state["unreported"], state["reported_at"] = 0, time.time()
 
     # one database folder per arm: a saved choice sequence only means the same instance under the same strategy
@@ -234,67 +233,38 @@ def run_search(target: str, *, max_examples: "int | None" = None, budget_seconds
 
 
 def _execute(specs, executor, workers, progress, total, budget):
-    """Run the shards on the executor (a local process pool by default), with a progress bar on a terminal."""
-    if executor is None and (workers <= 1 or len(specs) == 1):
-        if not progress:
-            return [search_shard(spec) for spec in specs]
+    """Run the shards on the executor (an :class:`~amapf_verify.engines.Engine`; by default this process for
+    one worker or one shard, else a local process pool), with a progress bar on a terminal.  The results come
+    back in shard order whatever order they finish in."""
+    from ..engines import Engine
+
+    own = executor is None
+    engine = executor if not own else Engine("local" if workers <= 1 or len(specs) == 1 else "processes",
+                                             workers=min(workers, len(specs)))
+    if not isinstance(engine, Engine):
+        raise TypeError("executor must be an amapf_verify.engines.Engine (JSON in, JSON out)")
+    bar = None
+    if progress:
         from tqdm import tqdm
 
-        with tqdm(total=total, unit="inst", file=sys.stderr, desc="search") as bar:
-            sink = _BarSink(bar)
-            return [search_shard(dict(spec, progress=sink)) for spec in specs]
-    own = executor is None
-    queue = manager = None
-    if own and progress:
-        import multiprocessing
-
-        manager = multiprocessing.Manager()
-        queue = manager.Queue()
-        for spec in specs:
-            spec["progress"] = queue
-    pool = ProcessPoolExecutor(max_workers=min(workers, len(specs))) if own else executor
+        bar = tqdm(total=total, unit="inst", file=sys.stderr, desc="search",
+                   postfix=None if budget is None else {"budget": f"{budget:g}s"})
+    results = {}
     try:
-        futures = [pool.submit(search_shard, spec) for spec in specs]
-        if queue is not None:
-            _show_progress(queue, futures, total, budget)
-        return [f.result() for f in futures]
-    finally:
         if own:
-            pool.shutdown(wait=True, cancel_futures=True)
-        if manager is not None:
-            manager.shutdown()
-
-
-class _BarSink:
-    """The in-process stand-in for the progress queue: ``put(n)`` advances the bar."""
-
-    def __init__(self, bar):
-        self.bar = bar
-
-    def put(self, n):
-        self.bar.update(n)
-
-
-def _show_progress(queue, futures, total, budget):
-    import queue as queue_mod
-
-    from tqdm import tqdm
-
-    bar = tqdm(total=total, unit="inst", file=sys.stderr, desc="search",
-               postfix=None if budget is None else {"budget": f"{budget:g}s"})
-    try:
-        while not all(f.done() for f in futures):
-            try:
-                bar.update(queue.get(timeout=0.2))
-            except queue_mod.Empty:
-                pass
-        while True:
-            try:
-                bar.update(queue.get_nowait())
-            except queue_mod.Empty:
-                break
+            engine.__enter__()
+        payloads = {f"shard-{k:03d}": spec for k, spec in enumerate(specs)}
+        for outcome in engine.map("amapf_verify.search.engine:search_shard", payloads,
+                                  progress=None if bar is None else bar.update):
+            if not outcome.ok:  # reported, never dropped: a shard that could not run is an error of the run
+                raise RuntimeError(f"search {outcome.key} failed on {engine.name}: {outcome.error}")
+            results[outcome.key] = outcome.result
     finally:
-        bar.close()
+        if bar is not None:
+            bar.close()
+        if own:
+            engine.close()
+    return [results[k] for k in sorted(results)]
 
 
 def result_json(result: dict) -> str:

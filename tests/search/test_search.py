@@ -235,10 +235,10 @@ def test_every_arm_draws_at_other_separations(separation, algorithm):
 
 
 def test_external_executor_seam():
-    """run_search takes any concurrent.futures-style executor (the seam a Dask client plugs into)."""
-    from concurrent.futures import ProcessPoolExecutor
+    """run_search takes an engine from amapf_verify.engines (the seam a Dask cluster plugs into)."""
+    from amapf_verify.engines import Engine
 
-    with ProcessPoolExecutor(max_workers=2) as pool:
+    with Engine("processes", workers=2) as pool:
         res = run_search("collision", max_examples=12, seed=3, workers=2, executor=pool, out=None, progress=False)
     local = run_search("collision", max_examples=12, seed=3, workers=1, out=None, progress=False)
     assert res["examined"] == local["examined"] == 12

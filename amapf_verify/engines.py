@@ -1,0 +1,421 @@
+"""One execution seam, three engines: ``local`` (this process), ``processes`` (a local process pool, default on
+every core) and ``dask`` (``dask.distributed``: a running scheduler given by address, or a ``LocalCluster``
+started and stopped for the run).
+
+A *task* is a function named by text (``"package.module:function"``, imported on the worker) applied to a JSON
+payload; its result comes back as JSON text.  Nothing else crosses the wire — no pickled objects that a worker of
+another version would misread — and every result carries the worker's amapf-verify version, which is checked.
+Payloads must be plain JSON whose exact numbers are strings or integers (``Instance.to_json()`` is): they are
+decoded with the standard decoder on the worker.
+
+Failures are never dropped:
+
+* an exception the task raises is retried by the engine (``retries``; Dask's own ``retries=`` on ``submit``) and,
+  once retries are spent, comes back as a :class:`TaskOutcome` with ``error`` set;
+* a worker that dies or is lost while running a task: Dask reschedules the task elsewhere (the scheduler's
+  ``allowed-failures``, default 3, then ``KilledWorker``); the process pool is rebuilt and the tasks that were in
+  flight are resubmitted (``retries`` times).  Either way the retry is counted in :attr:`Engine.incidents`.
+
+Tasks may report progress with :func:`task_progress` (a count of units done): it reaches the caller's
+``progress`` callback from every engine (in process; a manager queue from the pool; Dask's event topics).
+"""
+
+from __future__ import annotations
+
+import contextlib
+import importlib
+import json
+import os
+import queue as queue_mod
+import socket
+import threading
+import time
+import uuid
+from dataclasses import dataclass, field
+
+from . import __version__
+
+ENGINES = ("local", "processes", "dask")
+#: default retries of a task whose attempt raised or whose worker was lost
+DEFAULT_RETRIES = 2
+#: the Dask event topics tasks write to
+PROGRESS_TOPIC = "amapf-verify-progress"
+ATTEMPT_TOPIC = "amapf-verify-failed-attempt"
+
+
+class EngineError(RuntimeError):
+    """The engine could not start (no dask installed, no scheduler at the address, a version mismatch)."""
+
+
+@dataclass
+class TaskOutcome:
+    """What came back for one task: its ``result`` (parsed JSON) or an ``error`` (after every retry)."""
+
+    key: str
+    result: object = None
+    error: "str | None" = None
+    worker: "str | None" = None
+
+    @property
+    def ok(self) -> bool:
+        return self.error is None
+
+
+@dataclass
+class Incidents:
+    """Retries and failures seen during a run (reported, never silently dropped)."""
+
+    lost_workers: list = field(default_factory=list)  # [{"worker", "tasks": [keys]}]
+    failed_attempts: list = field(default_factory=list)  # [{"key", "error"}] attempts that raised, then retried
+    failed_tasks: list = field(default_factory=list)  # [{"key", "error"}] no retry left
+
+    def to_json(self) -> dict:
+        rescheduled = sorted({k for w in self.lost_workers for k in w["tasks"]})
+        return {"lost_workers": len(self.lost_workers), "tasks_rescheduled_after_lost_worker": rescheduled,
+                "failed_attempts": self.failed_attempts, "failed_tasks": self.failed_tasks}
+
+    def summary(self) -> str:
+        j = self.to_json()
+        return (f"{j['lost_workers']} lost worker(s), {len(j['tasks_rescheduled_after_lost_worker'])} task(s) "
+                f"rescheduled, {len(self.failed_attempts)} failed attempt(s) retried, "
+                f"{len(self.failed_tasks)} task(s) failed for good")
+
+
+# ----- the worker side --------------------------------------------------------------------------------------------
+_progress_sink = threading.local()
+
+
+def task_progress(n: int = 1) -> None:
+    """Report ``n`` more units of work done from inside a task (no-op when nobody listens)."""
+    sink = getattr(_progress_sink, "sink", None)
+    if sink is not None and n:
+        sink(n)
+
+
+def resolve(function: str):
+    """``"package.module:function"`` → the function (imported here, on the worker)."""
+    module, sep, name = function.partition(":")
+    if not sep or not module or not name:
+        raise ValueError(f"a task function is named 'package.module:function', got {function!r}")
+    return getattr(importlib.import_module(module), name)
+
+
+def run_task(function: str, key: str, payload: str, channel=None) -> str:
+    """Run one task on a worker: JSON text in, JSON text out (``{"version", "worker", "result"}``).
+
+    ``channel``: where :func:`task_progress` goes — a queue (the process pool), ``"dask"`` (the worker's event
+    log) or None.  An attempt that raises is logged on Dask (so the retry is reported) and re-raised."""
+    worker = f"{socket.gethostname()}:{os.getpid()}"
+    dask_worker = None
+    if channel == "dask":
+        from distributed import get_worker
+
+        dask_worker = get_worker()
+        worker = dask_worker.address
+        _progress_sink.sink = lambda n: dask_worker.log_event(PROGRESS_TOPIC, {"key": key, "n": n})
+    elif channel is not None:
+        _progress_sink.sink = channel.put
+    else:
+        _progress_sink.sink = None
+    try:
+        result = resolve(function)(json.loads(payload))
+        return json.dumps({"version": __version__, "worker": worker, "result": result}, allow_nan=False)
+    except BaseException as exc:
+        if dask_worker is not None:
+            dask_worker.log_event(ATTEMPT_TOPIC, {"key": key, "error": _describe(exc)})
+        raise
+    finally:
+        _progress_sink.sink = None
+
+
+def _describe(exc: BaseException) -> str:
+    return f"{type(exc).__name__}: {exc}"[:500]
+
+
+def _run_in_process(function: str, key: str, payload: str, progress) -> str:
+    _progress_sink.sink = progress
+    try:
+        result = resolve(function)(json.loads(payload))
+        return json.dumps({"version": __version__, "worker": "local", "result": result}, allow_nan=False)
+    finally:
+        _progress_sink.sink = None
+
+
+def _decode(key: str, text: str) -> TaskOutcome:
+    envelope = json.loads(text)
+    if envelope.get("version") != __version__:
+        return TaskOutcome(key, error=f"the worker runs amapf-verify {envelope.get('version')}, this client "
+                                      f"{__version__}: install the same version on every worker",
+                           worker=envelope.get("worker"))
+    return TaskOutcome(key, result=envelope["result"], worker=envelope.get("worker"))
+
+
+# ----- the client side --------------------------------------------------------------------------------------------
+class Engine:
+    """``with Engine("dask", workers=2) as engine: for outcome in engine.map(fn, payloads): ...``
+
+    ``workers``: processes (``processes``; default every core) or LocalCluster workers (``dask`` without
+    ``scheduler``; default every core, one thread each).  ``scheduler``: address of a running ``dask scheduler``
+    (``dask`` only).  ``retries``: see the module docstring."""
+
+    def __init__(self, name: str = "processes", workers: "int | None" = None, scheduler: "str | None" = None,
+                 retries: int = DEFAULT_RETRIES):
+        if name not in ENGINES:
+            raise ValueError(f"unknown engine {name!r} (choose from {', '.join(ENGINES)})")
+        if scheduler is not None and name != "dask":
+            raise ValueError("--scheduler needs --engine dask")
+        self.name = name
+        self.workers = workers or os.cpu_count() or 1
+        self.scheduler = scheduler
+        self.retries = retries
+        self.incidents = Incidents()
+        self.client = self.cluster = None
+        self._pool = None
+
+    # -- life cycle
+    def __enter__(self) -> "Engine":
+        if self.name == "dask":
+            self._start_dask()
+        return self
+
+    def __exit__(self, *exc) -> None:
+        self.close()
+
+    def close(self) -> None:
+        if self._pool is not None:
+            self._pool.shutdown(wait=True, cancel_futures=True)
+            self._pool = None
+        if self.client is not None:
+            with contextlib.suppress(Exception):
+                self.client.close()
+            self.client = None
+        if self.cluster is not None:
+            with contextlib.suppress(Exception):
+                self.cluster.close()
+            self.cluster = None
+
+    def _start_dask(self) -> None:
+        try:
+            from distributed import Client, LocalCluster
+        except ImportError as exc:  # pragma: no cover - dask[distributed] is a dependency
+            raise EngineError(f"--engine dask needs dask.distributed: {exc}") from None
+        if self.scheduler is not None:
+            try:
+                self.client = Client(self.scheduler, timeout="20s")
+            except (OSError, TimeoutError) as exc:
+                raise EngineError(f"cannot reach the dask scheduler at {self.scheduler}: {exc}") from None
+        else:
+            # worker processes (not threads): the planner is pure Python and holds the GIL; no dashboard
+            import warnings
+
+            with warnings.catch_warnings():  # the scheduler's HTTP port is taken (another cluster): any port does
+                warnings.filterwarnings("ignore", message="Port .* is already in use")
+                self.cluster = LocalCluster(n_workers=self.workers, threads_per_worker=1, processes=True,
+                                            dashboard_address=None, silence_logs=40)
+            self.client = Client(self.cluster)
+
+    def describe(self) -> dict:
+        out = {"engine": self.name, "retries": self.retries}
+        if self.name == "dask":
+            out["scheduler"] = self.scheduler or "LocalCluster"
+            with contextlib.suppress(Exception):
+                out["workers"] = len(self.client.scheduler_info(n_workers=-1)["workers"])
+        else:
+            out["workers"] = 1 if self.name == "local" else self.workers
+        return out
+
+    # -- the seam
+    def map(self, function: str, payloads: dict, progress=None):
+        """Run ``function`` (named ``"module:function"``) on every payload of ``{key: JSON-ready payload}``;
+        yield a :class:`TaskOutcome` per key as tasks finish (in completion order).  ``progress(n)`` receives
+        :func:`task_progress` reports."""
+        texts = {str(k): json.dumps(v, allow_nan=False) for k, v in payloads.items()}
+        if not texts:
+            return
+        if self.name == "local":
+            yield from self._map_local(function, texts, progress)
+        elif self.name == "processes":
+            yield from self._map_processes(function, texts, progress)
+        else:
+            yield from self._map_dask(function, texts, progress)
+
+    def _map_local(self, function, texts, progress):
+        for key, text in texts.items():
+            attempts = 0
+            while True:
+                try:
+                    yield _decode(key, _run_in_process(function, key, text, progress))
+                    break
+                except Exception as exc:
+                    attempts += 1
+                    if attempts > self.retries:
+                        self.incidents.failed_tasks.append({"key": key, "error": _describe(exc)})
+                        yield TaskOutcome(key, error=_describe(exc), worker="local")
+                        break
+                    self.incidents.failed_attempts.append({"key": key, "error": _describe(exc)})
+
+    def _map_processes(self, function, texts, progress):
+        from concurrent.futures import FIRST_COMPLETED, ProcessPoolExecutor, wait
+        from concurrent.futures.process import BrokenProcessPool
+
+        manager = channel = None
+        if progress is not None:
+            import multiprocessing
+
+            manager = multiprocessing.Manager()
+            channel = manager.Queue()
+        attempts = {k: 0 for k in texts}
+        todo = list(texts)
+        try:
+            while todo:
+                self._pool = ProcessPoolExecutor(max_workers=min(self.workers, len(todo)))
+                futures = {self._pool.submit(run_task, function, k, texts[k], channel): k for k in todo}
+                todo, lost = [], []
+                pending = set(futures)
+                while pending:
+                    done, pending = wait(pending, timeout=0.2, return_when=FIRST_COMPLETED)
+                    _drain(channel, progress)
+                    for fut in done:
+                        key = futures[fut]
+                        try:
+                            yield _decode(key, fut.result())
+                        except BrokenProcessPool:
+                            lost.append(key)  # a worker process died: every task in flight is lost with it
+                        except Exception as exc:
+                            attempts[key] += 1
+                            if attempts[key] > self.retries:
+                                self.incidents.failed_tasks.append({"key": key, "error": _describe(exc)})
+                                yield TaskOutcome(key, error=_describe(exc))
+                            else:
+                                self.incidents.failed_attempts.append({"key": key, "error": _describe(exc)})
+                                todo.append(key)
+                _drain(channel, progress)
+                self._pool.shutdown(wait=True, cancel_futures=True)
+                self._pool = None
+                if lost:
+                    self.incidents.lost_workers.append({"worker": "a pool process", "tasks": sorted(lost)})
+                    for key in lost:
+                        attempts[key] += 1
+                        if attempts[key] > self.retries:
+                            error = "the worker process died while running it (no retry left)"
+                            self.incidents.failed_tasks.append({"key": key, "error": error})
+                            yield TaskOutcome(key, error=error)
+                        else:
+                            todo.append(key)
+        finally:
+            if self._pool is not None:
+                self._pool.shutdown(wait=True, cancel_futures=True)
+                self._pool = None
+            if manager is not None:
+                manager.shutdown()
+
+    def _map_dask(self, function, texts, progress):
+        from distributed import as_completed
+
+        client = self.client
+        since = time.time()
+        run = uuid.uuid4().hex[:8]  # task keys unique per run: a resumed sweep's keys are new tasks to Dask
+        if progress is not None:
+            client.subscribe_topic(PROGRESS_TOPIC, lambda event: progress(event[1]["n"]))
+        # the key is the task's own name, so the scheduler's events name it; pure=False: a re-run is a new run
+        futures = {client.submit(run_task, function, k, texts[k], "dask", key=f"amapf-verify-{k}-{run}",
+                                 retries=self.retries, pure=False): k for k in texts}
+        dask_key = {f.key: k for f, k in futures.items()}
+        try:
+            for fut in as_completed(futures):
+                key = futures[fut]
+                if fut.status == "finished":
+                    yield _decode(key, fut.result())
+                else:
+                    exc = fut.exception()
+                    self.incidents.failed_tasks.append({"key": key, "error": _describe(exc)})
+                    yield TaskOutcome(key, error=_describe(exc))
+                fut.release()
+        finally:
+            if progress is not None:
+                with contextlib.suppress(Exception):
+                    client.unsubscribe_topic(PROGRESS_TOPIC)
+            for f in futures:
+                f.release()
+            self._collect_dask_incidents(since, dask_key)
+
+    def _collect_dask_incidents(self, since: float, dask_key: dict) -> None:
+        """The scheduler's record of what was retried: workers removed while processing our tasks (Dask
+        rescheduled those), and attempts that raised (``retries=``)."""
+        with contextlib.suppress(Exception):
+            for stamp, msg in self.client.get_events("all"):
+                if stamp < since or not isinstance(msg, dict) or msg.get("action") != "remove-worker":
+                    continue
+                ours = sorted(dask_key[k] for k in msg.get("processing-tasks", ()) if k in dask_key)
+                if ours and not msg.get("expected"):
+                    self.incidents.lost_workers.append({"worker": msg.get("worker"), "tasks": ours})
+        failed_for_good = {f["key"] for f in self.incidents.failed_tasks}
+        with contextlib.suppress(Exception):
+            for stamp, msg in self.client.get_events(ATTEMPT_TOPIC):
+                if stamp >= since and msg.get("key") in set(dask_key.values()):
+                    self.incidents.failed_attempts.append({"key": msg["key"], "error": msg.get("error")})
+        # the last failed attempt of a task that failed for good is that failure, not a retried attempt
+        for key in failed_for_good:
+            for k in range(len(self.incidents.failed_attempts) - 1, -1, -1):
+                if self.incidents.failed_attempts[k]["key"] == key:
+                    del self.incidents.failed_attempts[k]
+                    break
+
+
+def _drain(channel, progress) -> None:
+    if channel is None:
+        return
+    while True:
+        try:
+            n = channel.get_nowait()
+        except (queue_mod.Empty, EOFError, OSError):
+            return
+        progress(n)
+
+
+def add_engine_arguments(parser, default: str = "processes") -> None:
+    """``--engine``, ``--scheduler`` and ``--workers`` for a command (search, certify --suite, sweep)."""
+    parser.add_argument("--engine", choices=ENGINES, default=default,
+                        help=f"where the work runs: local (this process), processes (a process pool), dask "
+                             f"(dask.distributed; default {default})")
+    parser.add_argument("--scheduler", metavar="ADDRESS", default=None,
+                        help="a running dask scheduler (tcp://host:8786) for --engine dask; without it a "
+                             "LocalCluster is started and stopped for the run")
+    parser.add_argument("--workers", type=_positive_int, default=None,
+                        help="worker processes for processes / a LocalCluster (default: every core)")
+
+
+def _positive_int(text):
+    import argparse
+
+    try:
+        value = int(text)
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"expected a positive integer, got {text!r}") from None
+    if value <= 0:
+        raise argparse.ArgumentTypeError(f"expected a positive integer, got {text!r}")
+    return value
+
+
+def engine_from_args(args) -> Engine:
+    """The :class:`Engine` the command-line flags ask for (bad combinations are malformed arguments)."""
+    from .errors import MalformedInput
+
+    if getattr(args, "scheduler", None) and args.engine != "dask":
+        raise MalformedInput("--scheduler needs --engine dask", "--scheduler")
+    return Engine(args.engine, workers=getattr(args, "workers", None), scheduler=getattr(args, "scheduler", None))
+
+
+def start(engine: Engine) -> Engine:
+    """Enter the engine, turning a start-up failure into one clear line (exit 2: the address is an argument)."""
+    from .errors import MalformedInput
+
+    try:
+        return engine.__enter__()
+    except EngineError as exc:
+        raise MalformedInput(str(exc), "--scheduler" if engine.scheduler else "--engine") from None
+
+
+__all__ = ["ENGINES", "Engine", "EngineError", "Incidents", "TaskOutcome", "add_engine_arguments",
+           "engine_from_args", "run_task", "start", "task_progress"]
+

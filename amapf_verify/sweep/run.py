@@ -1,0 +1,143 @@
+"""One sweep run — the unit of work a worker does: plan (the chosen algorithm and kernel) → certify the plan with
+the independent certifier (exact) → re-check every recorded planner decision exactly → per-run lemma checks.
+
+:func:`run_one` takes a task (plain JSON: ``{"id", "params", "instance", "algorithm", "kernel",
+"allow_below_bound"}``) and returns one flat results row (plain JSON).  A stage that crashes makes the row's
+status ``"error"`` with the message and where — a crash is never reported as a plan that failed or a claim that
+was refuted.  Below the algorithm's separation / clearance requirement the run is made only with
+``allow_below_bound`` (the planner's own requirement check is then skipped, ``planner.plan(check=False)``);
+otherwise the row says ``"below bound, not run"``.
+"""
+
+from __future__ import annotations
+
+import time
+import traceback
+from pathlib import Path
+
+#: the planner phases timed inside ``plan`` (PlanResult.phases), reported as columns
+PLANNER_PHASES = ("requirements", "geodesics", "assignment", "standalone_blocker", "constructions")
+
+STATUSES = ("verified", "not verified", "unsolved", "below bound, not run", "error", "lost")
+
+
+def _where(exc: BaseException) -> str:
+    frames = traceback.extract_tb(exc.__traceback__)
+    if not frames:
+        return ""
+    return f"{Path(frames[-1].filename).name}:{frames[-1].lineno}"
+
+
+def empty_row(task: dict) -> dict:
+    """The row's columns with nothing measured yet (every row has every column, in this order)."""
+    params = task.get("params", {})
+    row = {"id": task["id"], "source": params.get("source", ""), "name": params.get("name", ""),
+           "m": params.get("m"), "separation": params.get("separation", ""),
+           "separation_value": params.get("separation_value"), "clearance": params.get("clearance", ""),
+           "obstacles": params.get("obstacles"), "seed": params.get("seed"),
+           "algorithm": task.get("algorithm"), "kernel": task.get("kernel"),
+           "status": None, "valid": None, "below_bound": None, "requirement_violations": None, "ran": False,
+           "solved": None, "failure": None, "certified": None, "decisions_confirmed": None,
+           "lemma_checks_ok": None, "verified": None,
+           "cost": None, "lower_bound": None, "cost_gap": None, "cost_gap_per_mr": None, "within_cost_bound": None,
+           "steps_5": None, "steps_6a": None, "steps_6b": None,
+           "violations": None, "decision_disagreements": None, "lemma_checked": None, "lemma_violations": None,
+           "t_validate": None, "t_plan": None, "t_certify": None, "t_recheck": None, "t_lemma_checks": None,
+           "t_total": None}
+    for phase in PLANNER_PHASES:
+        row[f"t_plan_{phase}"] = None
+    row["error"] = None
+    return row
+
+
+def run_one(task: dict) -> dict:
+    """Run one task (see the module docstring); returns its results row."""
+    row = empty_row(task)
+    t_start = time.perf_counter()
+    try:
+        _run(task, row)
+    except Exception as exc:  # a crash inside a part: this run's verdict is "error", with what and where
+        row["status"] = "error"
+        row["error"] = f"{type(exc).__name__}: {exc}"[:500] + f" ({_where(exc)})"
+    row["t_total"] = round(time.perf_counter() - t_start, 6)
+    return row
+
+
+def _timed(row: dict, column: str, fn):
+    t0 = time.perf_counter()
+    try:
+        return fn()
+    finally:
+        row[column] = round(time.perf_counter() - t0, 6)
+
+
+def _run(task: dict, row: dict) -> None:
+    import planner
+    from planner.algorithm import CLEARANCE, SEPARATION
+
+    from ..certify import certify, recheck_trace
+    from ..model import Instance, snap_to_exact
+    from ..model.validation import validate
+
+    instance = Instance.from_json(task["instance"], f"task {task['id']}")
+    algorithm, kernel = task["algorithm"], task["kernel"]
+    if row["m"] is None:
+        row["m"] = instance.m
+    if row["obstacles"] is None:
+        row["obstacles"] = len(instance.obstacles)
+
+    # the algorithm's requirements, decided exactly (the planner is then told not to decide them again)
+    valid = _timed(row, "t_validate", lambda: validate(instance, separation=SEPARATION[algorithm],
+                                                       clearance=CLEARANCE, kernel="exact"))
+    row["valid"] = bool(valid.valid)
+    row["below_bound"] = not valid.valid
+    row["requirement_violations"] = len(valid.violations)
+    if not valid.valid and not task.get("allow_below_bound"):
+        row["status"] = "below bound, not run"
+        return
+    row["ran"] = True
+
+    res = _timed(row, "t_plan", lambda: planner.plan(instance, algorithm, kernel, trace=True, check=False,
+                                                     progress=False))
+    row["solved"] = bool(res.solved)
+    row["failure"] = res.failure
+    steps = res.steps or {}
+    row["steps_5"], row["steps_6a"], row["steps_6b"] = (int(steps.get(k, 0)) for k in ("5", "6a", "6b"))
+    for phase in PLANNER_PHASES:
+        if phase in (res.phases or {}):
+            row[f"t_plan_{phase}"] = round(float(res.phases[phase]), 6)
+    if res.lower_bound is not None:
+        row["lower_bound"] = float(res.lower_bound)
+    if not res.solved:
+        row["status"] = "unsolved"
+        row["error"] = None if res.error is None else str(res.error)[:500]
+        return
+    # path lengths hold π (arcs): the planner reports cost and lower bound as floats; the gap is informative
+    # here (the search's cost-bound target decides Theorem 6's bound with rigorous balls)
+    row["cost"] = float(res.cost)
+    row["cost_gap"] = row["cost"] - row["lower_bound"]
+    row["cost_gap_per_mr"] = row["cost_gap"] / (instance.m * float(instance.radius))
+    row["within_cost_bound"] = res.cost_bound_ok
+
+    plan = snap_to_exact(res.plan, instance) if res.plan.kernel == "float" else res.plan
+    cert = _timed(row, "t_certify", lambda: certify(instance, plan, kernel="exact"))
+    row["certified"] = bool(cert.certified)
+    row["violations"] = len(cert.violations)
+    report = _timed(row, "t_recheck", lambda: recheck_trace(instance, res.trace, kernel="exact"))
+    row["decisions_confirmed"] = bool(report.agrees)
+    row["decision_disagreements"] = len(report.disagreements)
+    lemmas = _timed(row, "t_lemma_checks", lambda: _lemma_checks(instance, res.trace))
+    row["lemma_checked"], row["lemma_violations"] = lemmas
+    row["lemma_checks_ok"] = lemmas[1] == 0
+    row["verified"] = row["certified"] and row["decisions_confirmed"] and row["lemma_checks_ok"]
+    row["status"] = "verified" if row["verified"] else "not verified"
+
+
+def _lemma_checks(instance, trace) -> tuple:
+    """(checks made, violations + lemma failures) of ``proofs.per_run.check_trace`` on the run's trace."""
+    from proofs.per_run import check_trace
+
+    result = check_trace(trace, instance.to_json())
+    checked = sum(int(v) for v in (result.get("checked") or {}).values())
+    bad = len(result.get("violations") or []) + len(result.get("lemma_failures") or [])
+    return checked, bad
