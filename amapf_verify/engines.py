@@ -159,7 +159,7 @@ class Engine:
     (``dask`` only).  ``retries``: see the module docstring."""
 
     def __init__(self, name: str = "processes", workers: "int | None" = None, scheduler: "str | None" = None,
-                 retries: int = DEFAULT_RETRIES):
+                 retries: int = DEFAULT_RETRIES, connect_timeout: str = "20s"):
         if name not in ENGINES:
             raise ValueError(f"unknown engine {name!r} (choose from {', '.join(ENGINES)})")
         if scheduler is not None and name != "dask":
@@ -168,6 +168,7 @@ class Engine:
         self.workers = workers or os.cpu_count() or 1
         self.scheduler = scheduler
         self.retries = retries
+        self.connect_timeout = connect_timeout
         self.incidents = Incidents()
         self.client = self.cluster = None
         self._pool = None
@@ -201,7 +202,7 @@ class Engine:
             raise EngineError(f"--engine dask needs dask.distributed: {exc}") from None
         if self.scheduler is not None:
             try:
-                self.client = Client(self.scheduler, timeout="20s")
+                self.client = Client(self.scheduler, timeout=self.connect_timeout)
             except (OSError, TimeoutError) as exc:
                 raise EngineError(f"cannot reach the dask scheduler at {self.scheduler}: {exc}") from None
         else:

@@ -22,12 +22,20 @@ def add_arguments(parser) -> None:
     parser.add_argument("--out", metavar="DIR", default=None,
                         help="also write the report folder (report.html/md/json and figures) here")
     parser.add_argument("--no-prove", action="store_true", help="skip the universal lemma proofs")
+    from ..engines import add_engine_arguments
+
+    add_engine_arguments(parser)  # where the per-instance checks run; see docs/sweep.md
 
 
 def run(args) -> int:
+    from ..engines import engine_from_args, start
+
     suite = folder_suite(args.suite) if args.suite else None
-    report, artifacts = run_pipeline(suite, kernels=("exact",), prove=not args.no_prove, sharp=False, search=False,
-                                     progress=Progress(), title="amapf-verify certify")
+    engine = engine_from_args(args)
+    with start(engine):
+        report, artifacts = run_pipeline(suite, kernels=("exact",), prove=not args.no_prove, sharp=False,
+                                         search=False, progress=Progress(), title="amapf-verify certify",
+                                         engine=engine if args.engine != "local" else None)
     if args.out:
         write_report(report, artifacts, args.out)
     if args.json:

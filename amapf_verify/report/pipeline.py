@@ -357,6 +357,57 @@ def check_instance(name: str, instance: Instance, kernels=("float", "exact"), pr
     return rec, art
 
 
+def check_instance_task(task: dict) -> dict:
+    """:func:`check_instance` as an engine task (:mod:`amapf_verify.engines`): ``{"name", "instance" (JSON),
+    "kernels"}`` in, ``{"record", "artifacts"}`` out, all plain JSON — the record exactly as the local run
+    makes it, the artifacts as the report writes them (plans, traces, certificates, re-checks)."""
+    from ..model import plan_output_json
+    from .render import jsonable
+
+    instance = Instance.from_json(task["instance"], task["name"])
+    rec, art = check_instance(task["name"], instance, kernels=tuple(task["kernels"]))
+    return {"record": to_json_value(rec),
+            "artifacts": {"plans": {k: plan_output_json(p, instance) for k, p in art.plans.items()},
+                          "traces": {k: jsonable(t) for k, t in art.traces.items()},
+                          "certificates": {k: jsonable(c) for k, c in art.certificates.items()},
+                          "rechecks": {k: jsonable(r) for k, r in art.rechecks.items()},
+                          "counterexample": None if art.counterexample is None else art.counterexample.to_json(),
+                          "counterexample_state": jsonable(art.counterexample_state)}}
+
+
+def check_suite_on(engine, suite: list, kernels, progress: "Progress | None" = None) -> tuple:
+    """Every instance's :func:`check_instance` on an engine; ``(records, artifacts)`` in suite order.  A task the
+    engine could not bring back (its worker lost for good) is that instance's ``error`` record, never dropped."""
+    from ..model import load_plan
+
+    progress = progress or Progress(False)
+    payloads = {f"{k:05d}": {"name": name, "instance": inst.to_json(), "kernels": list(kernels)}
+                for k, (name, inst) in enumerate(suite)}
+    outcomes = {}
+    for outcome in engine.map("amapf_verify.report.pipeline:check_instance_task", payloads):
+        outcomes[outcome.key] = outcome
+        progress(f"{suite[int(outcome.key)][0]}: checked on {engine.name}"
+                 + ("" if outcome.ok else f" — lost: {outcome.error}"))
+    records, artifacts = [], {}
+    for k, (name, inst) in enumerate(suite):
+        outcome = outcomes[f"{k:05d}"]
+        art = InstanceArtifacts(inst)
+        if not outcome.ok:
+            rec = {"name": name, **instance_record(inst),
+                   "error": {"status": "error", "message": f"lost on the {engine.name} engine: {outcome.error}"},
+                   "certified": False}
+        else:
+            rec, got = outcome.result["record"], outcome.result["artifacts"]
+            art.plans = {kn: load_plan(pj) for kn, pj in got["plans"].items()}
+            art.traces, art.certificates, art.rechecks = got["traces"], got["certificates"], got["rechecks"]
+            if got["counterexample"] is not None:
+                art.counterexample = Instance.from_json(got["counterexample"], f"{name}: counterexample")
+            art.counterexample_state = got["counterexample_state"]
+        records.append(rec)
+        artifacts[name] = art
+    return records, artifacts
+
+
 def instance_certified(rec: dict) -> bool:
     """Certified: valid, solved under exact within the 4m bound, plan certified, decisions re-checked, lemmas held.
 
@@ -484,10 +535,11 @@ def search_stage(seed: int, max_examples: int, progress: Progress, out: "str | P
 def run_pipeline(suite=None, *, kernels=("float", "exact"), prove: bool = True, sharp: bool = True,
                  search: bool = True, search_out: "str | Path | None" = None,
                  seed: int = DEFAULT_SEED, search_examples: int = DEFAULT_SEARCH_EXAMPLES,
-                 progress: "Progress | None" = None, title: str = "amapf-verify report"):
+                 progress: "Progress | None" = None, title: str = "amapf-verify report", engine=None):
     """Run every stage; returns ``(report, artifacts)`` — the report model and ``{name: InstanceArtifacts}``.
 
-    ``suite``: ``[(name, Instance)]``; None → the embedded instances.
+    ``suite``: ``[(name, Instance)]``; None → the embedded instances.  ``engine``: an entered
+    :class:`amapf_verify.engines.Engine` to run the per-instance checks on (default: here, one after another).
     """
     progress = progress or Progress()
     t0 = time.perf_counter()
@@ -506,7 +558,9 @@ def run_pipeline(suite=None, *, kernels=("float", "exact"), prove: bool = True, 
     else:
         report["suite"] = {"source": "given", "status": "ok", "instances": [n for n, _ in suite]}
     instances, artifacts = [], {}
-    for name, instance in suite:
+    if engine is not None:
+        instances, artifacts = check_suite_on(engine, suite, kernels, progress)
+    for name, instance in (suite if engine is None else ()):
         rec, art = check_instance(name, instance, kernels=kernels, progress=progress)
         instances.append(rec)
         artifacts[name] = art

@@ -1,0 +1,81 @@
+"""The execution seam: every engine runs JSON tasks, retries what failed and reports it, never drops a task."""
+
+import json
+
+import pytest
+
+from amapf_verify import __version__
+from amapf_verify.engines import Engine, run_task
+
+
+def _payloads(n, **extra):
+    return {f"t{k}": {"n": k, **extra} for k in range(n)}
+
+
+@pytest.mark.parametrize("name", ["local", "processes"])
+def test_every_task_comes_back_once(name, flaky_module):
+    with Engine(name, workers=2) as engine:
+        out = {o.key: o for o in engine.map(f"{flaky_module}:echo", _payloads(5))}
+    assert sorted(out) == [f"t{k}" for k in range(5)]
+    assert all(o.ok and o.result == {"n": int(k[1:]), "square": int(k[1:]) ** 2} for k, o in out.items())
+
+
+def test_dask_tasks_come_back_as_json(fresh_incidents, flaky_module):
+    out = {o.key: o for o in fresh_incidents.map(f"{flaky_module}:echo", _payloads(6))}
+    assert {k: o.result["square"] for k, o in out.items()} == {f"t{k}": k * k for k in range(6)}
+    assert all(o.worker.startswith("tcp://") for o in out.values())  # it ran on the cluster's workers
+    assert fresh_incidents.incidents.to_json()["failed_tasks"] == []
+
+
+def test_the_wire_carries_text_and_the_version():
+    text = run_task("json:loads", "k", json.dumps('{"a": [1, "1/3"]}'))
+    envelope = json.loads(text)
+    assert envelope["version"] == __version__ and envelope["result"] == {"a": [1, "1/3"]}
+
+
+@pytest.mark.parametrize("name", ["local", "processes"])
+def test_a_failing_task_is_retried_then_reported(name, flaky_module):
+    with Engine(name, workers=2, retries=2) as engine:
+        out = list(engine.map(f"{flaky_module}:always_raise", _payloads(2)))
+    assert sorted(o.key for o in out) == ["t0", "t1"]
+    assert all(not o.ok and "always fails" in o.error for o in out)
+    inc = engine.incidents.to_json()
+    assert len(inc["failed_tasks"]) == 2 and len(inc["failed_attempts"]) == 4  # 2 retries each, then given up
+
+
+def test_dask_retries_a_failing_task_with_its_own_retries(fresh_incidents, flaky_module):
+    out = list(fresh_incidents.map(f"{flaky_module}:always_raise", _payloads(1)))
+    assert len(out) == 1 and not out[0].ok and "always fails" in out[0].error
+    inc = fresh_incidents.incidents.to_json()
+    assert [f["key"] for f in inc["failed_tasks"]] == ["t0"]
+    assert [f["key"] for f in inc["failed_attempts"]] == ["t0", "t0"]  # retries=2: two attempts before the last
+
+
+def test_a_dying_pool_process_is_replaced_and_its_task_rerun(tmp_path, flaky_module):
+    payloads = {"dies": {"n": 1, "marker": str(tmp_path / "marker")}}
+    with Engine("processes", workers=2) as engine:
+        out = list(engine.map(f"{flaky_module}:die_once", payloads))
+    assert [o.result for o in out] == [{"n": 1, "survived": True}]
+    inc = engine.incidents.to_json()
+    assert inc["lost_workers"] == 1 and inc["tasks_rescheduled_after_lost_worker"] == ["dies"]
+
+
+def test_a_lost_dask_worker_is_retried_and_reported(tmp_path, fresh_incidents, flaky_module):
+    payloads = {"dies": {"n": 1, "marker": str(tmp_path / "marker")}, "fine": {"n": 2, "marker": str(tmp_path)}}
+    out = {o.key: o for o in fresh_incidents.map(f"{flaky_module}:die_once", payloads)}
+    assert out["dies"].ok and out["dies"].result == {"n": 1, "survived": True}
+    inc = fresh_incidents.incidents.to_json()
+    assert inc["lost_workers"] >= 1 and "dies" in inc["tasks_rescheduled_after_lost_worker"]
+    fresh_incidents.client.wait_for_workers(2, timeout=60)  # the nanny restarts it for the next tests
+
+
+def test_scheduler_needs_the_dask_engine():
+    with pytest.raises(ValueError, match="--scheduler needs --engine dask"):
+        Engine("processes", scheduler="tcp://127.0.0.1:1")
+
+
+def test_an_unreachable_scheduler_is_a_clear_error():
+    from amapf_verify.engines import EngineError
+
+    with pytest.raises(EngineError, match="cannot reach the dask scheduler at tcp://127.0.0.1:9"):
+        Engine("dask", scheduler="tcp://127.0.0.1:9", connect_timeout="1s").__enter__()
