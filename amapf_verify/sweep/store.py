@@ -42,7 +42,12 @@ class ResultStore:
 
     def append(self, row: dict) -> None:
         self.path.parent.mkdir(parents=True, exist_ok=True)
+        torn = False
+        if self.path.exists() and self.path.stat().st_size:
+            with open(self.path, "rb") as fh:
+                fh.seek(-1, os.SEEK_END)
+                torn = fh.read(1) != b"\n"  # an interrupted write: end that line, so ours starts on its own
         with open(self.path, "a", encoding="utf-8") as fh:
-            fh.write(json.dumps(row, allow_nan=False) + "\n")
+            fh.write(("\n" if torn else "") + json.dumps(row, allow_nan=False) + "\n")
             fh.flush()
             os.fsync(fh.fileno())
