@@ -58,7 +58,8 @@ def add_arguments(parser) -> None:
                         help="clearances from obstacles for --generate (default sqrt5)")
     parser.add_argument("--obstacles", default="0", metavar="K,K,...",
                         help="rectangular obstacles per generated instance (default 0)")
-    parser.add_argument("--seeds", type=int, default=5, metavar="N", help="seeds 0..N-1 per combination (default 5)")
+    parser.add_argument("--seeds", type=int, default=5, metavar="N",
+                        help="seeds 0..N-1 per combination (--generate; --movingai without SCEN) (default 5)")
     parser.add_argument("--radius", default="1/5", metavar="R", help="disc radius in cells for --movingai")
     parser.add_argument("--algorithm", choices=("relaxed", "original"), default="relaxed",
                         help="planner algorithm (default relaxed)")
@@ -108,10 +109,15 @@ def _movingai_tasks(args, common) -> list:
     map_path = args.movingai[0]
     scen = args.movingai[1] if len(args.movingai) == 2 else None
     radius = exact_rational(args.radius, "--radius")
+    if args.seeds < 1:
+        raise MalformedInput(f"must be at least 1, got {args.seeds}", "--seeds")
     named = []
     for n in _list(args.agents, "agents", int):
-        obj = import_movingai(map_path, scen, agents=n, seed=0, radius=radius)
-        named.append((f"{Path(map_path).stem}-agents{n}", Instance.from_json(obj, map_path)))
+        # the first n usable rows of the scenario; without one, n pairs drawn with each seed
+        for seed in ([None] if scen is not None else range(args.seeds)):
+            obj = import_movingai(map_path, scen, agents=n, seed=seed or 0, radius=radius)
+            name = f"{Path(map_path).stem}-agents{n}" + ("" if seed is None else f"-seed{seed}")
+            named.append((name, Instance.from_json(obj, map_path), seed))
     return T.instance_tasks(named, "movingai", *common)
 
 

@@ -53,6 +53,11 @@ def empty_row(task: dict) -> dict:
 def run_one(task: dict) -> dict:
     """Run one task (see the module docstring); returns its results row."""
     row = empty_row(task)
+    import planner  # noqa: F401  (imported before the clock starts: a fresh worker's first run is not slower)
+    import proofs.per_run  # noqa: F401
+
+    from .. import certify  # noqa: F401
+
     t_start = time.perf_counter()
     try:
         _run(task, row)

@@ -76,10 +76,10 @@ def folder_tasks(folder, algorithm: str, kernel: str, allow_below_bound: bool) -
 
 
 def instance_tasks(named_instances, source: str, algorithm: str, kernel: str, allow_below_bound: bool) -> list:
-    """One task per ``(name, Instance)`` (e.g. MovingAI scenarios cut to several agent counts)."""
+    """One task per ``(name, Instance, seed or None)`` (e.g. MovingAI scenarios cut to several agent counts)."""
     tasks = []
-    for name, inst in named_instances:
+    for name, inst, seed in named_instances:
         params = {"source": source, "name": name, "m": inst.m, "separation": "", "separation_value": None,
-                  "clearance": "", "obstacles": len(inst.obstacles), "seed": None}
+                  "clearance": "", "obstacles": len(inst.obstacles), "seed": seed}
         tasks.append(_task(_slug(f"{source}-{name}"), params, inst.to_json(), algorithm, kernel, allow_below_bound))
     return tasks

@@ -179,6 +179,20 @@ def test_sweep_command_end_to_end_and_exit_codes(tmp_path, capsys):
     assert "1 runs — 1 verified" in capsys.readouterr().out
 
 
+def test_sweep_over_a_movingai_map(tmp_path, capsys):
+    """A MovingAI map without a scenario: agents drawn per seed, one run per agent count and seed."""
+    from pathlib import Path
+
+    data = Path(__file__).resolve().parents[1] / "importers" / "data"
+    code = main(["sweep", "--movingai", str(data / "corners.map"), "--agents", "2,3", "--seeds", "1",
+                 "--engine", "local", "--out", str(tmp_path), "--quiet", "--table", "csv"])
+    assert code == 0 and "2 runs — 2 verified" in capsys.readouterr().out
+    rows = read_table(tmp_path / "results.csv")
+    assert [(r["source"], r["m"], r["seed"]) for r in rows] == [("movingai", "2", "0"), ("movingai", "3", "0")]
+    assert main(["sweep", "--movingai", str(data / "corners.map"), "--out", str(tmp_path / "x")]) == 2
+    assert "--agents" in capsys.readouterr().err
+
+
 @pytest.mark.parametrize("argv,where", [
     (["--generate", "--separation", "1/0"], "--separation"),
     (["--generate", "--separation", "pi"], "--separation"),
