@@ -3,7 +3,7 @@
 * ``rate_vs_separation.png``: solved / certified / verified rate against the separation, one line per m, with
   the relaxed algorithm's requirement 2√3 marked (runs below it are made with ``--allow-below-bound``);
 * ``time_vs_m.png``: the run time (plan + checks) against m on log–log axes, with the least-squares fit
-  t ≈ c·mᵏ over the runs that ran (the exponent k is also in ``sweep.json``);
+  t ≈ c·mᵏ to the median time at each m (the exponent k is also in ``sweep.json``);
 * ``cost_gap_vs_m.png``: cost − lower bound, in units of m·r, against m (Theorem 6 bounds it by 4).
 The numbers here are doubles for drawing; the verdicts behind them were decided exactly by the certifier.
 """
@@ -28,17 +28,40 @@ def _figure(width=6.4, height=4.2):
 
 
 def fitted_exponent(rows: list, column: str = "t_total") -> "dict | None":
-    """Least-squares fit of log t = log c + k·log m over the runs that ran (t > 0); None with < 2 distinct m."""
+    """The exponent k of t ≈ c·mᵏ: least squares of log(median t at m) against log m over the runs that ran
+    (medians, so that a run slowed down by a busy machine does not tilt the line); None with < 2 distinct m."""
     import numpy as np
 
-    pts = [(r["m"], r[column]) for r in rows if r.get("ran") and r.get(column) and r.get("m")]
-    if len({m for m, _ in pts}) < 2:
+    by_m: dict = defaultdict(list)
+    for r in rows:
+        if r.get("ran") and r.get(column) and r.get("m"):
+            by_m[int(r["m"])].append(float(r[column]))
+    if len(by_m) < 2:
         return None
-    x = np.log([float(m) for m, _ in pts])
-    y = np.log([float(t) for _, t in pts])
-    k, logc = np.polyfit(x, y, 1)
+    ms = sorted(by_m)
+    k, logc = np.polyfit(np.log(ms), np.log([float(np.median(by_m[m])) for m in ms]), 1)
     return {"column": column, "exponent": round(float(k), 3), "coefficient": float(math.exp(logc)),
-            "runs": len(pts), "m": sorted({m for m, _ in pts})}
+            "runs": sum(len(v) for v in by_m.values()), "m": ms, "fitted_to": "median per m"}
+
+
+def _separations(rows: list) -> list:
+    """The separations of the rows, in increasing value (text for rows without one last)."""
+    values = {}
+    for r in rows:
+        values.setdefault(r.get("separation") or "", r.get("separation_value"))
+    return sorted(values, key=lambda s: (values[s] is None, values[s] or 0, s))
+
+
+def _m_axis(ax, rows: list, log: bool) -> None:
+    from matplotlib.ticker import NullFormatter, NullLocator
+
+    ms = sorted({int(r["m"]) for r in rows if r.get("m")})
+    if log:
+        ax.set_xscale("log")
+    ax.xaxis.set_minor_locator(NullLocator())
+    ax.xaxis.set_minor_formatter(NullFormatter())
+    if ms:
+        ax.set_xticks(ms, [str(m) for m in ms])
 
 
 def rate_figure(rows: list):
@@ -76,7 +99,7 @@ def rate_figure(rows: list):
 def time_figure(rows: list, fit: "dict | None"):
     fig, ax = _figure()
     ran = [r for r in rows if r.get("ran") and r.get("t_total")]
-    seps = sorted({r.get("separation") or "" for r in ran})
+    seps = _separations(ran)
     for k, sep in enumerate(seps):
         pts = [(r["m"], r["t_total"]) for r in ran if (r.get("separation") or "") == sep]
         ax.scatter([p[0] for p in pts], [p[1] for p in pts], s=10, color=f"C{k}", alpha=0.6,
@@ -85,8 +108,8 @@ def time_figure(rows: list, fit: "dict | None"):
         lo, hi = min(fit["m"]), max(fit["m"])
         xs = [lo * (hi / lo) ** (i / 40) for i in range(41)]
         ax.plot(xs, [fit["coefficient"] * x ** fit["exponent"] for x in xs], color="k", linewidth=1,
-                label=f"fit t ≈ {fit['coefficient']:.2g}·m^{fit['exponent']:.2f}")
-    ax.set_xscale("log")
+                label=f"fit to the medians: t ≈ {fit['coefficient']:.2g}·m^{fit['exponent']:.2f}")
+    _m_axis(ax, ran, log=True)
     ax.set_yscale("log")
     ax.set_xlabel("agents m")
     ax.set_ylabel("seconds per run (plan + checks)")
@@ -100,15 +123,15 @@ def time_figure(rows: list, fit: "dict | None"):
 def cost_gap_figure(rows: list):
     fig, ax = _figure()
     solved = [r for r in rows if r.get("cost_gap_per_mr") is not None]
-    seps = sorted({r.get("separation") or "" for r in solved})
+    seps = _separations(solved)
     for k, sep in enumerate(seps):
         pts = [(r["m"], r["cost_gap_per_mr"]) for r in solved if (r.get("separation") or "") == sep]
         # a small horizontal offset per separation so that the groups do not hide each other
-        ax.scatter([p[0] * (1 + 0.03 * (k - (len(seps) - 1) / 2)) for p in pts], [p[1] for p in pts], s=10,
+        ax.scatter([p[0] * (1 + 0.02 * (k - (len(seps) - 1) / 2)) for p in pts], [p[1] for p in pts], s=10,
                    color=f"C{k}", alpha=0.6, label=f"separation {sep}" if sep else "runs")
     ax.axhline(4, color="0.4", linewidth=1)
-    ax.text(ax.get_xlim()[0] if solved else 0, 4, " Theorem 6: 4", color="0.3", va="bottom", fontsize=8)
-    ax.set_xscale("log")
+    _m_axis(ax, solved, log=True)
+    ax.text(ax.get_xlim()[0], 4, " Theorem 6: cost ≤ lower bound + 4mr", color="0.3", va="bottom", fontsize=8)
     ax.set_xlabel("agents m")
     ax.set_ylabel("(cost − lower bound) / (m·r)")
     ax.set_title("cost gap versus m", fontsize=10)

@@ -147,8 +147,8 @@ def test_parquet_table_when_pyarrow_is_installed(tmp_path):
 
 # ----- pieces -----------------------------------------------------------------------------------------------------
 def test_fitted_exponent_recovers_a_known_power_law():
-    rows = [{"ran": True, "m": m, "t_total": 0.25 * m ** 1.5} for m in (4, 8, 16, 32)]
-    fit = fitted_exponent(rows)
+    rows = [{"ran": True, "m": m, "t_total": 0.25 * m ** 1.5 * f} for m in (4, 8, 16, 32) for f in (0.5, 1, 9)]
+    fit = fitted_exponent(rows)  # the medians (f = 1) lie on the power law; the slow outliers (f = 9) do not count
     assert math.isclose(fit["exponent"], 1.5, abs_tol=1e-3) and math.isclose(fit["coefficient"], 0.25, rel_tol=1e-6)
     assert fitted_exponent([{"ran": True, "m": 4, "t_total": 1.0}]) is None  # one m: no exponent
 
@@ -208,13 +208,27 @@ def test_bad_arguments_exit_2_with_one_line(argv, where, tmp_path, capsys):
 
 
 # ----- the slow tier: ≥ 200 instances over a separation grid through Dask -----------------------------------------
+#: the grid of reports/sweep-reference/ (reports/README.md has the one command that regenerates it)
+REFERENCE_GRID = dict(ms=[4, 8], separations=["2.2", "2.6", "3", "2sqrt3", "4"], clearances=["sqrt5"],
+                      obstacle_counts=[0, 1], seeds=11)
+REFERENCE = __import__("pathlib").Path(__file__).resolve().parents[2] / "reports" / "sweep-reference"
+
+
+def _timeless(row: dict) -> dict:
+    return {k: v for k, v in row.items() if not k.startswith("t_")}
+
+
 @pytest.mark.slow
-def test_a_sweep_of_208_instances_over_a_separation_grid_through_dask(tmp_path, dask_engine):
-    tasks = generated_tasks([4, 8], ["3.3", "2sqrt3", "3.7", "4"], ["sqrt5"], [0, 1], 13, "relaxed", "exact", True)
+def test_a_sweep_of_220_instances_over_a_separation_grid_through_dask(tmp_path, dask_engine):
+    tasks = generated_tasks(**REFERENCE_GRID, algorithm="relaxed", kernel="exact", allow_below_bound=True)
     summary = run_sweep(tasks, tmp_path, dask_engine, table_format="csv")
-    assert summary["runs"] == 208 and summary["status"]["error"] == 0 and summary["status"]["lost"] == 0
+    assert summary["runs"] == 220 and summary["status"]["error"] == 0 and summary["status"]["lost"] == 0
     groups = {g["separation"]: g for g in summary["by_separation"]}
-    for sep in ("2*sqrt(3)", "37/10", "4"):  # at and above the bound: Theorem 6, confirmed run by run
-        assert groups[sep]["verified"] == groups[sep]["runs"] == 52
-    assert groups["33/10"]["below_bound"] == 52
+    for sep in ("2*sqrt(3)", "4"):  # at and above the bound: Theorem 6, confirmed run by run
+        assert groups[sep]["verified"] == groups[sep]["runs"] == 44
+    for sep in ("11/5", "13/5", "3"):
+        assert groups[sep]["below_bound"] == 44
     assert summary["time_fit"]["m"] == [4, 8]
+    # same seed, same answer: every row but its timings is the committed reference's
+    rows = [_timeless(r) for r in read_table(tmp_path / "results.csv")]
+    assert rows == [_timeless(r) for r in read_table(REFERENCE / "results.csv")]
