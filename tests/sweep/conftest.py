@@ -27,6 +27,14 @@ FLAKY = textwrap.dedent('''
         return {"n": payload["n"], "survived": True}
 
 
+    def report_progress(payload):
+        from amapf_verify.engines import task_progress
+
+        for _ in range(payload["n"]):
+            task_progress(2)
+        return {"n": payload["n"]}
+
+
     def always_raise(payload):
         raise ValueError(f"task {payload['n']} always fails")
 ''')

@@ -1,6 +1,7 @@
 """The execution seam: every engine runs JSON tasks, retries what failed and reports it, never drops a task."""
 
 import json
+import time
 
 import pytest
 
@@ -67,6 +68,21 @@ def test_a_lost_dask_worker_is_retried_and_reported(tmp_path, fresh_incidents, f
     inc = fresh_incidents.incidents.to_json()
     assert inc["lost_workers"] >= 1 and "dies" in inc["tasks_rescheduled_after_lost_worker"]
     fresh_incidents.client.wait_for_workers(2, timeout=60)  # the nanny restarts it for the next tests
+
+
+@pytest.mark.parametrize("name", ["local", "processes", "dask"])
+def test_tasks_report_progress_on_every_engine(name, flaky_module, dask_engine):
+    seen = []
+    payloads = {f"t{k}": {"n": k} for k in range(1, 4)}  # 1 + 2 + 3 reports of 2 units
+    if name == "dask":
+        out = list(dask_engine.map(f"{flaky_module}:report_progress", payloads, progress=seen.append))
+        deadline = time.monotonic() + 10  # events travel on their own stream: let the last ones arrive
+        while sum(seen) < 12 and time.monotonic() < deadline:
+            time.sleep(0.05)
+    else:
+        with Engine(name, workers=2) as engine:
+            out = list(engine.map(f"{flaky_module}:report_progress", payloads, progress=seen.append))
+    assert len(out) == 3 and sum(seen) == 12
 
 
 def test_scheduler_needs_the_dask_engine():
