@@ -328,9 +328,12 @@ class Engine:
                 if fut.status == "finished":
                     yield _decode(key, fut.result())
                 else:
-                    exc = fut.exception()
-                    self.incidents.failed_tasks.append({"key": key, "error": _describe(exc)})
-                    yield TaskOutcome(key, error=_describe(exc))
+                    try:
+                        error = _describe(fut.exception())
+                    except BaseException as exc:  # cancelled (the scheduler restarted, the client was closed)
+                        error = f"{fut.status}: {_describe(exc)}"
+                    self.incidents.failed_tasks.append({"key": key, "error": error})
+                    yield TaskOutcome(key, error=error)
                 fut.release()
         finally:
             if progress is not None:

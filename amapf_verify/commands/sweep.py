@@ -131,8 +131,25 @@ def run(args) -> int:
     progress = RunProgress(len(tasks), enabled=not args.quiet)
     meta = {"algorithm": args.algorithm, "kernel": args.kernel, "allow_below_bound": args.allow_below_bound,
             "command": "amapf-verify " + " ".join(sys.argv[1:]) if sys.argv[1:] else None}
-    with start(engine):
-        summary = run_sweep(tasks, args.out, engine, progress=progress, table_format=args.table, meta=meta)
+    import signal
+
+    def _terminate(signum, frame):  # a batch system's SIGTERM stops the sweep like Ctrl-C: engine closed, resumable
+        raise KeyboardInterrupt
+
+    previous = signal.signal(signal.SIGTERM, _terminate)
+    try:
+        with start(engine):
+            summary = run_sweep(tasks, args.out, engine, progress=progress, table_format=args.table, meta=meta)
+    except KeyboardInterrupt:
+        progress.close()
+        from ..sweep.store import ResultStore
+
+        done = len(ResultStore(args.out).finished())
+        print(f"amapf-verify sweep: interrupted with {done} runs in {args.out}/results.jsonl; run the same command "
+              "again to resume", file=sys.stderr)
+        raise
+    finally:
+        signal.signal(signal.SIGTERM, previous)
     s = summary["status"]
     print(f"sweep: {summary['runs']} runs — {s['verified']} verified, {s['not verified']} not verified, "
           f"{s['unsolved']} unsolved, {s['below bound, not run']} below bound not run, {s['error']} errors, "
