@@ -21,6 +21,7 @@ import json
 import os
 import sys
 import time
+
 from ..jsonio import dumps
 from .targets import TARGETS, TargetUnavailable, examine
 
@@ -186,7 +187,7 @@ def run_search(target: str, *, max_examples: "int | None" = None, budget_seconds
     sep_sq = get_kernel("exact").num(sep_sq_text)
     if not get_kernel("exact").is_rational(sep_sq):
         raise ValueError(f"the separation's square must be rational, got ({sep_text})² = {sep_sq_text}")
-    if workers is None and executor is not None:  # a cluster's width, not this machine's, shares the budget
+    if workers is None and hasattr(executor, "describe"):  # a cluster's width, not this machine's, shares the budget
         workers = executor.describe().get("workers")
     workers = workers or os.cpu_count() or 1
     n_arms = len(target_arms(target, sep_sq, sep_text, kernel))
