@@ -13,6 +13,7 @@ from __future__ import annotations
 
 import time
 import traceback
+from collections import Counter
 from pathlib import Path
 
 #: the planner phases timed inside ``plan`` (PlanResult.phases), reported as columns
@@ -41,7 +42,7 @@ def empty_row(task: dict) -> dict:
            "lemma_checks_ok": None, "verified": None,
            "cost": None, "lower_bound": None, "cost_gap": None, "cost_gap_per_mr": None, "within_cost_bound": None,
            "steps_5": None, "steps_6a": None, "steps_6b": None,
-           "violations": None, "decision_disagreements": None, "lemma_checked": None, "lemma_violations": None,
+           "violations": None, "violation_kinds": None, "decision_disagreements": None, "lemma_checked": None, "lemma_violations": None,
            "t_validate": None, "t_plan": None, "t_certify": None, "t_recheck": None, "t_lemma_checks": None,
            "t_total": None}
     for phase in PLANNER_PHASES:
@@ -128,6 +129,8 @@ def _run(task: dict, row: dict) -> None:
     cert = _timed(row, "t_certify", lambda: certify(instance, plan, kernel="exact"))
     row["certified"] = bool(cert.certified)
     row["violations"] = len(cert.violations)
+    kinds = Counter(v.check for v in cert.violations)
+    row["violation_kinds"] = ";".join(f"{k}:{n}" for k, n in sorted(kinds.items()))
     report = _timed(row, "t_recheck", lambda: recheck_trace(instance, res.trace, kernel="exact"))
     row["decisions_confirmed"] = bool(report.agrees)
     row["decision_disagreements"] = len(report.disagreements)
