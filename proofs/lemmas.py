@@ -446,3 +446,6 @@ def resolve_params(lemma: Lemma, overrides: dict[str, str]) -> dict[str, Expr]:
             raise MalformedInput(f"{k}={text}: must be a positive real", where="--set")
         vals[k] = v
     return vals
+
+# the lemmas of Theorem 5's argument (proofs/theorem5.py) join the registry, so certificates name them too
+from . import theorem5 as _theorem5  # noqa: E402,F401

@@ -1,4 +1,4 @@
-"""``amapf-verify prove [lemma1|lemma2|lemma3|lemma4|all] [--set NAME=VALUE ...] [--sharp NAME] [--json]``.
+"""``amapf-verify prove [lemma1|lemma2|lemma3|lemma4|theorem5|all] [--set NAME=VALUE ...] [--sharp NAME] [--json]``.
 
 Exit 0 every requested lemma certified (lemma 3 skipped counts as nothing), 1 one refuted, 3 unknown, 2 bad
 arguments.  See docs/proofs.md.
@@ -13,11 +13,11 @@ from concurrent.futures import ThreadPoolExecutor
 
 from amapf_verify.errors import EXIT_FAILED, EXIT_OK, EXIT_UNKNOWN, MalformedInput
 
-CHOICES = ("lemma1", "lemma2", "lemma3", "lemma4", "all")
+CHOICES = ("lemma1", "lemma2", "lemma3", "lemma4", "theorem5", "all")
 
 
 def add_arguments(parser) -> None:
-    parser.add_argument("lemma", nargs="?", default="all", help="lemma1 | lemma2 | lemma3 | lemma4 | all (default)")
+    parser.add_argument("lemma", nargs="?", default="all", help="lemma1 | lemma2 | lemma3 | lemma4 | theorem5 | all (default)")
     parser.add_argument("--set", action="append", default=[], metavar="NAME=VALUE",
                         help="override a parameter with an exact value (2.9, 7/2, 2*sqrt(3)); repeatable")
     parser.add_argument("--sharp", metavar="NAME", help="bisect parameter NAME for its sharp value")
@@ -27,6 +27,8 @@ def add_arguments(parser) -> None:
     parser.add_argument("--no-search", action="store_true", help="no numeric counterexample search (SMT models only)")
     parser.add_argument("--certificate", metavar="DIR", help="write one certificate JSON per lemma into DIR")
     parser.add_argument("--check-certificate", metavar="FILE", help="re-check a certificate file and exit")
+    parser.add_argument("--free-space", action="store_true",
+                        help="theorem5: only the obstacle-free statement (geodesics are segments)")
     parser.add_argument("--trace", metavar="FILE", help="lemma3: check a planner trace (needs --instance)")
     parser.add_argument("--instance", metavar="FILE", help="lemma3: the trace's instance")
 
@@ -103,9 +105,11 @@ def run(args) -> int:
     sets = _parse_sets(args.set)
     names = list(UNIVERSAL) if args.lemma == "all" else [args.lemma]
     want3 = args.lemma in ("all", "lemma3")
-    names = [n for n in names if n != "lemma3"]
+    want5 = args.lemma in ("all", "theorem5")
+    names = [n for n in names if n not in ("lemma3", "theorem5")]
+    sep5 = _theorem5_sep(sets) if want5 else None
     if sets:
-        known = {p.name for n in names for p in LEMMAS[n].params}
+        known = {p.name for n in names for p in LEMMAS[n].params} | ({"sep"} if want5 else set())
         unknown = sorted(set(sets) - known)
         if unknown:
             raise MalformedInput(f"no requested lemma has parameter(s) {', '.join(unknown)}", where="--set")
@@ -116,7 +120,7 @@ def run(args) -> int:
         plans.append((lem, resolve_params(lem, own)))
     if args.sharp:
         targets = [(lem, P) for lem, P in plans if args.sharp in P]
-        if not targets:
+        if not targets and not (want5 and args.sharp == "sep"):
             raise MalformedInput(f"no requested lemma has parameter {args.sharp!r}", where="--sharp")
     results, sharp = [], []
     with ThreadPoolExecutor(max_workers=2) as pool:
@@ -129,9 +133,15 @@ def run(args) -> int:
                 os.makedirs(args.certificate, exist_ok=True)
                 with open(os.path.join(args.certificate, f"{lem.name}.json"), "w") as fh:
                     fh.write(dump(make_certificate(lem, P, r)) + "\n")
+        if want5:
+            results.append(_theorem5(args, sep5, engines, pool))
     if want3:
         results.append(_lemma3(args))
     if args.sharp:
+        if want5 and args.sharp == "sep":
+            from proofs.theorem5 import sharp_theorem5
+
+            sharp.append(sharp_theorem5(engines=engines, timeout=min(args.timeout, 10.0)))
         for lem, P in targets:
             s = sharpness(lem, P, args.sharp, timeout=min(args.timeout, 10.0))
             s["lemma"] = lem.name
@@ -140,6 +150,7 @@ def run(args) -> int:
     code = EXIT_FAILED if "refuted" in statuses else EXIT_UNKNOWN if "unknown" in statuses else EXIT_OK
     if args.json:
         out = {"results": [{k: r.get(k) for k in ("lemma", "status", "method", "seconds", "counterexample")}
+                           | ({"scopes": r["scopes"]} if "scopes" in r else {})
                            | ({"params": r["params"], "cases": [{"case": c["case"], "proved_by": c["proved_by"]}
                                                                for c in r["cases"]]} if "cases" in r else {})
                            for r in results]}
@@ -153,12 +164,19 @@ def run(args) -> int:
             print(f"{r['lemma']}: {r['status']}{how} in {r['seconds']:.2f}s" + (f" ({par})" if par else ""))
             for c in r.get("cases", []):
                 print(f"  case {c['case']}: proved by {', '.join(c['proved_by']) or '-'}")
-            if r.get("counterexample"):
+            if r.get("scopes"):
+                print("  scopes: " + ", ".join(f"{k} {v}" for k, v in r["scopes"].items()))
+            if r.get("lemma") == "theorem5" and r.get("counterexample"):
+                print("  counterexample instance (exact, checked): " + json.dumps(r["counterexample"]["instance"]))
+            elif r.get("counterexample"):
                 pts = ", ".join(f"{k}=({x}, {y})" for k, (x, y) in r["counterexample"].items())
                 print(f"  counterexample (exact): {pts}")
             for v in r.get("violations", [])[:20]:
                 print(f"  {v}")
         for s in sharp:
+            if s.get("lemma") == "theorem5":
+                _print_theorem5_sharp(s)
+                continue
             if s["status"] != "bracketed":
                 print(f"sharp {s['lemma']}.{s['param']}: no bracket (lo {s['lo']}: {s['lo_status']}, "
                       f"hi {s['hi']}: {s['hi_status']})")
@@ -176,3 +194,52 @@ def run(args) -> int:
                     print(line)
     sys.stdout.flush()
     return code
+
+
+def _theorem5_sep(sets):
+    """Theorem 5's separation: ``--set sep=VALUE`` or the paper's 2√3 (exact, positive)."""
+    from proofs.lemmas import parse_value
+
+    from amapf_verify.numbers.parse import NumberSyntaxError
+
+    text = sets.get("sep", "2*sqrt(3)")
+    try:
+        v = parse_value(text)
+    except NumberSyntaxError as exc:
+        raise MalformedInput(str(exc), where="--set") from None
+    if not (v.is_real and v.is_positive):
+        raise MalformedInput(f"sep={text}: must be a positive real", where="--set")
+    return v
+
+
+def _theorem5(args, sep, engines, pool) -> dict:
+    """Theorem 5 by its lemma chain (proofs/theorem5.py); certificates of every lemma of the chain with
+    ``--certificate``."""
+    from proofs.certificate import dump, make_certificate
+    from proofs.theorem5 import prove_theorem5
+
+    scopes = ("free_space",) if args.free_space else ("free_space", "obstacles")
+    r = prove_theorem5(sep, engines=engines, timeout=args.timeout, pool=pool, search=not args.no_search,
+                       scopes=scopes)
+    raw = r.pop("_raw")
+    if args.certificate:
+        import os
+
+        os.makedirs(args.certificate, exist_ok=True)
+        for k, (lem, P, res) in enumerate(raw):
+            with open(os.path.join(args.certificate, f"theorem5.{k}.{lem.name}.json"), "w") as fh:
+                fh.write(dump(make_certificate(lem, P, res)) + "\n")
+    return r
+
+
+def _print_theorem5_sharp(s) -> None:
+    f, o = s["sharp"]["free_space"], s["sharp"]["obstacles"]
+    print(f"sharp theorem5.sep (free space): {f['value']} = {f['value_float']:.9f}; certified at {f['certified_at']}, "
+          f"refuted at {f['refuted_at']} by an exact counterexample instance")
+    kb = f["key_lemma_bracket"]
+    if kb.get("interval"):
+        print(f"  key-lemma bisection: ({kb['interval'][0]:.9f}, {kb['interval'][1]:.9f}], closed form "
+              f"{kb.get('closed_form')} ({kb.get('closed_form_status')})")
+    print(f"sharp theorem5.sep (obstacles, clearance sqrt(5)): in [{o['lower']}, {o['upper']}] "
+          f"(upper: {o['upper_status']}; just below it: {', '.join(o['below_upper']['failing_lemmas']) or '-'} fail)")
+    print(f"  paper value 2*sqrt(3) is not sharp ({s['seconds']:.1f}s)")

@@ -1,0 +1,373 @@
+"""Theorem 5 (a min-sum assignment has a standalone goal) as a chain of certified geometric lemmas.
+
+The argument (docs/proofs.md, "Theorem 5"), radius 1, separation σ between all starts and goals:
+
+* **Combinatorial step.**  If no goal is standalone, every goal t_k is within 2 of the path of some other agent
+  b(k) ≠ k.  The map k ↦ b(k) has no fixed point, so it has a cycle k₁ → k₂ → … → k_l → k₁ (l ≥ 2): the path of
+  k_{i+1} comes within 2 of t_{k_i}.  If every such *blocking* implies g(s_b, t_k) < g(s_b, t_b) (the **key
+  inequality**), reassigning s_{k_{i+1}} → t_{k_i} along the cycle is strictly cheaper: the assignment was not
+  optimal.  So the theorem holds whenever the key inequality does.
+* **Free space** (geodesics are segments): the key inequality is lemma ``t5_key`` — |st| ≥ σ, |tt′| ≥ σ,
+  dist(t′, [s,t]) < 2 ⇒ |st′| < |st| — true iff σ ≥ 4/√3 = 4√3/3 (tight: s, t, t′ equilateral of side 4/√3, t′ at
+  height exactly 2).  Below 4/√3 the theorem itself fails: the **hexagram** (goals an equilateral triangle of
+  side σ, each start the outer apex of the equilateral triangle on one side) has two optimal assignments and in
+  both every goal is within σ√3/2 < 2 of another path (:func:`hexagram`).
+* **With obstacles** (clearance √5, and at later iterations the filled goal discs): the key inequality follows
+  from lemma 1 (a segment from a goal to a point of F shorter than 2 lies in F), ``t5_tangent`` (the last straight
+  piece of a geodesic to a goal is ≥ 2 long) and ``t5_entry`` (where a straight piece enters B(t′, 2) it is
+  still > 2 from its end t) — the last two need σ ≥ 2√2 for the filled-goal discs and for ``t5_entry``.
+"""
+
+from __future__ import annotations
+
+import time
+
+import sympy as sp
+
+from .lemmas import (LEMMAS, Case, Constraint, Lemma, Param, _d2, _kernel, _kpar, _kpts, _S, _ub, parse_value, seg_dist2,
+                     value_text)
+
+#: the sharp free-space separation, in units of r
+SIGMA_FREE = 4 * sp.sqrt(3) / 3
+#: the separation above which the obstacle chain is certified
+SIGMA_OBSTACLES = 2 * sp.sqrt(2)
+
+# ================================================================================================================
+# t5_key — the free-space key inequality
+# ================================================================================================================
+KEY_REDUCTION = """\
+Rigid motion: s = (0,0), t = (L,0), t′ = (x,y), y ≥ 0.  A counterexample has |st′|² ≥ |st|² (x² + y² ≥ L²) and
+dist(t′, [s,t]) < d, split by the foot of t′: 'end s' (x ≤ 0, |st′| < d), 'end t' (x ≥ L, |tt′| < d), and the
+interior (0 ≤ x ≤ L, y < d) split at x = L − σ/2: 'near s' (x ≤ L − σ/2, written (L − σ/2)² ≥ x² with x ≥ 0) and
+'near t' (x ≥ L − σ/2, written σ²/4 ≥ (x − L)² with x ≤ L).  Each case is exact.  Implied constraint added:
+L² ≥ σ² (from L ≥ σ > 0).  Boxes: y ≤ d; 'near s' gives L + x < 2d²/σ (y² ≥ L² − x² ≥ (σ/2)(L + x)); 'near t'
+gives L − x > √(σ² − d²) hence L + x < d²/√(σ² − d²) (z3 re-checks every bound).
+Certificates (λ = 1 on each listed constraint), constant after cancellation:
+  near t:  (d² − y²) + (|tt′|² − σ²) + (σ²/4 − (x − L)²)                 = d² − 3σ²/4
+  near s:  (d² − y²) + (x² + y² − L²) + ((L − σ/2)² − x²) + σ(L − σ)     = d² − 3σ²/4
+  ends:    (d² − |t′ − end|²) + (…)                                        = d² − σ²
+So the lemma holds iff 3σ²/4 ≥ d², i.e. σ ≥ 2d/√3 (= 4/√3 for d = 2): the height of an equilateral triangle of
+side σ is σ√3/2.  Tight point: L = σ, t′ = (σ/2, σ√3/2)."""
+
+
+def _key_build(P):
+    sep, d = P["sep"], P["block"]
+    L, x, y = _S("L"), _S("x"), _S("y")
+    hyp = [
+        Constraint(sp.expand(sep * L - sep**2), False, "|st| >= sep (times sep)"),
+        Constraint(L**2 - sep**2, False, "|st|^2 >= sep^2 (implied)"),
+        Constraint((x - L) ** 2 + y**2 - sep**2, False, "|tt'| >= sep"),
+        Constraint(x**2 + y**2 - L**2, False, "|st'| >= |st| (conclusion fails)"),
+        Constraint(y, False, "y >= 0 (reflection)"),
+    ]
+    w2 = sep**2 - d**2
+    if bool(w2 > 0):
+        lmax = _ub(sp.Max(sep, 2 * d**2 / sep, d**2 / (2 * sp.sqrt(w2)) + sep / 4, d))
+    else:  # σ ≤ d: the lemma is false (t′ may sit next to t); any box serves the counterexample search
+        lmax = _ub(4 * d + sep)
+    D = _ub(d)
+
+    def lift(m):
+        return {"s": (0, 0), "t": (m["L"], 0), "tp": (m["x"], m["y"])}
+
+    zero = sp.Integer(0)
+    return [
+        Case("end s", ("L", "x", "y"), {"L": (zero, lmax), "x": (-D, zero), "y": (zero, D)},
+             hyp + [Constraint(-x, False, "x <= 0"), Constraint(d**2 - x**2 - y**2, True, "|st'| < block")],
+             "nearest point s", True, lift, [{6: 1, 3: 1, 1: 1}]),
+        Case("near s", ("L", "x", "y"), {"L": (zero, lmax), "x": (zero, lmax), "y": (zero, D)},
+             hyp + [Constraint(x, False, "x >= 0"),
+                    Constraint(sp.expand(L**2 - sep * L + sep**2 / 4) - x**2, False, "x <= L - sep/2"),
+                    Constraint(d**2 - y**2, True, "y < block")],
+             "foot of t' inside [s,t], x <= L - sep/2", True, lift, [{7: 1, 3: 1, 6: 1, 0: 1}]),
+        Case("near t", ("L", "x", "y"), {"L": (zero, lmax), "x": (zero, lmax), "y": (zero, D)},
+             hyp + [Constraint(L - x, False, "x <= L"),
+                    Constraint(sep**2 / 4 - (x - L) ** 2, False, "x >= L - sep/2"),
+                    Constraint(d**2 - y**2, True, "y < block")],
+             "foot of t' inside [s,t], x >= L - sep/2", True, lift, [{7: 1, 2: 1, 6: 1}]),
+        Case("end t", ("L", "x", "y"), {"L": (zero, lmax), "x": (zero, lmax + D), "y": (zero, D)},
+             hyp + [Constraint(x - L, False, "x >= L"),
+                    Constraint(d**2 - (x - L) ** 2 - y**2, True, "|tt'| < block")],
+             "nearest point t", True, lift, [{6: 1, 2: 1}]),
+    ]
+
+
+def _key_check(params, points):
+    K = _kernel()
+    q = _kpar(K, params)
+    pt = _kpts(K, points, ("s", "t", "tp"))
+    s, t, tp = pt["s"], pt["t"], pt["tp"]
+    s2 = q["sep"] * q["sep"]
+    if K.cmp(_d2(s, t), s2) < 0:
+        return False, "hypothesis |st| >= sep fails"
+    if K.cmp(_d2(t, tp), s2) < 0:
+        return False, "hypothesis |tt'| >= sep fails"
+    if K.cmp(seg_dist2(K, tp, s, t), q["block"] * q["block"]) >= 0:
+        return False, "hypothesis dist(t', [s,t]) < block fails"
+    if K.cmp(_d2(s, tp), _d2(s, t)) < 0:
+        return False, "conclusion holds: |st'| < |st|"
+    return True, "hypotheses hold and |st'| >= |st|"
+
+
+def _key_seeds(P):
+    import math
+
+    sep, d = float(P["sep"]), float(P["block"])
+    return [[sep, sep / 2, sep * math.sqrt(3) / 2 * 0.999999], [sep * 1.01, sep / 2, min(d * 0.999, sep)]]
+
+
+T5_KEY = Lemma(
+    "t5_key", "Theorem 5 key inequality (free space)",
+    "|st| >= sep, |tt'| >= sep, dist(t', [s,t]) < block  =>  |st'| < |st|",
+    (Param("sep", "2*sqrt(3)", "separation of starts and goals"), Param("block", "2", "blocking distance 2r")),
+    KEY_REDUCTION, _key_build, ("s", "t", "tp"), _key_check, _key_seeds,
+)
+
+# ================================================================================================================
+# t5_tangent — the last straight piece of a geodesic to a goal is long
+# ================================================================================================================
+TANGENT_REDUCTION = """\
+The last straight piece [p, t] of a geodesic to goal t leaves a circle of F's boundary at p tangentially: a
+circle of radius `radius` round an obstacle corner o (radius 1, |to| ≥ √5 by clearance) or round a filled goal
+(radius 2, |to| ≥ σ).  Rigid motion: o = (0,0), p = (ρ, 0), the tangent line x = ρ, t = (ρ, y), y ≥ 0.  Negated
+conclusion y² < reach²; certificate (λ = 1, 1): (reach² − y²) + (ρ² + y² − clearance²) = reach² + ρ² − clearance²
+≤ 0 iff clearance² ≥ ρ² + reach² (√5 for ρ = 1, 2√2 for ρ = 2).  Tangent length √(|to|² − ρ²)."""
+
+
+def _tangent_build(P):
+    c, rho, R = P["clearance"], P["radius"], P["reach"]
+    y = _S("y")
+    cons = [Constraint(rho**2 + y**2 - c**2, False, "|t - o| >= clearance"), Constraint(y, False, "y >= 0"),
+            Constraint(R**2 - y**2, True, "|t - p| < reach")]
+    return [Case("tangent", ("y",), {"y": (sp.Integer(0), _ub(R))}, cons, "t on the tangent at p", True,
+                 lambda m: {"o": (0, 0), "p": (rho, 0), "t": (rho, m["y"])}, [{2: 1, 0: 1}])]
+
+
+def _tangent_check(params, points):
+    K = _kernel()
+    q = _kpar(K, params)
+    pt = _kpts(K, points, ("o", "p", "t"))
+    o, p, t = pt["o"], pt["p"], pt["t"]
+    if K.cmp(_d2(t, o), q["clearance"] * q["clearance"]) < 0:
+        return False, "hypothesis |t-o| >= clearance fails"
+    if K.cmp(_d2(p, o), q["radius"] * q["radius"]) != 0:
+        return False, "hypothesis |p-o| = radius fails"
+    if K.sign((t[0] - p[0]) * (p[0] - o[0]) + (t[1] - p[1]) * (p[1] - o[1])) != 0:
+        return False, "hypothesis (t-p).(p-o) = 0 fails"
+    if K.cmp(_d2(t, p), q["reach"] * q["reach"]) >= 0:
+        return False, "conclusion holds"
+    return True, "hypotheses hold and |t-p| < reach"
+
+
+T5_TANGENT = Lemma(
+    "t5_tangent", "last straight piece of a geodesic to a goal",
+    "|t-o| >= clearance, |p-o| = radius, (t-p).(p-o) = 0  =>  |t-p| >= reach",
+    (Param("clearance", "sqrt(5)", "clearance of the goal from the circle's centre"),
+     Param("radius", "1", "radius of the boundary circle of F"), Param("reach", "2", "conclusion's length")),
+    TANGENT_REDUCTION, _tangent_build, ("o", "p", "t"), _tangent_check,
+    lambda P: [[0.0]], sharp_param="clearance",
+)
+
+# ================================================================================================================
+# t5_entry — where a straight piece enters B(t', 2), its end t is still more than 2 away
+# ================================================================================================================
+ENTRY_REDUCTION = """\
+Rigid motion: t′ = (0,0), the entry point x₀ = (d, 0) on the circle |x₀ − t′| = d, t = (x, y), y ≥ 0.  The piece
+[x₀, t] enters the open disc: (t − x₀)·(t′ − x₀) = d(d − x) > 0, i.e. x < d.  Negated conclusion |t − x₀|² ≤ d²,
+written 2dx − x² − y² ≥ 0 (so x ≥ 0, y ≤ d: the box).  Certificate (λ = 1, 1, 2d):
+(|t|² − σ²) + (2dx − x² − y²) + 2d(d − x) = 2d² − σ² ≤ 0 iff σ ≥ √2·d (2√2 for d = 2): by the law of cosines
+|tt′|² < |x₀t|² + d² at an acute angle.  Tight point: t = (d, d), x₀t ⟂ x₀t′."""
+
+
+def _entry_build(P):
+    sep, d = P["sep"], P["block"]
+    x, y = _S("x"), _S("y")
+    cons = [Constraint(x**2 + y**2 - sep**2, False, "|t - t'| >= sep"), Constraint(y, False, "y >= 0"),
+            Constraint(2 * d * x - x**2 - y**2, False, "|t - x0| <= block (conclusion fails)"),
+            Constraint(d - x, True, "(t - x0).(t' - x0) > 0 (the piece enters the disc)")]
+    D = _ub(d)
+    return [Case("entry", ("x", "y"), {"x": (sp.Integer(0), D), "y": (sp.Integer(0), D)}, cons,
+                 "t beyond the entry point x0", True,
+                 lambda m: {"tp": (0, 0), "x0": (d, 0), "t": (m["x"], m["y"])}, [{0: 1, 2: 1, 3: 2 * d}])]
+
+
+def _entry_check(params, points):
+    K = _kernel()
+    q = _kpar(K, params)
+    pt = _kpts(K, points, ("tp", "x0", "t"))
+    tp, x0, t = pt["tp"], pt["x0"], pt["t"]
+    if K.cmp(_d2(x0, tp), q["block"] * q["block"]) != 0:
+        return False, "hypothesis |x0 - t'| = block fails"
+    if K.cmp(_d2(t, tp), q["sep"] * q["sep"]) < 0:
+        return False, "hypothesis |t - t'| >= sep fails"
+    if K.sign((t[0] - x0[0]) * (tp[0] - x0[0]) + (t[1] - x0[1]) * (tp[1] - x0[1])) <= 0:
+        return False, "hypothesis (t - x0).(t' - x0) > 0 fails"
+    if K.cmp(_d2(t, x0), q["block"] * q["block"]) > 0:
+        return False, "conclusion holds"
+    return True, "hypotheses hold and |t - x0| <= block"
+
+
+T5_ENTRY = Lemma(
+    "t5_entry", "entry into a goal's 2r-disc",
+    "|x0 - t'| = block, |t - t'| >= sep, (t - x0).(t' - x0) > 0  =>  |t - x0| > block",
+    (Param("sep", "2*sqrt(3)", "separation of goals"), Param("block", "2", "blocking distance 2r")),
+    ENTRY_REDUCTION, _entry_build, ("tp", "x0", "t"), _entry_check,
+    lambda P: [[float(P["block"]) * 0.999, float(P["block"]) * 0.999]],
+)
+
+LEMMAS.update({"t5_key": T5_KEY, "t5_tangent": T5_TANGENT, "t5_entry": T5_ENTRY})
+
+
+def chain(sep) -> list[tuple[str, str, Lemma, dict]]:
+    """(scope, role, lemma, params) of every lemma the argument uses at separation ``sep`` (radius 1)."""
+    from .lemmas import LEMMA1
+
+    two, one, five = sp.Integer(2), sp.Integer(1), sp.sqrt(5)
+    return [
+        ("free_space", "key inequality for segments", T5_KEY, {"sep": sep, "block": two}),
+        ("obstacles", "segment from a goal, shorter than 2r, stays clear of polygons (lemma 1)", LEMMA1,
+         {"clearance": five, "reach": two, "radius": one}),
+        ("obstacles", "last straight piece after a polygon corner is >= 2r", T5_TANGENT,
+         {"clearance": five, "radius": one, "reach": two}),
+        ("obstacles", "segment from a goal, shorter than 2r, stays clear of filled goals (lemma 1, radius 2r)",
+         LEMMA1, {"clearance": sep, "reach": two, "radius": two}),
+        ("obstacles", "last straight piece after a filled goal is >= 2r", T5_TANGENT,
+         {"clearance": sep, "radius": two, "reach": two}),
+        ("obstacles", "entry into B(t', 2r) is > 2r from the piece's end", T5_ENTRY, {"sep": sep, "block": two}),
+    ]
+
+
+# ================================================================================================================
+# the tight configuration: the hexagram
+# ================================================================================================================
+def hexagram(side, digits: int = 12) -> dict:
+    """The 3-cycle counterexample instance for separation < 4/√3, with rational coordinates.
+
+    Goals t_k: an equilateral triangle of side ``a``, centred at 0; start s_k: the outer apex of the equilateral
+    triangle on side t_{k+1}t_{k+2} (|s_k t_{k±1}| = a, |s_k t_k| = √3 a).  Both cyclic assignments are optimal
+    (cost 3a); in each, every goal is at height a√3/2 < 2 over another path.  ``a`` is taken halfway between
+    ``side`` and 4/√3 and the coordinates rounded to ``digits`` decimals, so every pairwise distance stays ≥
+    ``side`` and every blocking distance < 2 (both re-checked exactly by :func:`check_instance`)."""
+    import math
+
+    side_f = float(side)
+    a = (side_f + float(SIGMA_FREE)) / 2
+    R = a / math.sqrt(3)
+    den = 10**digits
+
+    def q(v):
+        from fractions import Fraction
+
+        return str(Fraction(round(v * den), den))
+
+    goals = [[q(R * math.cos(math.radians(th))), q(R * math.sin(math.radians(th)))] for th in (90, 210, 330)]
+    starts = [[q(2 * R * math.cos(math.radians(th))), q(2 * R * math.sin(math.radians(th)))] for th in (270, 30, 150)]
+    return {"name": f"hexagram below the Theorem 5 bound (separation {value_text(sp.sympify(side))})",
+            "radius": 1, "obstacles": [], "starts": starts, "goals": goals}
+
+
+def check_instance(instance_json: dict, sep) -> dict:
+    """Exact check that an obstacle-free instance refutes Theorem 5 at separation ``sep``: validated at ``sep``
+    (exact) and an optimal assignment without a standalone goal (:mod:`amapf_verify.certify.theorem5`)."""
+    from amapf_verify.certify.theorem5 import check_free_space
+    from amapf_verify.model import load_instance
+    from amapf_verify.model.validation import validate
+
+    inst = load_instance(instance_json)
+    val = validate(inst, separation=value_text(sp.sympify(sep)), clearance="sqrt(5)", kernel="exact")
+    res = check_free_space(inst)
+    ok = val.valid and res["verdict"] == "no-standalone-goal"
+    return {"refutes": ok, "valid_at_sep": val.valid, "verdict": res["verdict"], "reason": res["reason"],
+            "optimal_assignments": [{k: a[k] for k in ("assignment", "optimal", "cost", "standalone_goals", "blocked")}
+                                    for a in res["assignments"]]}
+
+
+# ================================================================================================================
+# the theorem: run the chain; the sharp separation
+# ================================================================================================================
+def prove_theorem5(sep, engines=("bnb", "z3", "cvc5"), timeout: float = 30.0, pool=None, search: bool = True,
+                   scopes=("free_space", "obstacles")) -> dict:
+    """Theorem 5 at separation ``sep``: each scope is certified when every lemma it uses is, refuted (free space)
+    by an exactly checked hexagram instance when ``sep`` < 4/√3, unknown otherwise."""
+    from .engine import prove
+
+    t0 = time.perf_counter()
+    sep = sp.sympify(sep)
+    parts, raw = [], []
+    per_scope: dict[str, list] = {s: [] for s in scopes}
+    for scope, role, lem, P in chain(sep):
+        if scope not in scopes:
+            continue
+        r = prove(lem, P, engines=engines, timeout=timeout, pool=pool, search=search)
+        raw.append((lem, P, r))
+        parts.append({"scope": scope, "role": role, "lemma": lem.name, "params": r["params"], "status": r["status"],
+                      "method": r["method"], "seconds": r["seconds"], "counterexample": r["counterexample"],
+                      "cases": [{"case": c["case"], "proved_by": c["proved_by"]} for c in r["cases"]]})
+        per_scope[scope].append(r["status"])
+    scope_status = {}
+    counterexample = None
+    for s, sts in per_scope.items():
+        scope_status[s] = "certified" if all(x == "certified" for x in sts) else "not proved"
+    if "free_space" in scopes and scope_status["free_space"] != "certified" and bool(sep < SIGMA_FREE):
+        inst = hexagram(sep)
+        chk = check_instance(inst, sep)
+        if chk["refutes"]:
+            counterexample = {"instance": inst, "check": chk}
+            scope_status["free_space"] = "refuted"
+            if "obstacles" in scope_status:
+                scope_status["obstacles"] = "refuted"  # an obstacle-free instance is an instance with obstacles
+    sts = list(scope_status.values())
+    status = ("refuted" if "refuted" in sts else "certified" if all(x == "certified" for x in sts) else "unknown")
+    method = {"certified": "lemma chain " + "+".join(sorted({p["lemma"] for p in parts})),
+              "refuted": "exact counterexample instance (hexagram)",
+              "unknown": "a lemma of the argument fails at this separation; no counterexample known"}[status]
+    return {"lemma": "theorem5", "status": status, "method": method, "params": {"sep": value_text(sep)},
+            "seconds": round(time.perf_counter() - t0, 3), "counterexample": counterexample,
+            "scopes": scope_status, "chain": parts, "_raw": raw,
+            "cases": [{"case": f"{p['scope']}: {p['lemma']} ({', '.join(f'{k}={v}' for k, v in p['params'].items())})",
+                       "proved_by": sorted({e for c in p["cases"] for e in c["proved_by"]})
+                       if p["status"] == "certified" else []} for p in parts]}
+
+
+def sharp_theorem5(engines=("bnb", "z3", "cvc5"), timeout: float = 10.0, best_obstacle_counterexample=None) -> dict:
+    """The ``--sharp sep`` answer for Theorem 5 (docs/proofs.md): free space settled exactly, obstacles bracketed."""
+    from .engine import sharpness
+
+    t0 = time.perf_counter()
+    key = sharpness(T5_KEY, {"sep": parse_value("2*sqrt(3)"), "block": sp.Integer(2)}, "sep",
+                    lo=sp.Rational(9, 4), hi=sp.Rational(5, 2), steps=10, timeout=timeout, engines=("bnb",))
+    at = prove_theorem5(SIGMA_FREE, engines=engines, timeout=timeout, scopes=("free_space",))
+    below = sp.Rational(sp.floor(SIGMA_FREE * 10**6) - 1, 10**6)
+    bel = prove_theorem5(below, engines=("bnb",), timeout=timeout, scopes=("free_space",))
+    upper = prove_theorem5(SIGMA_OBSTACLES, engines=engines, timeout=timeout, scopes=("obstacles",))
+    under = prove_theorem5(SIGMA_OBSTACLES - sp.Rational(1, 10**6), engines=("bnb",), timeout=timeout,
+                           scopes=("obstacles",), search=True)
+    failing = [p["lemma"] + " " + str(p["params"]) for p in under["chain"] if p["status"] != "certified"]
+    free = {"value": value_text(SIGMA_FREE), "value_float": float(SIGMA_FREE),
+            "certified_at": value_text(SIGMA_FREE) if at["status"] == "certified" else None,
+            "certified_status": at["status"],
+            "refuted_at": value_text(below) if bel["status"] == "refuted" else None, "refuted_status": bel["status"],
+            "counterexample": bel["counterexample"],
+            "key_lemma_bracket": {k: key.get(k) for k in ("refuted_at", "certified_at", "interval", "closed_form",
+                                                          "closed_form_status", "just_below")},
+            "tight_configuration": "hexagram: goals an equilateral triangle of side 4/√3, each start the outer apex "
+                                   "on one side; each goal at height exactly 2r over another path"}
+    obst = {"lower": value_text(SIGMA_FREE),
+            "lower_evidence": "the free-space counterexamples (an obstacle-free instance meets clearance √5)",
+            "upper": value_text(SIGMA_OBSTACLES) if upper["status"] == "certified" else None,
+            "upper_status": upper["status"],
+            "upper_evidence": "lemma chain certified at 2√2: " + ", ".join(p["lemma"] for p in upper["chain"]),
+            "below_upper": {"sep": value_text(SIGMA_OBSTACLES - sp.Rational(1, 10**6)), "status": under["status"],
+                            "failing_lemmas": failing},
+            "counterexample": best_obstacle_counterexample or bel["counterexample"],
+            "counterexample_note": ("best counterexample known with obstacles: "
+                                    + ("found by the cycle search" if best_obstacle_counterexample else
+                                       "the free-space hexagram (no better one found)"))}
+    status = "certified" if (at["status"] == "certified" and bel["status"] == "refuted") else "unknown"
+    return {"lemma": "theorem5", "param": "sep", "status": status, "paper_value": "2*sqrt(3)",
+            "paper_value_sharp": False, "sharp": {"free_space": free, "obstacles": obst},
+            "seconds": round(time.perf_counter() - t0, 3)}
+
+
+__all__ = ["T5_KEY", "T5_TANGENT", "T5_ENTRY", "SIGMA_FREE", "SIGMA_OBSTACLES", "chain", "hexagram", "check_instance",
+           "prove_theorem5", "sharp_theorem5"]
