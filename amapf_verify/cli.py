@@ -21,6 +21,7 @@ COMMANDS = {
     "plan": "plan with the original (separation 4) or relaxed (2√3) algorithm",
     "check": "certify a plan's collision-freedom exactly (independent of the planner)",
     "prove": "certify the paper's lemmas universally and find their sharp constants",
+    "check-theorem5": "decide whether some optimal assignment of an instance has no standalone goal (Theorem 5)",
     "search": "hunt counterexamples near the constraint bounds",
     "report": "render a report from stored certificates and counterexamples",
     "certify": "CI certification run over a suite of instances",
@@ -45,7 +46,7 @@ def build_parser() -> argparse.ArgumentParser:
     sub = parser.add_subparsers(dest="command", metavar="COMMAND", parser_class=_Parser)
     for name, help_text in COMMANDS.items():
         p = sub.add_parser(name, help=help_text, description=help_text)
-        module = importlib.import_module(f"amapf_verify.commands.{name}")
+        module = importlib.import_module(f"amapf_verify.commands.{name.replace('-', '_')}")
         module.add_arguments(p)
         p.set_defaults(_module=module)
     return parser

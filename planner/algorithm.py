@@ -61,9 +61,10 @@ class NoStandaloneGoal(PlannerError):
     """No goal is standalone for the optimal assignment — the paper's Theorem 5 fails on this input.
     ``state`` is the full state (counterexample JSON)."""
 
-    def __init__(self, message, state):
+    def __init__(self, message, state, planner=None):
         super().__init__(message)
         self.state = state
+        self.planner = planner  # the planner at that state (its F, lengths and geodesics), for certification
 
 
 @dataclass
@@ -375,7 +376,7 @@ class _Planner:
             tau, j = self.standalone_goal()
             if tau is None:
                 self.phases["standalone_blocker"] += time.perf_counter() - t0
-                raise NoStandaloneGoal(self._no_standalone_message(j), self._state(j))
+                raise NoStandaloneGoal(self._no_standalone_message(j), self._state(j), self)
             gamma = self.path_cache[(j, tau)]
             blocker, exit_, ties = self.last_blocker(j, gamma)
             self.phases["standalone_blocker"] += time.perf_counter() - t0
@@ -498,7 +499,7 @@ class _Planner:
                 "algorithm": self.algorithm, "kernel": K.name, "instance": self.inst.to_json(),
                 "prefix_plan": self.plan().to_json(K),
                 "remaining_starts": list(self.rem_starts), "remaining_goals": list(self.rem_goals),
-                "filled_goals": list(self.fs.filled),
+                "filled_goals": list(self.fs.filled), "iteration": len(self.plan_moves),
                 "assignment": [{"agent": a, "goal": g, "length": self.path_cache[(a, g)].length,
                                 "path": _path_json(K, self.path_cache[(a, g)])} for a, g in sorted(self.assign.items())],
                 "conflicts": [{"goal": g, "near_path_of_agent": a[0]} for g, a in sorted(conflicts.items())]}

@@ -28,6 +28,10 @@ def add_arguments(parser) -> None:
     parser.add_argument("--counterexample", metavar="FILE",
                         help="where to write the state if no standalone goal exists (default: PLAN with "
                              ".counterexample.json)")
+    parser.add_argument("--allow-below-bound", action="store_true",
+                        help="plan even if the instance violates the algorithm's separation/clearance requirements "
+                             "(validated exactly and reported as below-bound in the JSON and the trace); when no goal "
+                             "is standalone, exit 1 with the certified counterexample and no plan")
     add_json_argument(parser)
 
 
@@ -45,9 +49,24 @@ def run(args) -> int:
     import planner
 
     instance = _load(args.instance)
-    res = planner.plan(instance, algorithm=args.algorithm, kernel=args.kernel, trace=bool(args.trace))
+    below = _below_bound(instance, args.algorithm) if args.allow_below_bound else None
+    try:
+        res = planner.plan(instance, algorithm=args.algorithm, kernel=args.kernel, trace=bool(args.trace),
+                           check=below is None, raise_errors=below is not None)
+    except planner.NoStandaloneGoal as exc:
+        return _no_standalone_below_bound(args, exc, below)
+    except planner.PlannerError as exc:
+        summary = {"solved": False, "below_bound": below, "error": str(exc)}
+        print(f"amapf-verify plan: {exc}", file=sys.stderr)
+        if args.json:
+            print(json.dumps(summary))
+        return 1
     summary = {"solved": res.solved, "cost": res.cost, "lower_bound": res.lower_bound, "steps": res.steps,
                "seconds": round(res.seconds, 6), "cost_bound_ok": res.cost_bound_ok}
+    if below is not None:
+        summary["below_bound"] = below
+        if res.trace is not None:
+            res.trace["below_bound"] = below
     if not res.solved:
         if res.failure == "no_standalone_goal":
             path = args.counterexample or _sibling(args.output, ".counterexample.json")
@@ -84,3 +103,49 @@ def _sibling(path, suffix):
     p = str(path)
     return (p[:-5] if p.endswith(".json") else p) + suffix
 
+
+
+def _below_bound(instance, algorithm) -> dict:
+    """``--allow-below-bound``: the requirements, validated exactly; violations are reported, never silenced."""
+    from planner.algorithm import CLEARANCE, SEPARATION
+
+    from ..model.validation import validate
+
+    res = validate(instance, separation=SEPARATION[algorithm], clearance=CLEARANCE, kernel="exact")
+    msgs = [v.message() for v in res.violations]
+    out = {"separation": SEPARATION[algorithm], "clearance": CLEARANCE, "valid": res.valid,
+           "violations": len(msgs), "first_violations": msgs[:20]}
+    if msgs:
+        more = f" (and {len(msgs) - 1} more)" if len(msgs) > 1 else ""
+        print(f"amapf-verify plan: below the {algorithm} algorithm's bound: {msgs[0]}{more}; planning anyway "
+              "(--allow-below-bound)", file=sys.stderr)
+    return out
+
+
+def _no_standalone_below_bound(args, exc, below) -> int:
+    """No standalone goal: certify it on the planner's state (every optimal assignment examined exactly, lengths
+    exact or arb balls) and write the counterexample — no plan."""
+    from ..certify.theorem5 import examine, summary_line
+    from .check_theorem5 import planner_state_costs
+
+    state = dict(exc.state)
+    p = exc.planner
+    goals, paths, costs = planner_state_costs(p)
+    check = examine(goals, p.inst.radius, paths, costs)
+    index = {"agents": list(p.rem_starts), "goals": list(p.rem_goals)}  # the check's rows/columns → instance indices
+    it = state.get("iteration", 0)
+    state["theorem5_check"] = check | {"indices": index}
+    state["scope"] = ("the instance as given (no goal filled): a counterexample to Theorem 5" if it == 0 else
+                      f"the state after {it} move(s), goals {state.get('filled_goals')} filled (obstacles of F): a "
+                      "counterexample to the standalone-goal claim at that iteration, not to Theorem 5 for the initial "
+                      "instance")
+    state["certified"] = check["verdict"] == "no-standalone-goal"
+    state["below_bound"] = below
+    path = args.counterexample or _sibling(args.output, ".counterexample.json")
+    write_json(path, state)
+    print(f"amapf-verify plan: {exc}; certified check: {summary_line(check)}; {state['scope']}; state saved to "
+          f"{path}; no plan written", file=sys.stderr)
+    if args.json:
+        print(json.dumps({"solved": False, "below_bound": below, "error": str(exc), "counterexample": str(path),
+                          "certified": state["certified"], "iteration": it, "verdict": check["verdict"]}))
+    return 1
