@@ -329,6 +329,21 @@ def prove_theorem5(sep, engines=("bnb", "z3", "cvc5"), timeout: float = 30.0, po
                        if p["status"] == "certified" else []} for p in parts]}
 
 
+def key_counterexample(sep):
+    """An exact counterexample to ``t5_key`` for sep < 4/√3: s = (0,0), t = (σ,0), t′ = (σ/2, y) with a rational
+    y in [σ√3/2, 2) (so |st′| = |tt′| ≥ σ = |st| and the height y < 2), checked by exact substitution."""
+    from .interval import enclose
+
+    sep = sp.nsimplify(sep)
+    if not sep.is_Rational or not bool(sep < SIGMA_FREE):
+        return None
+    lo = enclose(sep * sp.sqrt(3) / 2)[1]
+    y = (sp.Rational(int(lo.numerator), int(lo.denominator)) + 2) / 2
+    pts = {"s": ("0", "0"), "t": (str(sep), "0"), "tp": (str(sep / 2), str(y))}
+    ok, _ = T5_KEY.check_counterexample({"sep": sep, "block": sp.Integer(2)}, pts)
+    return pts if ok else None
+
+
 def sharp_theorem5(engines=("bnb", "z3", "cvc5"), timeout: float = 10.0, best_obstacle_counterexample=None) -> dict:
     """The ``--sharp sep`` answer for Theorem 5 (docs/proofs.md): free space settled exactly, obstacles bracketed."""
     from .engine import sharpness
@@ -336,6 +351,11 @@ def sharp_theorem5(engines=("bnb", "z3", "cvc5"), timeout: float = 10.0, best_ob
     t0 = time.perf_counter()
     key = sharpness(T5_KEY, {"sep": parse_value("2*sqrt(3)"), "block": sp.Integer(2)}, "sep",
                     lo=sp.Rational(9, 4), hi=sp.Rational(5, 2), steps=10, timeout=timeout, engines=("bnb",))
+    jb = key.get("just_below")
+    if jb and jb.get("status") != "refuted":  # the bisection's float search misses a 10⁻⁶-thin region: build it
+        ce = key_counterexample(parse_value(jb["value"]))
+        if ce is not None:
+            jb.update({"status": "refuted", "counterexample": ce, "by": "explicit tight configuration, checked exactly"})
     at = prove_theorem5(SIGMA_FREE, engines=engines, timeout=timeout, scopes=("free_space",))
     below = sp.Rational(sp.floor(SIGMA_FREE * 10**6) - 1, 10**6)
     bel = prove_theorem5(below, engines=("bnb",), timeout=timeout, scopes=("free_space",))

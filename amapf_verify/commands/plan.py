@@ -126,7 +126,7 @@ def _no_standalone_below_bound(args, exc, below) -> int:
     """No standalone goal: certify it on the planner's state (every optimal assignment examined exactly, lengths
     exact or arb balls) and write the counterexample — no plan."""
     from ..certify.theorem5 import examine, summary_line
-    from .check_theorem5 import planner_state_costs
+    from proofs.theorem5_state import planner_state_costs
 
     state = dict(exc.state)
     p = exc.planner

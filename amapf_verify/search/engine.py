@@ -67,8 +67,10 @@ def target_arms(target: str, separation_sq, separation_text: str = "2*sqrt(3)", 
     if target in ("collision", "cost-bound"):
         return [S.grazing_instances(sq), *deep, *fig5, *small]
     if target == "theorem5":
+        from .cycles import cycle_arms  # cyclic blocking, 2- and 3-cycles, with and without a corner (issue 12)
+
         return [S.corner_wrap_instances(6, sq), S.corner_wrap_instances(4, sq), S.clearance_instances(2, 6, sq),
-                st.one_of(*small)]
+                st.one_of(*small), *cycle_arms(sq)]
     if target == "decision":
         return [S.float_representable(a, separation_text) for a in (
             S.grazing_instances(sq, max_digits=46, min_digits=8, base=2),

@@ -209,8 +209,19 @@ def _theorem5(instance, options):
     r = float(instance.radius)
     if res.failure == "no_standalone_goal" or res.counterexample_state is not None:
         state = res.counterexample_state
-        return _verdict("theorem5", True, "no-standalone-goal", res.error, -1.0,
-                        {"conflicts": state.get("conflicts") if state else None}, state=state,
+        details = {"conflicts": state.get("conflicts") if state else None}
+        if state is not None and not state.get("filled_goals"):
+            # the initial state: certify it (every optimal assignment examined, exactly; proofs/theorem5_state.py)
+            from proofs.theorem5_state import check_instance
+
+            check = check_instance(instance)
+            details |= {"certified": check["verdict"] == "no-standalone-goal", "check_verdict": check["verdict"]}
+            if check["verdict"] == "standalone":  # the planner's float assignment was not optimal: no counterexample
+                return _verdict("theorem5", False, None, "the planner's assignment had no standalone goal, but every "
+                                "optimal assignment has one (certified)", 0.0, details)
+        elif state is not None:
+            details |= {"certified": None, "scope": f"mid-run state after {len(state['filled_goals'])} move(s)"}
+        return _verdict("theorem5", True, "no-standalone-goal", res.error, -1.0, details, state=state,
                         plan=state.get("prefix_plan") if state else None)
     if not res.solved:
         return _verdict("theorem5", False, None, f"not solved ({res.failure}): {res.error}", 1e9,
