@@ -1,0 +1,175 @@
+"""Theorem 5: the lemma chain, the hexagram counterexample, the instance check (every optimal assignment) and the
+commands.  Ground truth comes from sympy (exact symbolic distances, brute force over permutations), never from
+the code under test."""
+
+import itertools
+import json
+import subprocess
+import sys
+
+import pytest
+import sympy as sp
+from hypothesis import given, settings
+from hypothesis import strategies as st
+
+from amapf_verify.certify.theorem5 import check_free_space
+from amapf_verify.model import load_instance
+from proofs.engine import prove
+from proofs.theorem5 import (SIGMA_FREE, SIGMA_OBSTACLES, T5_ENTRY, T5_KEY, T5_TANGENT, check_instance, hexagram,
+                             key_counterexample, prove_theorem5)
+
+BNB = ("bnb",)
+
+
+def _sym_point(p):
+    return sp.Matrix([sp.Rational(str(p[0])), sp.Rational(str(p[1]))])
+
+
+def _sym_seg_dist2(p, a, b):
+    d, w = b - a, p - a
+    t = (w.dot(d)) / d.dot(d)
+    t = min(max(t, 0), 1)
+    q = a + t * d - p
+    return sp.nsimplify(q.dot(q))
+
+
+def _brute_force(inst_json):
+    """Exact (sympy) optimal assignments and, for each, whether some goal is standalone."""
+    S = [_sym_point(p) for p in inst_json["starts"]]
+    T = [_sym_point(p) for p in inst_json["goals"]]
+    m = len(S)
+    cost = {pi: sum(sp.sqrt((S[i] - T[pi[i]]).dot(S[i] - T[pi[i]])) for i in range(m))
+            for pi in itertools.permutations(range(m))}
+    best = min(cost.values(), key=lambda c: float(c))
+    opt = [pi for pi, c in cost.items() if sp.simplify(c - best) == 0 or abs(sp.N(c - best, 80)) < sp.Float(1, 80) / 10**60]
+    out = {}
+    for pi in opt:
+        owner = {pi[a]: a for a in range(m)}
+        out[pi] = any(all(_sym_seg_dist2(T[g], S[b], T[pi[b]]) >= 4 for b in range(m) if b != owner[g])
+                      for g in range(m))
+    return out
+
+
+# ----- the lemma chain ---------------------------------------------------------------------------------------------
+def test_key_lemma_sharp_at_4_over_sqrt3():
+    # independent closed form: the height σ√3/2 of an equilateral triangle equals the blocking distance 2
+    s = sp.Symbol("s", positive=True)
+    assert sp.solve(sp.Eq(s * sp.sqrt(3) / 2, 2), s) == [SIGMA_FREE]
+    r = prove(T5_KEY, {"sep": SIGMA_FREE, "block": sp.Integer(2)}, engines=BNB, search=False)
+    assert r["status"] == "certified"
+    below = sp.Rational(2309400, 10**6)
+    ce = key_counterexample(below)
+    assert ce is not None
+    # re-check the counterexample with sympy: |st| ≥ σ, |tt'| ≥ σ, height < 2 over the segment, |st'| ≥ |st|
+    s_, t_, tp = (_sym_point(ce[k]) for k in ("s", "t", "tp"))
+    assert (t_ - s_).norm() >= below and (tp - t_).norm() >= below and _sym_seg_dist2(tp, s_, t_) < 4
+    assert (tp - s_).norm() >= (t_ - s_).norm()
+
+
+def test_key_lemma_refuted_by_search_well_below():
+    r = prove(T5_KEY, {"sep": sp.Rational(22, 10), "block": sp.Integer(2)}, engines=BNB)
+    assert r["status"] == "refuted" and r["counterexample"]["tp"]
+
+
+@pytest.mark.parametrize("lemma,params,holds", [
+    (T5_ENTRY, {"sep": SIGMA_OBSTACLES, "block": 2}, True),
+    (T5_ENTRY, {"sep": sp.Rational(27, 10), "block": 2}, False),
+    (T5_TANGENT, {"clearance": sp.sqrt(5), "radius": 1, "reach": 2}, True),
+    (T5_TANGENT, {"clearance": sp.Rational(22, 10), "radius": 1, "reach": 2}, False),
+    (T5_TANGENT, {"clearance": SIGMA_OBSTACLES, "radius": 2, "reach": 2}, True),
+])
+def test_obstacle_lemmas(lemma, params, holds):
+    params = {k: sp.sympify(v) for k, v in params.items()}
+    r = prove(lemma, params, engines=BNB)
+    assert r["status"] == ("certified" if holds else "refuted"), r["method"]
+
+
+def test_theorem_scopes():
+    at_free = prove_theorem5(SIGMA_FREE, engines=BNB, scopes=("free_space",))
+    assert at_free["status"] == "certified"
+    both = prove_theorem5(SIGMA_FREE, engines=BNB, search=False)
+    assert both["status"] == "unknown" and both["scopes"] == {"free_space": "certified", "obstacles": "not proved"}
+    paper = prove_theorem5(2 * sp.sqrt(3), engines=BNB, search=False)
+    assert paper["status"] == "certified"
+    below = prove_theorem5(sp.Rational(23, 10), engines=BNB, search=False, scopes=("free_space",))
+    assert below["status"] == "refuted" and below["counterexample"]["check"]["refutes"]
+
+
+# ----- the hexagram and the instance check --------------------------------------------------------------------------
+@pytest.mark.parametrize("side", [sp.Rational(2), sp.Rational(23, 10), sp.Rational(2309400, 10**6)])
+def test_hexagram_refutes_below_bound(side):
+    inst = hexagram(side)
+    chk = check_instance(inst, side)
+    assert chk["refutes"] and chk["valid_at_sep"]
+    truth = _brute_force(inst)  # sympy: optimal assignments and whether each has a standalone goal
+    assert truth and not any(truth.values())
+    assert {tuple(a["assignment"]) for a in chk["optimal_assignments"]} == set(truth)
+
+
+@settings(max_examples=12, deadline=None)
+@given(st.lists(st.tuples(st.integers(-6, 6), st.integers(-6, 6)), min_size=4, max_size=6, unique=True),
+       st.sampled_from([sp.Rational(3, 2), sp.Rational(5, 2)]), st.randoms(use_true_random=False))
+def test_free_space_check_matches_brute_force(cells, spacing, rnd):
+    """Random small free-space instances: the optimal set and the standalone answer agree with sympy brute force,
+    and at separation ≥ 4/√3 (certified) every optimal assignment has a standalone goal."""
+    pts = [[spacing * x, spacing * y] for x, y in cells]  # a lattice: separation ≥ spacing
+    if len(pts) % 2:
+        pts = pts[:-1]
+    rnd.shuffle(pts)
+    m = len(pts) // 2
+    data = {"radius": 1, "starts": [[str(x), str(y)] for x, y in pts[:m]],
+            "goals": [[str(x), str(y)] for x, y in pts[m:]]}
+    res = check_free_space(load_instance(data))
+    truth = _brute_force(data)
+    assert {tuple(a["assignment"]) for a in res["assignments"]} == set(truth)
+    assert res["verdict"] == ("standalone" if all(truth.values()) else "no-standalone-goal")
+    sep2 = min((a[0] - b[0]) ** 2 + (a[1] - b[1]) ** 2 for a, b in itertools.combinations(pts, 2))
+    if sep2 >= sp.Rational(16, 3):
+        assert res["verdict"] == "standalone"
+
+
+# ----- commands ----------------------------------------------------------------------------------------------------
+def _cli(*args):
+    p = subprocess.run([sys.executable, "-m", "amapf_verify.cli", *args], capture_output=True, text=True, timeout=300)
+    return p.returncode, p.stdout, p.stderr
+
+
+def test_check_theorem5_exit_codes(tmp_path):
+    bad = tmp_path / "hex.json"
+    bad.write_text(json.dumps(hexagram(sp.Rational(23, 10), 6)))
+    rc, out, _ = _cli("check-theorem5", str(bad), "--json")
+    res = json.loads(out)
+    assert rc == 1 and res["verdict"] == "no-standalone-goal" and res["instance"]["goals"]
+    rc, out, _ = _cli("check-theorem5", "embedded:corridor")
+    assert rc == 0 and "standalone goal" in out
+    broken = tmp_path / "broken.json"
+    broken.write_text('{"starts": [[0, 0]], "goals": []}')
+    rc, _, err = _cli("check-theorem5", str(broken))
+    assert rc == 2 and len(err.strip().splitlines()) == 1
+
+
+def test_plan_allow_below_bound(tmp_path):
+    inst = tmp_path / "hex.json"
+    inst.write_text(json.dumps(hexagram(sp.Rational(23, 10), 6)))
+    out = tmp_path / "plan.json"
+    rc, _, err = _cli("plan", str(inst), "-o", str(out))
+    assert rc == 1 and "requirements" in err and not out.exists()
+    rc, js, err = _cli("plan", str(inst), "-o", str(out), "--allow-below-bound", "--json")
+    summary = json.loads(js)
+    assert rc == 1 and not out.exists() and summary["certified"] and summary["below_bound"]["violations"] > 0
+    state = json.loads((tmp_path / "plan.counterexample.json").read_text())
+    assert state["theorem5_check"]["verdict"] == "no-standalone-goal" and "no goal filled" in state["scope"]
+    # a valid instance: the flag changes nothing but the report
+    rc, js, _ = _cli("plan", "embedded:corridor", "-o", str(out), "--allow-below-bound", "--json", "--trace",
+                     str(tmp_path / "t.json"))
+    assert rc == 0 and json.loads(js)["below_bound"]["valid"] is True
+    assert json.loads((tmp_path / "t.json").read_text())["below_bound"]["valid"] is True
+
+
+def test_prove_theorem5_cli():
+    rc, out, _ = _cli("prove", "theorem5", "--engines", "bnb", "--free-space", "--set", "sep=2.3", "--json")
+    r = json.loads(out)["results"][0]
+    assert rc == 1 and r["lemma"] == "theorem5" and r["status"] == "refuted" and r["counterexample"]["instance"]
+    rc, out, _ = _cli("prove", "theorem5", "--engines", "bnb", "--json")
+    r = json.loads(out)["results"][0]
+    assert rc == 0 and r["scopes"] == {"free_space": "certified", "obstacles": "certified"}
