@@ -286,9 +286,11 @@ def check_instance(instance_json: dict, sep) -> dict:
 # the theorem: run the chain; the sharp separation
 # ================================================================================================================
 def prove_theorem5(sep, engines=("bnb", "z3", "cvc5"), timeout: float = 30.0, pool=None, search: bool = True,
-                   scopes=("free_space", "obstacles")) -> dict:
+                   scopes=("free_space", "obstacles"), known: "dict | None" = None, bnb_time: float = 5.0) -> dict:
     """Theorem 5 at separation ``sep``: each scope is certified when every lemma it uses is, refuted (free space)
-    by an exactly checked hexagram instance when ``sep`` < 4/√3, unknown otherwise."""
+    by an exactly checked hexagram instance when ``sep`` < 4/√3, unknown otherwise.  ``known`` maps
+    (lemma name, params text) to results already computed in this run (``prove all`` proves lemma 1 at
+    (√5, 2, 1) anyway), so they are not proved twice."""
     from .engine import prove
 
     t0 = time.perf_counter()
@@ -298,7 +300,17 @@ def prove_theorem5(sep, engines=("bnb", "z3", "cvc5"), timeout: float = 30.0, po
     for scope, role, lem, P in chain(sep):
         if scope not in scopes:
             continue
-        r = prove(lem, P, engines=engines, timeout=timeout, pool=pool, search=search)
+        key = (lem.name, tuple(sorted((k, value_text(sp.sympify(v))) for k, v in P.items())))
+        explicit = key_counterexample(sep) if lem is T5_KEY else None
+        # below 4/√3 the key lemma's counterexamples fill a sliver ~(4 − 3σ²/4) thin, where the float search is
+        # slow: the tight configuration itself is the (exactly checked) counterexample
+        if explicit is not None:  # a lemma refuted outright; nothing to prove
+            r = {"lemma": lem.name, "status": "refuted", "method": "exact counterexample (tight configuration)",
+                 "params": {k: value_text(sp.sympify(v)) for k, v in P.items()}, "seconds": 0.0,
+                 "counterexample": explicit, "cases": []}
+        else:
+            r = (known or {}).get(key) or prove(lem, P, engines=engines, timeout=timeout, pool=pool, search=search,
+                                                 bnb_time=bnb_time)
         raw.append((lem, P, r))
         parts.append({"scope": scope, "role": role, "lemma": lem.name, "params": r["params"], "status": r["status"],
                       "method": r["method"], "seconds": r["seconds"], "counterexample": r["counterexample"],
@@ -344,13 +356,16 @@ def key_counterexample(sep):
     return pts if ok else None
 
 
-def sharp_theorem5(engines=("bnb", "z3", "cvc5"), timeout: float = 10.0, best_obstacle_counterexample=None) -> dict:
-    """The ``--sharp sep`` answer for Theorem 5 (docs/proofs.md): free space settled exactly, obstacles bracketed."""
+def sharp_theorem5(engines=("bnb", "z3", "cvc5"), timeout: float = 10.0, best_obstacle_counterexample=None,
+                   bisect: bool = True) -> dict:
+    """The ``--sharp sep`` answer for Theorem 5 (docs/proofs.md): free space settled exactly, obstacles bracketed.
+    ``bisect=False`` skips the independent bisection of ``t5_key`` (the report's quick two-sided check)."""
     from .engine import sharpness
 
     t0 = time.perf_counter()
-    key = sharpness(T5_KEY, {"sep": parse_value("2*sqrt(3)"), "block": sp.Integer(2)}, "sep",
-                    lo=sp.Rational(9, 4), hi=sp.Rational(5, 2), steps=10, timeout=timeout, engines=("bnb",))
+    key = (sharpness(T5_KEY, {"sep": parse_value("2*sqrt(3)"), "block": sp.Integer(2)}, "sep",
+                     lo=sp.Rational(9, 4), hi=sp.Rational(5, 2), steps=10, timeout=timeout, engines=("bnb",))
+           if bisect else {})
     jb = key.get("just_below")
     if jb and jb.get("status") != "refuted":  # the bisection's float search misses a 10⁻⁶-thin region: build it
         ce = key_counterexample(parse_value(jb["value"]))
@@ -360,9 +375,11 @@ def sharp_theorem5(engines=("bnb", "z3", "cvc5"), timeout: float = 10.0, best_ob
     below = sp.Rational(sp.floor(SIGMA_FREE * 10**6) - 1, 10**6)
     bel = prove_theorem5(below, engines=("bnb",), timeout=timeout, scopes=("free_space",))
     upper = prove_theorem5(SIGMA_OBSTACLES, engines=engines, timeout=timeout, scopes=("obstacles",))
-    under = prove_theorem5(SIGMA_OBSTACLES - sp.Rational(1, 10**6), engines=("bnb",), timeout=timeout,
-                           scopes=("obstacles",), search=True)
-    failing = [p["lemma"] + " " + str(p["params"]) for p in under["chain"] if p["status"] != "certified"]
+    under_sep = SIGMA_OBSTACLES - sp.Rational(1, 10)  # the chain's lemmas are refuted there (exact points)
+    under = (prove_theorem5(under_sep, engines=("bnb",), timeout=timeout, scopes=("obstacles",), search=True,
+                            bnb_time=0.5) if bisect else {"status": "not run", "chain": []})
+    failing = [p["lemma"] + " " + str(p["params"]) + " " + p["status"] for p in under["chain"]
+               if p["status"] != "certified"]
     free = {"value": value_text(SIGMA_FREE), "value_float": float(SIGMA_FREE),
             "certified_at": value_text(SIGMA_FREE) if at["status"] == "certified" else None,
             "certified_status": at["status"],
@@ -377,8 +394,9 @@ def sharp_theorem5(engines=("bnb", "z3", "cvc5"), timeout: float = 10.0, best_ob
             "upper": value_text(SIGMA_OBSTACLES) if upper["status"] == "certified" else None,
             "upper_status": upper["status"],
             "upper_evidence": "lemma chain certified at 2√2: " + ", ".join(p["lemma"] for p in upper["chain"]),
-            "below_upper": {"sep": value_text(SIGMA_OBSTACLES - sp.Rational(1, 10**6)), "status": under["status"],
-                            "failing_lemmas": failing},
+            "below_upper": {"sep": value_text(under_sep), "status": under["status"], "failing_lemmas": failing,
+                            "counterexamples": {p["lemma"] + " " + str(p["params"]): p["counterexample"]
+                                                for p in under["chain"] if p["counterexample"]}},
             "counterexample": best_obstacle_counterexample or bel["counterexample"],
             "counterexample_note": ("best counterexample known with obstacles: "
                                     + ("found by the cycle search" if best_obstacle_counterexample else

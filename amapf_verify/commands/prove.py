@@ -134,7 +134,8 @@ def run(args) -> int:
                 with open(os.path.join(args.certificate, f"{lem.name}.json"), "w") as fh:
                     fh.write(dump(make_certificate(lem, P, r)) + "\n")
         if want5:
-            results.append(_theorem5(args, sep5, engines, pool))
+            proved = {(r["lemma"], tuple(sorted(r["params"].items()))): r for r in results if "params" in r}
+            results.append(_theorem5(args, sep5, engines, pool, proved))
     if want3:
         results.append(_lemma3(args))
     if args.sharp:
@@ -212,7 +213,7 @@ def _theorem5_sep(sets):
     return v
 
 
-def _theorem5(args, sep, engines, pool) -> dict:
+def _theorem5(args, sep, engines, pool, known=None) -> dict:
     """Theorem 5 by its lemma chain (proofs/theorem5.py); certificates of every lemma of the chain with
     ``--certificate``."""
     from proofs.certificate import dump, make_certificate
@@ -220,7 +221,7 @@ def _theorem5(args, sep, engines, pool) -> dict:
 
     scopes = ("free_space",) if args.free_space else ("free_space", "obstacles")
     r = prove_theorem5(sep, engines=engines, timeout=args.timeout, pool=pool, search=not args.no_search,
-                       scopes=scopes)
+                       scopes=scopes, known=known)
     raw = r.pop("_raw")
     if args.certificate:
         import os

@@ -95,6 +95,8 @@ def sharp_text(sharp) -> str:
             return text + f"; the paper's {paper} is {'sharp' if sharp.get('paper_value_sharp') else 'not sharp'}"
         return (f"{name}: {sharp['closed_form']} {sharp.get('closed_form_status')}, {sharp['below']} "
                 f"{sharp.get('below_status')} (not bracketed)")
+    if isinstance(sharp.get("sharp"), dict) and "free_space" in sharp["sharp"]:  # Theorem 5 (proofs/theorem5.py)
+        return theorem5_sharp_text(sharp)
     if sharp.get("closed_form") is not None:  # the prover's bisection (prove --sharp)
         text = f"{name} = {sharp['closed_form']} ({sharp.get('closed_form_status', '?')})"
         if paper is not None:
@@ -103,6 +105,37 @@ def sharp_text(sharp) -> str:
     if sharp.get("refuted_at") is not None and sharp.get("certified_at") is not None:
         return f"{name} in ({sharp['refuted_at']}, {sharp['certified_at']}]" + (f"; paper {paper}" if paper else "")
     return f"{name}: {sharp.get('status', 'unknown')}"
+
+
+def theorem5_sharp_text(sharp: dict) -> str:
+    """Theorem 5's sharp separation: exact in free space, a bracket with obstacles."""
+    f, o = sharp["sharp"].get("free_space", {}), sharp["sharp"].get("obstacles", {})
+    text = (f"sep = {f.get('value')} ≈ {float(f.get('value_float') or 0):.6f} in free space (certified at "
+            f"{f.get('certified_at') or '—'}, refuted at {f.get('refuted_at') or '—'} by an exact hexagram instance)")
+    text += f"; with obstacles in [{o.get('lower')}, {o.get('upper') or '?'}]"
+    return text + f"; paper {sharp.get('paper_value', '2*sqrt(3)')}: not sharp"
+
+
+def theorem5_tight(report: dict):
+    """(instance, plan, caption) of Theorem 5's tight configuration — the hexagram just below the free-space
+    bound with its optimal assignment as straight paths — or None when the prover did not produce it."""
+    from ..model import load_instance, load_plan
+
+    sharp = _proof(report, "theorem5").get("sharp") or {}
+    ce = ((sharp.get("sharp") or {}).get("free_space") or {}).get("counterexample") or {}
+    data = ce.get("instance")
+    opt = ((ce.get("check") or {}).get("optimal_assignments") or [None])[0]
+    if not isinstance(data, dict) or not opt:
+        return None
+    inst = load_instance(data)
+    moves = [{"agent": a, "goal": g, "path": {"start": data["starts"][a], "pieces": [{"line": data["goals"][g]}]}}
+             for a, g in enumerate(opt["assignment"])]
+    plan = load_plan({"radius": 1, "kind": "sequential", "moves": moves})
+    blocked = ", ".join(f"goal {b['goal']} by agent {b['by_path_of_agent']}" for b in opt["blocked"])
+    caption = (f"Separation {sharp['sharp']['free_space'].get('refuted_at')}: an optimal assignment (straight "
+               f"paths) in which no goal is standalone ({blocked}); each goal lies at height ≈ 1.9999995r over "
+               "another path. At 4/√3 the height is exactly 2r and the theorem holds (certified).")
+    return inst, plan, caption
 
 
 def _sharp_text(sharp) -> str:
@@ -167,11 +200,8 @@ def claims(report: dict) -> list:
         "verdict": _run_verdict(agg, agg["standalone_missing"] == 0 and all_solved, it > 0, ("plan", "recheck")),
         "how": "every planner iteration looks for a standalone goal; the exact re-check confirms it",
         "evidence": standalone}
-    rows["Theorem 5"] = {
-        "claim": "Theorem 5", "statement": STATEMENTS["Theorem 5"],
-        "verdict": rows["Theorem 2"]["verdict"],
-        "how": "as Theorem 2, on instances valid at separation 2√3·r (validated exactly)",
-        "evidence": standalone + (search_text if search.get("target") == "theorem5" else "")}
+    rows["Theorem 5"] = _theorem5_row(report, rows["Theorem 2"]["verdict"],
+                                      standalone + (search_text if search.get("target") == "theorem5" else ""))
     rows["Theorem 3"] = {
         "claim": "Theorem 3", "statement": STATEMENTS["Theorem 3"],
         "verdict": _run_verdict(agg, all_certified, steps.get("6a", 0) > 0, ("plan", "certify")),
@@ -198,3 +228,22 @@ def claims(report: dict) -> list:
         "evidence": f"{agg['solved']}/{n} solved, {agg['certified']}/{n} certified, "
                     f"{agg['within_bound']}/{n} within the 4mr bound" + search_text}
     return [rows[c] for c in ORDER]
+
+
+def _theorem5_row(report: dict, run_verdict: str, run_evidence: str) -> dict:
+    """Theorem 5: the certified lemma chain (``prove theorem5``) when the prover ran, else the per-run evidence."""
+    proof = _proof(report, "theorem5")
+    if proof.get("status") not in ("certified", "refuted", "unknown"):
+        return {"claim": "Theorem 5", "statement": STATEMENTS["Theorem 5"], "verdict": run_verdict,
+                "how": "as Theorem 2, on instances valid at separation 2√3·r (validated exactly)",
+                "evidence": run_evidence}
+    scopes = proof.get("scopes") or {}
+    how = ("lemma chain (docs/proofs.md): a blocking cycle would give a cheaper assignment; free space by t5_key, "
+           "obstacles (clearance √5, filled goals) by lemma 1, t5_tangent, t5_entry — "
+           + ", ".join(f"{k} {v}" for k, v in scopes.items()))
+    evidence = [run_evidence]
+    sharp = sharp_text(proof.get("sharp"))
+    if sharp:
+        evidence.append(f"sharp separation: {sharp}")
+    return {"claim": "Theorem 5", "statement": STATEMENTS["Theorem 5"], "verdict": proof["status"], "how": how,
+            "evidence": "; ".join(evidence)}

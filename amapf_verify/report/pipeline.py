@@ -437,7 +437,22 @@ def prove_all(progress: Progress, sharp: bool = True) -> list:
         label = f"prove {lemma}" + (" and check its sharp constant" if sharp else "")
         rec = run_stage(lambda lemma=lemma: _prove_one(lemma, sharp), progress, label)
         out.append({"lemma": lemma, **rec})
+    label = "prove theorem5" + (" and check its sharp separation" if sharp else "")
+    out.append({"lemma": "theorem5", **run_stage(lambda: _prove_theorem5(sharp), progress, label)})
     return out
+
+
+def _prove_theorem5(sharp: bool) -> dict:
+    """Theorem 5 by its lemma chain at 2√3 and (bnb only, no bisection: a few seconds) its sharp separation:
+    certified at 4/√3 and refuted just below by the hexagram in free space, bracketed with obstacles."""
+    prove_theorem5, sharp_theorem5 = need("proofs.theorem5", "prove_theorem5", "sharp_theorem5")
+    result = prove_theorem5("2*sqrt(3)")
+    result.pop("_raw", None)
+    rec = proof_record("theorem5", to_json_value(result))
+    rec["scopes"] = result.get("scopes")
+    if sharp:
+        rec["sharp"] = to_json_value(sharp_theorem5(engines=("bnb",), bisect=False))
+    return rec
 
 
 def _search(seed: int, max_examples: int, target: str = "collision", out: "str | Path | None" = None) -> dict:

@@ -17,7 +17,7 @@ from pathlib import Path
 from ..jsonio import dumps, write_atomic
 from ..model import plan_output_json
 from . import figures as F
-from .claims import sharp_text
+from .claims import sharp_text, theorem5_tight
 from .values import kernel_of
 
 VERDICT_CLASS = {"certified": "ok", "holds on every run": "ok", "not exercised": "warn", "unknown": "warn",
@@ -92,6 +92,10 @@ def make_figures(report: dict, artifacts: dict, counterexamples: "list | None" =
             "Lemma 1 (clearance √5), Lemma 2 (Fig. 4: the two empty discs cover the 6(a) move) and Lemma 4 "
             "(Fig. 5: the cap where the blocking start lies in 6(b), corners C, D = (3, ±√3) for A = (0, 0), "
             "B = (2, 0)); unit radius.", F.lemma_figure())]
+    tight = theorem5_tight(report)
+    if tight is not None:
+        out.append(("theorem5-tight.png", "Theorem 5: the tight configuration (hexagram)", tight[2],
+                    F.counterexample_figure("Theorem 5 fails just below 4/√3·r", instance=tight[0], plan=tight[1])))
     rows = _excess_rows(report)
     if rows:
         out.append(("cost.png", "Theorem 6: cost − lower bound vs 4mr",
