@@ -192,7 +192,12 @@ def check_trace(trace: dict, instance: dict) -> dict:
     two_r2 = 4 * r * r
     sep2 = 12 * r * r
     clear2 = 5 * r * r
-    obstacles = [[_pt(p) for p in poly] for poly in instance.get("obstacles", [])]
+    # the obstacle region as the model reads it: simple polygons whose union it is (a polygon with holes is cut
+    # into hole-free pieces, docs/formats.md), so every point set below is the region's
+    from amapf_verify.model.instance import Instance, _shape
+
+    shapes = [_shape(o, f"instance: obstacles[{k}]") for k, o in enumerate(instance.get("obstacles", []))]
+    obstacles = [[_pt(p) for p in poly] for poly in Instance.from_shapes(shapes, [], []).obstacles]
     goals = [_pt(g) for g in instance["goals"]]
     starts = [_pt(s) for s in instance["starts"]]
     viol, counts = [], {"lemma1": 0, "lemma2": 0, "lemma3": 0, "lemma4": 0}

@@ -173,3 +173,14 @@ def test_prove_theorem5_cli():
     rc, out, _ = _cli("prove", "theorem5", "--engines", "bnb", "--json")
     r = json.loads(out)["results"][0]
     assert rc == 0 and r["scopes"] == {"free_space": "certified", "obstacles": "certified"}
+
+
+def test_key_lemma_certificate_round_trip():
+    from proofs.certificate import check_certificate, make_certificate
+
+    P = {"sep": SIGMA_FREE, "block": sp.Integer(2)}
+    cert = make_certificate(T5_KEY, P, prove(T5_KEY, P, engines=BNB, search=False))
+    ok, msgs = check_certificate(json.loads(json.dumps(cert)))
+    assert ok, msgs
+    cert["params"]["sep"] = "23/10"  # the same proof tree does not prove the lemma at a smaller separation
+    assert not check_certificate(cert)[0]
