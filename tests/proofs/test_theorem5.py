@@ -184,3 +184,43 @@ def test_key_lemma_certificate_round_trip():
     assert ok, msgs
     cert["params"]["sep"] = "23/10"  # the same proof tree does not prove the lemma at a smaller separation
     assert not check_certificate(cert)[0]
+
+
+def _seg(a, b):
+    return {"start": list(a), "pieces": [{"line": list(b)}]}
+
+
+def test_examine_balls_undecided_and_decided():
+    """Lengths given only as balls: a tie the balls cannot separate is undecided when the two possibly optimal
+    assignments disagree, and decided when they agree or when the balls separate them."""
+    import flint
+
+    from amapf_verify.certify.theorem5 import PairCost, examine
+
+    # agent 0 → goal 0 passes within 2 of goal 1; agent 1 → goal 1 is far from goal 0; the swap has no blocking
+    starts, goals = [(0, 0), (20, 0)], [(10, 0), (10, 1)]
+    paths = [[_seg(starts[0], goals[0]), _seg(starts[0], goals[1])], [_seg(starts[1], goals[0]), _seg(starts[1], goals[1])]]
+
+    def ball(mid, rad):
+        return PairCost(ball=flint.arb(mid, rad))
+
+    tie = [[ball(10, 1e-6), ball(10, 1e-6)], [ball(10, 1e-6), ball(10, 1e-6)]]
+    res = examine(goals, 1, paths, tie)
+    # identity: goal 1 is 1 from path 0 and goal 0 is 1 from path 1 (both blocked); swap: the same points — so
+    # both possibly optimal assignments have no standalone goal: decided despite the tie
+    assert res["verdict"] == "no-standalone-goal" and res["optimal_assignments"] == 2
+    assert all(a["optimal"] == "possible" for a in res["assignments"])
+    # separated balls: the identity is certainly optimal
+    sep = [[ball(10, 1e-6), ball(12, 1e-6)], [ball(12, 1e-6), ball(10, 1e-6)]]
+    res = examine(goals, 1, paths, sep)
+    assert res["optimal_assignments"] == 1 and res["assignments"][0]["optimal"] == "certain"
+    # a tie between an assignment with a standalone goal and one without: undecided
+    goals2 = [(10, 0), (10, 30)]
+    paths2 = [[_seg(starts[0], goals2[0]), _seg(starts[0], goals2[1])],
+              [_seg(starts[1], goals2[0]), _seg(starts[1], goals2[1])]]
+    # the swap's paths detour past the other goal (the lengths are the balls, whatever the pieces)
+    paths2[0][1] = {"start": [0, 0], "pieces": [{"line": [10, 1]}, {"line": [10, 30]}]}  # passes goal 0
+    paths2[1][0] = {"start": [20, 0], "pieces": [{"line": [10, 29]}, {"line": [10, 0]}]}  # passes goal 1
+    res = examine(goals2, 1, paths2, tie)
+    kinds = {tuple(a["assignment"]): bool(a["standalone_goals"]) for a in res["assignments"]}
+    assert set(kinds.values()) == {True, False} and res["verdict"] == "undecided"
