@@ -66,6 +66,10 @@ def _cost(K, path, ball_of, PairCost):
 def check_instance(instance) -> dict:
     """The verdict for an instance before any move (free space exactly; with obstacles via planner geodesics)."""
     from amapf_verify.certify.theorem5 import check_free_space, examine, is_free_space
+    from amapf_verify.errors import MalformedInput
+
+    if instance.m == 0:
+        raise MalformedInput("the instance has no agents: Theorem 5 is about a non-empty assignment", "instance")
 
     if is_free_space(instance):
         res = check_free_space(instance)
