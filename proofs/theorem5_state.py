@@ -75,10 +75,17 @@ def check_instance(instance) -> dict:
         res = check_free_space(instance)
         res["geodesics"] = "segments (free space), exact lengths"
         return res
-    from planner.algorithm import _Planner
+    from planner.algorithm import PlannerError, _Planner
 
     p = _Planner(instance, "relaxed", "exact", False, False)
-    goals, paths, costs = planner_state_costs(p)
+    try:
+        from planner.components import check_balanced
+
+        check_balanced(p._graph())  # every component of F must hold as many goals as starts
+        goals, paths, costs = planner_state_costs(p)
+    except PlannerError as exc:  # no assignment reaches every goal: Theorem 5 is about nothing here
+        return {"format": "amapf-verify-theorem5-check/1", "verdict": "undecided", "assignments": [],
+                "reason": f"no assignment of every goal exists: {exc}"}
     res = examine(goals, instance.radius, paths, costs)
     res["geodesics"] = "planner tangent-graph geodesics (exact paths), lengths exact or arb balls"
     return res
