@@ -15,6 +15,7 @@ import math
 import random
 from functools import lru_cache
 
+import hypothesis  # noqa: F401  (first: its entry point imports our strategies, which must not be half-imported)
 from gmpy2 import mpq
 
 from .. import strategies as S

@@ -42,9 +42,10 @@ def empty_row(task: dict) -> dict:
            "lemma_checks_ok": None, "verified": None,
            "cost": None, "lower_bound": None, "cost_gap": None, "cost_gap_per_mr": None, "within_cost_bound": None,
            "steps_5": None, "steps_6a": None, "steps_6b": None,
+           "theorem5_verdict": None, "theorem5_iteration": None,
            "violations": None, "violation_kinds": None, "decision_disagreements": None, "lemma_checked": None, "lemma_violations": None,
            "t_validate": None, "t_plan": None, "t_certify": None, "t_recheck": None, "t_lemma_checks": None,
-           "t_total": None}
+           "t_theorem5_check": None, "t_total": None}
     for phase in PLANNER_PHASES:
         row[f"t_plan_{phase}"] = None
     row["error"] = None
@@ -103,8 +104,16 @@ def _run(task: dict, row: dict) -> None:
         return
     row["ran"] = True
 
-    res = _timed(row, "t_plan", lambda: planner.plan(instance, algorithm, kernel, trace=True, check=False,
-                                                     progress=False))
+    try:
+        res = _timed(row, "t_plan", lambda: planner.plan(instance, algorithm, kernel, trace=True, check=False,
+                                                         progress=False, raise_errors=True))
+    except planner.NoStandaloneGoal as exc:
+        _no_standalone_goal(row, exc)
+        return
+    except planner.PlannerError as exc:  # the free space does not connect a start to its goals
+        row["solved"], row["failure"], row["status"] = False, "stuck", "unsolved"
+        row["error"] = str(exc)[:500]
+        return
     row["solved"] = bool(res.solved)
     row["failure"] = res.failure
     steps = res.steps or {}
@@ -139,6 +148,28 @@ def _run(task: dict, row: dict) -> None:
     row["lemma_checks_ok"] = lemmas[1] == 0
     row["verified"] = row["certified"] and row["decisions_confirmed"] and row["lemma_checks_ok"]
     row["status"] = "verified" if row["verified"] else "not verified"
+
+
+def _no_standalone_goal(row: dict, exc) -> None:
+    """The planner found no standalone goal for its optimal assignment; certify it on the planner's state (every
+    possibly optimal assignment examined, lengths exact or arb balls: ``amapf_verify.certify.theorem5``) — at
+    iteration 0 a certified verdict is a counterexample to Theorem 5 for the instance itself."""
+    from proofs.theorem5_state import planner_state_costs
+
+    from ..certify.theorem5 import examine
+
+    p = exc.planner
+    row["solved"], row["failure"], row["status"] = False, "no_standalone_goal", "unsolved"
+    row["error"] = str(exc)[:500]
+    steps = p.steps if p is not None else {}
+    row["steps_5"], row["steps_6a"], row["steps_6b"] = (int(steps.get(k, 0)) for k in ("5", "6a", "6b"))
+    if p is not None and p.lower_bound is not None:
+        row["lower_bound"] = float(p.lower_bound)
+    row["theorem5_iteration"] = int((exc.state or {}).get("iteration", 0))
+    if p is not None:
+        goals, paths, costs = planner_state_costs(p)
+        row["theorem5_verdict"] = _timed(row, "t_theorem5_check",
+                                         lambda: examine(goals, p.inst.radius, paths, costs)["verdict"])
 
 
 def _lemma_checks(instance, trace) -> tuple:
