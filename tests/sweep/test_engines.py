@@ -95,3 +95,12 @@ def test_an_unreachable_scheduler_is_a_clear_error():
 
     with pytest.raises(EngineError, match="cannot reach the dask scheduler at tcp://127.0.0.1:9"):
         Engine("dask", scheduler="tcp://127.0.0.1:9", connect_timeout="1s").__enter__()
+
+
+def test_a_worker_of_another_version_is_refused():
+    from amapf_verify.engines import _decode
+
+    good = _decode("k", json.dumps({"version": __version__, "worker": "w", "result": [1]}))
+    other = _decode("k", json.dumps({"version": "0.0.0-other", "worker": "w", "result": [1]}))
+    assert good.ok and good.result == [1]
+    assert not other.ok and "the worker runs amapf-verify 0.0.0-other" in other.error
