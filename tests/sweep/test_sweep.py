@@ -232,3 +232,33 @@ def test_a_sweep_of_220_instances_over_a_separation_grid_through_dask(tmp_path, 
     # same seed, same answer: every row but its timings is the committed reference's
     rows = [_timeless(r) for r in read_table(tmp_path / "results.csv")]
     assert rows == [_timeless(r) for r in read_table(REFERENCE / "results.csv")]
+
+
+@pytest.mark.slow
+def test_sigterm_stops_a_dask_sweep_and_the_same_command_resumes_it(tmp_path):
+    """The whole story from outside: a sweep on a LocalCluster killed by SIGTERM (a batch system's time limit)
+    keeps what it wrote, says so, exits 130; the same command (here on the process pool) finishes the rest."""
+    import signal
+    import subprocess
+    import sys
+    import time
+
+    out = tmp_path / "out"
+    argv = ["sweep", "--generate", "--m", "4,8", "--separation", "2.6,2sqrt3", "--obstacles", "0,1", "--seeds", "12",
+            "--allow-below-bound", "--table", "csv", "--out", str(out), "--quiet"]
+    proc = subprocess.Popen([sys.executable, "-m", "amapf_verify", *argv, "--engine", "dask", "--workers", "2"],
+                            stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+    results = out / "results.jsonl"
+    deadline = time.monotonic() + 240
+    while not (results.exists() and len(results.read_text().splitlines()) >= 6):
+        assert proc.poll() is None and time.monotonic() < deadline, proc.communicate()
+        time.sleep(0.2)
+    proc.send_signal(signal.SIGTERM)
+    _, err = proc.communicate(timeout=120)
+    kept = len(ResultStore(out).finished())
+    assert proc.returncode == 130 and "run the same command again to resume" in err
+    assert 6 <= kept < 96
+    assert main([*argv, "--engine", "processes", "--workers", "2"]) in (0, 1)
+    summary = json.loads((out / "sweep.json").read_text())
+    assert summary["runs"] == 96 and summary["this_session"]["resumed"] == kept
+    assert summary["status"]["lost"] == summary["status"]["error"] == 0
