@@ -144,7 +144,8 @@ def snap_to_exact(plan: Plan, instance=None) -> Plan:
 
     With ``instance``, a move's first point and last point are also replaced by its agent's exact start and its
     goal's exact position when they are the doubles nearest to them (a float planner cannot write 1/3 or 2√3-ish
-    input coordinates exactly): the first and last pieces are then straight or arc pieces to the exact points.
+    input coordinates exactly): the first and last pieces are then straight or arc pieces to the exact points.  The
+    radius likewise becomes the instance's exact radius when it is the double nearest to it (1/5, say).
 
     A float planner's arc end is off its circle by rounding (~10⁻¹⁶), which makes the path discontinuous in exact
     terms.  Here each number becomes the exact rational of its double, and each arc's ``to`` is moved radially onto
@@ -184,7 +185,10 @@ def snap_to_exact(plan: Plan, instance=None) -> Plan:
             cur = to
         times = None if mv.times is None else [K.num(t) for t in mv.times]
         moves.append(Move(mv.agent, mv.goal, Path(start, pieces), times, dict(mv.info)))
-    return Plan(moves=moves, radius=K.num(plan.radius), kind=plan.kind, algorithm=plan.algorithm, kernel=plan.kernel)
+    radius = K.num(plan.radius)
+    if instance is not None and float(plan.radius) == float(instance.radius):  # a float planner's 1/5 is a double
+        radius = K.num(instance.radius)
+    return Plan(moves=moves, radius=radius, kind=plan.kind, algorithm=plan.algorithm, kernel=plan.kernel)
 
 
 def plan_output_json(plan: Plan, instance=None) -> dict:

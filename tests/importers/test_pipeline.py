@@ -31,3 +31,15 @@ def test_import_plan_check(tmp_path, capsys, importer):
     for robot, move in zip(robots, moves):  # robot k: the k-th move's start and goal, as exact decimals
         assert tuple(robot["start"]) == exact_point(instance["starts"][move["agent"]], "start")
         assert tuple(robot["end"]) == exact_point(instance["goals"][move["goal"]], "goal")
+
+
+def test_float_plan_of_a_radius_without_a_double_is_judged(tmp_path):
+    # radius 1/5 has no exact double: the float plan's radius is snapped back to the instance's, like its ends, so
+    # the certifier judges the motion (a float plan may graze a corner by rounding: exit 0 or 1), not exit 2
+    inst, plan = tmp_path / "instance.json", tmp_path / "plan.json"
+    assert main(["import", "movingai", str(INSTANCES / "movingai_rooms.map"), str(INSTANCES / "movingai_rooms.scen"),
+                 "-o", str(inst)]) == 0
+    assert load_exact(inst)["radius"] == "1/5"
+    assert main(["plan", str(inst), "--kernel", "float", "-o", str(plan)]) == 0
+    assert load_exact(plan)["radius"] == "1/5"
+    assert main(["check", str(inst), str(plan)]) in (0, 1)
