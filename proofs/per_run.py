@@ -192,7 +192,10 @@ def check_trace(trace: dict, instance: dict) -> dict:
     two_r2 = 4 * r * r
     sep2 = 12 * r * r
     clear2 = 5 * r * r
-    obstacles = [[_pt(p) for p in poly] for poly in instance.get("obstacles", [])]
+    from amapf_verify.model.instance import obstacle_pieces
+
+    # simple polygons whose union is the obstacle region (a polygon with holes is held as several pieces)
+    obstacles = [[_pt(p) for p in poly] for poly in obstacle_pieces(instance.get("obstacles", []))]
     goals = [_pt(g) for g in instance["goals"]]
     starts = [_pt(s) for s in instance["starts"]]
     viol, counts = [], {"lemma1": 0, "lemma2": 0, "lemma3": 0, "lemma4": 0}

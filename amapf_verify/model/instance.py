@@ -291,6 +291,15 @@ class Instance:
         return to_shapely(self)
 
 
+def obstacle_pieces(raw_obstacles, where: str = "instance") -> list:
+    """The simple polygons (exact points) of a JSON ``obstacles`` list — vertex lists as they are, polygons with
+    holes cut into pieces — for readers of a bare instance JSON object (the union of the pieces is the region)."""
+    if not isinstance(raw_obstacles, list):
+        raise MalformedInput("obstacles must be a list of polygons", f"{where}: obstacles")
+    shapes = [_shape(entry, f"{where}: obstacles[{k}]") for k, entry in enumerate(raw_obstacles)]
+    return Instance.from_shapes(shapes, [], [], where).obstacles
+
+
 def load_instance(source: "str | os.PathLike | dict") -> Instance:
     """Read an instance from a JSON file path, JSON text or an already-parsed dict (exactly): the instance format
     or a GeoJSON FeatureCollection."""

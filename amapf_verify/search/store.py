@@ -104,7 +104,10 @@ def render_png(instance_json: dict, verdict: dict) -> bytes:
     ax = fig.add_subplot(1, 1, 1)
     ax.set_aspect("equal")
     for poly in instance_json.get("obstacles", []):
-        ax.add_patch(Polygon([_xy(p) for p in poly], closed=True, facecolor="0.75", edgecolor="0.3"))
+        for k, ring in enumerate([poly["shell"], *poly.get("holes", [])] if isinstance(poly, dict) else [poly]):
+            # a polygon with holes: its shell, and its holes drawn over it in white
+            ax.add_patch(Polygon([_xy(p) for p in ring], closed=True, facecolor="0.75" if k == 0 else "white",
+                                 edgecolor="0.3"))
     xs, ys = [], []
     for kind, colour in (("starts", "tab:green"), ("goals", "tab:purple")):
         for i, p in enumerate(instance_json[kind]):
