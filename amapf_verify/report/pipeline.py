@@ -327,7 +327,7 @@ def _lemma_checks_from_counts(result: dict) -> dict:
 
 
 def instance_record(instance: Instance) -> dict:
-    return {"m": instance.m, "obstacles": len(instance.obstacles), "radius": number(instance.radius),
+    return {"m": instance.m, "obstacles": len(instance.obstacle_shapes()), "radius": number(instance.radius),
             "bounds": instance.bounds is not None}
 
 

@@ -243,7 +243,7 @@ def _folder_figures(folder: Path, kinds: dict, report: dict, root: Path) -> list
                                + (f"; trace {traces[0][0].name}" if traces else "") + "."})
         report["results"].append({"file": str(f), "kind": "counterexample" if stored else "instance",
                                   "status": "failed" if stored else "ok",
-                                  "detail": f"m = {inst.m}, {len(inst.obstacles)} obstacles"})
+                                  "detail": f"m = {inst.m}, {len(inst.obstacle_shapes())} obstacles"})
     if not kinds.get("instance"):
         for f, _ in plans + traces:
             report["results"].append({"file": str(f), "kind": "plan" if (f, _) in plans else "trace",
