@@ -18,7 +18,7 @@ from amapf_verify.importers import movingai as M
 from amapf_verify.jsonio import load_exact, loads_exact
 from amapf_verify.model import Instance, validate
 
-from .test_movingai import POCKET, blocked_cells_of, rasterise
+from .helpers import POCKET, blocked_cells_of, rasterise
 
 # the embedded DiscoPygal scene: walls, a triangle, an L given as a closed ring, three robots of radius 0.25
 SCENE = Path(planner.embedded.__file__).parent / "instances" / "discopygal_room.discopygal.json"

@@ -5,7 +5,6 @@ exact validator), and one-line exit-2 errors for malformed maps and scenarios.""
 import json
 from collections import deque
 from fractions import Fraction as Fr
-from pathlib import Path
 
 import pytest
 from hypothesis import given, settings
@@ -16,36 +15,7 @@ from amapf_verify.errors import MalformedInput
 from amapf_verify.importers import movingai as M
 from amapf_verify.model import Instance, validate
 
-DATA = Path(__file__).parent / "data"
-POCKET = DATA / "pocket.map"    # an enclosed free pocket (a hole), corner-touching cells, blocks on the border
-CORNERS = DATA / "corners.map"  # no enclosed free cells: every obstacle a simple polygon
-
-
-# ----- independent ground truth: the map text read by hand, polygons rasterised by exact ray casting -------------
-def blocked_cells_of(text: str) -> set:
-    rows = text.splitlines()[4:]
-    return {(x, y) for y, row in enumerate(rows) for x, c in enumerate(row) if c not in ".G"}
-
-
-def ring_contains(ring, px: Fr, py: Fr) -> bool:
-    """Even-odd rule for a point off every edge line (half-integer point, integer rectilinear ring), exactly."""
-    crossings = 0
-    for (ax, ay), (bx, by) in zip(ring, ring[1:] + ring[:1]):
-        if ax == bx and ax > px and min(ay, by) < py < max(ay, by):
-            crossings += 1
-    return crossings % 2 == 1
-
-
-def rasterise(obstacles, width, height) -> set:
-    cells = set()
-    for y in range(height):
-        for x in range(width):
-            px, py = Fr(2 * x + 1, 2), Fr(2 * (height - y) - 1, 2)
-            for o in obstacles:
-                shell, holes = (o, []) if isinstance(o, list) else (o["shell"], o["holes"])
-                if ring_contains(shell, px, py) and not any(ring_contains(h, px, py) for h in holes):
-                    cells.add((x, y))
-    return cells
+from .helpers import CORNERS, POCKET, blocked_cells_of, rasterise, ring_contains
 
 
 def rings(obstacles):
