@@ -193,7 +193,7 @@ def test_default_radius_makes_every_free_centre_valid(path):
     assert result.valid, [v.message() for v in result.violations][:3]
 
 
-@pytest.mark.parametrize("radius", ["1/5", "0.2236", "0.2237", "0.2887", "0.2888", "3/10", "1/2"])
+@pytest.mark.parametrize("radius", ["1/5", "0.2236", "0.2237", "0.2886", "0.2887", "3/10", "1/2"])
 def test_clearance_and_separation_tests_agree_with_the_validator(radius):
     r = Fr(radius)
     grid, free, obj = free_centres_instance(CORNERS, r)
@@ -213,8 +213,10 @@ def test_clearance_and_separation_tests_agree_with_the_validator(radius):
     offsets = set(M.conflict_offsets(r))
     assert too_close == {frozenset((a, b)) for a in free for b in free
                          if (a[0] - b[0], a[1] - b[1]) in offsets}
-    if r == Fr(1, 5):
-        assert not unclear and not too_close
+    # the thresholds themselves: a wall-adjacent centre is 1/2 from the wall (fails iff 5r² > 1/4), two adjacent
+    # centres are 1 apart (fail iff 12r² > 1); the map has both
+    assert bool(unclear) == (20 * r * r > 1)
+    assert bool(too_close) == (12 * r * r > 1)
 
 
 # ----- malformed input: exit 2, one line, no output ----------------------------------------------------------------
