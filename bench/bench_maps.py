@@ -142,6 +142,10 @@ def summarize(results: list) -> list:
             extra = {k: v for k, v in p.items() if k not in ("phase", "seconds", "polygons", "holes", "vertices",
                                                              "agents", "skipped")}
             lines.append(f"  {p['phase']:13s} {p['seconds']:9.2f} s  {share}  {json.dumps(extra) if extra else ''}")
+            if p["phase"] == "plan" and p.get("planner_phases"):
+                rest = p["seconds"] - sum(p["planner_phases"].values())
+                lines.append(f"  {'':13s} {rest:9.2f} s of the plan outside the planner's timed phases "
+                             f"(free space and tangent graph set-up)")
         if r.get("timed_out"):
             t = r["timed_out"]
             lines.append(f"  STOPPED after {t['after_seconds']:.0f} s "
