@@ -88,9 +88,10 @@ class NoStandaloneGoal(PlannerError):
     """No goal is standalone for the optimal assignment — the paper's Theorem 5 fails on this input.
     ``state`` is the full state (counterexample JSON)."""
 
-    def __init__(self, message, state):
+    def __init__(self, message, state, planner=None):
         super().__init__(message)
         self.state = state
+        self.planner = planner  # the planner at that state (its F, lengths and geodesics), for certification
 
 
 @dataclass
@@ -170,6 +171,7 @@ class _Planner:
         self.graph_filled = -1
         self.banned = set()
         self.tree_budget = tree_budget_bytes()
+        self.stale = []  # only for refresh_lengths (set to None from outside: every length a lower bound)
         self._reset_lengths()
         self.moves = []
         self.plan_moves = []
@@ -227,12 +229,13 @@ class _Planner:
         return self.graph
 
     # ----- steps 1–2 -----------------------------------------------------------------------------------------
-    def compute_columns(self, goals, needed=None, fresh=True):
+    def compute_columns(self, goals, needed=None, fresh=True, first=False):
         """Geodesic lengths from every remaining start to these goals.  ``fresh``: in the current F (the graph
         rebuilt first if F changed since); otherwise in the last graph built, whatever F it was built for —
         its lengths are then exact for that F and lower bounds now, and the paths of the pairs the assignment
         picks are tested against the discs filled since (most pass: no rebuild).  ``needed[g]``: a length the
-        column must reach (the picked pair's lower bound); the limit is then at least twice the last one."""
+        column must reach (the picked pair's lower bound); the limit is then at least twice the last one.  ``first``:
+        the first computation, as far as the goal's nearest starts; otherwise (no ``needed``) the whole column."""
         if not goals:
             return
         g = self._graph() if fresh or self.graph is None else self.graph
@@ -247,8 +250,10 @@ class _Planner:
                 limits[goal] = np.inf
             elif needed is not None and goal in needed:
                 limits[goal] = self._widened(goal, needed[goal])
-            else:
+            elif first:
                 limits[goal] = self._first_limit(goal)
+            else:
+                limits[goal] = np.inf  # the whole column
         # batches of similar limits share one Dijkstra call (its limit is the batch's largest)
         order = sorted(goals, key=lambda q: limits[q])
         for lo in range(0, len(order), 32):
@@ -272,6 +277,20 @@ class _Planner:
                 self._keep_tree(goal, trees[k])
             self.lap.cost_changed(batch)
         self.phases["geodesics"] += time.perf_counter() - t0
+
+    # ----- every pair (proofs/theorem5_state.py examines every optimal assignment) ------------------------------
+    @property
+    def exact(self) -> np.ndarray:
+        """Boolean m × m: the pair's length is its true geodesic length in the current F."""
+        return self.exact_at == len(self.fs.filled)
+
+    def refresh_lengths(self) -> None:
+        """After the graph was invalidated from outside (``graph = stale = None``, an edge banned), every length
+        is a lower bound only; otherwise nothing to do (the lazy bookkeeping keeps ``exact`` current)."""
+        if self.stale is None:
+            self.exact_at[:] = -1
+            self.path_cache.clear()
+            self.stale = []
 
     def _first_limit(self, goal):
         """Enough for the goal's few nearest starts (their Euclidean distance, with room for detours)."""
@@ -325,7 +344,7 @@ class _Planner:
             self.graph = None
         if self.lap.free_rows() and self.limit[self.rem_goals].min(initial=1) == 0:
             # the first round: every column once, each only as far as its nearest starts
-            self.compute_columns([q for q in self.rem_goals if self.limit[q] == 0])
+            self.compute_columns([q for q in self.rem_goals if self.limit[q] == 0], first=True)
         while True:
             t0 = time.perf_counter()
             self.counters["assignment_rounds"] += 1
@@ -530,7 +549,7 @@ class _Planner:
             tau, j = self.standalone_goal()
             if tau is None:
                 self.phases["standalone_blocker"] += time.perf_counter() - t0
-                raise NoStandaloneGoal(self._no_standalone_message(j), self._state(j))
+                raise NoStandaloneGoal(self._no_standalone_message(j), self._state(j), self)
             gamma = self.path_cache[(j, tau)]
             blocker, exit_, ties = self.last_blocker(j, gamma)
             self.phases["standalone_blocker"] += time.perf_counter() - t0
@@ -666,7 +685,7 @@ class _Planner:
                 "algorithm": self.algorithm, "kernel": K.name, "instance": self.inst.to_json(),
                 "prefix_plan": self.plan().to_json(K),
                 "remaining_starts": list(self.rem_starts), "remaining_goals": list(self.rem_goals),
-                "filled_goals": list(self.fs.filled),
+                "filled_goals": list(self.fs.filled), "iteration": len(self.plan_moves),
                 "assignment": [{"agent": a, "goal": g, "length": self.path_cache[(a, g)].length,
                                 "path": _path_json(K, self.path_cache[(a, g)])} for a, g in sorted(self.assign.items())],
                 "conflicts": [{"goal": g, "near_path_of_agent": a[0]} for g, a in sorted(conflicts.items())]}
