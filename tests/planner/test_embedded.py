@@ -12,6 +12,8 @@ from planner.algorithm import SEPARATION
 NAMES = planner.embedded.names()
 SLOW_SYMBOLIC = {"warehouse", "corridor"}  # sympy decisions on nested radicals: a few seconds each
 
+SLOW_SYMBOLIC |= {"mixed_shapes"}  # two 6(a) steps round polygon corners: ~10 s in sympy
+
 
 def test_the_issue_s_families_are_shipped():
     for name in ("open_field", "warehouse", "corridor", "dense_hex", "fig1_step6a", "fig3_step6b"):
