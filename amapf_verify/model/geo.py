@@ -57,7 +57,10 @@ def shapes_from_shapely(obstacles, where="obstacles") -> list:
     from .instance import Shape
 
     shapes = []
-    geoms = list(getattr(obstacles, "geoms", None) or []) if hasattr(obstacles, "geom_type") else list(obstacles)
+    if hasattr(obstacles, "geom_type"):  # one geometry: a Polygon, or a Multi-/collection of them
+        geoms = list(obstacles.geoms) if hasattr(obstacles, "geoms") else [obstacles]
+    else:
+        geoms = list(obstacles)
     for k, g in enumerate(geoms):
         _no_z_or_m(g, f"{where}[{k}]")
         for part in _polygon_parts(g, f"{where}[{k}]"):

@@ -43,6 +43,8 @@ def test_geo_interface_is_read_by_shapely():
     assert [(p.x, p.y) for p in starts.geoms] == [(5, 5), (-4, -4)]
     again = Instance.from_shapely(list(obstacles.geoms), starts, list(goals.geoms))
     assert again.obstacles == inst.obstacles  # integer and dyadic coordinates survive the doubles
+    assert Instance.from_shapely(obstacles, starts, goals).obstacles == inst.obstacles  # a MultiPolygon
+    assert Instance.from_shapely(obstacles.geoms[1], starts, goals).obstacles == inst.obstacles[2:]  # a Polygon
 
 
 def test_wkt_exact_and_points_from_multipoint():
