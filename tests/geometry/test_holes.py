@@ -106,3 +106,15 @@ def test_bad_rings_are_named(holes, where):
 
 def test_no_holes_is_the_shell():
     assert decompose_polygon_with_holes(EXACT, SHELL, []) == [SHELL]
+
+
+def test_two_holes_sharing_one_cut():
+    """The lower hole's upward cut ends at the upper hole's bottom vertex, where its downward cut starts: one
+    cut, counted once — the pieces are still simple and cover the polygon exactly."""
+    holes = [[(F(2), F(2)), (F(4), F(2)), (F(4), F(4)), (F(2), F(4))], [(F(0) + 1, F(6)), (F(2), F(6)),
+                                                                      (F(2), F(8)), (F(1), F(8))]]
+    pieces = decompose_polygon_with_holes(EXACT, SHELL, holes)
+    assert len(pieces) == 2
+    region = ObstacleRegion(EXACT, pieces)
+    for p in [(F(2), F(5)), (F(3), F(3)), (F(3, 2), F(7)), (F(2), F(4)), (F(2), F(1)), (F(2), F(9)), (F(39), F(39))]:
+        assert region.locate(p) == truth(p, SHELL, holes), p
