@@ -96,10 +96,22 @@ def _cut_end(K, v, up, edges, boxes):
     is beyond its top or bottom vertex, so the ray leaves v into the polygon's interior."""
     c = v[0]
     lo, hi = K.interval(c)
-    cand = np.nonzero((boxes[:, 0] <= hi) & (boxes[:, 2] >= lo))[0].tolist()
-    best, best_edges = None, []
+    ylo, yhi = K.interval(v[1])
+    # edges the line x = c may meet beyond v (boxes are outward-rounded), nearest box first: once the best exact
+    # hit is nearer than the next box, no later edge can be nearer
+    if up:
+        mask = (boxes[:, 0] <= hi) & (boxes[:, 2] >= lo) & (boxes[:, 3] >= ylo)
+        near_end = boxes[:, 1]
+    else:
+        mask = (boxes[:, 0] <= hi) & (boxes[:, 2] >= lo) & (boxes[:, 1] <= yhi)
+        near_end = -boxes[:, 3]
+    cand = np.nonzero(mask)[0]
+    cand = cand[np.argsort(near_end[cand], kind="stable")].tolist()
+    best, best_edges, best_far = None, [], np.inf
     sgn = 1 if up else -1
     for e in cand:
+        if near_end[e] > best_far:
+            break
         _, _, a, b = edges[e]
         dx_a, dx_b = K.sign(a[0] - c), K.sign(b[0] - c)
         if dx_a * dx_b > 0:
@@ -120,6 +132,7 @@ def _cut_end(K, v, up, edges, boxes):
             continue
         if best is None or sgn * K.sign(best - y) > 0:
             best, best_edges = y, [e]
+            best_far = K.interval(y)[1] if up else -K.interval(y)[0]
         elif K.sign(best - y) == 0:
             best_edges.append(e)
     if best is None:
