@@ -27,7 +27,10 @@ Shrinking goes towards few agents, no obstacles, the direction (1, 0), radius 1 
 Families (all documented below): :func:`near_bound_pairs`, :func:`tight_point_sets`, :func:`hexagonal_packings`,
 :func:`swapped_blocks`, :func:`clearance_instances`, :func:`corner_wrap_instances`, :func:`fig5_instances`
 (configurations aimed at steps 6(a) / 6(b)), :func:`grazing_instances` (the standalone test of eq. 6 on a knife's
-edge), :func:`invalid_by_a_hair`, and :func:`instances` (any of the valid families).
+edge), :func:`invalid_by_a_hair`, obstacles of any shape — :func:`convex_polygons`, :func:`rectilinear_polygons`
+(L, U, comb), :func:`touching_obstacles` (grid cells, flush, overlapping), :func:`obstacle_groups` and the scenes
+built from them, :func:`scene_instances` — and :func:`instances` (any of the valid families; also what
+``st.from_type(Instance)`` draws).  Every public strategy's docstring ends with a runnable example.
 """
 
 from __future__ import annotations
