@@ -22,6 +22,7 @@ class Obstacles:
     def __init__(self, K, instance):
         self.K = K
         self.polys = [[(K.num(x), K.num(y)) for x, y in poly] for poly in instance.obstacles]
+        self.shape_of = instance.shape_of  # piece → obstacle as given (a polygon with holes is several pieces)
         self.edges = [(k, poly[i], poly[(i + 1) % len(poly)]) for k, poly in enumerate(self.polys)
                       for i in range(len(poly))]
         self.bounds = None
@@ -108,7 +109,8 @@ def check_clearance(K, obs: Obstacles, items, r_sq, radius, minimum, out):
 
     def where_of(i, obstacle):
         move_index, agent, piece_index, _ = items[i]
-        return {"move": move_index, "agent": agent, "piece": piece_index, "obstacle": obstacle}
+        named = obs.shape_of(obstacle) if isinstance(obstacle, int) else obstacle
+        return {"move": move_index, "agent": agent, "piece": piece_index, "obstacle": named}
 
     exact_count = 0
     worst: dict = {}  # (piece, polygon) -> smallest violating squared distance
@@ -141,7 +143,7 @@ def check_clearance(K, obs: Obstacles, items, r_sq, radius, minimum, out):
     for (i, poly_index), sq in sorted(worst.items(), key=lambda kv: kv[0]):
         w = where_of(i, poly_index)
         out.append(_violation(K, "clearance", w, sq, radius,
-                              f"agent {w['agent']} comes within {{d}} of obstacle {poly_index} "
+                              f"agent {w['agent']} comes within {{d}} of obstacle {w['obstacle']} "
                               f"(needs {K.to_str(radius)})"))
     if obs.bounds is not None:
         for i, p in enumerate(ps):
