@@ -38,6 +38,17 @@ from __future__ import annotations
 from dataclasses import dataclass
 from functools import lru_cache
 
+
+def _register_instance_strategy() -> None:
+    """``st.from_type(Instance)`` draws a valid near-bound instance of any family, obstacles of every shape
+    included (:func:`instances` with up to 6 agents).  Called at the end of this module and through the
+    ``hypothesis`` entry point (:mod:`amapf_verify.hypothesis_plugin`) whenever hypothesis starts.  Defined before
+    hypothesis is imported: importing it runs the entry points, which may name this function."""
+    from .hypothesis_plugin import register
+
+    register()
+
+
 import gmpy2
 from gmpy2 import mpq, mpz
 from hypothesis import strategies as st
@@ -85,13 +96,27 @@ def sqrt_upper(x, digits: int, extra: int = 0, base: int = 10) -> mpq:
     """A decimal L with ``digits`` decimals, L ≥ √x and L − √x ≤ (extra + 1)·10⁻ᵈⁱᵍⁱᵗˢ (exact).
 
     L is the ``extra``-th decimal of that grid above the least one ≥ √x; its square is compared with x exactly.
-    ``base=2`` gives binary digits instead (a dyadic L, exactly a double when it has ≤ 53 significant bits)."""
+    ``base=2`` gives binary digits instead (a dyadic L, exactly a double when it has ≤ 53 significant bits).
+
+    Example::
+
+        >>> L = sqrt_upper(12, 3)
+        >>> L, L * L >= 12, L - mpq(1, 1000) < 0 or (L - mpq(1, 1000)) ** 2 < 12
+        (mpq(693,200), True, True)
+    """
     scale = mpz(base) ** digits
     return mpq(_ceil_isqrt(mpq(x) * scale * scale) + extra, scale)
 
 
 def sqrt_lower(x, digits: int, extra: int = 0) -> mpq:
-    """A decimal L with ``digits`` decimals, L < √x strictly and √x − L ≤ (extra + 1)·10⁻ᵈⁱᵍⁱᵗˢ (exact)."""
+    """A decimal L with ``digits`` decimals, L < √x strictly and √x − L ≤ (extra + 1)·10⁻ᵈⁱᵍⁱᵗˢ (exact).
+
+    Example::
+
+        >>> L = sqrt_lower(5, 4)
+        >>> L, L * L < 5
+        (mpq(559,250), True)
+    """
     scale = mpz(10) ** digits
     return mpq(_floor_isqrt_strict(mpq(x) * scale * scale) - extra, scale)
 
@@ -99,7 +124,13 @@ def sqrt_lower(x, digits: int, extra: int = 0) -> mpq:
 def unit_vector(u, quadrant: int = 0) -> tuple:
     """The rational unit vector ((1−u²)/(1+u²), 2u/(1+u²)) (angle 2·atan u) turned by ``quadrant``·90°.
 
-    With u ∈ [0, 1] and a quadrant every rational direction of the circle is reachable; x² + y² = 1 exactly."""
+    With u ∈ [0, 1] and a quadrant every rational direction of the circle is reachable; x² + y² = 1 exactly.
+
+    Example::
+
+        >>> unit_vector(mpq(1, 2)), unit_vector(mpq(1, 2), quadrant=1)
+        ((mpq(3,5), mpq(4,5)), (mpq(-4,5), mpq(3,5)))
+    """
     u = mpq(u)
     d = 1 + u * u
     x, y = (1 - u * u) / d, 2 * u / d
@@ -1044,7 +1075,15 @@ def invalid_by_a_hair(draw, kind=None, separation_sq=RELAXED_SEPARATION_SQ, max_
 # ----- float-representable instances ------------------------------------------------------------------------------
 def as_doubles(instance: Instance) -> Instance:
     """The instance with every coordinate (and the radius) rounded to the nearest double — exactly that double's
-    rational value — so a float kernel reads it without rounding."""
+    rational value — so a float kernel reads it without rounding.
+
+    Example::
+
+        >>> from amapf_verify.model import Instance
+        >>> inst = as_doubles(Instance(starts=[(mpq(1, 3), mpq(0))], goals=[(mpq(4), mpq(0))]))
+        >>> inst.starts[0][0] == mpq(*(1 / 3).as_integer_ratio())
+        True
+    """
 
     def rd(q):
         return mpq(*float(q).as_integer_ratio())
@@ -1127,11 +1166,4 @@ def instances(max_agents: int = 12, separation_sq=RELAXED_SEPARATION_SQ, obstacl
 
 
 # ----- st.from_type(Instance) -------------------------------------------------------------------------------------
-def _register_instance_strategy() -> None:
-    """``st.from_type(Instance)`` draws a valid near-bound instance of any family, obstacles of every shape
-    included (:func:`instances` with up to 6 agents).  Registered when this module is imported, and through the
-    ``hypothesis`` entry point (pyproject.toml) whenever hypothesis starts, so plain ``st.from_type`` works."""
-    st.register_type_strategy(Instance, st.deferred(lambda: instances(max_agents=6)))
-
-
 _register_instance_strategy()

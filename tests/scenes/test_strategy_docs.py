@@ -14,15 +14,15 @@ from amapf_verify import strategies as S
 from amapf_verify.model import Instance, validate
 
 DOCS = Path(__file__).resolve().parents[2] / "docs" / "search.md"
-PUBLIC_STRATEGIES = [n for n in S.__all__ if callable(getattr(S, n)) and not inspect.isclass(getattr(S, n))
-                     and n not in {"sqrt_upper", "sqrt_lower", "unit_vector", "as_doubles"}]
+HELPERS = {"sqrt_upper", "sqrt_lower", "unit_vector", "as_doubles"}  # exact helpers, not strategies
+PUBLIC_STRATEGIES = [n for n in S.__all__ if callable(getattr(S, n)) and not inspect.isclass(getattr(S, n))]
 
 
 @pytest.mark.parametrize("name", PUBLIC_STRATEGIES)
 def test_every_public_strategy_has_a_running_example(name):
     fn = getattr(S, name)
     doc = inspect.getdoc(fn) or ""
-    assert "Example::" in doc and ">>> check()" in doc, f"{name} has no docstring example"
+    assert "Example::" in doc and (name in HELPERS or ">>> check()" in doc), f"{name} has no docstring example"
     test = doctest.DocTestParser().get_doctest(doc, dict(vars(S)), name, S.__file__, 0)
     runner = doctest.DocTestRunner(optionflags=doctest.ELLIPSIS)
     runner.run(test)
@@ -53,3 +53,17 @@ def test_search_docs_example_passes_with_its_stated_settings():
             namespace[name]()
     finally:
         settings.load_profile(previous)
+
+
+@pytest.mark.parametrize("code", ["from amapf_verify import strategies",  # before hypothesis: no import cycle
+                                  "import hypothesis\nfrom amapf_verify import strategies",
+                                  # the entry point alone makes from_type work
+                                  "from hypothesis import given, settings, strategies as st\n"
+                                  "from amapf_verify.model import Instance\n"
+                                  "assert isinstance(st.from_type(Instance).example(), Instance)"])
+def test_imports_in_a_fresh_interpreter(code):
+    import subprocess
+    import sys
+
+    done = subprocess.run([sys.executable, "-W", "ignore", "-c", code], capture_output=True, text=True, timeout=120)
+    assert done.returncode == 0, done.stderr[-2000:]
