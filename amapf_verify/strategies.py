@@ -470,13 +470,20 @@ def _clearance_points(draw, poly, w, h, rot, r, max_digits: int, min_digits: int
     return pts
 
 
-def _instance_from_candidates(draw, cands, obstacles, r, bound_sq, clear_sq, max_agents, pad_at, name) -> Instance:
+def _instance_from_candidates(draw, cands, obstacles, r, bound_sq, clear_sq, max_agents, pad_at, name,
+                              near_sq=None) -> Instance:
     """Keep the candidate points that stay separated and clear (greedily, in order), pad with a row of points far
-    from the obstacles to an even count of at least 4, and draw which are starts and which goals."""
+    from the obstacles to an even count of at least 4, and draw which are starts and which goals.  ``near_sq``:
+    reject the draw (hypothesis ``reject``) unless some kept point has squared clearance below it — for families
+    that are about points beside the obstacles."""
+    from hypothesis import reject
+
     accepted = []
     for p in cands:
         if _separated(p, accepted, bound_sq) and all(_sq_clearance(p, o) >= clear_sq for o in obstacles):
             accepted.append(p)
+    if near_sq is not None and not any(_sq_clearance(p, o) < near_sq for p in accepted for o in obstacles):
+        reject()  # e.g. two rectangles so close that the points off the corners are too near the other one
     accepted = accepted[: 2 * max_agents]
     spacing = sqrt_upper(bound_sq, 0, 1)
     x, y = pad_at
@@ -572,7 +579,7 @@ def corner_wrap_instances(draw, max_agents: int = 6, separation_sq=RELAXED_SEPAR
                 out = mpq(draw(st.integers(4, 16)), 2) * r
                 cands.append((b[0] - out * ex + dist * n[0], b[1] - out * ey + dist * n[1]))
     return _instance_from_candidates(draw, cands, obstacles, r, bound_sq, clear_sq, max_agents,
-                                     pad_at=(-20 * r, -30 * r), name="corner wrap")
+                                     pad_at=(-20 * r, -30 * r), name="corner wrap", near_sq=9 * r * r)
 
 
 # ----- any polygon: convex, non-convex, touching ------------------------------------------------------------------
