@@ -153,6 +153,11 @@ class _BallPhase:
         return (self.c[0] + x * cs - y * sn, self.c[1] + x * sn + y * cs)
 
 
+def turn_ball(K, arc):
+    """The signed angle an arc piece turns (counter-clockwise positive), as an arb ball."""
+    return _sweep(K, arc, vec(arc.c, arc.a), vec(arc.c, arc.b))
+
+
 def _sweep(K, arc, u, w):
     """The signed angle turned by the arc (counter-clockwise positive), as a ball.  The quadrant is decided
     exactly, so atan2 is only ever asked for an angle in [0, π] (no branch cut inside a ball)."""
