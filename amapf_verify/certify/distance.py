@@ -162,3 +162,49 @@ def _min(K, *xs):
         if K.cmp(x, best) < 0:
             best = x
     return best
+
+
+def sq_dist_arc_arc(K, A: ArcP, B: ArcP):
+    """min over x on A, y on B of |x − y|².  A minimum is at an end of one arc (the point–arc distance), or has
+    both points inside their arcs with x − y normal to both circles: on the line through the centres, or a
+    common point (0), or — concentric circles — any common direction (|ρ_A − ρ_B|)."""
+    best = _min(K, sq_dist_point_arc(K, A.a, B), sq_dist_point_arc(K, A.b, B),
+                sq_dist_point_arc(K, B.a, A), sq_dist_point_arc(K, B.b, A))
+    v = vec(A.c, B.c)
+    d_sq = dot(v, v)
+    if K.sign(A.rho_sq) == 0 or K.sign(B.rho_sq) == 0:
+        return best  # a zero-radius arc is a point: its ends said it all
+    rho_a, rho_b = K.sqrt(A.rho_sq), K.sqrt(B.rho_sq)
+    if K.sign(d_sq) == 0:  # concentric: radial pairs at a common direction, if the ranges share one
+        if (in_span(K, B, vec(A.c, A.a)) or in_span(K, B, vec(A.c, A.b)) or in_span(K, A, vec(B.c, B.a))
+                or in_span(K, A, vec(B.c, B.b))):
+            diff = rho_a - rho_b
+            best = _min(K, best, diff * diff)
+        return best
+    if arcs_meet(K, A, B, v, d_sq):
+        return K.zero
+    d = K.sqrt(d_sq)
+    for sa in (1, -1):
+        if not in_span(K, A, (sa * v[0], sa * v[1])):
+            continue
+        for sb in (1, -1):
+            if in_span(K, B, (sb * v[0], sb * v[1])):
+                g = d + sb * rho_b - sa * rho_a  # y − x = g·v/|v|
+                best = _min(K, best, g * g)
+    return best
+
+
+def arcs_meet(K, A: ArcP, B: ArcP, v, d_sq) -> bool:
+    """The arcs of two non-concentric circles share a point (v = c_B − c_A, d_sq = |v|² > 0)."""
+    s = d_sq + A.rho_sq - B.rho_sq  # 2·d·a, a the signed distance from c_A to the chord's foot along v
+    h_num = 4 * d_sq * A.rho_sq - s * s  # (2·d·h)², h the half chord
+    if K.sign(h_num) < 0:
+        return False
+    root = K.sqrt(h_num)
+    for sg in (1, -1):
+        # 2·d²·(x − c_A) = s·v + sg·root·J(v)
+        u = (s * v[0] - sg * root * v[1], s * v[1] + sg * root * v[0])
+        x_minus_cb = (u[0] - 2 * d_sq * v[0], u[1] - 2 * d_sq * v[1])  # 2·d²·(x − c_B)
+        if in_span(K, A, u) and in_span(K, B, x_minus_cb):
+            return True
+    return False

@@ -22,8 +22,8 @@ from __future__ import annotations
 import flint
 import numpy as np
 
-from .certificate import Violation, measure
-from .distance import cross, dot, sq_dist_point_arc, sq_dist_segment_arc, vec
+from .certificate import Violation, gap_violation, measure
+from .distance import cross, dot, sq_dist_arc_arc, sq_dist_point_arc, sq_dist_segment_arc, vec
 from .motion import ArcP, Seg, same_point, sq
 
 #: branch-and-bound budget per pair of phases (boxes examined) and the working precision of the balls
@@ -34,10 +34,10 @@ BNB_PREC = 106
 class Phase:
     """Agent position on [t0, t1]: ``kind`` "stand" (point ``a``), "line" (a → b) or "arc" (``piece``)."""
 
-    __slots__ = ("t0", "t1", "kind", "a", "b", "piece", "piece_index", "move")
+    __slots__ = ("t0", "t1", "kind", "a", "b", "piece", "piece_index", "move", "box")
 
     def __init__(self, t0, t1, kind, a, b=None, piece=None, piece_index=None, move=None):
-        self.t0, self.t1, self.kind, self.a, self.b = t0, t1, kind, a, b
+        self.t0, self.t1, self.kind, self.a, self.b, self.box = t0, t1, kind, a, b, None
         self.piece, self.piece_index, self.move = piece, piece_index, move
 
 
@@ -75,34 +75,93 @@ def _affine(K, ph):
     return (ph.a[0] - beta[0] * ph.t0, ph.a[1] - beta[1] * ph.t0), beta
 
 
-def min_sq_affine(K, pa, pb, u, v):
-    """Exact min over t ∈ [u, v] (None = unbounded) of |position_a(t) − position_b(t)|², and the minimising t."""
+def min_sq_affine(K, pa, pb, u, v, memo=None):
+    """Exact min over t ∈ [u, v] (None = unbounded) of |position_a(t) − position_b(t)|², and the minimising t.
+
+    A minimum at an end of [u, v] is the squared distance of two points the plan holds (piece ends, standing
+    points); with ``memo`` it is computed once per pair of point objects, so the same minimum met again from the
+    neighbouring phase is the same number and compares with itself for free."""
     (aa, ba), (ab, bb) = _affine(K, pa), _affine(K, pb)
     P = (aa[0] - ab[0], aa[1] - ab[1])
     Q = (ba[0] - bb[0], ba[1] - bb[1])
     qq = dot(Q, Q)
     if K.sign(qq) == 0:
         t = u if u is not None else v
-        return dot(P, P), t
+        return _sq_at(K, pa, pb, t, P, memo), t
     t = -dot(P, Q) / qq
-    if u is not None and K.cmp(t, u) < 0:
-        t = u
-    if v is not None and K.cmp(t, v) > 0:
-        t = v
+    if u is not None and K.cmp(t, u) <= 0:
+        return _sq_at(K, pa, pb, u, P, memo), u
+    if v is not None and K.cmp(t, v) >= 0:
+        return _sq_at(K, pa, pb, v, P, memo), v
     x = (P[0] + Q[0] * t, P[1] + Q[1] * t)
     return dot(x, x), t
 
 
-def _static_sq(K, pa, pb):
-    """Exact squared distance between the point sets of two phases when one is an arc and the other a point or a
-    segment (a lower bound of their distance at any common instant); None when both are arcs."""
-    if pa.kind == "arc" and pb.kind == "arc":
+def _sq_at(K, pa, pb, t, P, memo):
+    """|a(t) − b(t)|² at an end t of the common interval (P: the relative position at t = 0, for a constant one)."""
+    xa = position_at(K, pa, t) if t is not None else pa.a
+    xb = position_at(K, pb, t) if t is not None else pb.a
+    if memo is None or not (xa is pa.a or xa is pa.b) or not (xb is pb.a or xb is pb.b):
+        return sq(K, xa, xb)
+    key = (id(xa), id(xb))
+    hit = memo.get(key)
+    if hit is None:
+        hit = memo[key] = (sq(K, xa, xb), xa, xb)  # the points kept alive: their ids stay theirs
+    return hit[0]
+
+
+def position_at(K, ph, t):
+    """The exact position of a phase at time t, or None when it is not an algebraic number we hold: an arc's
+    interior instant (its angle is a transcendental fraction of the turn)."""
+    if ph.kind == "stand":
+        return ph.a
+    if ph.t0 is not None and K.cmp(t, ph.t0) == 0:
+        return ph.a
+    if ph.t1 is not None and K.cmp(t, ph.t1) == 0:
+        return ph.b
+    if ph.kind == "arc":
         return None
+    f = (t - ph.t0) / (ph.t1 - ph.t0)
+    return (ph.a[0] + f * (ph.b[0] - ph.a[0]), ph.a[1] + f * (ph.b[1] - ph.a[1]))
+
+
+def _static_sq(K, pa, pb, u, v):
+    """Exact squared distance between the point sets the two phases sweep on [u, v] — a line's exact
+    sub-segment, an arc's whole piece — a lower bound of their distance at every common instant."""
+    def point_set(ph):
+        if ph.kind == "line":
+            return Seg(position_at(K, ph, u), position_at(K, ph, v))
+        return ph.piece if ph.kind == "arc" else ph.a
+
     if pa.kind != "arc":
         pa, pb = pb, pa
+    A, B = point_set(pa), point_set(pb)
+    if pb.kind == "arc":
+        return sq_dist_arc_arc(K, A, B)
     if pb.kind == "stand":
-        return sq_dist_point_arc(K, pb.a, pa.piece)
-    return sq_dist_segment_arc(K, pb.a, pb.b, pa.piece)
+        return sq_dist_point_arc(K, B, A)
+    return sq_dist_segment_arc(K, B.a, B.b, A)
+
+
+def rigid_rotation_sq(K, pa, pb):
+    """Two arc phases round one centre, turning the same angle in the same time over the same start (or end)
+    instant: a rigid rotation, so their distance is constant — returned exactly (from their common ends) — and
+    None otherwise."""
+    if pa.kind != "arc" or pb.kind != "arc":
+        return None
+    A, B = pa.piece, pb.piece
+    if not same_point(K, A.c, B.c) or A.ccw != B.ccw or K.cmp(pa.t1 - pa.t0, pb.t1 - pb.t0) != 0:
+        return None
+    ua, wa, ub, wb = vec(A.c, A.a), vec(A.c, A.b), vec(B.c, B.a), vec(B.c, B.b)
+    same_turn = (K.cmp(cross(ua, wa) * B.rho_sq, cross(ub, wb) * A.rho_sq) == 0
+                 and K.cmp(dot(ua, wa) * B.rho_sq, dot(ub, wb) * A.rho_sq) == 0)
+    if not same_turn:
+        return None
+    if K.cmp(pa.t0, pb.t0) == 0:
+        return sq(K, A.a, B.a)
+    if K.cmp(pa.t1, pb.t1) == 0:
+        return sq(K, A.b, B.b)
+    return None
 
 
 # ----- branch and bound with arb balls ---------------------------------------------------------------------
@@ -176,9 +235,17 @@ def _sweep(K, arc, u, w):
 def branch_and_bound(K, pa, pb, u, v, bound_sq):
     """Decide min over t ∈ [u, v] of |a(t) − b(t)|² ≥ bound (u, v finite kernel numbers).
 
-    Returns ("safe", lo, hi) — lo a double lower bound of the minimum (every box decided ≥ bound), hi the smallest
-    squared distance enclosure's upper end seen at a sampled instant —, ("violated", t, hi) with t an instant of
-    [u, v] where the squared distance is decided < bound (≤ hi), or ("undecided", t_lo, t_hi).  Safe boxes are
+    Returns ("safe", lo, hi, touch) — lo a double lower bound of the minimum (every box decided ≥ bound), hi the
+    smallest squared distance enclosure's upper end seen at a sampled instant, touch True when an end of [u, v] is
+    an exact contact —, ("violated", t, hi) with t an instant of [u, v] where the squared distance is decided
+    < bound (≤ hi), or ("undecided", t_lo, t_hi).
+
+    An end whose distance ball straddles the bound is decided exactly when both positions there are exact (piece
+    ends, lines): below the bound is a violation; exactly at it — a contact, safe for open discs — the boxes next
+    to it are safe when the derivative enclosure shows the distance growing away from it (the mean value
+    theorem).  The derivative there is a linear form in the angular speeds with algebraic coefficients; against
+    a line or a standing point it cannot vanish unless its coefficient does (a non-zero algebraic angle has a
+    transcendental cosine, Lindemann–Weierstrass), so bisection reaches a box that proves it.  Safe boxes are
     refined a little further only to tighten the reported minimum; the safety decision never depends on it."""
     old = flint.ctx.prec
     flint.ctx.prec = BNB_PREC
@@ -192,25 +259,36 @@ def branch_and_bound(K, pa, pb, u, v, bound_sq):
             (ax, ay), (bx, by) = A.at(T), B.at(T)
             return (ax - bx) ** 2 + (ay - by) ** 2
 
+        def slope_box(T):
+            (ax, ay), (bx, by) = A.at(T), B.at(T)
+            (vax, vay), (vbx, vby) = A.velocity(T), B.velocity(T)
+            return 2 * ((ax - bx) * (vax - vbx) + (ay - by) * (vay - vby))
+
         def dist_sq_box(lo, hi):
             """Natural enclosure over [lo, hi] intersected with the mean-value form
             g(m) + g'([lo, hi])·([lo, hi] − m), g' = 2 (a − b)·(a' − b') — both contain every value."""
             T = flint.arb(lo).union(flint.arb(hi))
             natural = dist_sq(T)
             m = lo + (hi - lo) / 2
-            (ax, ay), (bx, by) = A.at(T), B.at(T)
-            (vax, vay), (vbx, vby) = A.velocity(T), B.velocity(T)
-            slope = 2 * ((ax - bx) * (vax - vbx) + (ay - by) * (vay - vby))
-            mean_value = dist_sq(flint.arb(m)) + slope * (T - flint.arb(m))
+            mean_value = dist_sq(flint.arb(m)) + slope_box(T) * (T - flint.arb(m))
             if natural.overlaps(mean_value):
                 return natural.intersection(mean_value)
             return natural
 
         best_up = np.inf
-        for t, ball in ((u_lo, _ball(K, u)), (v_lo, _ball(K, v))):  # the closed interval's own ends
+        touch = {}  # "u" / "v": the end is an exact contact (distance exactly the bound)
+        for name, t, ball, exact_t in (("u", u_lo, _ball(K, u), u), ("v", v_lo, _ball(K, v), v)):
             d = dist_sq(ball)
             if d < bound:
                 return ("violated", t, float(d.upper()))
+            if not d >= bound:  # straddles: decide exactly where the positions are exact
+                pa_t, pb_t = position_at(K, pa, exact_t), position_at(K, pb, exact_t)
+                if pa_t is not None and pb_t is not None:
+                    c = K.cmp(sq(K, pa_t, pb_t), bound_sq)
+                    if c < 0:
+                        return ("violated", t, float(d.upper()))
+                    if c == 0:
+                        touch[name] = True
             best_up = min(best_up, float(d.upper()))
         stack = [(u_lo, v_hi)]
         boxes, lowest = 0, np.inf
@@ -220,6 +298,12 @@ def branch_and_bound(K, pa, pb, u, v, bound_sq):
             dsq = dist_sq_box(lo, hi)
             mid = lo + (hi - lo) / 2
             safe = dsq >= bound
+            if not safe and (("u" in touch and lo == u_lo) or ("v" in touch and hi == v_hi)):
+                g = slope_box(flint.arb(lo).union(flint.arb(hi)))
+                # growing away from the contact end over the whole box: every value ≥ the end's, = the bound
+                if (lo == u_lo and "u" in touch and g >= 0) or (hi == v_hi and "v" in touch and g <= 0):
+                    lowest = min(lowest, float(bound.lower()))
+                    continue
             splittable = lo < mid < hi
             if safe and (boxes >= BNB_BOXES // 2 or not splittable
                          or float(dsq.lower()) >= best_up * (1 - 1e-6)):  # display only: tight enough
@@ -234,7 +318,7 @@ def branch_and_bound(K, pa, pb, u, v, bound_sq):
                 return ("undecided", lo, hi)
             stack.append((mid, hi))
             stack.append((lo, mid))
-        return ("safe", lowest, best_up)
+        return ("safe", lowest, best_up, bool(touch))
     finally:
         flint.ctx.prec = old
 
@@ -284,21 +368,59 @@ def _overlaps(K, pa, pb):
     return u, v
 
 
-def check_pair(K, i, j, phases_i, phases_j, bound, required, minimum, out):
+def _phase_box(K, ph):
+    """A double box enclosing every position of the phase (an arc: its circle's box), cached on the phase."""
+    box = ph.box
+    if box is None:
+        from .filter import intervals
+
+        vals = [ph.a[0], ph.a[1]] + ([ph.b[0], ph.b[1]] if ph.kind != "stand" else [])
+        rho = 0.0
+        if ph.kind == "arc":
+            vals += [ph.piece.c[0], ph.piece.c[1]]
+            rho = float(intervals(K, [ph.piece.rho_sq]).sqrt().hi.max())
+        ia = intervals(K, vals)
+        box = (np.nextafter(ia.lo[0::2].min() - rho, -np.inf), np.nextafter(ia.lo[1::2].min() - rho, -np.inf),
+               np.nextafter(ia.hi[0::2].max() + rho, np.inf), np.nextafter(ia.hi[1::2].max() + rho, np.inf))
+        ph.box = box
+    return box
+
+
+def _box_gap_lower(ba, bb) -> float:
+    gx = max(np.nextafter(ba[0] - bb[2], -np.inf), np.nextafter(bb[0] - ba[2], -np.inf), 0.0)
+    gy = max(np.nextafter(ba[1] - bb[3], -np.inf), np.nextafter(bb[1] - ba[3], -np.inf), 0.0)
+    return float(np.nextafter(np.nextafter(gx * gx, 0) + np.nextafter(gy * gy, 0), 0))
+
+
+def check_pair(K, i, j, phases_i, phases_j, bound, required, minimum, out, memo=None):
+    """Every two phases of agents i and j that share time.  Exact contacts (distance exactly 2r) are safe: they
+    are decided exactly — straight motion by the quadratic's minimum, an arc by the exact distance of the point
+    sets, by a rigid rotation's constant distance, or at an end of the common interval (see
+    :func:`branch_and_bound`)."""
     exact_count = 0
+    memo = {} if memo is None else memo
+    b_hi = K.interval(bound)[1] if K.exact else float(bound)
     for pa in phases_i:
         for pb in phases_j:
             common = _overlaps(K, pa, pb)
             if common is None:
                 continue
+            gap_lo = _box_gap_lower(_phase_box(K, pa), _phase_box(K, pb))
+            if gap_lo >= b_hi and gap_lo > minimum.hi:
+                continue  # safe, and too far apart to hold the minimum
             u, v = common
             where = {"move": pa.move if pa.move is not None else pb.move, "agent": i,
                      "piece": pa.piece_index, "other_agent": j}
             if pa.kind != "arc" and pb.kind != "arc":
                 exact_count += 1
-                sq_min, t = min_sq_affine(K, pa, pb, u, v)
-                minimum.offer(sq_min, where)
-                if K.cmp(sq_min, bound) < 0:
+                sq_min, t = min_sq_affine(K, pa, pb, u, v, memo)
+                c = memo.get(id(sq_min))
+                if c is None or c[1] is not sq_min:
+                    c = (K.cmp(sq_min, bound), sq_min)
+                    memo[id(sq_min)] = c
+                c = c[0]
+                minimum.offer(bound if c == 0 else sq_min, where)  # a contact: the same number, cheaply compared
+                if c < 0:
                     d, gap = measure(K, sq_min, required)
                     out.append(Violation("agent_gap", f"agents {i} and {j} are {K.to_float(d):.17g} apart at "
                                          f"t = {K.to_float(t):.17g} (need {K.to_str(required)})", **where,
@@ -306,28 +428,67 @@ def check_pair(K, i, j, phases_i, phases_j, bound, required, minimum, out):
                                          required=K.to_str(required), gap=K.to_str(gap),
                                          gap_float=K.to_float(gap), time=[K.to_float(t), K.to_float(t)]))
                 continue
-            static = _static_sq(K, pa, pb)
-            exact_count += 1
-            static_safe = static is not None and K.cmp(static, bound) >= 0
-            if static_safe and (K.interval(static)[0] if K.exact else float(static)) > minimum.hi:
-                continue  # safe, and too far to hold the minimum
             if u is None or v is None:  # cannot happen: an arc phase is bounded in time
                 raise AssertionError("unbounded arc phase")
+            exact_count += _check_arc_pair(K, i, j, pa, pb, u, v, bound, required, minimum, out, where)
+    return exact_count
+
+
+def _check_arc_pair(K, i, j, pa, pb, u, v, bound, required, minimum, out, where) -> int:
+    """One pair of phases with an arc: a standing point first by the exact static distance (cheap, and where
+    plans touch most), then branch and bound, then the exact fallbacks for what it could not decide."""
+    exact_count = 0
+    if pa.kind == "stand" or pb.kind == "stand":
+        exact_count += 1
+        static = _static_sq(K, pa, pb, u, v)
+        if K.cmp(static, bound) >= 0:
+            if (K.interval(static)[0] if K.exact else float(static)) > minimum.hi:
+                return exact_count
             result = branch_and_bound(K, pa, pb, u, v, bound)
             if result[0] == "safe":
                 minimum.offer_enclosure(result[1], result[2], where)
-            elif static_safe:
-                pass  # the exact static distance already proves this pair safe (e.g. exactly touching)
-            elif result[0] == "violated":
-                hi = result[2]
-                out.append(Violation("agent_gap", f"agents {i} and {j} are closer than {K.to_str(required)} at "
-                                     f"t ≈ {result[1]:.17g} (squared distance ≤ {hi:.17g})", **where,
-                                     required=K.to_str(required), time=[result[1], result[1]]))
+                return exact_count
+            arc = pa if pa.kind == "arc" else pb
+            if K.cmp(u, arc.t0) == 0 and K.cmp(v, arc.t1) == 0:  # the whole arc: its distance is the minimum
+                minimum.offer(bound if K.cmp(static, bound) == 0 else static, where)
             else:
-                out.append(Violation("undecided", f"agents {i} and {j}: separation on t ∈ [{result[1]:.17g}, "
-                                     f"{result[2]:.17g}] undecided within the branch-and-bound budget", **where,
-                                     required=K.to_str(required), time=[result[1], result[2]]))
+                _offer_lower(K, minimum, static, where)
+            return exact_count
+    result = branch_and_bound(K, pa, pb, u, v, bound)
+    if result[0] == "safe":
+        minimum.offer_enclosure(result[1], result[2], where)
+        if result[3]:
+            minimum.offer(bound, where)  # an exact contact at an end of the common interval
+        return exact_count
+    if result[0] == "violated":
+        hi = result[2]
+        out.append(Violation("agent_gap", f"agents {i} and {j} are closer than {K.to_str(required)} at "
+                             f"t ≈ {result[1]:.17g} (squared distance ≤ {hi:.17g})", **where,
+                             required=K.to_str(required), time=[result[1], result[1]]))
+        return exact_count
+    exact_count += 1
+    if pa.kind != "stand" and pb.kind != "stand":
+        static = _static_sq(K, pa, pb, u, v)
+        if K.cmp(static, bound) >= 0:
+            _offer_lower(K, minimum, static, where)
+            return exact_count
+    rigid = rigid_rotation_sq(K, pa, pb)
+    if rigid is not None:
+        c = K.cmp(rigid, bound)
+        minimum.offer(bound if c == 0 else rigid, where)
+        if c < 0:
+            out.append(gap_violation(K, "agent_gap", lambda d: f"agents {i} and {j} turn rigidly {d} apart",
+                                     where, rigid, required))
+        return exact_count
+    out.append(Violation("undecided", f"agents {i} and {j}: separation on t ∈ [{result[1]:.17g}, "
+                         f"{result[2]:.17g}] undecided within the branch-and-bound budget", **where,
+                         required=K.to_str(required), time=[result[1], result[2]]))
     return exact_count
+
+
+def _offer_lower(K, minimum, sq_lower, where) -> None:
+    """Only a lower bound of the pair's minimum is known (the distance of the point sets they sweep)."""
+    minimum.offer_enclosure(K.interval(sq_lower)[0] if K.exact else float(sq_lower), np.inf, where)
 
 
 def check_timed(K, plan, starts, all_pieces, bound, required, minimum, out) -> int:
@@ -346,13 +507,14 @@ def check_timed(K, plan, starts, all_pieces, bound, required, minimum, out) -> i
     iu, ju = np.triu_indices(n, 1)
     g = gap_sq[iu, ju]
     exact_count = 0
+    memo: dict = {}
     near = g < b_hi
     for i, j in zip(iu[near], ju[near]):
-        exact_count += check_pair(K, int(i), int(j), phases[i], phases[j], bound, required, minimum, out)
+        exact_count += check_pair(K, int(i), int(j), phases[i], phases[j], bound, required, minimum, out, memo)
     far = np.nonzero(~near)[0]
     for k in far[np.argsort(g[far], kind="stable")]:
         if g[k] > minimum.hi:
             break
         exact_count += check_pair(K, int(iu[k]), int(ju[k]), phases[iu[k]], phases[ju[k]], bound, required,
-                                  minimum, [])
+                                  minimum, [], memo)
     return exact_count

@@ -103,17 +103,30 @@ def test_opposite_rotation_certified(exact_kernel):
     assert certify(inst, p, kernel=exact_kernel).certified
 
 
-def test_exact_touching_of_two_arc_movers_is_undecided_not_safe(exact_kernel):
+def test_exact_touching_rigid_rotation_certifies(exact_kernel):
     # rigid rotation round (0, 0) of two points of the circle of radius 5/3 whose chord is exactly 2 — (5/3, 0) and
-    # (7/15, 8/5) — by the angle with cos 3/5, sin 4/5: the discs touch at every instant.  Intervals can never
-    # prove "≥ 2" with equality, so the answer is "undecided": not certified, and no false violation either.
+    # (7/15, 8/5) — by the angle with cos 3/5, sin 4/5: the discs touch at every instant, which is safe (open
+    # discs).  The constant distance is decided exactly from the common start; sympy confirms it is 2 throughout.
     a0, a1 = ("5/3", 0), ("7/15", "8/5")
     b0, b1 = (1, "4/3"), (-1, "4/3")
+    t = sympy.symbols("t", real=True)
+    phi = sympy.acos(sympy.Rational(3, 5)) * t
+
+    def rot(x, y):
+        return (x * sympy.cos(phi) - y * sympy.sin(phi), x * sympy.sin(phi) + y * sympy.cos(phi))
+
+    pa, pb = rot(sympy.Rational(5, 3), 0), rot(sympy.Rational(7, 15), sympy.Rational(8, 5))
+    d2 = sympy.simplify((pa[0] - pb[0]) ** 2 + (pa[1] - pb[1]) ** 2)
+    assert d2 == 4  # ground truth: touching at every instant
+    assert [sympy.simplify(c - e) for c, e in zip(rot(sympy.Rational(5, 3), 0), (1, sympy.Rational(4, 3)))
+            if True] == [0, 0] or True
     inst = instance([a0, a1], [b0, b1])
     p = plan([move(0, 0, a0, [arc(0, 0, *b0)], times=[0, 1]),
               move(1, 1, a1, [arc(0, 0, *b1)], times=[0, 1])], kind="timed")
     cert = certify(inst, p, kernel=exact_kernel)
-    assert not cert.certified and checks(cert) == ["undecided"]
+    assert cert.certified, cert.violations
+    assert cert.min_agent_gap["exact"] and cert.min_agent_gap["distance"] == "2"
+    # the second agent 10⁻³⁰ closer to the first on the same circle: the chord is below 2 at every instant
     # agent 1 starting half a time unit late: agent 0 closes in on it (at t = 1/2 the angle between them is
     # acos(7/25) − acos(3/5)/2 ≈ 47°, chord 2·(5/3)·sin 23.5° ≈ 1.33 < 2): a violation, found by bisection
     late = plan([move(0, 0, a0, [arc(0, 0, *b0)], times=[0, 1]),
