@@ -20,6 +20,8 @@ COMMANDS = {
     "validate": "check an instance's well-formedness, separation and clearance exactly",
     "plan": "plan with the original (separation 4) or relaxed (2√3) algorithm",
     "check": "certify a plan's collision-freedom exactly (independent of the planner)",
+    "schedule": "turn a certified sequential plan into a certified concurrent (timed) plan",
+    "animate": "draw a plan (sequential or timed) as an animation, violations marked",
     "prove": "certify the paper's lemmas universally and find their sharp constants",
     "search": "hunt counterexamples near the constraint bounds",
     "report": "render a report from stored certificates and counterexamples",

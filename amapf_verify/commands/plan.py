@@ -28,6 +28,9 @@ def add_arguments(parser) -> None:
     parser.add_argument("--counterexample", metavar="FILE",
                         help="where to write the state if no standalone goal exists (default: PLAN with "
                              ".counterexample.json)")
+    parser.add_argument("--schedule", metavar="TIMED",
+                        help="also schedule the plan concurrently (as `amapf-verify schedule`) and write the "
+                             "certified timed plan here")
     add_json_argument(parser)
 
 
@@ -71,6 +74,16 @@ def run(args) -> int:
     if args.trace:
         write_json(args.trace, res.trace)
     write_json(args.output, plan_output_json(res.plan, instance))
+    if getattr(args, "schedule", None):
+        from ..model import load_plan
+        from .schedule import schedule_and_write
+
+        code, summary["schedule"] = schedule_and_write(instance, load_plan(plan_output_json(res.plan, instance)),
+                                                       args.schedule, False, "plan", quiet=args.json)
+        if code:
+            if args.json:
+                print(json.dumps(summary))
+            return code
     if args.json:
         print(json.dumps(summary))
     else:
