@@ -28,7 +28,7 @@ from .motion import ArcP, Seg, same_point, sq
 
 #: branch-and-bound budget per pair of phases (boxes examined) and the working precision of the balls
 BNB_BOXES = 4000
-BNB_PREC = 106
+BNB_PREC = 128
 
 
 class Phase:
@@ -166,6 +166,14 @@ def rigid_rotation_sq(K, pa, pb):
 
 # ----- branch and bound with arb balls ---------------------------------------------------------------------
 def _ball(K, x):
+    """An arb ball holding x: exact numbers at the working precision (a rational rounded outward, an algebraic
+    number by arb evaluation of its expression), so 10⁻³⁰ differences stay visible; other kernels' doubles."""
+    if K.name == "exact":
+        from ..numbers import exact as ex
+
+        if isinstance(x, ex.Real):
+            return ex._arb_eval(x, flint.ctx.prec, {})
+        return ex._arb_eval(ex.rational(x), flint.ctx.prec, {})
     lo, hi = K.interval(x) if K.exact else (float(x), float(x))
     return flint.arb(lo).union(flint.arb(hi))
 

@@ -132,3 +132,79 @@ def test_exact_touching_rigid_rotation_certifies(exact_kernel):
     late = plan([move(0, 0, a0, [arc(0, 0, *b0)], times=[0, 1]),
                 move(1, 1, a1, [arc(0, 0, *b1)], times=["0.5", "1.5"])], kind="timed")
     assert checks(certify(inst, late, kernel=exact_kernel)) == ["agent_gap"]
+
+
+# ----- exact contacts of moving arcs (issue 13): safe, certified, and 10⁻³⁰ closer is a violation --------------
+def test_arc_arc_tangent_sweeps_touch_at_an_interior_instant(exact_kernel):
+    # A turns ccw round (0, 0), radius 3, from (0, −3) to (0, 3); B ccw round (d, 0) from (d, 3) to (d, −3); both
+    # in [0, 1].  At t = 1/2 they are at (3, 0) and (d − 3, 0).  d = 8: the discs touch there, and only there.
+    t = sympy.symbols("t", real=True)
+
+    def run(d):
+        inst = instance([(0, -3), (d, 3)], [(0, 3), (d, -3)])
+        p = plan([move(0, 0, (0, -3), [arc(0, 0, 0, 3)], times=[0, 1]),
+                  move(1, 1, (d, 3), [arc(d, 0, d, -3)], times=[0, 1])], kind="timed")
+        return certify(inst, p, kernel=exact_kernel)
+
+    A = (3 * sympy.sin(sympy.pi * t), -3 * sympy.cos(sympy.pi * t))
+    B = (8 - 3 * sympy.sin(sympy.pi * t), 3 * sympy.cos(sympy.pi * t))
+    f = sympy.simplify((A[0] - B[0]) ** 2 + (A[1] - B[1]) ** 2)
+    assert f.subs(t, sympy.Rational(1, 2)) == 4 and sympy.diff(f, t).subs(t, sympy.Rational(1, 2)) == 0
+    assert all(f.subs(t, sympy.Rational(k, 50)).evalf(40) > 4 for k in range(51) if k != 25)
+    cert = run(8)
+    assert cert.certified, cert.violations
+    # 10⁻³⁰ closer: the exact kernel's balls carry the data at 128 bits and find the overlap at t = 1/2; the
+    # symbolic kernel hands the balls doubles, which cannot see it — undecided, never safe
+    expected = ["agent_gap"] if exact_kernel.name == "exact" else ["undecided"]
+    assert checks(run(8 - EPS30)) == expected
+
+
+def test_segment_meets_arc_exactly_at_the_end_of_their_motion(exact_kernel):
+    # A turns ccw round (0, 0) from (3, 0) to P = (0, 3) in [0, 1]; B runs straight from (4, 8) to Q = (6/5, 23/5).
+    # |P − Q| = 2 exactly at t = 1, approaching; earlier the two are farther apart, though their point sets come
+    # within 1.76 of each other (Q is 1.754 from the arc): only the contact at the end decides it.
+    t = sympy.symbols("t", real=True)
+    A = (3 * sympy.cos(sympy.pi * t / 2), 3 * sympy.sin(sympy.pi * t / 2))
+    B = (4 + (sympy.Rational(6, 5) - 4) * t, 8 + (sympy.Rational(23, 5) - 8) * t)
+    f = (A[0] - B[0]) ** 2 + (A[1] - B[1]) ** 2
+    assert sympy.simplify(f.subs(t, 1)) == 4
+    assert sympy.diff(f, t).subs(t, 1).evalf(40) < 0
+    assert all(f.subs(t, sympy.Rational(k, 400)).evalf(40) > 4 for k in range(400))
+
+    def run(qx):
+        inst = instance([(3, 0), (4, 8)], [(0, 3), (qx, "23/5")])
+        p = plan([move(0, 0, (3, 0), [arc(0, 0, 0, 3)], times=[0, 1]),
+                  move(1, 1, (4, 8), [line(qx, "23/5")], times=[0, 1])], kind="timed")
+        return certify(inst, p, kernel=exact_kernel)
+
+    cert = run("6/5")
+    assert cert.certified, cert.violations
+    assert cert.min_agent_gap["distance"] == "2" or cert.min_agent_gap["exact"] is False
+    assert checks(run(Fraction(6, 5) - EPS30)) == ["agent_gap"]
+
+
+def test_two_arcs_meet_exactly_at_the_end_of_their_motion(exact_kernel):
+    # the same contact with B on an arc: B turns a quarter ccw round (12/5, 3), radius 2, from (4, 21/5) to
+    # Q = (6/5, 23/5), chasing A a little faster than A leaves
+    t = sympy.symbols("t", real=True)
+    A = (3 * sympy.cos(sympy.pi * t / 2), 3 * sympy.sin(sympy.pi * t / 2))
+    c, u = (sympy.Rational(12, 5), 3), (sympy.Rational(8, 5), sympy.Rational(6, 5))
+    phi = sympy.pi * t / 2
+    B = (c[0] + u[0] * sympy.cos(phi) - u[1] * sympy.sin(phi), c[1] + u[0] * sympy.sin(phi) + u[1] * sympy.cos(phi))
+    f = (A[0] - B[0]) ** 2 + (A[1] - B[1]) ** 2
+    assert sympy.simplify(f.subs(t, 1)) == 4
+    assert sympy.diff(f, t).subs(t, 1).evalf(40) < 0
+    assert all(f.subs(t, sympy.Rational(k, 400)).evalf(40) > 4 for k in range(400))
+    inst = instance([(3, 0), (4, "21/5")], [(0, 3), ("6/5", "23/5")])
+    p = plan([move(0, 0, (3, 0), [arc(0, 0, 0, 3)], times=[0, 1]),
+              move(1, 1, (4, "21/5"), [arc("12/5", 3, "6/5", "23/5")], times=[0, 1])], kind="timed")
+    cert = certify(inst, p, kernel=exact_kernel)
+    assert cert.certified, cert.violations
+    # the planted schedule bug: agent 1 starts 10⁻¹⁵ earlier — it reaches Q while agent 0 is still short of P,
+    # closer to Q than 2 (agent 0 moves away from Q as it arrives).  Late by as much is safe: B is still behind.
+    def shifted(dt):
+        return plan([move(0, 0, (3, 0), [arc(0, 0, 0, 3)], times=[0, 1]),
+                     move(1, 1, (4, "21/5"), [arc("12/5", 3, "6/5", "23/5")], times=[dt, 1 + dt])], kind="timed")
+
+    assert checks(certify(inst, shifted(-Fraction(1, 10 ** 15)), kernel=exact_kernel)) == ["agent_gap"]
+    assert certify(inst, shifted(Fraction(1, 10 ** 15)), kernel=exact_kernel).certified
