@@ -14,7 +14,7 @@ time: each robot stands at its start until it starts, moves along its path, then
 ``s_j ≥ end of every earlier robot`` is always safe — that is exactly the sequential plan's situation, which
 ``check`` certified — so the method never does worse than sequential execution and always terminates.
 
-The bad start offsets δ = s_j − s_i of a pair come from samples of both paths every h = r/4 of time (speed ≤ 1:
+The bad start offsets δ = s_j − s_i of a pair come from samples of both paths every h = r/8 of time (speed ≤ 1:
 samples are ≤ h apart in time and in space).  Two samples closer than 2r + h + μ forbid δ within ±h of the
 difference of their times (a sample at the start of i stands for i waiting there, one at the end of j for j
 standing at its goal: those forbid every earlier δ).  Outside the union the true distance is ≥ 2r + μ, μ = 10⁻⁶ r,
@@ -49,7 +49,7 @@ START_DENOMINATOR = 10 ** 6
 #: float safety margin of the chosen starts, relative to r (the certifier decides exactly anyway)
 MARGIN = 1e-6
 #: sampling step of the paths in time, relative to r
-STEP = 0.25
+STEP = 0.125
 #: how many times a rejected schedule is repaired before giving up (never needed so far)
 MAX_REPAIRS = 50
 

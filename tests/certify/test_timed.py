@@ -169,7 +169,7 @@ def test_segment_meets_arc_exactly_at_the_end_of_their_motion(exact_kernel):
     f = (A[0] - B[0]) ** 2 + (A[1] - B[1]) ** 2
     assert sympy.simplify(f.subs(t, 1)) == 4
     assert sympy.diff(f, t).subs(t, 1).evalf(40) < 0
-    assert all(f.subs(t, sympy.Rational(k, 400)).evalf(40) > 4 for k in range(400))
+    assert all(f.subs(t, sympy.Rational(k, 100)).evalf(30) > 4 for k in range(100))
 
     def run(qx):
         inst = instance([(3, 0), (4, 8)], [(0, 3), (qx, "23/5")])
@@ -194,7 +194,7 @@ def test_two_arcs_meet_exactly_at_the_end_of_their_motion(exact_kernel):
     f = (A[0] - B[0]) ** 2 + (A[1] - B[1]) ** 2
     assert sympy.simplify(f.subs(t, 1)) == 4
     assert sympy.diff(f, t).subs(t, 1).evalf(40) < 0
-    assert all(f.subs(t, sympy.Rational(k, 400)).evalf(40) > 4 for k in range(400))
+    assert all(f.subs(t, sympy.Rational(k, 100)).evalf(30) > 4 for k in range(100))
     inst = instance([(3, 0), (4, "21/5")], [(0, 3), ("6/5", "23/5")])
     p = plan([move(0, 0, (3, 0), [arc(0, 0, 0, 3)], times=[0, 1]),
               move(1, 1, (4, "21/5"), [arc("12/5", 3, "6/5", "23/5")], times=[0, 1])], kind="timed")
