@@ -188,10 +188,19 @@ def _grid_up(x: float, strictly_above: bool):
     return q
 
 
+METHODS = ("intervals", "dag")
+
+
 def schedule(instance, plan, step: "float | None" = None, margin: "float | None" = None,
-             check_input: bool = True, progress=None) -> Schedule:
+             check_input: bool = True, progress=None, method: str = "intervals") -> Schedule:
     """A certified timed plan for a sequential ``plan`` (see the module docstring).  Raises
-    :class:`ScheduleRefused` when ``check_input`` and ``check`` does not certify the input."""
+    :class:`ScheduleRefused` when ``check_input`` and ``check`` does not certify the input.
+
+    ``method="dag"`` is the comparison the choice was made on (docs/planner.md): a robot starts only after every
+    earlier robot whose swept tube comes within 2r + h + μ of its own has *ended* (precedence on the interaction
+    graph) instead of at the earliest instant outside their conflict intervals."""
+    if method not in METHODS:
+        raise ValueError(f"method must be one of {METHODS}")
     K = get_kernel("exact")
     if plan.kind != "sequential":
         from .errors import MalformedInput
@@ -253,7 +262,10 @@ def schedule(instance, plan, step: "float | None" = None, margin: "float | None"
             sel = by_j[bounds[j]:bounds[j + 1]]
             i = owner[p][sel]
             s_i = np.array([float(starts[k]) for k in i]) if len(i) else np.zeros(0)
-            s = _earliest(s_i + lo[sel], s_i + hi[sel], forced[j])
+            if method == "dag":
+                s = max([forced[j]] + [float(starts[k]) + totals[k] for k in set(i.tolist())])
+            else:
+                s = _earliest(s_i + lo[sel], s_i + hi[sel], forced[j])
             starts[j] = _grid_up(s, strictly_above=s > forced[j])
             if progress is not None:
                 progress(j + 1, n)
