@@ -1,5 +1,5 @@
 """Plans that move: positions over time, a schedule figure (paths coloured by start time, with frames), and an
-animation file (GIF through matplotlib's PillowWriter, or a self-contained HTML page with a time slider).
+animation file (a GIF written with Pillow, matplotlib's own image library, or a self-contained HTML page with a time slider).
 
 Drawing only — every position here is a double.  A sequential plan is drawn on its own time line: move k runs
 after move k − 1 ends, at unit speed (durations are the floats of the path lengths).  Violations found by
@@ -11,7 +11,6 @@ from __future__ import annotations
 import math
 
 import numpy as np
-from matplotlib.animation import FuncAnimation, PillowWriter
 from matplotlib.backends.backend_agg import FigureCanvasAgg
 from matplotlib.figure import Figure
 from matplotlib.patches import Circle
@@ -144,58 +143,98 @@ def schedule_figure(instance: Instance, plan: Plan, title: str, frames: int = 4)
     return fig
 
 
-def animate(instance: Instance, plan: Plan, path, certificate=None, frames: int = 120, fps: int = 20,
-            title: str = "") -> str:
-    """Write an animation of ``plan`` to ``path``: a GIF (PillowWriter) for ``.gif``, else an HTML page with a
-    time slider (matplotlib's ``to_jshtml``).  Returns the format written."""
+def render_frames(instance: Instance, plan: Plan, certificate=None, frames: int = 120, title: str = "",
+                  dpi: int = 80) -> tuple:
+    """(RGB frames as numpy arrays, their times).  The world and the paths are drawn once; each frame restores
+    that background and draws only the discs, rings and clock (matplotlib's blitting, done by hand because
+    ``FuncAnimation.save`` redraws the whole figure for every frame)."""
     table = motion_table(plan)
     colors, _ = _start_colors(table)
     end = max((times[-1] for _a, times, _p in table), default=0.0)
     bad_agents, bad_times = _violators(certificate)
     ext = _extent(instance)
-    fig = Figure(figsize=_figsize(ext, width=6.0), layout="constrained")
-    FigureCanvasAgg(fig)
-    ax = fig.add_subplot(1, 1, 1)
+    w, h = _figsize(ext, width=6.0)
+    fig = Figure(figsize=(w, h - 1.0), dpi=dpi)
+    canvas = FigureCanvasAgg(fig)
+    ax = fig.add_axes((0.07, 0.06, 0.9, 0.86))
     kind = "timed" if plan.kind == "timed" else "sequential (one robot at a time)"
     _frame_axes(ax, instance, table, colors, ext, title or f"{kind} plan, {len(plan.moves)} moves")
     r = fnum(instance.radius)
     discs = [ax.add_patch(Circle(p, r, facecolor=VIOLATION_COLOR if a in bad_agents else AGENT_COLOR,
-                                 edgecolor="black", lw=0.5, alpha=0.85, zorder=5))
+                                 edgecolor="black", lw=0.5, alpha=0.85, zorder=5, animated=True))
              for a, p in enumerate(positions_at(instance, table, 0.0))]
     rings = [ax.add_patch(Circle((0, 0), 1.3 * r, fill=False, edgecolor=VIOLATION_COLOR, lw=2, zorder=6,
-                                 visible=False)) for _ in range(len(instance.starts))]
-    clock = ax.text(0.01, 0.99, "", transform=ax.transAxes, va="top", fontsize=9)
+                                 animated=True)) for _ in range(len(instance.starts))]
+    clock = ax.text(0.01, 0.99, "", transform=ax.transAxes, va="top", fontsize=9, animated=True)
+    canvas.draw()
+    background = canvas.copy_from_bbox(fig.bbox)
     step = end / max(frames - 1, 1)
-
-    def draw(k):
+    images, times = [], []
+    for k in range(frames):
         t = step * k
+        canvas.restore_region(background)
         pos = positions_at(instance, table, t)
-        for disc, p in zip(discs, pos):
-            disc.center = tuple(p)
         near = set()
         for tv, who in bad_times:
             if abs(tv - t) <= step:
                 near |= who
-        for a, ring in enumerate(rings):
-            ring.set_visible(a in near)
-            ring.center = tuple(pos[a])
+        for a, disc in enumerate(discs):
+            disc.center = tuple(pos[a])
+            ax.draw_artist(disc)
+        for a in near:
+            rings[a].center = tuple(pos[a])
+            ax.draw_artist(rings[a])
         clock.set_text(f"t = {t:.3f} / {end:.3f}" + ("   VIOLATION" if near else ""))
-        return discs + rings + [clock]
+        ax.draw_artist(clock)
+        images.append(np.asarray(canvas.buffer_rgba())[..., :3].copy())
+        times.append(t)
+    return images, times
 
-    anim = FuncAnimation(fig, draw, frames=frames, interval=1000 / fps, blit=False)
-    if str(path).lower().endswith(".gif"):
-        import os
 
-        tmp = f"{path}.partial.gif"  # written whole, then renamed: never a half-written file
-        try:
-            anim.save(tmp, writer=PillowWriter(fps=fps))
-            os.replace(tmp, path)
-        finally:
-            if os.path.exists(tmp):
-                os.remove(tmp)
-        return "gif"
+def animate(instance: Instance, plan: Plan, path, certificate=None, frames: int = 120, fps: int = 20,
+            title: str = "") -> str:
+    """Write an animation of ``plan`` to ``path``: a GIF (Pillow, matplotlib's own image dependency) for
+    ``.gif``, else one self-contained HTML page of PNG frames with a time slider and a play button.  Written
+    whole, then renamed.  Returns the format written."""
+    import base64
+    import io
+
+    from PIL import Image
+
     from ..jsonio import write_atomic
 
-    write_atomic(path, "<!DOCTYPE html>\n<html><head><meta charset='utf-8'><title>amapf-verify animation</title>"
-                       "</head><body>\n" + anim.to_jshtml(fps=fps) + "\n</body></html>\n")
+    images, times = render_frames(instance, plan, certificate, frames, title)
+    pil = [Image.fromarray(im) for im in images]
+    if str(path).lower().endswith(".gif"):
+        buf = io.BytesIO()
+        pil[0].save(buf, format="GIF", save_all=True, append_images=pil[1:], duration=int(1000 / fps), loop=0)
+        write_atomic(path, buf.getvalue())
+        return "gif"
+    pngs = []
+    for im in pil:
+        b = io.BytesIO()
+        im.save(b, format="PNG")
+        pngs.append(base64.b64encode(b.getvalue()).decode("ascii"))
+    frames_js = ",".join(f'"data:image/png;base64,{p}"' for p in pngs)
+    times_js = ",".join(f"{t:.6g}" for t in times)
+    page = f"""<!DOCTYPE html>
+<html lang="en"><head><meta charset="utf-8"><title>amapf-verify animation</title></head><body>
+<img id="frame" alt="plan at time t" src="data:image/png;base64,{pngs[0]}"><br>
+<input id="slider" type="range" min="0" max="{len(pngs) - 1}" value="0" style="width:60%">
+<button id="play">play</button> <span id="time">t = 0</span>
+<script>
+const frames = [{frames_js}], times = [{times_js}];
+const img = document.getElementById("frame"), slider = document.getElementById("slider"),
+      label = document.getElementById("time"), play = document.getElementById("play");
+function show(k) {{ img.src = frames[k]; slider.value = k; label.textContent = "t = " + times[k]; }}
+slider.oninput = () => show(+slider.value);
+let timer = null;
+play.onclick = () => {{
+  if (timer) {{ clearInterval(timer); timer = null; play.textContent = "play"; return; }}
+  play.textContent = "pause";
+  timer = setInterval(() => show((+slider.value + 1) % frames.length), {int(1000 / fps)});
+}};
+</script></body></html>
+"""
+    write_atomic(path, page)
     return "html"

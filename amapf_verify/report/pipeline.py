@@ -125,6 +125,7 @@ class InstanceArtifacts:
     rechecks: dict = field(default_factory=dict)  # trace kernel → DecisionReport
     counterexample: "Instance | None" = None
     counterexample_state: "dict | None" = None
+    timed_plan: "Plan | None" = None  # the certified concurrent schedule of the exact plan (issue 13)
 
 
 # ----- the suite ---------------------------------------------------------------------------------------------
@@ -228,6 +229,28 @@ def _certify(instance: Instance, plan: "Plan | None", artifacts: "InstanceArtifa
             "violations": len(violations), "violation_list": violations[:20],
             "min_agent_gap": minimum(get(cert, "min_agent_gap")),
             "min_clearance": minimum(get(cert, "min_clearance"))}
+
+
+def _schedule(instance: Instance, plan: "Plan | None", artifacts: InstanceArtifacts) -> dict:
+    """The exact plan scheduled concurrently (``amapf_verify.schedule``) and the timed plan certified: the
+    makespan row — sequential time Σ|γ_i|, makespan, lower bound max_i |γ_i|, their ratio."""
+    schedule = need("amapf_verify.schedule", "schedule")
+    if plan is None:
+        return {"status": "failed", "certified": False, "message": "no plan to schedule"}
+    result = schedule(instance, plan, check_input=False)  # the certificate stage has judged the input already
+    row = result.summary()
+    artifacts.certificates["timed"] = result.certificate
+    certified = bool(row["certified"])
+    if certified:
+        artifacts.timed_plan = result.plan
+    undecided = sum(v.check == "undecided" for v in result.certificate.violations)
+    # lengths are transcendental (arcs): doubles of rigorous enclosures, named *_float; the makespan is exact
+    return {"status": "certified" if certified else "failed", "certified": certified,
+            "sequential_time_float": row["sequential_time"], "makespan": number(row["makespan_exact"]),
+            "lower_bound_float": row["lower_bound"], "ratio_float": row["ratio"], "speedup_float": row["speedup"],
+            "undecided": undecided, "repairs": row["repairs"], "violations": len(result.certificate.violations),
+            "min_agent_gap": minimum(result.certificate.min_agent_gap),
+            "seconds": {"schedule": row["seconds_schedule"], "certify": row["seconds_certify"]}}
 
 
 def _exact_text_number(text, approx) -> dict:
@@ -344,6 +367,9 @@ def check_instance(name: str, instance: Instance, kernels=("float", "exact"), pr
                                    f"{name}: certify the exact plan")
     rec["recheck"] = run_stage(lambda: _recheck(instance, art.traces.get("exact"), "exact", art), progress,
                                f"{name}: re-check the exact trace")
+    if rec["certificate"].get("certified"):  # only a certified plan is scheduled
+        rec["schedule"] = run_stage(lambda: _schedule(instance, art.plans.get("exact"), art), progress,
+                                    f"{name}: schedule concurrently, certify the timed plan")
     if "float" in kernels:
         rec["float_recheck"] = run_stage(lambda: _recheck(instance, art.traces.get("float"), "float", art), progress,
                                          f"{name}: re-check the float trace exactly")

@@ -17,6 +17,7 @@ from pathlib import Path
 from ..jsonio import dumps, write_atomic
 from ..model import plan_output_json
 from . import figures as F
+from .animation import animate, schedule_figure
 from .claims import sharp_text
 from .values import kernel_of
 
@@ -68,6 +69,9 @@ def write_artifacts(report: dict, artifacts: dict, out: Path) -> None:
         for key, rc in sorted(art.rechecks.items()):
             files[f"recheck_{key}"] = str(base / f"recheck-{key}.json")
             write_atomic(out / files[f"recheck_{key}"], dumps(jsonable(rc)))
+        if getattr(art, "timed_plan", None) is not None:
+            files["plan_timed"] = str(base / "plan-timed.json")
+            write_atomic(out / files["plan_timed"], dumps(art.timed_plan.to_json("exact")))
         if art.counterexample is not None:
             files["counterexample"] = str(base / "counterexample.json")
             write_atomic(out / files["counterexample"], dumps(art.counterexample.to_json()))
@@ -117,6 +121,15 @@ def make_figures(report: dict, artifacts: dict, counterexamples: "list | None" =
                         f"6(b): {steps.get('6b', 0)}; the segment each 6(a)/6(b) move adds is drawn thick, its "
                         "junction marked ✕.",
                         F.plan_figure(art.instance, plan, trace, f"Plan for {rec['name']} (relaxed, {kernel})")))
+        if getattr(art, "timed_plan", None) is not None:
+            sched = rec.get("schedule", {})
+            out.append((f"schedule-{name}.png", f"Concurrent schedule for {rec['name']}",
+                        f"The same paths, every robot starting as early as it safely can; paths coloured by start "
+                        f"time (dark first), discs at four instants of the makespan (dark blue: moving). Makespan "
+                        f"{sched.get('makespan', {}).get('float', 0):.4g} against max|γ| "
+                        f"{sched.get('lower_bound_float', 0):.4g} and Σ|γ| {sched.get('sequential_time_float', 0):.4g};"
+                        " the timed plan is certified exactly in space-time.",
+                        schedule_figure(art.instance, art.timed_plan, f"Concurrent schedule: {rec['name']}")))
         if art.counterexample is not None:
             out.append((f"counterexample-{name}.png", f"Counterexample state from {rec['name']}",
                         "The planner's saved state where no standalone goal exists.",
@@ -135,6 +148,26 @@ def make_figures(report: dict, artifacts: dict, counterexamples: "list | None" =
                     F.counterexample_figure(ce["title"], instance=ce.get("instance"), points=ce.get("points"),
                                             plan=ce.get("plan"), trace=ce.get("trace"))))
     return out
+
+
+def schedule_rows(report: dict) -> list:
+    """The makespan table: per instance, sequential time Σ|γ|, makespan, lower bound max|γ|, ratio."""
+    rows = [["instance", "m", "Σ|γ| (sequential)", "makespan", "max|γ| (lower bound)", "makespan / max|γ|",
+             "speed-up", "timed plan", "undecided"]]
+    for rec in report.get("instances", []):
+        s = rec.get("schedule")
+        if not s or "makespan" not in s:
+            continue
+        rows.append([rec["name"], rec["m"], f"{s['sequential_time_float']:.4f}", f"{s['makespan']['float']:.4f}",
+                     f"{s['lower_bound_float']:.4f}", f"{s['ratio_float']:.4f}", f"{s['speedup_float']:.2f}×",
+                     "certified" if s.get("certified") else "NOT certified", s.get("undecided", 0)])
+    return rows
+
+
+SCHEDULE_NOTE = ("Concurrent schedules (`amapf-verify schedule`): the certified plan's paths, every robot starting "
+                 "as early as it safely can, unit speed up to rational piece durations ≥ the lengths (within "
+                 "10⁻⁹); every time exact, the timed plan certified exactly in space-time before it is kept. "
+                 "Σ|γ| is the sequential plan's execution time; no schedule beats the longest path max|γ|.")
 
 
 def lemma_counterexamples(report: dict) -> list:
@@ -316,6 +349,10 @@ def render_markdown(report: dict, figs: list) -> str:
         parts += ["", "## Instances (relaxed algorithm, exact kernel)", "", _md_table(instance_rows(report)), "",
                   "Kernel disagreements: decisions of the float-kernel run that the exact re-check overturns. "
                   "min agent gap / min clearance: as the certifier reports them, exact text and float."]
+    if len(schedule_rows(report)) > 1:
+        parts += ["", "## Concurrent schedules", "", _md_table(schedule_rows(report)), "", SCHEDULE_NOTE]
+        if report.get("animation"):
+            parts += ["", f"Animation of {report['animation']['instance']}: `{report['animation']['file']}`."]
     if report.get("lemmas"):
         parts += ["", "## Lemma proofs", "", _md_table(lemma_rows(report))]
     if report.get("search") or report.get("instances"):
@@ -402,6 +439,12 @@ def render_html(report: dict, figs: list, pngs: dict) -> str:
                                nowrap=(0, 3, 4, 12)),
                   "<p class=\"small\">Kernel disagreements: decisions of the float-kernel run overturned by the exact "
                   "re-check. Gaps and clearances as the certifier reports them: exact text (≈ float).</p>"]
+    if len(schedule_rows(report)) > 1:
+        parts += ["<h2>Concurrent schedules</h2>", _html_table(schedule_rows(report), numeric=(1, 2, 3, 4, 5, 6, 8)),
+                  f"<p class=\"small\">{e(SCHEDULE_NOTE)}</p>"]
+        if report.get("animation"):
+            parts.append(f"<p>Animation of {e(report['animation']['instance'])}: "
+                         f"<a href=\"{e(report['animation']['file'])}\">{e(report['animation']['file'])}</a>.</p>")
     if report.get("lemmas"):
         parts += ["<h2>Lemma proofs</h2>", _html_table(lemma_rows(report), numeric=(3,), nowrap=(0, 1))]
     if report.get("search") or report.get("instances"):
@@ -422,6 +465,25 @@ def render_html(report: dict, figs: list, pngs: dict) -> str:
 
 
 # ----- the folder ----------------------------------------------------------------------------------------------
+def _write_animation(report: dict, artifacts: dict, out: Path) -> None:
+    """One animation (GIF) of a timed plan: the instance with the most moves (ties: the first in the report)."""
+    best = None
+    for rec in report.get("instances", []):
+        art = artifacts.get(rec["name"])
+        timed = getattr(art, "timed_plan", None) if art is not None else None
+        if timed is not None and (best is None or len(timed.moves) > len(best[1].timed_plan.moves)):
+            best = (rec, art)
+    if best is None:
+        report.pop("animation", None)
+        return
+    rec, art = best
+    fname = f"animation-{safe_name(rec['name'])}.gif"
+    animate(art.instance, art.timed_plan, out / fname, certificate=art.certificates.get("timed"), frames=30,
+            fps=10, title=f"{rec['name']}: concurrent schedule")
+    report["animation"] = {"file": fname, "instance": rec["name"], "frames": 30}
+
+
+
 def write_report(report: dict, artifacts: dict, out: "str | Path", extra_counterexamples: "list | None" = None) -> dict:
     """Write the whole report folder; returns ``{"json", "md", "html", "figures"}`` paths."""
     from .claims import claims
@@ -439,6 +501,7 @@ def write_report(report: dict, artifacts: dict, out: "str | Path", extra_counter
         pngs[fname] = F.png_bytes(fig)
         write_atomic(out / fname, pngs[fname])
     report["figures"] = [{"file": f, "title": t, "caption": c} for f, t, c, _ in figs]
+    _write_animation(report, artifacts, out)
     write_atomic(out / "report.json", dumps(report))
     write_atomic(out / "report.md", render_markdown(report, figs))
     write_atomic(out / "report.html", render_html(report, figs, pngs))
