@@ -165,18 +165,17 @@ def sample_path(fpieces, durations, step):
 
 # ----- the scheduler ---------------------------------------------------------------------------------------
 def _earliest(intervals_lo, intervals_hi, floor: float) -> float:
-    """The least s ≥ floor outside every closed interval [lo, hi]."""
-    if not len(intervals_lo):
+    """The least s ≥ floor outside every closed interval [lo, hi] (vectorised sweep: sorted by lo, the first lo
+    above everything covered so far)."""
+    keep = intervals_hi >= floor
+    if not keep.any():
         return floor
-    order = np.argsort(intervals_lo, kind="stable")
-    lo, hi = intervals_lo[order], intervals_hi[order]
-    s = floor
-    for a, b in zip(lo, hi):
-        if a > s:
-            break
-        if b >= s:
-            s = b
-    return s
+    order = np.argsort(intervals_lo[keep], kind="stable")
+    lo, hi = intervals_lo[keep][order], intervals_hi[keep][order]
+    covered = np.maximum(np.maximum.accumulate(hi), floor)  # covered up to here after interval k
+    before = np.concatenate(([floor], covered[:-1]))
+    gaps = np.nonzero(lo > before)[0]
+    return float(before[gaps[0]]) if len(gaps) else float(covered[-1])
 
 
 def _grid_up(x: float, strictly_above: bool):
@@ -256,17 +255,19 @@ def schedule(instance, plan, step: "float | None" = None, margin: "float | None"
 
     forced = [0.0] * n  # a floor on each start (raised only by a repair)
     starts: list = [None] * n
+    starts_f = np.zeros(n)  # their doubles, for the float choice
 
     def place(j_from: int) -> None:
         for j in range(j_from, n):
             sel = by_j[bounds[j]:bounds[j + 1]]
             i = owner[p][sel]
-            s_i = np.array([float(starts[k]) for k in i]) if len(i) else np.zeros(0)
+            s_i = starts_f[i]
             if method == "dag":
-                s = max([forced[j]] + [float(starts[k]) + totals[k] for k in set(i.tolist())])
+                s = max([forced[j]] + [starts_f[k] + totals[k] for k in set(i.tolist())])
             else:
                 s = _earliest(s_i + lo[sel], s_i + hi[sel], forced[j])
             starts[j] = _grid_up(s, strictly_above=s > forced[j])
+            starts_f[j] = float(starts[j])
             if progress is not None:
                 progress(j + 1, n)
 
@@ -287,7 +288,7 @@ def schedule(instance, plan, step: "float | None" = None, margin: "float | None"
         j = min(k for k in bad if k >= 0) if any(k >= 0 for k in bad) else None
         if j is None:
             break
-        ends = [float(starts[k]) + totals[k] for k in range(j)]
+        ends = [starts_f[k] + totals[k] for k in range(j)]
         forced[j] = max(max(ends, default=0.0), forced[j] + h)
         t1 = time.perf_counter()
         place(j)

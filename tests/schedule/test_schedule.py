@@ -5,14 +5,17 @@ from __future__ import annotations
 
 import json
 
+import numpy as np
 import pytest
 import sympy
+from hypothesis import given, settings
+from hypothesis import strategies as st
 
 from amapf_verify.certify import certify
 from amapf_verify.cli import main
 from amapf_verify.model import load_plan
 from amapf_verify.numbers import exact
-from amapf_verify.schedule import MARGIN, STEP, ScheduleRefused, schedule
+from amapf_verify.schedule import MARGIN, STEP, ScheduleRefused, _earliest, schedule
 from tests.certify.helpers import arc, instance, line, move, plan
 
 
@@ -135,3 +138,21 @@ def test_animate_marks_violations_and_writes_html(tmp_path, capsys):
     gif = tmp_path / "a.gif"
     assert main(["animate", str(i), str(p), "-o", str(gif), "--frames", "2"]) == 1
     assert gif.read_bytes()[:6] in (b"GIF89a", b"GIF87a")
+
+
+@settings(max_examples=200, deadline=None)
+@given(st.lists(st.tuples(st.integers(-20, 40), st.integers(0, 12), st.booleans()), max_size=8),
+       st.integers(0, 20))
+def test_earliest_free_start_against_brute_force(spans, floor):
+    # closed intervals [lo, lo + w] (lo = −∞ when flagged) on a grid of quarters: the answer is the least grid
+    # point or interval end ≥ floor that is in no interval's interior-or-lower-end
+    lo = np.array([-np.inf if unbounded else a / 4 for a, _w, unbounded in spans], dtype=float)
+    hi = np.array([a / 4 + w / 4 for a, w, _u in spans], dtype=float)
+    got = _earliest(lo, hi, floor / 4)
+
+    def free(x):  # x itself may be a closed end: only lo ≤ x < hi covers it for the sweep's purpose
+        return not any(a <= x < b for a, b in zip(lo, hi))
+
+    candidates = sorted({floor / 4} | {b for b in hi if b >= floor / 4})
+    truth = next(x for x in candidates if free(x) or x == max(candidates))
+    assert got == truth
