@@ -3,7 +3,10 @@ construction (closed-form minima) and sympy."""
 
 from fractions import Fraction
 
+import numpy as np
 import sympy
+from hypothesis import given, settings
+from hypothesis import strategies as st
 
 from amapf_verify.certify import certify
 
@@ -208,3 +211,75 @@ def test_two_arcs_meet_exactly_at_the_end_of_their_motion(exact_kernel):
 
     assert checks(certify(inst, shifted(-Fraction(1, 10 ** 15)), kernel=exact_kernel)) == ["agent_gap"]
     assert certify(inst, shifted(Fraction(1, 10 ** 15)), kernel=exact_kernel).certified
+
+
+# ----- the exact distance between two arcs (the static test of two turning agents) ------------------------------
+def _arc(K, c, t1, t2, rho, ccw):
+    """An arc round c of radius rho between two rational points of its circle (rational parametrisation)."""
+    from amapf_verify.certify.motion import ArcP, sq
+
+    def on(t):
+        den = 1 + t * t
+        return (K.num(c[0] + rho * (1 - t * t) / den), K.num(c[1] + rho * 2 * t / den))
+
+    cc = (K.num(c[0]), K.num(c[1]))
+    return ArcP(cc, on(t1), on(t2), ccw, sq(K, on(t1), cc))
+
+
+def _sampled_min_distance(K, A, B, n=200):
+    """min over n × n points of the two arcs of their distance (numpy doubles; the arcs have rational data) —
+    the ground truth the exact value must lie below (soundness) and within the sampling step of (tightness)."""
+    def pts(arc):
+        c, a, b = (np.array([float(v) for v in p]) for p in (arc.c, arc.a, arc.b))
+        rho = float(np.hypot(*(a - c)))
+        a0, a1 = np.arctan2(*(a - c)[::-1]), np.arctan2(*(b - c)[::-1])
+        turn = (a1 - a0) % (2 * np.pi) if arc.ccw else -((a0 - a1) % (2 * np.pi))
+        ang = a0 + turn * np.arange(n + 1) / n
+        return np.stack([c[0] + rho * np.cos(ang), c[1] + rho * np.sin(ang)], 1), rho * abs(turn) / n
+
+    pa, step_a = pts(A)
+    pb, step_b = pts(B)
+    d = np.hypot(pa[:, None, 0] - pb[None, :, 0], pa[:, None, 1] - pb[None, :, 1])
+    return float(d.min()), step_a + step_b
+
+
+def test_arc_arc_distance_closed_forms(exact_kernel):
+    K = exact_kernel
+    from amapf_verify.certify.distance import sq_dist_arc_arc
+
+    def value(x):
+        return sympy.nsimplify(sympy.sympify(K.to_str(x))) if K.name == "exact" else sympy.simplify(x)
+
+    # external circles, both arcs spanning the centre line: (d − ρ_A − ρ_B)²
+    A = _arc(K, (0, 0), Fraction(-1), Fraction(1), 3, True)   # (0, −3) → (3, 0) → (0, 3)
+    B = _arc(K, (8, 0), Fraction(1), Fraction(-1), 3, True)    # (8, 3) → (5, 0) → (8, −3)
+    assert sympy.simplify(value(sq_dist_arc_arc(K, A, B)) - 4) == 0
+    # the same circles, B only on its far side (x > 8): the nearest pair is B's end (8, ±3) and the point of A
+    # in its direction, radially: (√73 − 3)²
+    B_far = _arc(K, (8, 0), Fraction(-1), Fraction(1), 3, True)  # (8, −3) → (11, 0) → (8, 3)
+    truth = (sympy.Point2D(0, 0).distance(sympy.Point2D(8, 3)) - 3) ** 2
+    assert sympy.simplify(value(sq_dist_arc_arc(K, A, B_far)) - truth) == 0
+    # crossing circles whose arcs share a point: 0; concentric radii 3 and 5 over a common direction: 4
+    C = _arc(K, (4, 0), Fraction(1), Fraction(-1), 3, True)    # (4, 3) → (1, 0) → (4, −3): meets A
+    assert K.sign(sq_dist_arc_arc(K, A, C)) == 0
+    D = _arc(K, (0, 0), Fraction(0), Fraction(1), 5, True)     # (5, 0) → (0, 5)
+    assert sympy.simplify(value(sq_dist_arc_arc(K, A, D)) - 4) == 0
+
+
+@settings(max_examples=60, deadline=None)
+@given(c1=st.tuples(st.integers(-4, 4), st.integers(-4, 4)), c2=st.tuples(st.integers(-4, 4), st.integers(-4, 4)),
+       t=st.lists(st.fractions(-3, 3, max_denominator=4), min_size=4, max_size=4),
+       rho=st.tuples(st.integers(1, 4), st.integers(1, 4)), ccw=st.tuples(st.booleans(), st.booleans()))
+def test_arc_arc_distance_is_sound_and_tight(c1, c2, t, rho, ccw):
+    # ground truth by dense sampling: the exact distance is never above a sampled pair's (sound)
+    # and at most the sampling step below the best one (tight)
+    from amapf_verify.certify.distance import sq_dist_arc_arc
+    from amapf_verify.numbers import get_kernel
+
+    K = get_kernel("exact")
+    A = _arc(K, c1, t[0], t[1], rho[0], ccw[0])
+    B = _arc(K, c2, t[2], t[3], rho[1], ccw[1])
+    got = K.to_float(K.sqrt(sq_dist_arc_arc(K, A, B)))
+    best, slack = _sampled_min_distance(K, A, B)
+    assert got <= best + 1e-9
+    assert got >= best - slack - 1e-9
