@@ -19,6 +19,8 @@ most once in a timed plan as in a sequential one.
 
 from __future__ import annotations
 
+import math
+
 import flint
 import numpy as np
 
@@ -34,20 +36,25 @@ BNB_PREC = 128
 class Phase:
     """Agent position on [t0, t1]: ``kind`` "stand" (point ``a``), "line" (a → b) or "arc" (``piece``)."""
 
-    __slots__ = ("t0", "t1", "kind", "a", "b", "piece", "piece_index", "move", "box")
+    __slots__ = ("t0", "t1", "kind", "a", "b", "piece", "piece_index", "move", "box", "balls", "span",
+                 "aff")
 
-    def __init__(self, t0, t1, kind, a, b=None, piece=None, piece_index=None, move=None):
-        self.t0, self.t1, self.kind, self.a, self.b, self.box = t0, t1, kind, a, b, None
+    def __init__(self, t0, t1, kind, a, b=None, piece=None, piece_index=None, move=None, K=None):
+        self.t0, self.t1, self.kind, self.a, self.b, self.box, self.balls, self.aff = t0, t1, kind, a, b, None, None, None
         self.piece, self.piece_index, self.move = piece, piece_index, move
+        # double bounds of the time interval, to skip phases that cannot share time without exact comparisons
+        lo = -np.inf if t0 is None else (K.interval(t0)[0] if K is not None and K.exact else float(t0))
+        hi = np.inf if t1 is None else (K.interval(t1)[1] if K is not None and K.exact else float(t1))
+        self.span = (lo, hi)
 
 
 def _phases(K, start, timed_move, out):
     """Phases of one agent (None = ±∞ time ends)."""
     if timed_move is None:
-        return [Phase(None, None, "stand", start)]
+        return [Phase(None, None, "stand", start, K=K)]
     i, mv, pieces, usable = timed_move
     times = [K.num(t) for t in mv.times]
-    phases = [Phase(None, times[0], "stand", pieces[0].a if pieces else start, move=i)]
+    phases = [Phase(None, times[0], "stand", pieces[0].a if pieces else start, move=i, K=K)]
     for k, p in enumerate(pieces):
         t0, t1 = times[k], times[k + 1]
         if not usable[k]:
@@ -58,21 +65,24 @@ def _phases(K, start, timed_move, out):
                                      move=i, agent=mv.agent, piece=k))
             continue
         if isinstance(p, Seg):
-            phases.append(Phase(t0, t1, "line", p.a, p.b, p, k, i))
+            phases.append(Phase(t0, t1, "line", p.a, p.b, p, k, i, K=K))
         else:
-            phases.append(Phase(t0, t1, "arc", p.a, p.b, p, k, i))
+            phases.append(Phase(t0, t1, "arc", p.a, p.b, p, k, i, K=K))
     end = pieces[-1].b if pieces else start
-    phases.append(Phase(times[-1], None, "stand", end, move=i))
+    phases.append(Phase(times[-1], None, "stand", end, move=i, K=K))
     return phases
 
 
 def _affine(K, ph):
-    """(α, β) with position α + β·t on the phase (stand: β = 0)."""
-    if ph.kind == "stand":
-        return ph.a, (K.zero, K.zero)
-    span = ph.t1 - ph.t0
-    beta = ((ph.b[0] - ph.a[0]) / span, (ph.b[1] - ph.a[1]) / span)
-    return (ph.a[0] - beta[0] * ph.t0, ph.a[1] - beta[1] * ph.t0), beta
+    """(α, β) with position α + β·t on the phase (stand: β = 0); made once per phase."""
+    if ph.aff is None:
+        if ph.kind == "stand":
+            ph.aff = (ph.a, (K.zero, K.zero))
+        else:
+            span = ph.t1 - ph.t0
+            beta = ((ph.b[0] - ph.a[0]) / span, (ph.b[1] - ph.a[1]) / span)
+            ph.aff = ((ph.a[0] - beta[0] * ph.t0, ph.a[1] - beta[1] * ph.t0), beta)
+    return ph.aff
 
 
 def min_sq_affine(K, pa, pb, u, v, memo=None):
@@ -225,6 +235,37 @@ def turn_ball(K, arc):
     return _sweep(K, arc, vec(arc.c, arc.a), vec(arc.c, arc.b))
 
 
+def ball_phase(K, ph) -> "_BallPhase":
+    """The phase's balls at the branch-and-bound precision, made once per phase."""
+    if ph.balls is None:
+        old = flint.ctx.prec
+        flint.ctx.prec = BNB_PREC
+        try:
+            ph.balls = _BallPhase(K, ph)
+        finally:
+            flint.ctx.prec = old
+    return ph.balls
+
+
+def _sq_enclosure(K, pa, pb, u, v, memo):
+    """An arb ball holding |a(t) − b(t)|² for every t ∈ [u, v]: both positions enclosed over the time ball."""
+    old = flint.ctx.prec
+    flint.ctx.prec = BNB_PREC
+    try:
+        A, B = ball_phase(K, pa), ball_phase(K, pb)
+        balls = []
+        for t in (u, v):  # u, v are phase ends: the same few numbers again and again
+            hit = memo.get(("ball", id(t)))
+            if hit is None or hit[1] is not t:
+                hit = memo[("ball", id(t))] = (_ball(K, t), t)
+            balls.append(hit[0])
+        T = balls[0].union(balls[1])
+        (ax, ay), (bx, by) = A.at(T), B.at(T)
+        return (ax - bx) ** 2 + (ay - by) ** 2
+    finally:
+        flint.ctx.prec = old
+
+
 def _sweep(K, arc, u, w):
     """The signed angle turned by the arc (counter-clockwise positive), as a ball.  The quadrant is decided
     exactly, so atan2 is only ever asked for an angle in [0, π] (no branch cut inside a ball)."""
@@ -258,7 +299,7 @@ def branch_and_bound(K, pa, pb, u, v, bound_sq):
     old = flint.ctx.prec
     flint.ctx.prec = BNB_PREC
     try:
-        A, B = _BallPhase(K, pa), _BallPhase(K, pb)
+        A, B = ball_phase(K, pa), ball_phase(K, pb)
         bound = _ball(K, bound_sq)
         u_lo, u_hi = K.interval(u) if K.exact else (float(u), float(u))
         v_lo, v_hi = K.interval(v) if K.exact else (float(v), float(v))
@@ -388,16 +429,18 @@ def _phase_box(K, ph):
             vals += [ph.piece.c[0], ph.piece.c[1]]
             rho = float(intervals(K, [ph.piece.rho_sq]).sqrt().hi.max())
         ia = intervals(K, vals)
-        box = (np.nextafter(ia.lo[0::2].min() - rho, -np.inf), np.nextafter(ia.lo[1::2].min() - rho, -np.inf),
-               np.nextafter(ia.hi[0::2].max() + rho, np.inf), np.nextafter(ia.hi[1::2].max() + rho, np.inf))
+        box = tuple(float(x) for x in (
+            np.nextafter(ia.lo[0::2].min() - rho, -np.inf), np.nextafter(ia.lo[1::2].min() - rho, -np.inf),
+            np.nextafter(ia.hi[0::2].max() + rho, np.inf), np.nextafter(ia.hi[1::2].max() + rho, np.inf)))
         ph.box = box
     return box
 
 
 def _box_gap_lower(ba, bb) -> float:
-    gx = max(np.nextafter(ba[0] - bb[2], -np.inf), np.nextafter(bb[0] - ba[2], -np.inf), 0.0)
-    gy = max(np.nextafter(ba[1] - bb[3], -np.inf), np.nextafter(bb[1] - ba[3], -np.inf), 0.0)
-    return float(np.nextafter(np.nextafter(gx * gx, 0) + np.nextafter(gy * gy, 0), 0))
+    """A double lower bound of the squared distance between two boxes (every rounding stepped down)."""
+    gx = max(math.nextafter(ba[0] - bb[2], -math.inf), math.nextafter(bb[0] - ba[2], -math.inf), 0.0)
+    gy = max(math.nextafter(ba[1] - bb[3], -math.inf), math.nextafter(bb[1] - ba[3], -math.inf), 0.0)
+    return math.nextafter(math.nextafter(gx * gx, 0.0) + math.nextafter(gy * gy, 0.0), 0.0)
 
 
 def check_pair(K, i, j, phases_i, phases_j, bound, required, minimum, out, memo=None):
@@ -408,8 +451,11 @@ def check_pair(K, i, j, phases_i, phases_j, bound, required, minimum, out, memo=
     exact_count = 0
     memo = {} if memo is None else memo
     b_hi = K.interval(bound)[1] if K.exact else float(bound)
+    bound_ball = None
     for pa in phases_i:
         for pb in phases_j:
+            if pa.span[1] < pb.span[0] or pb.span[1] < pa.span[0]:
+                continue  # certainly no common instant
             common = _overlaps(K, pa, pb)
             if common is None:
                 continue
@@ -417,6 +463,12 @@ def check_pair(K, i, j, phases_i, phases_j, bound, required, minimum, out, memo=
             if gap_lo >= b_hi and gap_lo > minimum.hi:
                 continue  # safe, and too far apart to hold the minimum
             u, v = common
+            if u is not None and v is not None:  # where both are during [u, v]: often far apart in time
+                enc = _sq_enclosure(K, pa, pb, u, v, memo)
+                if bound_ball is None:
+                    bound_ball = _ball(K, bound)
+                if enc >= bound_ball and float(enc.lower()) > minimum.hi:
+                    continue  # safe, and too far apart to hold the minimum
             where = {"move": pa.move if pa.move is not None else pb.move, "agent": i,
                      "piece": pa.piece_index, "other_agent": j}
             if pa.kind != "arc" and pb.kind != "arc":
