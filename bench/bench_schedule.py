@@ -1,8 +1,8 @@
 """Benchmark of the concurrent scheduler (issue 13): makespan against the lower bound, and the time to schedule
 and certify against the sequential ``check`` of the same plan, measured in one run.
 
-For every instance: plan (the planner, exact kernel below ``--float-from`` agents, float above — float plans are
-snapped exactly and certified like any other), certify the sequential plan, schedule it, certify the timed plan.
+For every instance: plan (the planner, exact kernel; ``--float-from`` switches large sizes to float, whose plans
+are snapped exactly and certified like any other), certify the sequential plan, schedule it, certify the timed plan.
 Reported: sequential time Σ|γ_i|, makespan, lower bound max_i |γ_i|, makespan / lower bound, Σ|γ| / makespan,
 seconds, (schedule + certify) / sequential check, the certifier's ``undecided`` count (how often a budget ran out).
 
@@ -11,7 +11,8 @@ units of area per start or goal) at every size and seed; and a crowded warehouse
 units of area per point, default 26); and two rooms joined by one door (``doorway_instance``), where every robot
 must pass the same door.
 
-    .venv/bin/python bench/bench_schedule.py [--sizes 50 100 200] [--seeds 2] [--float-from 200] [--json OUT]
+    .venv/bin/python bench/bench_schedule.py [--sizes 50 100 200] [--seeds 2] [--movingai MAP SCEN]
+                                             [--no-random] [--json OUT]
 """
 
 from __future__ import annotations
@@ -131,9 +132,15 @@ def main(argv=None) -> int:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--sizes", type=int, nargs="+", default=[50, 100, 200])
     ap.add_argument("--seeds", type=int, default=2, help="random instances per size and family")
-    ap.add_argument("--float-from", type=int, default=200, help="plan with the float kernel from this size up")
+    ap.add_argument("--float-from", type=int, default=10 ** 9,
+                    help="plan with the float kernel from this size up (default: never; float plans of m = 200 "
+                         "failed the exact check in this run's tests — clearance 1 − 10⁻¹⁵ at obstacle corners)")
     ap.add_argument("--crowded", type=float, default=26.0, help="area per point of the crowded warehouse")
     ap.add_argument("--no-embedded", action="store_true")
+    ap.add_argument("--movingai", nargs=2, metavar=("MAP", "SCEN"), help="also a MovingAI map and scenario "
+                    "(the importer's default radius 1/5), e.g. bench/maps/room-64-64-8.map and its -random-1.scen")
+    ap.add_argument("--movingai-agents", type=int, default=100, help="agents from the scenario (default 100)")
+    ap.add_argument("--no-random", action="store_true", help="skip the warehouse and crowded families")
     ap.add_argument("--json", metavar="OUT", help="write every row as JSON here")
     args = ap.parse_args(argv)
     print(f"{'instance':<22} {'m':>4} {'Σ|γ|':>10} {'makespan':>9} {'max|γ|':>9} {'ratio':>7} {'speedup':>8} "
@@ -143,9 +150,16 @@ def main(argv=None) -> int:
         for name in embedded.names():
             rows.append(measure(name, embedded.load(name), "exact"))
             print_row(rows[-1])
+    if args.movingai:
+        from amapf_verify.importers.movingai import import_movingai
+
+        obj = import_movingai(args.movingai[0], args.movingai[1], agents=args.movingai_agents)
+        rows.append(measure(f"movingai_{Path(args.movingai[0]).stem}_{args.movingai_agents}",
+                            Instance.from_json(obj), "exact"))
+        print_row(rows[-1])
     for m in args.sizes:
         kernel = "float" if m >= args.float_from else "exact"
-        for seed in range(1, args.seeds + 1):
+        for seed in range(1, 0 if args.no_random else args.seeds + 1):
             for name, inst in ((f"warehouse_m{m}_s{seed}", random_instance(m, seed)),
                                (f"crowded_m{m}_s{seed}", crowded_instance(m, seed, args.crowded))):
                 rows.append(measure(name, inst, kernel))
