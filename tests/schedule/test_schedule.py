@@ -4,11 +4,12 @@ earliest start where sympy knows it, refused for uncertified plans."""
 from __future__ import annotations
 
 import json
+from fractions import Fraction
 
 import numpy as np
 import pytest
 import sympy
-from hypothesis import given, settings
+from hypothesis import event, given, settings
 from hypothesis import strategies as st
 
 from amapf_verify.certify import certify
@@ -156,3 +157,45 @@ def test_earliest_free_start_against_brute_force(spans, floor):
     candidates = sorted({floor / 4} | {b for b in hi if b >= floor / 4})
     truth = next(x for x in candidates if free(x) or x == max(candidates))
     assert got == truth
+
+
+@pytest.mark.integration
+def test_plan_with_schedule_writes_both_and_reports_the_row(tmp_path, capsys):
+    seq, timed = tmp_path / "p.json", tmp_path / "t.json"
+    assert main(["plan", "embedded:fig1_step6a", "-o", str(seq), "--schedule", str(timed), "--json"]) == 0
+    row = json.loads(capsys.readouterr().out)
+    assert row["solved"] and row["schedule"]["scheduled"] and row["schedule"]["certified"]
+    assert row["schedule"]["makespan"] < row["schedule"]["sequential_time"]
+    assert load_plan(str(timed)).kind == "timed" and load_plan(str(seq)).kind == "sequential"
+
+
+@settings(max_examples=25, deadline=None)
+@given(st.data())
+def test_random_certified_plans_schedule_certified(data):
+    # robots on a coarse grid, each going straight (or by a half turn round its midpoint) to a goal cell; only
+    # plans `check` certifies are kept.  The schedule must then be certified, start at 0 somewhere, and sit
+    # between the longest path and the sequential time.
+    n = data.draw(st.integers(2, 5))
+    cells = data.draw(st.lists(st.tuples(st.integers(0, 5), st.integers(0, 5)), min_size=2 * n, max_size=2 * n,
+                               unique=True))
+    starts, goals = [(4 * x, 4 * y) for x, y in cells[:n]], [(4 * x, 4 * y) for x, y in cells[n:]]
+    order = data.draw(st.permutations(range(n)))
+    moves = []
+    for a in order:
+        (sx, sy), (gx, gy) = starts[a], goals[a]
+        if data.draw(st.booleans()):
+            moves.append(move(a, a, (sx, sy), [line(gx, gy)]))
+        else:  # half a turn round the midpoint (exact: the midpoint of integer points is rational)
+            moves.append(move(a, a, (sx, sy), [arc(Fraction(sx + gx, 2), Fraction(sy + gy, 2), gx, gy,
+                                                   ccw=data.draw(st.booleans()))]))
+    inst = instance(starts, goals)
+    p = plan(moves)
+    certified = certify(inst, p).certified
+    event(f"sequential plan certified: {certified}")
+    if not certified:
+        return
+    res = schedule(inst, p, check_input=False)
+    row = res.summary()
+    assert res.certificate.certified, res.certificate.violations[:2]
+    assert min(res.starts) == 0
+    assert row["lower_bound"] <= row["makespan"] <= row["sequential_time"] + n * 1e-9 + 1e-6
