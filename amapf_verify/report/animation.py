@@ -105,7 +105,7 @@ def _frame_axes(ax, instance, table, colors, ext, title):
     for (agent, times, pieces), col in zip(table, colors):
         for kind, a, b, c, ccw in pieces:
             xy = arc_points(a, c, b, ccw) if kind == "arc" else [a, b]
-            ax.plot([p[0] for p in xy], [p[1] for p in xy], color=col, lw=0.9, alpha=0.55, zorder=3)
+            ax.plot([p[0] for p in xy], [p[1] for p in xy], color=col, lw=1.5, alpha=0.8, zorder=3)
     ax.set_xlim(ext[0], ext[1])
     ax.set_ylim(ext[2], ext[3])
     ax.set_aspect("equal", adjustable="box")
