@@ -141,6 +141,8 @@ def main(argv=None) -> int:
                     "(the importer's default radius 1/5), e.g. bench/maps/room-64-64-8.map and its -random-1.scen")
     ap.add_argument("--movingai-agents", type=int, default=100, help="agents from the scenario (default 100)")
     ap.add_argument("--no-random", action="store_true", help="skip the warehouse and crowded families")
+    ap.add_argument("--doorway-max", type=int, default=100,
+                    help="largest size of the one-door rooms (planning them is slow: every path passes the door)")
     ap.add_argument("--json", metavar="OUT", help="write every row as JSON here")
     args = ap.parse_args(argv)
     print(f"{'instance':<22} {'m':>4} {'Σ|γ|':>10} {'makespan':>9} {'max|γ|':>9} {'ratio':>7} {'speedup':>8} "
@@ -164,8 +166,9 @@ def main(argv=None) -> int:
                                (f"crowded_m{m}_s{seed}", crowded_instance(m, seed, args.crowded))):
                 rows.append(measure(name, inst, kernel))
                 print_row(rows[-1])
-        rows.append(measure(f"doorway_m{m}", doorway_instance(m), kernel))
-        print_row(rows[-1])
+        if m <= args.doorway_max:
+            rows.append(measure(f"doorway_m{m}", doorway_instance(m), kernel))
+            print_row(rows[-1])
     ok = [r for r in rows if "error" not in r]
     ratios = [r["ratio"] for r in ok]
     if ratios:
