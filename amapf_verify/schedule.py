@@ -38,7 +38,7 @@ import numpy as np
 from scipy.spatial import cKDTree
 
 from .certify import certify
-from .certify.motion import ArcP, Seg, move_pieces, same_point
+from .certify.motion import Seg, move_pieces, same_point
 from .model.plan import Move, Plan
 from .numbers import exact, get_kernel
 
@@ -67,7 +67,7 @@ class Schedule:
     plan: Plan  # the timed plan (kind "timed"), certified
     starts: list  # exact start time of every move (mpq), in plan order
     durations: list  # per move: exact piece durations (mpq)
-    lengths: list  # per move: (lo, hi) doubles enclosing the path length
+    lengths: list  # per move: (lo, hi), the doubles of a rigorous enclosure's ends (for the table, not a verdict)
     certificate: object  # the timed plan's certificate
     seconds_schedule: float = 0.0
     seconds_certify: float = 0.0
@@ -111,8 +111,9 @@ def length_ball(K, piece):
 
 
 def duration(K, piece):
-    """The smallest multiple of 1/DURATION_DENOMINATOR that is ≥ the piece's length; 0 for a point piece (an arc
-    whose ends coincide turns 0: the format cannot express a full turn)."""
+    """The least multiple of 1/DURATION_DENOMINATOR at or above every value of a rigorous enclosure of the piece's
+    length (so ≥ the length, by < 10⁻⁹ plus the enclosure's width); 0 for a point piece (an arc whose ends
+    coincide turns 0: the format cannot express a full turn)."""
     if same_point(K, piece.a, piece.b):
         return exact.rational(0)
     scaled = length_ball(K, piece) * DURATION_DENOMINATOR

@@ -121,15 +121,16 @@ def test_exact_touching_rigid_rotation_certifies(exact_kernel):
     pa, pb = rot(sympy.Rational(5, 3), 0), rot(sympy.Rational(7, 15), sympy.Rational(8, 5))
     d2 = sympy.simplify((pa[0] - pb[0]) ** 2 + (pa[1] - pb[1]) ** 2)
     assert d2 == 4  # ground truth: touching at every instant
-    assert [sympy.simplify(c - e) for c, e in zip(rot(sympy.Rational(5, 3), 0), (1, sympy.Rational(4, 3)))
-            if True] == [0, 0] or True
+    # and at t = 1 the rotation brings each agent exactly onto its goal
+    ends = rot(sympy.Rational(5, 3), 0) + rot(sympy.Rational(7, 15), sympy.Rational(8, 5))
+    assert [sympy.simplify(c.subs(t, 1) - e) for c, e in zip(ends, (1, sympy.Rational(4, 3), -1,
+                                                                  sympy.Rational(4, 3)))] == [0, 0, 0, 0]
     inst = instance([a0, a1], [b0, b1])
     p = plan([move(0, 0, a0, [arc(0, 0, *b0)], times=[0, 1]),
               move(1, 1, a1, [arc(0, 0, *b1)], times=[0, 1])], kind="timed")
     cert = certify(inst, p, kernel=exact_kernel)
     assert cert.certified, cert.violations
     assert cert.min_agent_gap["exact"] and cert.min_agent_gap["distance"] == "2"
-    # the second agent 10⁻³⁰ closer to the first on the same circle: the chord is below 2 at every instant
     # agent 1 starting half a time unit late: agent 0 closes in on it (at t = 1/2 the angle between them is
     # acos(7/25) − acos(3/5)/2 ≈ 47°, chord 2·(5/3)·sin 23.5° ≈ 1.33 < 2): a violation, found by bisection
     late = plan([move(0, 0, a0, [arc(0, 0, *b0)], times=[0, 1]),
