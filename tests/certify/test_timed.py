@@ -119,8 +119,9 @@ def test_exact_touching_rigid_rotation_certifies(exact_kernel):
         return (x * sympy.cos(phi) - y * sympy.sin(phi), x * sympy.sin(phi) + y * sympy.cos(phi))
 
     pa, pb = rot(sympy.Rational(5, 3), 0), rot(sympy.Rational(7, 15), sympy.Rational(8, 5))
-    d2 = sympy.simplify((pa[0] - pb[0]) ** 2 + (pa[1] - pb[1]) ** 2)
-    assert d2 == 4  # ground truth: touching at every instant
+    d2 = sympy.expand((pa[0] - pb[0]) ** 2 + (pa[1] - pb[1]) ** 2).subs(sympy.sin(phi) ** 2,
+                                                                       1 - sympy.cos(phi) ** 2)
+    assert sympy.expand(d2) == 4  # ground truth: touching at every instant (sin² = 1 − cos²)
     # and at t = 1 the rotation brings each agent exactly onto its goal
     ends = rot(sympy.Rational(5, 3), 0) + rot(sympy.Rational(7, 15), sympy.Rational(8, 5))
     assert [sympy.simplify(c.subs(t, 1) - e) for c, e in zip(ends, (1, sympy.Rational(4, 3), -1,
@@ -139,6 +140,15 @@ def test_exact_touching_rigid_rotation_certifies(exact_kernel):
 
 
 # ----- exact contacts of moving arcs (issue 13): safe, certified, and 10⁻³⁰ closer is a violation --------------
+def _above_on_samples(f, t, bound, ts) -> bool:
+    """sympy's f (in t) evaluated at 30 digits (mpmath, via lambdify) is above ``bound`` at every sample."""
+    import mpmath
+
+    mpmath.mp.dps = 30
+    g = sympy.lambdify(t, f, "mpmath")
+    return all(g(mpmath.mpf(int(x.p)) / int(x.q)) > bound for x in ts)
+
+
 def test_arc_arc_tangent_sweeps_touch_at_an_interior_instant(exact_kernel):
     # A turns ccw round (0, 0), radius 3, from (0, −3) to (0, 3); B ccw round (d, 0) from (d, 3) to (d, −3); both
     # in [0, 1].  At t = 1/2 they are at (3, 0) and (d − 3, 0).  d = 8: the discs touch there, and only there.
@@ -154,7 +164,7 @@ def test_arc_arc_tangent_sweeps_touch_at_an_interior_instant(exact_kernel):
     B = (8 - 3 * sympy.sin(sympy.pi * t), 3 * sympy.cos(sympy.pi * t))
     f = sympy.simplify((A[0] - B[0]) ** 2 + (A[1] - B[1]) ** 2)
     assert f.subs(t, sympy.Rational(1, 2)) == 4 and sympy.diff(f, t).subs(t, sympy.Rational(1, 2)) == 0
-    assert all(f.subs(t, sympy.Rational(k, 50)).evalf(40) > 4 for k in range(51) if k != 25)
+    assert _above_on_samples(f, t, 4, [sympy.Rational(k, 50) for k in range(51) if k != 25])
     cert = run(8)
     assert cert.certified, cert.violations
     # 10⁻³⁰ closer: the exact kernel's balls carry the data at 128 bits and find the overlap at t = 1/2; the
@@ -173,7 +183,7 @@ def test_segment_meets_arc_exactly_at_the_end_of_their_motion(exact_kernel):
     f = (A[0] - B[0]) ** 2 + (A[1] - B[1]) ** 2
     assert sympy.simplify(f.subs(t, 1)) == 4
     assert sympy.diff(f, t).subs(t, 1).evalf(40) < 0
-    assert all(f.subs(t, sympy.Rational(k, 100)).evalf(30) > 4 for k in range(100))
+    assert _above_on_samples(f, t, 4, [sympy.Rational(k, 100) for k in range(100)])
 
     def run(qx):
         inst = instance([(3, 0), (4, 8)], [(0, 3), (qx, "23/5")])
@@ -198,7 +208,7 @@ def test_two_arcs_meet_exactly_at_the_end_of_their_motion(exact_kernel):
     f = (A[0] - B[0]) ** 2 + (A[1] - B[1]) ** 2
     assert sympy.simplify(f.subs(t, 1)) == 4
     assert sympy.diff(f, t).subs(t, 1).evalf(40) < 0
-    assert all(f.subs(t, sympy.Rational(k, 100)).evalf(30) > 4 for k in range(100))
+    assert _above_on_samples(f, t, 4, [sympy.Rational(k, 100) for k in range(100)])
     inst = instance([(3, 0), (4, "21/5")], [(0, 3), ("6/5", "23/5")])
     p = plan([move(0, 0, (3, 0), [arc(0, 0, 0, 3)], times=[0, 1]),
               move(1, 1, (4, "21/5"), [arc("12/5", 3, "6/5", "23/5")], times=[0, 1])], kind="timed")

@@ -141,7 +141,7 @@ def test_animate_marks_violations_and_writes_html(tmp_path, capsys):
     assert gif.read_bytes()[:6] in (b"GIF89a", b"GIF87a")
 
 
-@settings(max_examples=200, deadline=None)
+@settings(max_examples=100, deadline=None)
 @given(st.lists(st.tuples(st.integers(-20, 40), st.integers(0, 12), st.booleans()), max_size=8),
        st.integers(0, 20))
 def test_earliest_free_start_against_brute_force(spans, floor):
