@@ -24,6 +24,7 @@ COMMANDS = {
     "schedule": "turn a certified sequential plan into a certified concurrent (timed) plan",
     "animate": "draw a plan (sequential or timed) as an animation, violations marked",
     "prove": "certify the paper's lemmas universally and find their sharp constants",
+    "check-theorem5": "decide whether some optimal assignment of an instance has no standalone goal (Theorem 5)",
     "search": "hunt counterexamples near the constraint bounds",
     "report": "render a report from stored certificates and counterexamples",
     "certify": "CI certification run over a suite of instances",
@@ -32,7 +33,7 @@ COMMANDS = {
 }
 
 #: commands whose module is not named after them (``import`` is a Python keyword)
-COMMAND_MODULES = {"import": "import_scene"}
+COMMAND_MODULES = {"import": "import_scene", "check-theorem5": "check_theorem5"}
 
 
 DESCRIPTION = ("Exact-arithmetic verification for anonymous multi-agent path finding with large (disc) agents: "
