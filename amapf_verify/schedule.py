@@ -117,8 +117,8 @@ def duration(K, piece):
     if same_point(K, piece.a, piece.b):
         return exact.rational(0)
     scaled = length_ball(K, piece) * DURATION_DENOMINATOR
-    n = math.ceil(math.nextafter(float(scaled.upper()), math.inf))
-    while not flint.arb(n) >= scaled:  # rigorous: n is above every value of the ball
+    n = max(1, math.ceil(float(scaled.upper())) - 1)  # a guess from below (the double may round either way)
+    while not flint.arb(n) >= scaled:  # rigorous: n is at or above every value of the ball
         n += 1
     return exact.rational(n) / DURATION_DENOMINATOR
 
@@ -236,9 +236,14 @@ def schedule(instance, plan, step: "float | None" = None, margin: "float | None"
         first.append(np.arange(len(ts)) == 0)
         last.append(np.arange(len(ts)) == len(ts) - 1)
         pts.append(xs)
-    owner, local = np.concatenate(owner), np.concatenate(local)
-    first, last, pts = np.concatenate(first), np.concatenate(last), np.concatenate(pts)
-    pairs = cKDTree(pts).query_pairs(2 * r + h + mu, output_type="ndarray") if len(pts) else np.zeros((0, 2), int)
+    if n == 0:  # nothing moves: the empty schedule (still certified below, like any other)
+        owner, local, first, last, pts = (np.zeros(0, int), np.zeros(0), np.zeros(0, bool), np.zeros(0, bool),
+                                          np.zeros((0, 2)))
+    else:
+        owner, local = np.concatenate(owner), np.concatenate(local)
+        first, last, pts = np.concatenate(first), np.concatenate(last), np.concatenate(pts)
+    pairs = (cKDTree(pts).query_pairs(2 * r + h + mu, output_type="ndarray") if len(pts)
+             else np.zeros((0, 2), dtype=np.intp))
     p, q = pairs[:, 0], pairs[:, 1]
     keep = owner[p] != owner[q]
     p, q = p[keep], q[keep]

@@ -199,3 +199,13 @@ def test_random_certified_plans_schedule_certified(data):
     assert res.certificate.certified, res.certificate.violations[:2]
     assert min(res.starts) == 0
     assert row["lower_bound"] <= row["makespan"] <= row["sequential_time"] + n * 1e-9 + 1e-6
+
+
+def test_degenerate_plans():
+    # no moves at all, and a move of no pieces beside a straight one of length exactly 5 (duration exactly 5)
+    empty = schedule(instance([(0, 0), (10, 0)], [(0, 0), (10, 0)]), plan([]))
+    assert empty.certificate.certified and empty.plan.moves == [] and empty.makespan == 0
+    inst = instance([(0, 0), (10, 0)], [(0, 0), (10, 5)])
+    res = schedule(inst, plan([move(0, 0, (0, 0), []), move(1, 1, (10, 0), [line(10, 5)])]))
+    assert res.certificate.certified and res.makespan == 5
+    assert [len(mv.times) for mv in res.plan.moves] == [1, 2]
