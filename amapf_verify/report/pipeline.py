@@ -250,7 +250,8 @@ def _schedule(instance: Instance, plan: "Plan | None", artifacts: InstanceArtifa
             "lower_bound_float": row["lower_bound"], "ratio_float": row["ratio"], "speedup_float": row["speedup"],
             "undecided": undecided, "repairs": row["repairs"], "violations": len(result.certificate.violations),
             "min_agent_gap": minimum(result.certificate.min_agent_gap),
-            "seconds": {"schedule": row["seconds_schedule"], "certify": row["seconds_certify"]}}
+            # the stage's own "seconds" is its total (run_stage); the split is kept one level down
+            "split": {"seconds": {"schedule": row["seconds_schedule"], "certify": row["seconds_certify"]}}}
 
 
 def _exact_text_number(text, approx) -> dict:
