@@ -28,6 +28,7 @@ COMMANDS = {
     "search": "hunt counterexamples near the constraint bounds",
     "report": "render a report from stored certificates and counterexamples",
     "certify": "CI certification run over a suite of instances",
+    "sweep": "plan and certify a grid of instances (or a folder, or a MovingAI map) on processes or Dask",
     "import": "turn a MovingAI map (+ scenario) or a DiscoPygal scene into an instance",
     "export": "write an instance (and a plan's assignment) as a DiscoPygal scene",
 }
