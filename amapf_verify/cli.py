@@ -21,6 +21,8 @@ COMMANDS = {
     "validate": "check an instance's well-formedness, separation and clearance exactly",
     "plan": "plan with the original (separation 4) or relaxed (2√3) algorithm",
     "check": "certify a plan's collision-freedom exactly (independent of the planner)",
+    "schedule": "turn a certified sequential plan into a certified concurrent (timed) plan",
+    "animate": "draw a plan (sequential or timed) as an animation, violations marked",
     "prove": "certify the paper's lemmas universally and find their sharp constants",
     "check-theorem5": "decide whether some optimal assignment of an instance has no standalone goal (Theorem 5)",
     "search": "hunt counterexamples near the constraint bounds",

@@ -3,7 +3,10 @@ construction (closed-form minima) and sympy."""
 
 from fractions import Fraction
 
+import numpy as np
 import sympy
+from hypothesis import given, settings
+from hypothesis import strategies as st
 
 from amapf_verify.certify import certify
 
@@ -103,19 +106,191 @@ def test_opposite_rotation_certified(exact_kernel):
     assert certify(inst, p, kernel=exact_kernel).certified
 
 
-def test_exact_touching_of_two_arc_movers_is_undecided_not_safe(exact_kernel):
+def test_exact_touching_rigid_rotation_certifies(exact_kernel):
     # rigid rotation round (0, 0) of two points of the circle of radius 5/3 whose chord is exactly 2 — (5/3, 0) and
-    # (7/15, 8/5) — by the angle with cos 3/5, sin 4/5: the discs touch at every instant.  Intervals can never
-    # prove "≥ 2" with equality, so the answer is "undecided": not certified, and no false violation either.
+    # (7/15, 8/5) — by the angle with cos 3/5, sin 4/5: the discs touch at every instant, which is safe (open
+    # discs).  The constant distance is decided exactly from the common start; sympy confirms it is 2 throughout.
     a0, a1 = ("5/3", 0), ("7/15", "8/5")
     b0, b1 = (1, "4/3"), (-1, "4/3")
+    t = sympy.symbols("t", real=True)
+    phi = sympy.acos(sympy.Rational(3, 5)) * t
+
+    def rot(x, y):
+        return (x * sympy.cos(phi) - y * sympy.sin(phi), x * sympy.sin(phi) + y * sympy.cos(phi))
+
+    pa, pb = rot(sympy.Rational(5, 3), 0), rot(sympy.Rational(7, 15), sympy.Rational(8, 5))
+    d2 = sympy.expand((pa[0] - pb[0]) ** 2 + (pa[1] - pb[1]) ** 2).subs(sympy.sin(phi) ** 2,
+                                                                       1 - sympy.cos(phi) ** 2)
+    assert sympy.expand(d2) == 4  # ground truth: touching at every instant (sin² = 1 − cos²)
+    # and at t = 1 the rotation brings each agent exactly onto its goal
+    ends = rot(sympy.Rational(5, 3), 0) + rot(sympy.Rational(7, 15), sympy.Rational(8, 5))
+    assert [sympy.simplify(c.subs(t, 1) - e) for c, e in zip(ends, (1, sympy.Rational(4, 3), -1,
+                                                                  sympy.Rational(4, 3)))] == [0, 0, 0, 0]
     inst = instance([a0, a1], [b0, b1])
     p = plan([move(0, 0, a0, [arc(0, 0, *b0)], times=[0, 1]),
               move(1, 1, a1, [arc(0, 0, *b1)], times=[0, 1])], kind="timed")
     cert = certify(inst, p, kernel=exact_kernel)
-    assert not cert.certified and checks(cert) == ["undecided"]
+    assert cert.certified, cert.violations
+    assert cert.min_agent_gap["exact"] and cert.min_agent_gap["distance"] == "2"
     # agent 1 starting half a time unit late: agent 0 closes in on it (at t = 1/2 the angle between them is
     # acos(7/25) − acos(3/5)/2 ≈ 47°, chord 2·(5/3)·sin 23.5° ≈ 1.33 < 2): a violation, found by bisection
     late = plan([move(0, 0, a0, [arc(0, 0, *b0)], times=[0, 1]),
                 move(1, 1, a1, [arc(0, 0, *b1)], times=["0.5", "1.5"])], kind="timed")
     assert checks(certify(inst, late, kernel=exact_kernel)) == ["agent_gap"]
+
+
+# ----- exact contacts of moving arcs (issue 13): safe, certified, and 10⁻³⁰ closer is a violation --------------
+def _above_on_samples(f, t, bound, ts) -> bool:
+    """sympy's f (in t) evaluated at 30 digits (mpmath, via lambdify) is above ``bound`` at every sample."""
+    import mpmath
+
+    mpmath.mp.dps = 30
+    g = sympy.lambdify(t, f, "mpmath")
+    return all(g(mpmath.mpf(int(x.p)) / int(x.q)) > bound for x in ts)
+
+
+def test_arc_arc_tangent_sweeps_touch_at_an_interior_instant(exact_kernel):
+    # A turns ccw round (0, 0), radius 3, from (0, −3) to (0, 3); B ccw round (d, 0) from (d, 3) to (d, −3); both
+    # in [0, 1].  At t = 1/2 they are at (3, 0) and (d − 3, 0).  d = 8: the discs touch there, and only there.
+    t = sympy.symbols("t", real=True)
+
+    def run(d):
+        inst = instance([(0, -3), (d, 3)], [(0, 3), (d, -3)])
+        p = plan([move(0, 0, (0, -3), [arc(0, 0, 0, 3)], times=[0, 1]),
+                  move(1, 1, (d, 3), [arc(d, 0, d, -3)], times=[0, 1])], kind="timed")
+        return certify(inst, p, kernel=exact_kernel)
+
+    A = (3 * sympy.sin(sympy.pi * t), -3 * sympy.cos(sympy.pi * t))
+    B = (8 - 3 * sympy.sin(sympy.pi * t), 3 * sympy.cos(sympy.pi * t))
+    f = sympy.simplify((A[0] - B[0]) ** 2 + (A[1] - B[1]) ** 2)
+    assert f.subs(t, sympy.Rational(1, 2)) == 4 and sympy.diff(f, t).subs(t, sympy.Rational(1, 2)) == 0
+    assert _above_on_samples(f, t, 4, [sympy.Rational(k, 50) for k in range(51) if k != 25])
+    cert = run(8)
+    assert cert.certified, cert.violations
+    # 10⁻³⁰ closer: the exact kernel's balls carry the data at 128 bits and find the overlap at t = 1/2; the
+    # symbolic kernel hands the balls doubles, which cannot see it — undecided, never safe
+    expected = ["agent_gap"] if exact_kernel.name == "exact" else ["undecided"]
+    assert checks(run(8 - EPS30)) == expected
+
+
+def test_segment_meets_arc_exactly_at_the_end_of_their_motion(exact_kernel):
+    # A turns ccw round (0, 0) from (3, 0) to P = (0, 3) in [0, 1]; B runs straight from (4, 8) to Q = (6/5, 23/5).
+    # |P − Q| = 2 exactly at t = 1, approaching; earlier the two are farther apart, though their point sets come
+    # within 1.76 of each other (Q is 1.754 from the arc): only the contact at the end decides it.
+    t = sympy.symbols("t", real=True)
+    A = (3 * sympy.cos(sympy.pi * t / 2), 3 * sympy.sin(sympy.pi * t / 2))
+    B = (4 + (sympy.Rational(6, 5) - 4) * t, 8 + (sympy.Rational(23, 5) - 8) * t)
+    f = (A[0] - B[0]) ** 2 + (A[1] - B[1]) ** 2
+    assert sympy.simplify(f.subs(t, 1)) == 4
+    assert sympy.diff(f, t).subs(t, 1).evalf(40) < 0
+    assert _above_on_samples(f, t, 4, [sympy.Rational(k, 100) for k in range(100)])
+
+    def run(qx):
+        inst = instance([(3, 0), (4, 8)], [(0, 3), (qx, "23/5")])
+        p = plan([move(0, 0, (3, 0), [arc(0, 0, 0, 3)], times=[0, 1]),
+                  move(1, 1, (4, 8), [line(qx, "23/5")], times=[0, 1])], kind="timed")
+        return certify(inst, p, kernel=exact_kernel)
+
+    cert = run("6/5")
+    assert cert.certified, cert.violations
+    assert cert.min_agent_gap["distance"] == "2" or cert.min_agent_gap["exact"] is False
+    assert checks(run(Fraction(6, 5) - EPS30)) == ["agent_gap"]
+
+
+def test_two_arcs_meet_exactly_at_the_end_of_their_motion(exact_kernel):
+    # the same contact with B on an arc: B turns a quarter ccw round (12/5, 3), radius 2, from (4, 21/5) to
+    # Q = (6/5, 23/5), chasing A a little faster than A leaves
+    t = sympy.symbols("t", real=True)
+    A = (3 * sympy.cos(sympy.pi * t / 2), 3 * sympy.sin(sympy.pi * t / 2))
+    c, u = (sympy.Rational(12, 5), 3), (sympy.Rational(8, 5), sympy.Rational(6, 5))
+    phi = sympy.pi * t / 2
+    B = (c[0] + u[0] * sympy.cos(phi) - u[1] * sympy.sin(phi), c[1] + u[0] * sympy.sin(phi) + u[1] * sympy.cos(phi))
+    f = (A[0] - B[0]) ** 2 + (A[1] - B[1]) ** 2
+    assert sympy.simplify(f.subs(t, 1)) == 4
+    assert sympy.diff(f, t).subs(t, 1).evalf(40) < 0
+    assert _above_on_samples(f, t, 4, [sympy.Rational(k, 100) for k in range(100)])
+    inst = instance([(3, 0), (4, "21/5")], [(0, 3), ("6/5", "23/5")])
+    p = plan([move(0, 0, (3, 0), [arc(0, 0, 0, 3)], times=[0, 1]),
+              move(1, 1, (4, "21/5"), [arc("12/5", 3, "6/5", "23/5")], times=[0, 1])], kind="timed")
+    cert = certify(inst, p, kernel=exact_kernel)
+    assert cert.certified, cert.violations
+    # the planted schedule bug: agent 1 starts 10⁻¹⁵ earlier — it reaches Q while agent 0 is still short of P,
+    # closer to Q than 2 (agent 0 moves away from Q as it arrives).  Late by as much is safe: B is still behind.
+    def shifted(dt):
+        return plan([move(0, 0, (3, 0), [arc(0, 0, 0, 3)], times=[0, 1]),
+                     move(1, 1, (4, "21/5"), [arc("12/5", 3, "6/5", "23/5")], times=[dt, 1 + dt])], kind="timed")
+
+    assert checks(certify(inst, shifted(-Fraction(1, 10 ** 15)), kernel=exact_kernel)) == ["agent_gap"]
+    assert certify(inst, shifted(Fraction(1, 10 ** 15)), kernel=exact_kernel).certified
+
+
+# ----- the exact distance between two arcs (the static test of two turning agents) ------------------------------
+def _arc(K, c, t1, t2, rho, ccw):
+    """An arc round c of radius rho between two rational points of its circle (rational parametrisation)."""
+    from amapf_verify.certify.motion import ArcP, sq
+
+    def on(t):
+        den = 1 + t * t
+        return (K.num(c[0] + rho * (1 - t * t) / den), K.num(c[1] + rho * 2 * t / den))
+
+    cc = (K.num(c[0]), K.num(c[1]))
+    return ArcP(cc, on(t1), on(t2), ccw, sq(K, on(t1), cc))
+
+
+def _sampled_min_distance(K, A, B, n=200):
+    """min over n × n points of the two arcs of their distance (numpy doubles; the arcs have rational data) —
+    the ground truth the exact value must lie below (soundness) and within the sampling step of (tightness)."""
+    def pts(arc):
+        c, a, b = (np.array([float(v) for v in p]) for p in (arc.c, arc.a, arc.b))
+        rho = float(np.hypot(*(a - c)))
+        a0, a1 = np.arctan2(*(a - c)[::-1]), np.arctan2(*(b - c)[::-1])
+        turn = (a1 - a0) % (2 * np.pi) if arc.ccw else -((a0 - a1) % (2 * np.pi))
+        ang = a0 + turn * np.arange(n + 1) / n
+        return np.stack([c[0] + rho * np.cos(ang), c[1] + rho * np.sin(ang)], 1), rho * abs(turn) / n
+
+    pa, step_a = pts(A)
+    pb, step_b = pts(B)
+    d = np.hypot(pa[:, None, 0] - pb[None, :, 0], pa[:, None, 1] - pb[None, :, 1])
+    return float(d.min()), step_a + step_b
+
+
+def test_arc_arc_distance_closed_forms(exact_kernel):
+    K = exact_kernel
+    from amapf_verify.certify.distance import sq_dist_arc_arc
+
+    def value(x):
+        return sympy.nsimplify(sympy.sympify(K.to_str(x))) if K.name == "exact" else sympy.simplify(x)
+
+    # external circles, both arcs spanning the centre line: (d − ρ_A − ρ_B)²
+    A = _arc(K, (0, 0), Fraction(-1), Fraction(1), 3, True)   # (0, −3) → (3, 0) → (0, 3)
+    B = _arc(K, (8, 0), Fraction(1), Fraction(-1), 3, True)    # (8, 3) → (5, 0) → (8, −3)
+    assert sympy.simplify(value(sq_dist_arc_arc(K, A, B)) - 4) == 0
+    # the same circles, B only on its far side (x > 8): the nearest pair is B's end (8, ±3) and the point of A
+    # in its direction, radially: (√73 − 3)²
+    B_far = _arc(K, (8, 0), Fraction(-1), Fraction(1), 3, True)  # (8, −3) → (11, 0) → (8, 3)
+    truth = (sympy.Point2D(0, 0).distance(sympy.Point2D(8, 3)) - 3) ** 2
+    assert sympy.simplify(value(sq_dist_arc_arc(K, A, B_far)) - truth) == 0
+    # crossing circles whose arcs share a point: 0; concentric radii 3 and 5 over a common direction: 4
+    C = _arc(K, (4, 0), Fraction(1), Fraction(-1), 3, True)    # (4, 3) → (1, 0) → (4, −3): meets A
+    assert K.sign(sq_dist_arc_arc(K, A, C)) == 0
+    D = _arc(K, (0, 0), Fraction(0), Fraction(1), 5, True)     # (5, 0) → (0, 5)
+    assert sympy.simplify(value(sq_dist_arc_arc(K, A, D)) - 4) == 0
+
+
+@settings(max_examples=60, deadline=None)
+@given(c1=st.tuples(st.integers(-4, 4), st.integers(-4, 4)), c2=st.tuples(st.integers(-4, 4), st.integers(-4, 4)),
+       t=st.lists(st.fractions(-3, 3, max_denominator=4), min_size=4, max_size=4),
+       rho=st.tuples(st.integers(1, 4), st.integers(1, 4)), ccw=st.tuples(st.booleans(), st.booleans()))
+def test_arc_arc_distance_is_sound_and_tight(c1, c2, t, rho, ccw):
+    # ground truth by dense sampling: the exact distance is never above a sampled pair's (sound)
+    # and at most the sampling step below the best one (tight)
+    from amapf_verify.certify.distance import sq_dist_arc_arc
+    from amapf_verify.numbers import get_kernel
+
+    K = get_kernel("exact")
+    A = _arc(K, c1, t[0], t[1], rho[0], ccw[0])
+    B = _arc(K, c2, t[2], t[3], rho[1], ccw[1])
+    got = K.to_float(K.sqrt(sq_dist_arc_arc(K, A, B)))
+    best, slack = _sampled_min_distance(K, A, B)
+    assert got <= best + 1e-9
+    assert got >= best - slack - 1e-9
