@@ -2,18 +2,27 @@
 ``add_arguments(parser)`` and ``run(args) -> int`` (the exit code).
 
 Exit codes (every command): 0 success/certified; 1 a constraint violated, not certified, refuted or a
-counterexample found; 2 malformed input or bad arguments (one line on stderr, no traceback); 3 undecided within
-the budget (``prove``).
+counterexample found; 2 malformed input or bad arguments (one line on stderr, no traceback; output paths are
+checked before any work); 3 undecided within the budget; 4 internal error (one line naming the error and the log
+file holding the traceback; ``--debug`` prints the traceback instead).  Output to a closed pipe ends quietly with
+141 (128 + SIGPIPE, the shell's code for it).
 """
 
 from __future__ import annotations
 
 import argparse
 import importlib
+import os
 import sys
+import traceback
+from pathlib import Path
 
 from . import __version__
-from .errors import EXIT_MALFORMED, MalformedInput
+from .errors import EXIT_INTERNAL, EXIT_MALFORMED, MalformedInput, write_error_log
+from .outputs import check_outputs, declared, output_folder
+
+#: exit code after output to a closed pipe (``amapf-verify … | head``): the shell's 128 + SIGPIPE
+EXIT_BROKEN_PIPE = 141
 
 COMMANDS = {
     "demo": "run the main job on the embedded instances and write a certified report",
@@ -30,7 +39,8 @@ COMMANDS = {
 DESCRIPTION = ("Exact-arithmetic verification for anonymous multi-agent path finding with large (disc) agents: "
                "plan, certify, prove the paper's lemmas, hunt counterexamples.")
 EPILOG = ("exit codes: 0 ok/certified, 1 violated/not certified/refuted/found, 2 malformed input or bad arguments, "
-          "3 unknown within budget")
+          "3 undecided within the budget, 4 internal error (a bug: the traceback is written to a log file; "
+          "--debug prints it)")
 
 
 class _Parser(argparse.ArgumentParser):
@@ -42,13 +52,31 @@ def build_parser() -> argparse.ArgumentParser:
     parser = _Parser(prog="amapf-verify", description=DESCRIPTION, epilog=EPILOG,
                      formatter_class=argparse.RawDescriptionHelpFormatter)
     parser.add_argument("--version", action="version", version=f"amapf-verify {__version__}")
+    parser.add_argument("--debug", action="store_true",
+                        help="on an internal error print the full traceback (default: a log file holds it)")
     sub = parser.add_subparsers(dest="command", metavar="COMMAND", parser_class=_Parser)
     for name, help_text in COMMANDS.items():
         p = sub.add_parser(name, help=help_text, description=help_text)
         module = importlib.import_module(f"amapf_verify.commands.{name}")
         module.add_arguments(p)
-        p.set_defaults(_module=module)
+        p.add_argument("--debug", action="store_true", default=argparse.SUPPRESS,
+                       help="on an internal error print the full traceback")
+        p.set_defaults(_module=module, **declared(p))
     return parser
+
+
+def _log_internal_error(args, exc: BaseException) -> str:
+    """Write the traceback to a log file (the command's output folder, else the temp dir); return its path."""
+    text = "".join(traceback.format_exception(type(exc), exc, exc.__traceback__))
+    return write_error_log(getattr(args, "command", "x"), f"version {__version__}\n{text}", output_folder(args))
+
+
+def _where(exc: BaseException) -> str:
+    frames = traceback.extract_tb(exc.__traceback__)
+    if not frames:
+        return ""
+    f = frames[-1]
+    return f" at {Path(f.filename).name}:{f.lineno}"
 
 
 def main(argv: "list[str] | None" = None) -> int:
@@ -57,14 +85,39 @@ def main(argv: "list[str] | None" = None) -> int:
     if args.command is None:
         parser.print_help()
         return EXIT_MALFORMED
+    prefix = f"amapf-verify {args.command}"
     try:
+        check_outputs(args)  # bad output paths are exit 2 before any work
         return int(args._module.run(args))
     except MalformedInput as exc:
-        print(f"amapf-verify {args.command}: error: {exc}", file=sys.stderr)
+        print(f"{prefix}: error: {exc}", file=sys.stderr)
         return EXIT_MALFORMED
     except KeyboardInterrupt:
-        print(f"amapf-verify {args.command}: interrupted", file=sys.stderr)
+        print(f"{prefix}: interrupted", file=sys.stderr)
         return 130
+    except BrokenPipeError:
+        # the reader went away (``| head``): stop quietly; point stdout at /dev/null so the interpreter's final
+        # flush does not raise again
+        try:
+            devnull = os.open(os.devnull, os.O_WRONLY)
+            os.dup2(devnull, sys.stdout.fileno())
+        except (OSError, ValueError):
+            pass
+        return EXIT_BROKEN_PIPE
+    except Exception as exc:  # noqa: BLE001 — every other exception is a bug: exit 4, never 1 ("not certified")
+        if getattr(args, "debug", False):
+            traceback.print_exc()
+            print(f"{prefix}: internal error: {type(exc).__name__}: {_one_line(exc)}", file=sys.stderr)
+            return EXIT_INTERNAL
+        log = _log_internal_error(args, exc)
+        print(f"{prefix}: internal error: {type(exc).__name__}: {_one_line(exc)}{_where(exc)} "
+              f"(traceback in {log}; rerun with --debug to print it)", file=sys.stderr)
+        return EXIT_INTERNAL
+
+
+def _one_line(exc: BaseException) -> str:
+    text = " ".join(str(exc).split())
+    return text if len(text) <= 300 else text[:297] + "..."
 
 
 if __name__ == "__main__":

@@ -9,23 +9,29 @@ a refuted claim or a part not available; 3 a lemma left unknown within its budge
 
 from __future__ import annotations
 
-from ..errors import EXIT_FAILED, EXIT_OK, EXIT_UNKNOWN
+import sys
+
+from ..errors import EXIT_FAILED, EXIT_INTERNAL, EXIT_OK, EXIT_UNKNOWN, write_error_log
 from ..jsonio import dumps
+from ..outputs import input_argument, output_argument
 from ..report import Progress, folder_suite, run_pipeline, write_report
 from . import add_json_argument
 
 
 def add_arguments(parser) -> None:
-    parser.add_argument("--suite", metavar="PATH", default=None,
+    input_argument(parser, "--suite", metavar="PATH", default=None,
                         help="folder of instance JSON files (or one file); default: the embedded instances")
     add_json_argument(parser)
-    parser.add_argument("--out", metavar="DIR", default=None,
+    output_argument(parser, "--out", kind="dir", metavar="DIR", default=None,
                         help="also write the report folder (report.html/md/json and figures) here")
     parser.add_argument("--no-prove", action="store_true", help="skip the universal lemma proofs")
 
 
 def run(args) -> int:
+    from ..report import pipeline
+
     suite = folder_suite(args.suite) if args.suite else None
+    del pipeline.CRASHES[:]
     report, artifacts = run_pipeline(suite, kernels=("exact",), prove=not args.no_prove, sharp=False, search=False,
                                      progress=Progress(), title="amapf-verify certify")
     if args.out:
@@ -34,7 +40,33 @@ def run(args) -> int:
         print(dumps(report), end="")
     else:
         print(summary_table(report))
+    crashed = crashed_stages(report)
+    if crashed:  # a crash is an internal error (exit 4), never a refuted claim
+        log = write_error_log("certify", "\n".join(f"== {label}\n{tb}" for label, tb in pipeline.CRASHES),
+                              args.out)
+        print(f"amapf-verify certify: internal error: {crashed[0]}"
+              + (f" (and {len(crashed) - 1} more)" if len(crashed) > 1 else "")
+              + f" (tracebacks in {log}; the claims these runs bear on are reported as \"error\")", file=sys.stderr)
+        return EXIT_INTERNAL
     return exit_code(report)
+
+
+def crashed_stages(report: dict) -> list:
+    """One phrase per stage that crashed: "the planner crashed on instance X: ..." (not a refuted claim)."""
+    out = []
+    for rec in report.get("instances", []):
+        stages = [(f"plan ({k})", v) for k, v in rec.get("plans", {}).items()]
+        stages += [(key, rec.get(key) or {}) for key in ("validation", "certificate", "recheck", "float_recheck",
+                                                          "float_certificate", "lemma_checks")]
+        for label, st in stages:
+            if isinstance(st, dict) and st.get("status") == "error":
+                who = "the planner" if label.startswith("plan") else f"stage {label}"
+                out.append(f"{who} crashed on instance {rec.get('name')}: {st.get('message', '')[:200]}"
+                           + (f" at {st['where']}" if st.get("where") else ""))
+    for lem in report.get("lemmas", []):
+        if lem.get("status") == "error":
+            out.append(f"the prover crashed on {lem.get('lemma')}: {str(lem.get('message', ''))[:200]}")
+    return out
 
 
 def exit_code(report: dict) -> int:

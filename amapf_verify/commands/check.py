@@ -6,25 +6,32 @@ instance, plan or trace is malformed.  See docs/certify.md.
 
 from __future__ import annotations
 
+import builtins
+import functools
 import sys
 
 from ..errors import EXIT_FAILED, EXIT_OK, MalformedInput
 from ..jsonio import dumps, load_exact, write_json
 from ..model import load_instance, load_plan
+from ..outputs import STDOUT, input_argument, output_argument
 from . import add_json_argument, add_kernel_argument
 
 
 def add_arguments(parser) -> None:
-    parser.add_argument("instance", help="instance JSON file")
-    parser.add_argument("plan", help="plan JSON file")
-    parser.add_argument("--trace", help="planner trace JSON: re-check every recorded decision exactly")
+    input_argument(parser, "instance", help="instance JSON file")
+    input_argument(parser, "plan", help="plan JSON file")
+    input_argument(parser, "--trace", help="planner trace JSON: re-check every recorded decision exactly")
     add_kernel_argument(parser)
     add_json_argument(parser)
-    parser.add_argument("-o", "--output", metavar="CERT", help="write the certificate JSON to this file")
+    output_argument(parser, "-o", "--output", metavar="CERT", stdout=True,
+                    help="write the certificate JSON to this file ('-': standard output)")
 
 
 def run(args) -> int:
     from ..certify import certify, recheck_trace
+
+    if args.output == STDOUT and args.json:
+        raise MalformedInput("-o - and --json both write to standard output; choose one", "-o")
 
     instance = load_instance(args.instance)
     plan = load_plan(args.plan)
@@ -54,12 +61,14 @@ def run(args) -> int:
         write_json(args.output, out)
     if args.json:
         sys.stdout.write(dumps(out))
-    else:
-        _summary(cert, out)
+    else:  # with -o - the certificate is standard output: the summary goes to stderr
+        _summary(cert, out, sys.stderr if args.output == STDOUT else sys.stdout)
     return EXIT_OK if ok else EXIT_FAILED
 
 
-def _summary(cert, out) -> None:
+def _summary(cert, out, stream=None) -> None:
+    print = functools.partial(builtins.print, file=stream or sys.stdout)  # noqa: A001 — every line to one stream
+
     word = "CERTIFIED" if cert.certified else "NOT CERTIFIED"
     print(f"{word} ({out['kind']} plan, {out['counts']['moves']} moves, kernel {out['kernel']})")
     for label, key in (("min agent gap", "min_agent_gap"), ("min clearance", "min_clearance")):

@@ -10,6 +10,7 @@ from __future__ import annotations
 from pathlib import Path
 
 from ..errors import EXIT_FAILED, EXIT_OK, MalformedInput
+from ..outputs import output_argument
 from ..report import Progress, run_pipeline, write_report
 from ..report.pipeline import DEFAULT_SEARCH_EXAMPLES, DEFAULT_SEED
 
@@ -17,7 +18,7 @@ DEFAULT_OUT = "reports/demo"
 
 
 def add_arguments(parser) -> None:
-    parser.add_argument("--out", default=DEFAULT_OUT, metavar="DIR",
+    output_argument(parser, "--out", kind="dir", default=DEFAULT_OUT, metavar="DIR",
                         help=f"folder for report.html, report.md, report.json and the figures (default: {DEFAULT_OUT})")
     parser.add_argument("--seed", type=int, default=DEFAULT_SEED, help=f"seed of the search (default: {DEFAULT_SEED})")
     parser.add_argument("--search-examples", type=int, default=DEFAULT_SEARCH_EXAMPLES, metavar="N",

@@ -2,8 +2,11 @@
 
 Exit codes: 0 solved (plan written, checked exactly first); 1 the instance violates the algorithm's requirements,
 the algorithm cannot proceed (no standalone goal — a counterexample file is written — or a disconnected free
-space), or the plan failed the pre-write safety check (possible with ``--kernel float``); 2 malformed input.
-Nothing unsafe or partial is ever written: outputs go through a temporary file and a rename.
+space), or a float-kernel plan failed the independent certifier; 2 malformed input or a bad output path (checked
+before planning); 4 internal error — e.g. an exact-kernel plan the independent certifier rejects (a planner bug).
+Before anything is written the plan, read back from the JSON to be written, is certified by ``amapf_verify.certify``;
+nothing unsafe or partial is ever written: outputs go through a temporary file and a rename.  ``-o -`` writes the
+plan to standard output.
 """
 
 from __future__ import annotations
@@ -11,21 +14,24 @@ from __future__ import annotations
 import json
 import sys
 
+from ..errors import InternalError, MalformedInput
 from ..jsonio import write_json
 from ..model import plan_output_json
+from ..outputs import STDOUT, check_output_file, input_argument, output_argument
 from . import add_json_argument, add_kernel_argument
 
 
 def add_arguments(parser) -> None:
-    parser.add_argument("instance", metavar="INSTANCE",
+    input_argument(parser, "instance", metavar="INSTANCE",
                         help="instance JSON file, or embedded:NAME for a shipped instance (planner.embedded)")
     parser.add_argument("--algorithm", choices=("relaxed", "original"), default="relaxed",
                         help="relaxed (paper 4.2, separation 2√3 r, steps 6(a)/6(b)) or original (4.1, separation "
                              "4r); default relaxed")
     add_kernel_argument(parser)
-    parser.add_argument("-o", "--output", metavar="PLAN", required=True, help="where to write the plan JSON")
-    parser.add_argument("--trace", metavar="TRACE", help="also write the decision trace JSON")
-    parser.add_argument("--counterexample", metavar="FILE",
+    output_argument(parser, "-o", "--output", metavar="PLAN", required=True, stdout=True,
+                    help="where to write the plan JSON ('-': standard output)")
+    output_argument(parser, "--trace", metavar="TRACE", help="also write the decision trace JSON")
+    output_argument(parser, "--counterexample", metavar="FILE",
                         help="where to write the state if no standalone goal exists (default: PLAN with "
                              ".counterexample.json)")
     add_json_argument(parser)
@@ -44,33 +50,47 @@ def _load(spec: str):
 def run(args) -> int:
     import planner
 
+    if args.output == STDOUT and args.json:
+        raise MalformedInput("-o - and --json both write to standard output; choose one", "-o")
+    counterexample_path = args.counterexample or (None if args.output == STDOUT
+                                                  else _sibling(args.output, ".counterexample.json"))
+    if counterexample_path is not None and not args.counterexample:  # the default name is checked like the others
+        check_output_file(counterexample_path, "--counterexample", [args.instance])
     instance = _load(args.instance)
     res = planner.plan(instance, algorithm=args.algorithm, kernel=args.kernel, trace=bool(args.trace))
     summary = {"solved": res.solved, "cost": res.cost, "lower_bound": res.lower_bound, "steps": res.steps,
                "seconds": round(res.seconds, 6), "cost_bound_ok": res.cost_bound_ok}
     if not res.solved:
         if res.failure == "no_standalone_goal":
-            path = args.counterexample or _sibling(args.output, ".counterexample.json")
-            write_json(path, res.counterexample_state)
-            print(f"amapf-verify plan: {res.error}; state saved to {path}", file=sys.stderr)
-            summary["counterexample"] = str(path)
+            path = counterexample_path
+            if path is None:
+                print(f"amapf-verify plan: {res.error} (give --counterexample FILE to save the state)",
+                      file=sys.stderr)
+            else:
+                write_json(path, res.counterexample_state)
+                print(f"amapf-verify plan: {res.error}; state saved to {path}", file=sys.stderr)
+                summary["counterexample"] = str(path)
         else:
             print(f"amapf-verify plan: {res.error}", file=sys.stderr)
         summary["error"] = res.error
         if args.json:
             print(json.dumps(summary))
         return 1
-    violations = planner.check_moves(instance, res.plan, args.kernel)
-    if violations:
+    plan_json = plan_output_json(res.plan, instance)
+    rejection = _independent_check(instance, plan_json)
+    if rejection is not None:
         summary["solved"] = False
-        summary["error"] = f"the plan failed the exact safety check: {violations[0]}"
-        print(f"amapf-verify plan: {summary['error']} (no plan written)", file=sys.stderr)
+        summary["error"] = f"the independent certifier rejects the plan: {rejection}"
+        if args.kernel != "float":  # an exact planner's plan that fails certification is a planner bug
+            raise InternalError(f"{summary['error']} (a planner bug; no plan written)")
+        print(f"amapf-verify plan: {summary['error']} (float-kernel rounding; plan with --kernel exact; "
+              "no plan written)", file=sys.stderr)
         if args.json:
             print(json.dumps(summary))
         return 1
     if args.trace:
         write_json(args.trace, res.trace)
-    write_json(args.output, plan_output_json(res.plan, instance))
+    write_json(args.output, plan_json)
     if args.json:
         print(json.dumps(summary))
     else:
@@ -78,6 +98,18 @@ def run(args) -> int:
               f"cost ≤ lower bound + 4mr: {res.cost_bound_ok}), steps 5/6a/6b = {res.steps['5']}/"
               f"{res.steps['6a']}/{res.steps['6b']}, {res.seconds:.3f} s", file=sys.stderr)
     return 0
+
+
+def _independent_check(instance, plan_json) -> "str | None":
+    """Certify what will be written, read back from its JSON, with the independent exact certifier (it never
+    imports the planner); the first violation's message when it rejects the plan, else None."""
+    from ..certify import certify
+    from ..model import Plan
+
+    cert = certify(instance, Plan.from_json(plan_json, "plan"), kernel="exact")
+    if cert.certified:
+        return None
+    return cert.violations[0].message if cert.violations else "not certified"
 
 
 def _sibling(path, suffix):

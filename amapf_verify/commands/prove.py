@@ -12,6 +12,7 @@ import time
 from concurrent.futures import ThreadPoolExecutor
 
 from amapf_verify.errors import EXIT_FAILED, EXIT_OK, EXIT_UNKNOWN, MalformedInput
+from amapf_verify.outputs import input_argument, output_argument
 
 CHOICES = ("lemma1", "lemma2", "lemma3", "lemma4", "all")
 
@@ -25,10 +26,10 @@ def add_arguments(parser) -> None:
     parser.add_argument("--timeout", type=float, default=30.0, help="per-solver-call budget in seconds (default 30)")
     parser.add_argument("--engines", default="bnb,z3,cvc5", help="comma list of bnb, z3, cvc5 (default all)")
     parser.add_argument("--no-search", action="store_true", help="no numeric counterexample search (SMT models only)")
-    parser.add_argument("--certificate", metavar="DIR", help="write one certificate JSON per lemma into DIR")
-    parser.add_argument("--check-certificate", metavar="FILE", help="re-check a certificate file and exit")
-    parser.add_argument("--trace", metavar="FILE", help="lemma3: check a planner trace (needs --instance)")
-    parser.add_argument("--instance", metavar="FILE", help="lemma3: the trace's instance")
+    output_argument(parser, "--certificate", kind="dir", metavar="DIR", help="write one certificate JSON per lemma into DIR")
+    input_argument(parser, "--check-certificate", metavar="FILE", help="re-check a certificate file and exit")
+    input_argument(parser, "--trace", metavar="FILE", help="lemma3: check a planner trace (needs --instance)")
+    input_argument(parser, "--instance", metavar="FILE", help="lemma3: the trace's instance")
 
 
 def _parse_sets(items):
@@ -79,11 +80,9 @@ def run(args) -> int:
     from proofs.lemmas import LEMMAS, UNIVERSAL, resolve_params
 
     if args.check_certificate:
-        try:
-            with open(args.check_certificate) as fh:
-                cert = json.load(fh)
-        except (OSError, ValueError) as exc:
-            raise MalformedInput(f"cannot read certificate: {exc}", where=args.check_certificate) from None
+        from amapf_verify.jsonio import load_strict
+
+        cert = load_strict(args.check_certificate, "certificate")
         try:
             ok, msgs = check_certificate(cert)
         except (KeyError, TypeError, ValueError, AttributeError) as exc:
@@ -124,11 +123,12 @@ def run(args) -> int:
             r = prove(lem, P, engines=engines, timeout=args.timeout, pool=pool, search=not args.no_search)
             results.append(r)
             if args.certificate:
-                import os
+                from pathlib import Path
 
-                os.makedirs(args.certificate, exist_ok=True)
-                with open(os.path.join(args.certificate, f"{lem.name}.json"), "w") as fh:
-                    fh.write(dump(make_certificate(lem, P, r)) + "\n")
+                from amapf_verify.outputs import make_output_dir, write_atomic
+
+                write_atomic(make_output_dir(args.certificate) / f"{lem.name}.json",
+                             dump(make_certificate(lem, P, r)) + "\n")
     if want3:
         results.append(_lemma3(args))
     if args.sharp:

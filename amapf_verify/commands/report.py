@@ -10,6 +10,7 @@ counterexample is among the results, 1 otherwise, 2 when a result is malformed.
 from __future__ import annotations
 
 from ..errors import EXIT_FAILED, EXIT_OK
+from ..outputs import input_argument, output_argument
 from ..report.render import write_report
 from ..report.results import load_results
 
@@ -17,9 +18,9 @@ DEFAULT_OUT = "reports/report"
 
 
 def add_arguments(parser) -> None:
-    parser.add_argument("results", nargs="+", metavar="RESULTS",
+    input_argument(parser, "results", nargs="+", metavar="RESULTS",
                         help="result files or folders (reports, certificates, proofs, search counterexamples)")
-    parser.add_argument("--out", default=DEFAULT_OUT, metavar="DIR",
+    output_argument(parser, "--out", kind="dir", default=DEFAULT_OUT, metavar="DIR",
                         help=f"folder for report.html, report.md, report.json and the figures (default: {DEFAULT_OUT})")
     parser.add_argument("--title", default="amapf-verify report", help="title of the report")
 

@@ -12,6 +12,7 @@ from __future__ import annotations
 import sys
 
 from ..errors import EXIT_FAILED, EXIT_OK, MalformedInput
+from ..outputs import output_argument
 from . import add_json_argument, add_kernel_argument
 
 DEFAULT_MAX_EXAMPLES = 200
@@ -63,7 +64,7 @@ def add_arguments(parser) -> None:
     parser.add_argument("--algorithm", choices=("relaxed", "original"), default="relaxed",
                         help="planner algorithm (default relaxed)")
     add_kernel_argument(parser, default="exact")
-    parser.add_argument("--out", default="search-results", metavar="DIR",
+    output_argument(parser, "--out", kind="dir", default="search-results", metavar="DIR",
                         help="folder for counterexamples and hypothesis's example database (default "
                              "./search-results)")
     parser.add_argument("--workers", type=_positive_int, default=None,

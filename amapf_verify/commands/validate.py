@@ -9,11 +9,12 @@ from __future__ import annotations
 import json
 import sys
 
+from ..outputs import input_argument
 from . import add_json_argument, add_kernel_argument
 
 
 def add_arguments(parser) -> None:
-    parser.add_argument("instance", metavar="INSTANCE", help="instance JSON file")
+    input_argument(parser, "instance", metavar="INSTANCE", help="instance JSON file")
     parser.add_argument("--separation", default="2sqrt3", metavar="2sqrt3|4|VALUE",
                         help="least distance between any two starts/goals, in radii: 2sqrt3 (relaxed algorithm, "
                              "default), 4 (original), or an exact VALUE such as 2*sqrt(3), 3.3, 7/2")

@@ -23,30 +23,15 @@ from gmpy2 import mpq
 from ..errors import MalformedInput
 from ..jsonio import load_exact, loads_exact
 from ..numbers import exact
-from ..numbers.parse import NumberSyntaxError, decimal_to_rational
+from ..numbers.parse import decimal_to_rational, read_exact_rational
 
 Point = tuple  # (mpq, mpq)
 
 
 def exact_rational(value, where: str) -> mpq:
-    """An input coordinate as an exact rational: int, exact-decimal mpq from JSON, or a decimal / p/q string."""
-    if isinstance(value, bool):
-        raise MalformedInput(f"expected a number, got {value!r}", where)
-    if isinstance(value, str):
-        text = value.strip()
-        try:
-            if "/" in text:
-                num, _, den = text.partition("/")
-                q = decimal_to_rational(num) / decimal_to_rational(den)
-            else:
-                q = decimal_to_rational(text)
-        except (NumberSyntaxError, ZeroDivisionError):
-            raise MalformedInput(f"expected a decimal or p/q, got {value!r}", where) from None
-        return q
-    try:
-        return exact.rational(value)
-    except (TypeError, ValueError):
-        raise MalformedInput(f"expected a number, got {value!r}", where) from None
+    """An input coordinate as an exact rational, read by the one number reader of every input (JSON integer,
+    exact JSON decimal, or text of the strict number grammar: ``"7/2"``, ``"1e-3"``; ``"4/1/2"`` is refused)."""
+    return read_exact_rational(value, where)
 
 
 def exact_point(value, where: str) -> Point:

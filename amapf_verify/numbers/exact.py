@@ -491,6 +491,8 @@ def _text(x) -> tuple[str, int]:
         num, den = int(x.a.numerator), int(x.a.denominator)
         if p < 2:
             s = f"({s})"
+        if den != 1 and _top_slashes(s):  # at most one "/" per term (the grammar refuses a/b/c)
+            s = f"({s})"
         body = s if abs(num) == 1 else f"{abs(num)}*{s}"
         if den != 1:
             body += f"/{den}"
@@ -504,8 +506,26 @@ def _text(x) -> tuple[str, int]:
         left = f"({left})"
     if rp < prec or (rp == prec and op in "-/") or (rp == 3 and prec == 1):
         right = f"({right})"
+    if prec == 2 and _top_slashes(right) + (op == "/") + _top_slashes(left) > 1:  # one "/" per term
+        if _top_slashes(right):
+            right = f"({right})"
+        if _top_slashes(left) + (op == "/") + _top_slashes(right) > 1:
+            left = f"({left})"
     joiner = f" {op} " if prec == 1 else op
     return left + joiner + right, prec
+
+
+def _top_slashes(s: str) -> int:
+    """How many "/" of ``s`` are outside parentheses (a printed term may hold at most one)."""
+    depth = count = 0
+    for ch in s:
+        if ch == "(":
+            depth += 1
+        elif ch == ")":
+            depth -= 1
+        elif ch == "/" and depth == 0:
+            count += 1
+    return count
 
 
 def to_str(x) -> str:

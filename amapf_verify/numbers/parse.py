@@ -1,89 +1,252 @@
-"""Exact number text: decimals, ``p/q`` and expressions of integers with + − * / ( ) and ``sqrt(…)``.
+"""Exact number text — the one strict grammar every input reads (instances, plans, traces, command-line values).
 
 Grammar (the same one every kernel's ``to_str`` writes)::
 
-    expr   := term (("+" | "-") term)*
-    term   := unary (("*" | "/") unary)*
-    unary  := ("-" | "+") unary | atom
-    atom   := INTEGER | DECIMAL | "sqrt(" expr ")" | "(" expr ")"
+    expr    := term (("+" | "-") term)*
+    term    := unary ("*" unary)* ["/" unary ("*" unary)*]     -- at most one "/" per term: 4/1/2 is ambiguous
+    unary   := ("-" | "+") unary | atom
+    atom    := NUMBER | "sqrt" "(" expr ")" | "(" expr ")"
+    NUMBER  := DIGITS ["." DIGITS] [("e" | "E") ["+" | "-"] DIGITS]  |  "." DIGITS [exponent]
+    DIGITS  := one or more of the ASCII digits 0-9
 
-DECIMAL is read as the exact decimal it spells (``"3.4641016151377545871"`` is that rational, ``"1e-19"`` is
-10⁻¹⁹), never through a binary float.  We use Python's own parser (``ast``) for the syntax and walk only the node
-types of this grammar, re-reading every numeric literal from its source text so nothing passes through a float.
+Spaces between tokens are allowed; nothing else is (no ``_`` digit separators, no non-ASCII digits such as
+``"١"``, no comments, no names but ``sqrt``).  ``"4/1/2"`` is refused rather than read one way here and another
+way elsewhere: write ``"(4/1)/2"`` or ``"4/(1/2)"``.  A DECIMAL is the exact decimal it spells (``"1e-19"`` is
+10⁻¹⁹), never a binary float.
+
+Every number text is bounded *before* anything is expanded, so no input can hang the reader or exhaust the stack:
+at most :data:`MAX_TEXT` characters, :data:`MAX_DIGITS` digits in a literal, exponents of magnitude at most
+:data:`MAX_EXPONENT`, :data:`MAX_NESTING` levels of parentheses/signs and :data:`MAX_TERMS` literals.  A text
+beyond a bound is :class:`NumberSyntaxError` naming the bound (exit 2 at the command line).
+
+The parser is written by hand (a small recursive descent over a regular-expression tokenizer) because Python's
+``ast`` — used before — accepts comments, ``_`` separators and Unicode digits, and recurses without a bound.
 """
 
 from __future__ import annotations
 
-import ast
-from fractions import Fraction
+import re
 from typing import Callable
 
-from gmpy2 import mpq
+from gmpy2 import mpq, mpz
+
+#: bounds on number text (see the module docstring); the exit-2 message names the one exceeded
+MAX_TEXT = 100_000
+MAX_DIGITS = 4000
+MAX_EXPONENT = 4000
+MAX_NESTING = 100
+MAX_TERMS = 2000
 
 
 class NumberSyntaxError(ValueError):
-    """The text is not a number of the grammar above."""
+    """The text is not a number of the grammar above (or exceeds one of its bounds)."""
+
+
+_NUMBER = r"(?:[0-9]+(?:\.[0-9]*)?|\.[0-9]+)(?:[eE][+-]?[0-9]+)?"
+_TOKEN = re.compile(rf"[ \t]*(?:(?P<num>{_NUMBER})|(?P<sqrt>sqrt)|(?P<op>[-+*/()]))", re.ASCII)
+_DECIMAL = re.compile(rf"[ \t]*(?P<sign>[-+]?)(?P<int>[0-9]*)(?:\.(?P<frac>[0-9]*))?(?:[eE](?P<exp>[+-]?[0-9]+))?[ \t]*",
+                      re.ASCII)
+
+
+def _short(text: str) -> str:
+    return repr(text) if len(text) <= 60 else repr(text[:57] + "...")
 
 
 def decimal_to_rational(text: str) -> mpq:
-    """The exact rational a decimal literal spells (``'2.5e-3'`` → 1/400).  NaN and infinities are rejected."""
-    t = text.strip().replace("_", "")
-    low = t.lower()
-    if not t or "nan" in low or "inf" in low:
-        raise NumberSyntaxError(f"not a finite decimal: {text!r}")
-    try:
-        f = Fraction(t)
-    except (ValueError, ZeroDivisionError) as exc:
-        raise NumberSyntaxError(f"not a decimal or p/q: {text!r}") from exc
-    return mpq(f.numerator, f.denominator)
+    """The exact rational a decimal literal spells (``'2.5e-3'`` → 1/400), bounded (digits, exponent).
+
+    This is the JSON reader's ``parse_float``: the literal is JSON's own grammar, so only the bounds are new."""
+    if not isinstance(text, str):
+        raise NumberSyntaxError(f"expected a string, got {type(text).__name__}")
+    if len(text) > MAX_TEXT:
+        raise NumberSyntaxError(f"number text longer than {MAX_TEXT} characters (the limit)")
+    m = _DECIMAL.fullmatch(text)
+    if m is None or not (m.group("int") or m.group("frac")):
+        raise NumberSyntaxError(f"not a finite decimal: {_short(text)}")
+    digits = (m.group("int") or "") + (m.group("frac") or "")
+    significant = digits.lstrip("0")
+    if len(significant) > MAX_DIGITS:
+        raise NumberSyntaxError(f"number with {len(significant)} digits: more than {MAX_DIGITS} (the limit) in "
+                                f"{_short(text)}")
+    exp_text = m.group("exp")
+    if exp_text is not None and len(exp_text.lstrip("+-").lstrip("0")) > len(str(MAX_EXPONENT)):
+        raise NumberSyntaxError(f"exponent beyond ±{MAX_EXPONENT} (the limit) in {_short(text)}")
+    exponent = int(exp_text) if exp_text is not None else 0
+    if abs(exponent) > MAX_EXPONENT:
+        raise NumberSyntaxError(f"exponent {exponent} beyond ±{MAX_EXPONENT} (the limit) in {_short(text)}")
+    exponent -= len(m.group("frac") or "")
+    value = mpq(mpz(significant or "0"))
+    if significant:
+        value = value * mpq(10) ** exponent if exponent >= 0 else value / mpq(10) ** (-exponent)
+    return -value if m.group("sign") == "-" else value
+
+
+def integer_text(text: str) -> int:
+    """A JSON integer literal, bounded like every other number (JSON's ``parse_int``)."""
+    digits = text.lstrip("-").lstrip("0")
+    if len(digits) > MAX_DIGITS:
+        raise NumberSyntaxError(f"integer with {len(digits)} digits: more than {MAX_DIGITS} (the limit)")
+    return int(mpz(text))
+
+
+def _tokens(src: str) -> list:
+    out, pos, n = [], 0, len(src)
+    while pos < n:
+        if src[pos] in " \t":
+            pos += 1
+            continue
+        m = _TOKEN.match(src, pos)
+        if m is None or m.end() == pos:
+            raise NumberSyntaxError(f"unexpected {src[pos]!r} at position {pos} in {_short(src)} "
+                                    "(allowed: ASCII digits, decimals, p/q, + - * / ( ) and sqrt(...))")
+        kind = m.lastgroup
+        out.append((kind, m.group(kind), pos))
+        pos = m.end()
+    return out
 
 
 def parse_expression(text: str, number: Callable, sqrt: Callable):
     """Parse ``text`` building the value with ``number(mpq)`` for literals, ``sqrt`` and Python operators."""
     if not isinstance(text, str):
         raise NumberSyntaxError(f"expected a string, got {type(text).__name__}")
+    if len(text) > MAX_TEXT:
+        raise NumberSyntaxError(f"number text longer than {MAX_TEXT} characters (the limit)")
     src = text.strip()
     if not src:
         raise NumberSyntaxError("empty number")
-    try:
-        tree = ast.parse(src, mode="eval")
-    except SyntaxError as exc:
-        raise NumberSyntaxError(f"not a number expression: {text!r}") from exc
+    toks = _tokens(src)
+    literals = sum(1 for t in toks if t[0] == "num")
+    if literals > MAX_TERMS:
+        raise NumberSyntaxError(f"{literals} numbers in one expression: more than {MAX_TERMS} (the limit)")
+    pos = 0
+    depth = 0
 
-    def walk(node):
-        if isinstance(node, ast.Constant):
-            if isinstance(node.value, bool) or not isinstance(node.value, (int, float)):
-                raise NumberSyntaxError(f"unexpected literal {node.value!r} in {text!r}")
-            literal = ast.get_source_segment(src, node)
-            return number(decimal_to_rational(literal))
-        if isinstance(node, ast.UnaryOp) and isinstance(node.op, (ast.USub, ast.UAdd)):
-            v = walk(node.operand)
-            return -v if isinstance(node.op, ast.USub) else v
-        if isinstance(node, ast.BinOp) and isinstance(node.op, (ast.Add, ast.Sub, ast.Mult, ast.Div)):
-            a, b = walk(node.left), walk(node.right)
-            if isinstance(node.op, ast.Add):
-                return a + b
-            if isinstance(node.op, ast.Sub):
-                return a - b
-            if isinstance(node.op, ast.Mult):
-                return a * b
-            if b == 0:  # every kernel's == is exact against 0 for numbers built from text
-                raise NumberSyntaxError(f"division by zero in {text!r}")
-            return a / b
-        if (
-            isinstance(node, ast.Call)
-            and isinstance(node.func, ast.Name)
-            and node.func.id == "sqrt"
-            and len(node.args) == 1
-            and not node.keywords
-        ):
+    def peek():
+        return toks[pos][1] if pos < len(toks) else None
+
+    def take(expected=None):
+        nonlocal pos
+        if pos >= len(toks):
+            raise NumberSyntaxError(f"unexpected end of {_short(src)}")
+        tok = toks[pos]
+        if expected is not None and tok[1] != expected:
+            raise NumberSyntaxError(f"expected {expected!r} at position {tok[2]} in {_short(src)}")
+        pos += 1
+        return tok
+
+    def enter():
+        nonlocal depth
+        depth += 1
+        if depth > MAX_NESTING:
+            raise NumberSyntaxError(f"nested more than {MAX_NESTING} levels deep (the limit) in {_short(src)}")
+
+    def expr():
+        value = term()
+        while peek() in ("+", "-"):
+            op = take()[1]
+            rhs = term()
+            value = value + rhs if op == "+" else value - rhs
+        return value
+
+    def term():
+        value = unary()
+        divided = False
+        while peek() in ("*", "/"):
+            tok = take()
+            rhs = unary()
+            if tok[1] == "*":
+                value = value * rhs
+                continue
+            if divided:
+                raise NumberSyntaxError(f"a second '/' at position {tok[2]} in {_short(src)} is ambiguous; "
+                                        "use parentheses, e.g. (a/b)/c")
+            divided = True
+            if rhs == 0:  # every kernel's == is exact against 0 for numbers built from text
+                raise NumberSyntaxError(f"division by zero in {_short(src)}")
+            value = value / rhs
+        return value
+
+    def unary():
+        if peek() in ("-", "+"):
+            op = take()[1]
+            enter()
+            value = unary()
+            _leave()
+            return -value if op == "-" else value
+        return atom()
+
+    def _leave():
+        nonlocal depth
+        depth -= 1
+
+    def atom():
+        if pos >= len(toks):
+            raise NumberSyntaxError(f"unexpected end of {_short(src)}")
+        kind, value, at = toks[pos]
+        if kind == "num":
+            take()
+            return number(decimal_to_rational(value))
+        if kind == "sqrt":
+            take()
+            take("(")
+            enter()
+            inner = expr()
+            _leave()
+            take(")")
             try:
-                return sqrt(walk(node.args[0]))
+                return sqrt(inner)
             except ValueError as exc:
-                raise NumberSyntaxError(f"{exc} in {text!r}") from exc
-        raise NumberSyntaxError(
-            f"unsupported syntax {ast.get_source_segment(src, node)!r} in {text!r} "
-            "(allowed: integers, decimals, p/q, + - * / ( ) and sqrt(...))"
-        )
+                raise NumberSyntaxError(f"{exc} in {_short(src)}") from exc
+        if value == "(":
+            take()
+            enter()
+            inner = expr()
+            _leave()
+            take(")")
+            return inner
+        raise NumberSyntaxError(f"unexpected {value!r} at position {at} in {_short(src)}")
 
-    return walk(tree.body)
+    result = expr()
+    if pos != len(toks):
+        raise NumberSyntaxError(f"unexpected {toks[pos][1]!r} at position {toks[pos][2]} in {_short(src)}")
+    return result
+
+
+def read_exact_number(value, where: str):
+    """THE reader of one exactly given number in any input (instance, plan, trace, command line): a JSON integer,
+    a JSON decimal (already an exact ``mpq``) or text of the grammar above, as an exact-kernel number.  Anything
+    else is :class:`~amapf_verify.errors.MalformedInput` naming ``where``."""
+    from ..errors import MalformedInput
+    from . import exact
+    from .kernel import get_kernel
+
+    if isinstance(value, bool) or value is None:
+        raise MalformedInput(f"expected a number, got {value!r}", where)
+    if isinstance(value, str):
+        try:
+            return get_kernel("exact").num(value)
+        except NumberSyntaxError as exc:
+            raise MalformedInput(str(exc), where) from None
+    if isinstance(value, float):  # parsed JSON never holds floats; a caller's double is taken as the value it is
+        import math
+
+        if not math.isfinite(value):
+            raise MalformedInput(f"expected a finite number, got {value!r}", where)
+    try:
+        return exact.rational(value)
+    except (TypeError, ValueError):
+        raise MalformedInput(f"expected a number, got {str(value)[:60]!r}", where) from None
+
+
+def read_exact_rational(value, where: str) -> mpq:
+    """:func:`read_exact_number` for inputs that must be rational (instance coordinates, the radius)."""
+    from ..errors import MalformedInput
+    from . import exact
+
+    x = read_exact_number(value, where)
+    if isinstance(x, mpq):
+        return x
+    try:
+        return exact.rational(x)
+    except (TypeError, ValueError):
+        raise MalformedInput(f"expected a rational number (a decimal or p/q), got {str(value)[:60]!r}", where) from None

@@ -42,14 +42,17 @@ def _aggregate(report: dict) -> dict:
     """Counts over the suite: what ran, what held."""
     agg = {"instances": 0, "iterations": 0, "steps": {"5": 0, "6a": 0, "6b": 0}, "solved": 0, "certified": 0,
            "within_bound": 0, "recheck_ok": 0, "lemma_checked": {1: 0, 2: 0, 3: 0, 4: 0},
-           "lemma_failed": {1: 0, 2: 0, 3: 0, 4: 0}, "missing": set(), "standalone_missing": 0}
+           "lemma_failed": {1: 0, 2: 0, 3: 0, 4: 0}, "missing": set(), "standalone_missing": 0, "crashed": []}
     for rec in report.get("instances", []):
         agg["instances"] += 1
         plan = rec.get("plans", {}).get("exact", {})
         for stage, key in ((plan, "plan"), (rec.get("certificate", {}), "certify"), (rec.get("recheck", {}), "recheck"),
                            (rec.get("lemma_checks", {}), "lemma checks")):
-            if stage.get("status") in ("not available", "error"):
+            if stage.get("status") == "not available":
                 agg["missing"].add(key)
+            elif stage.get("status") == "error":  # a crash is no evidence either way: never "fails on a run"
+                agg["crashed"].append(f"the {'planner' if key == 'plan' else key} crashed on instance "
+                                      f"{rec.get('name')} ({stage.get('message', '')[:120]})")
         if plan.get("solved"):
             agg["solved"] += 1
             for k, v in plan.get("steps", {}).items():
@@ -111,6 +114,8 @@ def _sharp_text(sharp) -> str:
 
 
 def _run_verdict(agg: dict, ok: bool, exercised: bool, needs: tuple) -> str:
+    if agg["crashed"]:
+        return "error"
     if any(n in agg["missing"] for n in needs):
         return "not available"
     if agg["instances"] == 0:
@@ -197,4 +202,8 @@ def claims(report: dict) -> list:
                "(lower bound: the first optimal assignment, ≤ OPT)",
         "evidence": f"{agg['solved']}/{n} solved, {agg['certified']}/{n} certified, "
                     f"{agg['within_bound']}/{n} within the 4mr bound" + search_text}
+    for row in rows.values():  # an "error" verdict says what crashed, not what failed
+        if row["verdict"] == "error" and agg["crashed"]:
+            row["evidence"] = "; ".join(agg["crashed"][:3]) + (f" (and {len(agg['crashed']) - 3} more)"
+                                                                 if len(agg["crashed"]) > 3 else "")
     return [rows[c] for c in ORDER]

@@ -94,6 +94,11 @@ class Progress:
             print(f"[{time.perf_counter() - self.t0:7.1f} s] {text}", file=self.stream, flush=True)
 
 
+#: (stage label, traceback text) of every stage that crashed in this process — the CLI writes them to a log file
+#: (they are not part of the report model, which stays byte-identical between runs)
+CRASHES: list = []
+
+
 def run_stage(fn, progress: Progress, label: str) -> dict:
     """Run one stage; its record gets a ``status`` and the time it took under ``seconds``."""
     progress(label)
@@ -108,6 +113,7 @@ def run_stage(fn, progress: Progress, label: str) -> dict:
         frame = traceback.extract_tb(exc.__traceback__)[-1]
         where = f"{Path(frame.filename).name}:{frame.lineno}"
         record = {"status": "error", "message": f"{type(exc).__name__}: {exc}"[:500], "where": where}
+        CRASHES.append((label, "".join(traceback.format_exception(type(exc), exc, exc.__traceback__))))
     record["seconds"] = round(time.perf_counter() - t0, 3)
     if record["status"] not in ("ok", "certified"):
         progress(f"  {label}: {record['status']}" + (f" — {record['message']}" if record.get("message") else ""))
@@ -340,6 +346,12 @@ def check_instance(name: str, instance: Instance, kernels=("float", "exact"), pr
     rec["plans"] = {}
     for k in kernels:
         rec["plans"][k] = run_stage(lambda k=k: _plan(instance, k, art), progress, f"{name}: plan (relaxed, {k})")
+    if rec["plans"].get("exact", {}).get("status") == "error":  # nothing downstream has a plan or a trace
+        skipped = {"status": "skipped", "message": "the planner crashed on this instance"}
+        for key in ("certificate", "recheck", "lemma_checks"):
+            rec[key] = dict(skipped)
+        rec["certified"] = False
+        return rec, art
     rec["certificate"] = run_stage(lambda: _certify(instance, art.plans.get("exact"), art, "exact"), progress,
                                    f"{name}: certify the exact plan")
     rec["recheck"] = run_stage(lambda: _recheck(instance, art.traces.get("exact"), "exact", art), progress,

@@ -29,10 +29,27 @@ def test_solved_writes_plan_and_trace(tmp_path, capsys):
     assert json.loads(tr.read_text())["format"] == "amapf-verify-trace/1"
 
 
-def test_float_and_original(tmp_path, capsys):
+def test_original_exact(tmp_path, capsys):
     out = tmp_path / "plan.json"
-    assert main(["plan", "embedded:corridor", "--algorithm", "original", "--kernel", "float", "-o", str(out)]) == 0
-    assert json.loads(out.read_text())["kernel"] == "float"
+    assert main(["plan", "embedded:corridor", "--algorithm", "original", "-o", str(out)]) == 0
+    assert json.loads(out.read_text())["algorithm"] == "original"
+
+
+def test_float_plan_is_written_only_if_the_exact_certifier_accepts_it(tmp_path, capsys):
+    """The float planner's corridor plan touches an obstacle at rounding size: the certifier decides, not floats."""
+    from amapf_verify.certify import certify
+    from amapf_verify.model import plan_output_json, Plan
+    import planner
+
+    inst = planner.embedded.load("corridor")
+    res = planner.plan(inst, algorithm="original", kernel="float")
+    expected = certify(inst, Plan.from_json(plan_output_json(res.plan, inst)), kernel="exact").certified
+    out = tmp_path / "plan.json"
+    code = main(["plan", "embedded:corridor", "--algorithm", "original", "--kernel", "float", "-o", str(out)])
+    assert code == (0 if expected else 1)
+    assert out.exists() == expected
+    if not expected:
+        assert "independent certifier rejects" in capsys.readouterr().err
 
 
 def test_requirement_violation_exits_1_without_output(tmp_path, capsys, inst_file):

@@ -1,0 +1,235 @@
+"""Output paths, in one place: checked before any work, written atomically, never over an input, ``-`` is stdout.
+
+Every command declares its path arguments with :func:`output_argument` / :func:`input_argument` (or lists them
+in ``OUTPUTS`` / ``INPUTS`` beside ``add_arguments``); ``cli.main`` calls :func:`check_outputs` on the parsed
+arguments before the command runs, so a bad output path is exit 2 in milliseconds, not after minutes of work:
+
+* a file output must be ``-`` (standard output, where the argument allows it), a new name whose nearest existing
+  folder is writable (missing folders are created at write time), or an existing *regular* file that is writable
+  — a directory, a device, a FIFO or a socket is refused (renaming over ``/dev/full`` would replace the node);
+* a folder output must be an existing writable folder or creatable (no regular file on its way);
+* no output may be an input (the same name, a symbolic or a hard link to it: compared by device and inode).
+
+Files are written through a temporary file beside the target and renamed (:func:`write_atomic`), so a failed run
+never leaves half a file; the result gets the mode the umask gives a new file (``mkstemp`` alone would leave 0600).
+"""
+
+from __future__ import annotations
+
+import os
+import stat
+import sys
+import tempfile
+from pathlib import Path
+
+from .errors import MalformedInput
+
+STDOUT = "-"
+
+
+# ----- declaring path arguments ----------------------------------------------------------------------------
+def _declare(parser, attr: str, entry) -> None:
+    specs = list(getattr(parser, attr, []))
+    specs.append(entry)
+    setattr(parser, attr, specs)
+
+
+def output_argument(parser, *flags, kind: str = "file", stdout: bool = False, **kwargs):
+    """``parser.add_argument(*flags, **kwargs)`` for an output path; ``kind`` "file" or "dir"; ``stdout`` allows
+    ``-`` for standard output.  The path is checked by :func:`check_outputs` before the command runs."""
+    action = parser.add_argument(*flags, **kwargs)
+    _declare(parser, "_gate_outputs", (action.dest, kind, stdout, action.option_strings[-1] if action.option_strings
+                                       else action.metavar or action.dest))
+    return action
+
+
+def input_argument(parser, *flags, **kwargs):
+    """``parser.add_argument`` for an input file (or list of files); outputs may never name it."""
+    action = parser.add_argument(*flags, **kwargs)
+    _declare(parser, "_gate_inputs", action.dest)
+    return action
+
+
+def declared(parser) -> dict:
+    """The declarations made on ``parser`` (cli.py stores them as parser defaults)."""
+    return {"_gate_outputs": list(getattr(parser, "_gate_outputs", [])),
+            "_gate_inputs": list(getattr(parser, "_gate_inputs", []))}
+
+
+# ----- checking ----------------------------------------------------------------------------------------------
+def _identity(path: str):
+    try:
+        st = os.stat(path)
+    except (OSError, ValueError):
+        return None
+    return (st.st_dev, st.st_ino)
+
+
+def _input_paths(values) -> list:
+    out = []
+    for v in values:
+        if v is None:
+            continue
+        if isinstance(v, (list, tuple)):
+            out.extend(_input_paths(v))
+            continue
+        text = str(v)
+        if text.startswith("embedded:") or text.lstrip().startswith("{") or text == STDOUT:
+            continue
+        out.append(text)
+    return out
+
+
+def check_output_file(path: str, where: str, inputs=(), allow_stdout: bool = False) -> None:
+    """Refuse (MalformedInput) an output file path that cannot or must not be written; see the module text."""
+    text = str(path)
+    if text == STDOUT:
+        if allow_stdout:
+            return
+        raise MalformedInput("'-' (standard output) is not accepted here; give a file name", where)
+    if not text.strip():
+        raise MalformedInput("empty output path", where)
+    _refuse_inputs(text, where, inputs)
+    try:
+        st = os.stat(text)
+    except FileNotFoundError:
+        st = None
+    except (OSError, ValueError) as exc:
+        raise MalformedInput(f"cannot use {text!r} as an output: {exc.strerror or exc}", where) from None
+    if st is not None:
+        if stat.S_ISDIR(st.st_mode):
+            raise MalformedInput(f"{text!r} is a folder; give a file name", where)
+        if not stat.S_ISREG(st.st_mode):
+            raise MalformedInput(f"{text!r} is not a regular file (a device, FIFO or socket); refusing to "
+                                 "replace it", where)
+        if not os.access(text, os.W_OK):
+            raise MalformedInput(f"{text!r} is not writable", where)
+    _check_creatable_parent(Path(text).parent, text, where)
+
+
+def check_output_dir(path: str, where: str, inputs=()) -> None:
+    """Refuse a folder output that is not a writable folder and cannot be created."""
+    text = str(path)
+    if not text.strip():
+        raise MalformedInput("empty output folder", where)
+    _refuse_inputs(text, where, inputs)
+    p = Path(text)
+    if p.exists():
+        if not p.is_dir():
+            raise MalformedInput(f"{text!r} exists and is not a folder", where)
+        if not os.access(p, os.W_OK | os.X_OK):
+            raise MalformedInput(f"folder {text!r} is not writable", where)
+        return
+    _check_creatable_parent(p.parent, text, where)
+
+
+def _refuse_inputs(text: str, where: str, inputs) -> None:
+    ident = _identity(text)
+    real = os.path.realpath(text)
+    for inp in _input_paths(inputs):
+        same = (ident is not None and ident == _identity(inp)) or os.path.realpath(inp) == real
+        if same:
+            raise MalformedInput(f"output {text!r} is the input {inp!r}; refusing to overwrite an input", where)
+
+
+def _check_creatable_parent(parent: Path, text: str, where: str) -> None:
+    """The nearest existing ancestor must be a writable folder (missing ones are created when writing)."""
+    probe = parent if str(parent) else Path(".")
+    while True:
+        try:
+            st = os.stat(probe)
+        except FileNotFoundError:
+            if probe == probe.parent:
+                break
+            probe = probe.parent
+            continue
+        except (OSError, ValueError) as exc:
+            raise MalformedInput(f"cannot create {text!r}: {exc.strerror or exc}", where) from None
+        if not stat.S_ISDIR(st.st_mode):
+            raise MalformedInput(f"cannot create {text!r}: {str(probe)!r} is not a folder", where)
+        if not os.access(probe, os.W_OK | os.X_OK):
+            raise MalformedInput(f"cannot create {text!r}: folder {str(probe)!r} is not writable", where)
+        return
+
+
+def check_outputs(args) -> None:
+    """Check every declared output of a parsed command line against the rules above (before any work)."""
+    inputs = [getattr(args, dest, None) for dest in getattr(args, "_gate_inputs", [])]
+    outputs = getattr(args, "_gate_outputs", [])
+    seen: dict = {}
+    for dest, kind, allow_stdout, where in outputs:
+        value = getattr(args, dest, None)
+        if value is None:
+            continue
+        others = inputs
+        if kind == "dir":
+            check_output_dir(value, where, others)
+        else:
+            check_output_file(value, where, others, allow_stdout=allow_stdout)
+        if str(value) != STDOUT:  # two outputs of one run must not be one file either
+            key = _identity(str(value)) or os.path.realpath(str(value))
+            if key in seen:
+                raise MalformedInput(f"{value!r} is also given as {seen[key]}", where)
+            seen[key] = where
+
+
+def output_folder(args) -> "Path | None":
+    """The folder a command writes into (for the internal-error log), when it has one that exists."""
+    for dest, kind, _stdout, _where in getattr(args, "_gate_outputs", []):
+        value = getattr(args, dest, None)
+        if value is None or str(value) == STDOUT:
+            continue
+        p = Path(str(value)) if kind == "dir" else Path(str(value)).parent
+        if p.is_dir() and os.access(p, os.W_OK):
+            return p
+    return None
+
+
+# ----- writing -----------------------------------------------------------------------------------------------
+def _umask() -> int:
+    mask = os.umask(0)
+    os.umask(mask)
+    return mask
+
+
+def write_atomic(path: "str | os.PathLike", data: "str | bytes") -> None:
+    """Write ``data`` to ``path``: ``-`` is standard output; otherwise a temporary file beside the target renamed
+    into place, with the mode the umask gives new files.  A path naming a non-regular file is refused."""
+    if str(path) == STDOUT:
+        if isinstance(data, bytes):
+            sys.stdout.flush()
+            sys.stdout.buffer.write(data)
+        else:
+            sys.stdout.write(data)
+        sys.stdout.flush()
+        return
+    p = Path(path)
+    try:
+        st = os.stat(p)
+    except FileNotFoundError:
+        st = None
+    if st is not None and not stat.S_ISREG(st.st_mode):  # never rename over a device, folder, FIFO
+        raise MalformedInput("not a regular file; refusing to replace it", str(p))
+    p.parent.mkdir(parents=True, exist_ok=True)
+    mode = "wb" if isinstance(data, bytes) else "w"
+    fd, tmp = tempfile.mkstemp(prefix=f".{p.name}.", suffix=".tmp", dir=str(p.parent))
+    try:
+        os.fchmod(fd, 0o666 & ~_umask())
+        with os.fdopen(fd, mode, **({} if mode == "wb" else {"encoding": "utf-8"})) as fh:
+            fh.write(data)
+        os.replace(tmp, p)
+    except BaseException:
+        try:
+            os.unlink(tmp)
+        except FileNotFoundError:
+            pass
+        raise
+
+
+def make_output_dir(path: "str | os.PathLike") -> Path:
+    """Create an output folder (and its parents); a path naming a file is malformed input."""
+    p = Path(path)
+    if p.exists() and not p.is_dir():
+        raise MalformedInput("exists and is not a folder", str(p))
+    p.mkdir(parents=True, exist_ok=True)
+    return p
