@@ -18,7 +18,8 @@ import traceback
 from pathlib import Path
 
 from . import __version__
-from .errors import EXIT_INTERNAL, EXIT_MALFORMED, MalformedInput, write_error_log
+from .errors import EXIT_INTERNAL, EXIT_MALFORMED, EXIT_UNKNOWN, MalformedInput, write_error_log
+from .numbers.exact import ExactnessError
 from .outputs import check_outputs, declared, output_folder
 
 #: exit code after output to a closed pipe (``amapf-verify … | head``): the shell's 128 + SIGPIPE
@@ -92,6 +93,10 @@ def main(argv: "list[str] | None" = None) -> int:
     except MalformedInput as exc:
         print(f"{prefix}: error: {exc}", file=sys.stderr)
         return EXIT_MALFORMED
+    except ExactnessError as exc:  # the exact kernel could not decide a sign within its resources: undecided
+        print(f"{prefix}: undecided: {_one_line(exc)} (the exact kernel's precision limit; no verdict is given)",
+              file=sys.stderr)
+        return EXIT_UNKNOWN
     except KeyboardInterrupt:
         print(f"{prefix}: interrupted", file=sys.stderr)
         return 130

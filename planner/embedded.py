@@ -20,6 +20,6 @@ def names() -> list[str]:
 def load(name: str) -> Instance:
     """The embedded instance called ``name`` (see :func:`names`)."""
     path = _folder() / f"{name}.json"
-    if not path.is_file():
+    if name not in names() or not path.is_file():  # a name, never a path: embedded:../x must not load any file
         raise MalformedInput(f"no embedded instance {name!r} (known: {', '.join(names())})", "embedded")
     return load_instance(path.read_text(encoding="utf-8"))

@@ -36,8 +36,9 @@ class IA:
         # numpy.nextafter).  NaN only arises in products (0·∞), which map it to the whole line themselves; a NaN
         # elsewhere would only make a pair undecided (every test below is written so that NaN decides nothing).
         if self.rigorous:
-            lo = lo - (np.abs(lo) * _ULP + _TINY)
-            hi = hi + (np.abs(hi) * _ULP + _TINY)
+            with np.errstate(invalid="ignore", over="ignore"):  # ±∞ ends stay ±∞ (or NaN: decides nothing)
+                lo = lo - (np.abs(lo) * _ULP + _TINY)
+                hi = hi + (np.abs(hi) * _ULP + _TINY)
         return IA(lo, hi, self.rigorous)
 
     def __add__(self, o):
@@ -59,7 +60,8 @@ class IA:
 
     def square(self):
         """x² (tighter than x·x: never negative)."""
-        a, b = self.lo * self.lo, self.hi * self.hi
+        with np.errstate(over="ignore"):  # beyond the double range the square's end is +∞: still an enclosure
+            a, b = self.lo * self.lo, self.hi * self.hi
         lo = np.where(self.lo >= 0, a, np.where(self.hi <= 0, b, 0.0))
         hi = np.maximum(a, b)
         out = self._make(lo, hi)

@@ -14,7 +14,7 @@ from ..errors import EXIT_FAILED, EXIT_OK, MalformedInput
 from ..jsonio import dumps, load_exact, write_json
 from ..model import load_instance, load_plan
 from ..outputs import STDOUT, input_argument, output_argument
-from . import add_json_argument, add_kernel_argument
+from . import add_json_argument, add_kernel_argument, read_instance
 
 
 def add_arguments(parser) -> None:
@@ -33,7 +33,7 @@ def run(args) -> int:
     if args.output == STDOUT and args.json:
         raise MalformedInput("-o - and --json both write to standard output; choose one", "-o")
 
-    instance = load_instance(args.instance)
+    instance = read_instance(args.instance)
     plan = load_plan(args.plan)
     trace = load_exact(args.trace, "trace file") if args.trace else None
     bar = None

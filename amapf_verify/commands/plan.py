@@ -11,14 +11,16 @@ plan to standard output.
 
 from __future__ import annotations
 
+import dataclasses
 import json
 import sys
 
 from ..errors import InternalError, MalformedInput
 from ..jsonio import write_json
 from ..model import plan_output_json
+from ..model.scaling import RADIUS_EXPONENT_RANGE, scale_instance, scale_plan, unit_scale
 from ..outputs import STDOUT, check_output_file, input_argument, output_argument
-from . import add_json_argument, add_kernel_argument
+from . import add_json_argument, add_kernel_argument, read_instance
 
 
 def add_arguments(parser) -> None:
@@ -38,13 +40,7 @@ def add_arguments(parser) -> None:
 
 
 def _load(spec: str):
-    from ..model import load_instance
-
-    if spec.startswith("embedded:"):
-        from planner import embedded
-
-        return embedded.load(spec[len("embedded:"):])
-    return load_instance(spec)
+    return read_instance(spec)
 
 
 def run(args) -> int:
@@ -57,9 +53,20 @@ def run(args) -> int:
     if counterexample_path is not None and not args.counterexample:  # the default name is checked like the others
         check_output_file(counterexample_path, "--counterexample", [args.instance])
     instance = _load(args.instance)
-    res = planner.plan(instance, algorithm=args.algorithm, kernel=args.kernel, trace=bool(args.trace))
+    k = unit_scale(instance, args.instance)  # scale-invariance: plan at radius ~1 (exactly scaled by 2^k), scale the plan back
+    if k and args.trace:
+        raise MalformedInput(f"the radius is outside [2^-{RADIUS_EXPONENT_RANGE}, 2^{RADIUS_EXPONENT_RANGE}]: the "
+                             "plan is made on the instance scaled by a power of two and the trace would be in those "
+                             "coordinates; rescale the instance to record a trace", "--trace")
+    res = planner.plan(scale_instance(instance, k) if k else instance, algorithm=args.algorithm,
+                       kernel=args.kernel, trace=bool(args.trace))
+    cost_bound_ok = res.cost_bound_ok  # decided at the planner's scale
+    if k:
+        res = dataclasses.replace(res, plan=None if res.plan is None else scale_plan(res.plan, -k),
+                                  cost=None if res.cost is None else res.cost * 2.0 ** -k,
+                                  lower_bound=None if res.lower_bound is None else res.lower_bound * 2.0 ** -k)
     summary = {"solved": res.solved, "cost": res.cost, "lower_bound": res.lower_bound, "steps": res.steps,
-               "seconds": round(res.seconds, 6), "cost_bound_ok": res.cost_bound_ok}
+               "seconds": round(res.seconds, 6), "cost_bound_ok": cost_bound_ok}
     if not res.solved:
         if res.failure == "no_standalone_goal":
             path = counterexample_path
@@ -95,7 +102,7 @@ def run(args) -> int:
         print(json.dumps(summary))
     else:
         print(f"solved: {instance.m} agents, cost {res.cost:.6g} (lower bound {res.lower_bound:.6g}, "
-              f"cost ≤ lower bound + 4mr: {res.cost_bound_ok}), steps 5/6a/6b = {res.steps['5']}/"
+              f"cost ≤ lower bound + 4mr: {cost_bound_ok}), steps 5/6a/6b = {res.steps['5']}/"
               f"{res.steps['6a']}/{res.steps['6b']}, {res.seconds:.3f} s", file=sys.stderr)
     return 0
 

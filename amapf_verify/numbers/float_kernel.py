@@ -8,12 +8,28 @@ import math
 from .kernel import Kernel
 
 
+_DOUBLE_MAX = 1.7976931348623157e308
+
+
+def _log10(q) -> float:
+    import gmpy2
+
+    return float(gmpy2.log10(abs(gmpy2.mpfr(q))))
+
+
 class FloatKernel(Kernel):
     name = "float"
     exact = False
 
     def from_rational(self, q) -> float:
-        return float(q)  # gmpy2 rounds mpq → double to nearest
+        try:
+            return float(q)  # gmpy2 rounds mpq → double to nearest
+        except OverflowError:
+            from ..errors import MalformedInput
+
+            raise MalformedInput(f"a value of magnitude about 10^{_log10(q):.0f} is beyond the double range "
+                                 f"(±{_DOUBLE_MAX:.3g}); the float kernel cannot hold it — use --kernel exact",
+                                 "--kernel float") from None
 
     def num(self, x):
         from . import exact

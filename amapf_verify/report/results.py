@@ -59,6 +59,18 @@ def classify(obj) -> str:
     return "unknown"
 
 
+def _check_input(kind: str, obj, path: Path) -> None:
+    """Instances and plans given as results are read by the same readers as every command (malformed: exit 2),
+    whether or not a figure is drawn from them."""
+    if kind == "plan":
+        Plan.from_json(obj, str(path))
+    elif kind == "instance":
+        from ..model.validation import check_well_formed
+        from ..numbers import get_kernel
+
+        check_well_formed(get_kernel("exact"), Instance.from_json(obj, str(path)), str(path))
+
+
 def _files(path: Path) -> list:
     if path.is_file():
         return [path]
@@ -179,7 +191,9 @@ def load_results(paths: list, title: str = "amapf-verify report"):
             elif kind == "search verdict":
                 folders.setdefault(f.parent, {}).setdefault(kind, []).append((f, obj))
             else:
-                folders.setdefault(f.parent, {}).setdefault(kind, []).append((f, load_exact(f, kind)))
+                exact_obj = load_exact(f, kind)
+                _check_input(kind, exact_obj, f)
+                folders.setdefault(f.parent, {}).setdefault(kind, []).append((f, exact_obj))
         for folder, kinds in sorted(folders.items(), key=lambda kv: str(kv[0])):
             figures += _folder_figures(folder, kinds, report, root)
     if searches:
