@@ -20,6 +20,7 @@ from pathlib import Path
 from . import __version__
 from .errors import EXIT_INTERNAL, EXIT_MALFORMED, EXIT_UNKNOWN, MalformedInput, write_error_log
 from .numbers.exact import ExactnessError
+from .extras import missing_extra, require
 from .outputs import check_outputs, declared, output_folder
 
 #: exit code after output to a closed pipe (``amapf-verify … | head``): the shell's 128 + SIGPIPE
@@ -89,6 +90,8 @@ def main(argv: "list[str] | None" = None) -> int:
     prefix = f"amapf-verify {args.command}"
     try:
         check_outputs(args)  # bad output paths are exit 2 before any work
+        for extra, why in getattr(args._module, "required_extras", lambda _args: [])(args):
+            require(extra, why)  # a missing optional dependency is one line naming the extra, before any work
         return int(args._module.run(args))
     except MalformedInput as exc:
         print(f"{prefix}: error: {exc}", file=sys.stderr)
@@ -109,15 +112,25 @@ def main(argv: "list[str] | None" = None) -> int:
         except (OSError, ValueError):
             pass
         return EXIT_BROKEN_PIPE
+    except ModuleNotFoundError as exc:
+        missing = missing_extra(exc)
+        if missing is None:
+            return _internal_error(args, exc, prefix)
+        print(f"{prefix}: error: {missing}", file=sys.stderr)
+        return EXIT_MALFORMED
     except Exception as exc:  # noqa: BLE001 — every other exception is a bug: exit 4, never 1 ("not certified")
-        if getattr(args, "debug", False):
-            traceback.print_exc()
-            print(f"{prefix}: internal error: {type(exc).__name__}: {_one_line(exc)}", file=sys.stderr)
-            return EXIT_INTERNAL
-        log = _log_internal_error(args, exc)
-        print(f"{prefix}: internal error: {type(exc).__name__}: {_one_line(exc)}{_where(exc)} "
-              f"(traceback in {log}; rerun with --debug to print it)", file=sys.stderr)
+        return _internal_error(args, exc, prefix)
+
+
+def _internal_error(args, exc: BaseException, prefix: str) -> int:
+    if getattr(args, "debug", False):
+        traceback.print_exception(type(exc), exc, exc.__traceback__)
+        print(f"{prefix}: internal error: {type(exc).__name__}: {_one_line(exc)}", file=sys.stderr)
         return EXIT_INTERNAL
+    log = _log_internal_error(args, exc)
+    print(f"{prefix}: internal error: {type(exc).__name__}: {_one_line(exc)}{_where(exc)} "
+          f"(traceback in {log}; rerun with --debug to print it)", file=sys.stderr)
+    return EXIT_INTERNAL
 
 
 def _one_line(exc: BaseException) -> str:

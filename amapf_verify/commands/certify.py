@@ -14,7 +14,7 @@ import sys
 from ..errors import EXIT_FAILED, EXIT_INTERNAL, EXIT_OK, EXIT_UNKNOWN, write_error_log
 from ..jsonio import dumps
 from ..outputs import input_argument, output_argument
-from ..report import Progress, folder_suite, run_pipeline, write_report
+from ..report import Progress, folder_suite, run_pipeline
 from . import add_json_argument
 
 
@@ -27,6 +27,11 @@ def add_arguments(parser) -> None:
     parser.add_argument("--no-prove", action="store_true", help="skip the universal lemma proofs")
 
 
+def required_extras(args) -> list:
+    needs = [] if args.no_prove else [("proofs", "certify (the lemma proofs; or --no-prove)")]
+    return needs + ([("report", "certify --out (the report's figures)")] if args.out else [])
+
+
 def run(args) -> int:
     from ..report import pipeline
 
@@ -35,6 +40,8 @@ def run(args) -> int:
     report, artifacts = run_pipeline(suite, kernels=("exact",), prove=not args.no_prove, sharp=False, search=False,
                                      progress=Progress(), title="amapf-verify certify")
     if args.out:
+        from ..report import write_report
+
         write_report(report, artifacts, args.out)
     if args.json:
         print(dumps(report), end="")

@@ -11,7 +11,7 @@ from pathlib import Path
 
 from ..errors import EXIT_FAILED, EXIT_OK, MalformedInput
 from ..outputs import output_argument
-from ..report import Progress, run_pipeline, write_report
+from ..report import Progress, run_pipeline
 from ..report.pipeline import DEFAULT_SEARCH_EXAMPLES, DEFAULT_SEED
 
 DEFAULT_OUT = "reports/demo"
@@ -27,9 +27,16 @@ def add_arguments(parser) -> None:
     parser.add_argument("--title", default="amapf-verify demo: the embedded suite", help="title of the report")
 
 
+def required_extras(args) -> list:
+    needs = [("proofs", "demo (the lemma proofs)"), ("report", "demo (the report's figures)")]
+    return needs + ([] if args.no_search else [("search", "demo (the adversarial search; or --no-search)")])
+
+
 def run(args) -> int:
     if args.search_examples < 1:
         raise MalformedInput("must be at least 1", "--search-examples")
+    from ..report import write_report
+
     report, artifacts = run_pipeline(search=not args.no_search, seed=args.seed, search_examples=args.search_examples,
                                      search_out=Path(args.out) / "search", progress=Progress(), title=args.title)
     paths = write_report(report, artifacts, args.out)

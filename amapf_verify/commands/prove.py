@@ -77,6 +77,13 @@ def _lemma3(args) -> dict:
     return result
 
 
+def required_extras(args) -> list:
+    # even --engines bnb needs z3: it machine-checks that each case's box is implied by its constraints
+    if args.check_certificate or args.lemma == "lemma3":
+        return []
+    return [("proofs", "prove (the SMT solvers; lemma3 and --check-certificate run without them)")]
+
+
 def run(args) -> int:
     from proofs.certificate import check_certificate, dump, make_certificate
     from proofs.engine import prove, sharpness

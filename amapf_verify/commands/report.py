@@ -11,7 +11,6 @@ from __future__ import annotations
 
 from ..errors import EXIT_FAILED, EXIT_OK
 from ..outputs import input_argument, output_argument
-from ..report.render import write_report
 from ..report.results import load_results
 
 DEFAULT_OUT = "reports/report"
@@ -25,7 +24,13 @@ def add_arguments(parser) -> None:
     parser.add_argument("--title", default="amapf-verify report", help="title of the report")
 
 
+def required_extras(args) -> list:
+    return [("report", "report (its figures)")]
+
+
 def run(args) -> int:
+    from ..report.render import write_report
+
     report, artifacts, figures = load_results(args.results, title=args.title)
     paths = write_report(report, artifacts, args.out, extra_counterexamples=figures)
     verdict = "CERTIFIED" if report["certified"] else "NOT CERTIFIED"

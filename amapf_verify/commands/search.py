@@ -72,6 +72,10 @@ def add_arguments(parser) -> None:
     add_json_argument(parser)
 
 
+def required_extras(args) -> list:
+    return [("search", "search"), ("report", "search (pictures of the counterexamples)")]
+
+
 def run(args) -> int:
     from ..search import TargetUnavailable
     from ..search.engine import result_json, run_search

@@ -13,8 +13,19 @@ between two runs on the same inputs (every ``seconds`` key, the library versions
 
 from .pipeline import (REPORT_FORMAT, InstanceArtifacts, NotAvailable, Progress, check_instance, comparable,
                        embedded_suite, folder_suite, report_certified, run_pipeline)
-from .render import render_html, render_markdown, write_report
 from .values import number, strip_seconds, versions
+
+_RENDER = ("render_html", "render_markdown", "write_report")
+
+
+def __getattr__(name):
+    # the renderers draw figures with matplotlib (the [report] extra): imported on first use, so the core install
+    # can run the pipeline (certify --no-prove) without it
+    if name in _RENDER:
+        from . import render
+
+        return getattr(render, name)
+    raise AttributeError(f"module {__name__!r} has no attribute {name!r}")
 
 __all__ = ["REPORT_FORMAT", "InstanceArtifacts", "NotAvailable", "Progress", "check_instance", "comparable",
            "embedded_suite", "folder_suite", "number", "render_html", "render_markdown", "report_certified",
