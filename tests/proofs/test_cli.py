@@ -74,7 +74,9 @@ def test_lemma3_on_a_trace_file(tmp_path):
     from tests.proofs.test_per_run import GOOD_PATH, _instance, _trace
 
     (tmp_path / "t.json").write_text(json.dumps(_trace([[-4, 0]], [[7, -4]], GOOD_PATH)))
-    (tmp_path / "i.json").write_text(json.dumps(_instance()))
+    instance = _instance()
+    instance["goals"].append([40, 40])  # a well-formed instance: as many goals as starts (every command checks)
+    (tmp_path / "i.json").write_text(json.dumps(instance))
     rc, out, _ = _run("lemma3", "--trace", str(tmp_path / "t.json"), "--instance", str(tmp_path / "i.json"), "--json")
     assert rc == 0
     r = json.loads(out)["results"][0]
