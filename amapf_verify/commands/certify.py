@@ -13,6 +13,7 @@ import sys
 
 from ..errors import EXIT_FAILED, EXIT_INTERNAL, EXIT_OK, EXIT_UNKNOWN, write_error_log
 from ..jsonio import dumps
+from ..junit import Case, write_junit
 from ..outputs import input_argument, output_argument
 from ..report import Progress, folder_suite, run_pipeline
 from . import add_json_argument
@@ -25,6 +26,8 @@ def add_arguments(parser) -> None:
     output_argument(parser, "--out", kind="dir", metavar="DIR", default=None,
                         help="also write the report folder (report.html/md/json and figures) here")
     parser.add_argument("--no-prove", action="store_true", help="skip the universal lemma proofs")
+    output_argument(parser, "--junit-xml", metavar="FILE",
+                    help="also write JUnit XML (one test case per instance, per claim and per lemma proof)")
 
 
 def required_extras(args) -> list:
@@ -37,12 +40,15 @@ def run(args) -> int:
 
     suite = folder_suite(args.suite) if args.suite else None
     del pipeline.CRASHES[:]
-    report, artifacts = run_pipeline(suite, kernels=("exact",), prove=not args.no_prove, sharp=False, search=False,
-                                     progress=Progress(), title="amapf-verify certify")
+    with Progress() as progress:
+        report, artifacts = run_pipeline(suite, kernels=("exact",), prove=not args.no_prove, sharp=False,
+                                         search=False, progress=progress, title="amapf-verify certify")
     if args.out:
         from ..report import write_report
 
         write_report(report, artifacts, args.out)
+    if args.junit_xml:
+        write_junit(args.junit_xml, "amapf-verify certify", junit_cases(report), report.get("seconds", 0.0))
     if args.json:
         print(dumps(report), end="")
     else:
@@ -56,6 +62,40 @@ def run(args) -> int:
               + f" (tracebacks in {log}; the claims these runs bear on are reported as \"error\")", file=sys.stderr)
         return EXIT_INTERNAL
     return exit_code(report)
+
+
+_STAGES = (("validation", "validation"), ("certificate", "certificate"), ("recheck", "decision re-check"),
+           ("lemma_checks", "per-run lemma checks"))
+_CLAIM_OUTCOME = {"certified": "passed", "holds on every run": "passed", "refuted": "failure",
+                  "fails on a run": "failure", "error": "error"}
+
+
+def junit_cases(report: dict) -> list:
+    """The report as JUnit cases: instances (certified or which stage failed), claims, lemma proofs."""
+    cases = []
+    for rec in report.get("instances", []):
+        stages = [(f"plan ({k})", v) for k, v in rec.get("plans", {}).items() if k == "exact"]
+        stages += [(label, rec.get(key) or {}) for key, label in _STAGES]
+        bad = [(label, st) for label, st in stages if st.get("status") not in ("ok", "certified")]
+        crashed = any(st.get("status") == "error" for _, st in bad)
+        message = "; ".join(f"{label}: {st.get('status')}" + (f" — {st.get('message') or st.get('error')}"
+                                                              if st.get("message") or st.get("error") else "")
+                            for label, st in bad)
+        outcome = "passed" if rec.get("certified") else "error" if crashed else "failure"
+        cases.append(Case("certify.instances", str(rec.get("name")), outcome, message if outcome != "passed" else "",
+                          sum(float(st.get("seconds") or 0) for _, st in stages)))
+    for c in report.get("claims", []):
+        outcome = _CLAIM_OUTCOME.get(c.get("verdict"), "skipped")
+        evidence = c.get("evidence") if c.get("evidence") not in (None, "", "—") else c.get("how", "")
+        cases.append(Case("certify.claims", str(c.get("claim")), outcome,
+                          "" if outcome == "passed" else f"{c.get('verdict')}: {evidence}"))
+    for lem in report.get("lemmas", []):
+        status = lem.get("status")
+        outcome = {"certified": "passed", "refuted": "failure", "error": "error"}.get(status, "skipped")
+        cases.append(Case("certify.lemmas", str(lem.get("lemma")), outcome,
+                          "" if outcome == "passed" else f"{status}: {lem.get('method') or lem.get('message') or ''}",
+                          float(lem.get("seconds") or 0)))
+    return cases
 
 
 def crashed_stages(report: dict) -> list:

@@ -1,7 +1,9 @@
-"""``amapf-verify check INSTANCE PLAN [--trace TRACE] [--kernel K] [--json] [-o CERT]``: certify a plan exactly.
+"""``amapf-verify check INSTANCE PLAN [--trace TRACE] [--kernel K] [--json] [-o CERT] [--junit-xml FILE]``, or
+``check --batch DIR_OR_LIST [--junit-xml FILE]``: certify plans exactly.
 
 Exit 0 when certified (and, with ``--trace``, every recorded decision is confirmed), 1 when not, 2 when the
-instance, plan or trace is malformed.  See docs/certify.md.
+instance, plan or trace is malformed (with ``--batch``: after every pair ran), 4 on an internal error.
+See docs/certify.md.
 """
 
 from __future__ import annotations
@@ -9,61 +11,180 @@ from __future__ import annotations
 import builtins
 import functools
 import sys
+import time
+from pathlib import Path
 
 from ..errors import EXIT_FAILED, EXIT_OK, MalformedInput
 from ..jsonio import dumps, load_exact, write_json
-from ..model import load_instance, load_plan
+from ..junit import Case, write_junit
+from ..model import load_plan
 from ..outputs import STDOUT, input_argument, output_argument
+from ..progress import counter
 from . import add_json_argument, add_kernel_argument, read_instance
 
 
 def add_arguments(parser) -> None:
-    input_argument(parser, "instance", help="instance JSON file")
-    input_argument(parser, "plan", help="plan JSON file")
+    input_argument(parser, "instance", nargs="?", help="instance JSON file")
+    input_argument(parser, "plan", nargs="?", help="plan JSON file")
     input_argument(parser, "--trace", help="planner trace JSON: re-check every recorded decision exactly")
     add_kernel_argument(parser)
     add_json_argument(parser)
     output_argument(parser, "-o", "--output", metavar="CERT", stdout=True,
                     help="write the certificate JSON to this file ('-': standard output)")
+    input_argument(parser, "--batch", metavar="DIR_OR_LIST",
+                   help="certify many (instance, plan) pairs: a folder (each NAME.plan.json with NAME.json beside "
+                        "it, and each sub-folder holding instance.json and plan.json) or a text file of lines "
+                        "'INSTANCE PLAN' (paths relative to the file; # comments)")
+    output_argument(parser, "--junit-xml", metavar="FILE",
+                    help="write JUnit XML: one test case per pair (with --batch) or for the one pair")
+
+
+def _certify_pair(instance_path: str, plan_path: str, trace_path, kernel: str, progress: bool = True):
+    """(certificate, ok) for one pair; malformed input raises MalformedInput naming the file."""
+    from ..certify import certify, recheck_trace
+
+    instance = read_instance(instance_path)
+    plan = load_plan(plan_path)
+    trace = load_exact(trace_path, "trace file") if trace_path else None
+    try:
+        with counter(len(plan.moves), "certify", unit="move", min_total=200, enabled=progress) as tick:
+            cert = certify(instance, plan, kernel=kernel, progress=lambda done, total: tick())
+        if trace is not None:
+            cert.recheck = recheck_trace(instance, trace, kernel=kernel)
+    except MalformedInput as exc:  # name the file, not just the document
+        where = exc.where or ""
+        for doc, path in (("plan", plan_path), ("trace", trace_path)):
+            if path and where.startswith(doc):
+                where = path + where[len(doc):]
+        raise MalformedInput(exc.message, where) from None
+    return cert, cert.certified and (cert.recheck is None or cert.recheck.agrees)
 
 
 def run(args) -> int:
-    from ..certify import certify, recheck_trace
-
     if args.output == STDOUT and args.json:
         raise MalformedInput("-o - and --json both write to standard output; choose one", "-o")
-
-    instance = read_instance(args.instance)
-    plan = load_plan(args.plan)
-    trace = load_exact(args.trace, "trace file") if args.trace else None
-    bar = None
-    if sys.stderr.isatty() and len(plan.moves) >= 200:  # long runs show progress on a terminal only
-        from tqdm import tqdm
-
-        bar = tqdm(total=len(plan.moves), unit="move", desc="certify", file=sys.stderr, leave=False)
-    try:
-        cert = certify(instance, plan, kernel=args.kernel,
-                       progress=(lambda done, total: bar.update(1)) if bar is not None else None)
-        if trace is not None:
-            cert.recheck = recheck_trace(instance, trace, kernel=args.kernel)
-    except MalformedInput as exc:  # name the file, not just the document
-        where = exc.where or ""
-        for doc, path in (("plan", args.plan), ("trace", args.trace)):
-            if where.startswith(doc):
-                where = path + where[len(doc):]
-        raise MalformedInput(exc.message, where) from None
-    finally:
-        if bar is not None:
-            bar.close()
-    ok = cert.certified and (cert.recheck is None or cert.recheck.agrees)
+    if args.batch:
+        if args.instance or args.plan or args.trace or args.output:
+            raise MalformedInput("--batch takes the pairs from DIR_OR_LIST: give no INSTANCE, PLAN, --trace or -o",
+                                 "--batch")
+        return _run_batch(args)
+    if not (args.instance and args.plan):
+        raise MalformedInput("give INSTANCE and PLAN (or --batch DIR_OR_LIST)", "arguments")
+    t0 = time.perf_counter()
+    cert, ok = _certify_pair(args.instance, args.plan, args.trace, args.kernel)
     out = cert.to_json()
     if args.output:
         write_json(args.output, out)
+    if args.junit_xml:
+        write_junit(args.junit_xml, "amapf-verify check", [_case(args.plan, cert, ok, time.perf_counter() - t0)],
+                    time.perf_counter() - t0)
     if args.json:
         sys.stdout.write(dumps(out))
     else:  # with -o - the certificate is standard output: the summary goes to stderr
         _summary(cert, out, sys.stderr if args.output == STDOUT else sys.stdout)
     return EXIT_OK if ok else EXIT_FAILED
+
+
+def _case(name: str, cert, ok: bool, seconds: float):
+    if ok:
+        return Case("check", name, "passed", seconds=seconds)
+    lines = [f"[{v.check}] {v.message}" for v in cert.violations[:20]]
+    if cert.recheck is not None and not cert.recheck.agrees:
+        lines += [f"iteration {d['iteration']} [{d['decision']}]: {d['message']}" for d in cert.recheck.disagreements[:20]]
+    head = f"not certified: {len(cert.violations)} violation(s)" + (f"; {lines[0]}" if lines else "")
+    return Case("check", name, "failure", head, seconds, "\n".join(lines))
+
+
+def batch_pairs(spec: str) -> list:
+    """The (name, instance, plan) pairs of a --batch folder or list file, in a deterministic order."""
+    p = Path(spec)
+    pairs = []
+    if p.is_dir():
+        for plan in sorted(p.rglob("*.plan.json")):
+            inst = plan.with_name(plan.name[: -len(".plan.json")] + ".json")
+            if not inst.is_file():
+                raise MalformedInput(f"no instance {inst.name} beside {plan.name}", str(plan.parent))
+            pairs.append((str(plan.relative_to(p)), str(inst), str(plan)))
+        for inst in sorted(p.rglob("instance.json")):
+            plan = inst.with_name("plan.json")
+            if plan.is_file():
+                pairs.append((str(plan.relative_to(p)), str(inst), str(plan)))
+        if not pairs:
+            raise MalformedInput("no NAME.plan.json (with NAME.json) and no instance.json + plan.json found", spec)
+        return pairs
+    if not p.is_file():
+        raise MalformedInput("--batch folder or list file not found", spec)
+    try:
+        lines = p.read_text(encoding="utf-8").splitlines()
+    except (OSError, UnicodeDecodeError) as exc:
+        raise MalformedInput(f"cannot read the list: {exc}", spec) from None
+    for n, line in enumerate(lines, 1):
+        text = line.split("#", 1)[0].strip()
+        if not text:
+            continue
+        parts = text.split()
+        if len(parts) != 2:
+            raise MalformedInput(f"expected 'INSTANCE PLAN', got {text[:80]!r}", f"{spec}:{n}")
+        inst, plan = (str((p.parent / q) if not Path(q).is_absolute() else Path(q)) for q in parts)
+        pairs.append((parts[1], inst, plan))
+    if not pairs:
+        raise MalformedInput("the list names no pairs", spec)
+    return pairs
+
+
+def _run_batch(args) -> int:
+    """Certify every pair; one line per pair; malformed pairs and crashes are recorded and the rest still run.
+    Exit: 4 if a pair crashed, else 2 if one was malformed, else 1 if one is not certified, else 0."""
+    import traceback
+
+    from ..errors import EXIT_INTERNAL, EXIT_MALFORMED, write_error_log
+
+    pairs = batch_pairs(args.batch)
+    t_all = time.perf_counter()
+    cases, results, crashes = [], [], []
+    with counter(len(pairs), "check --batch", unit="pair") as tick:
+        for name, inst, plan in pairs:
+            t0 = time.perf_counter()
+            try:
+                cert, ok = _certify_pair(inst, plan, None, args.kernel, progress=False)
+                case = _case(name, cert, ok, time.perf_counter() - t0)
+                status = "CERTIFIED" if ok else "NOT CERTIFIED"
+                detail = case.message
+                results.append({"name": name, "instance": inst, "plan": plan, "certified": ok,
+                                "violations": len(cert.violations)})
+            except MalformedInput as exc:
+                case = Case("check", name, "error", f"malformed input: {exc}", time.perf_counter() - t0)
+                status, detail = "MALFORMED", str(exc)
+                results.append({"name": name, "instance": inst, "plan": plan, "certified": False,
+                                "malformed": str(exc)})
+            except Exception as exc:  # noqa: BLE001 — one pair's crash must not hide the others' verdicts
+                tb = "".join(traceback.format_exception(type(exc), exc, exc.__traceback__))
+                crashes.append(f"== {name}\n{tb}")
+                case = Case("check", name, "error", f"internal error: {type(exc).__name__}: {exc}",
+                            time.perf_counter() - t0, tb)
+                status, detail = "INTERNAL ERROR", f"{type(exc).__name__}: {exc}"
+                results.append({"name": name, "instance": inst, "plan": plan, "certified": False,
+                                "internal_error": f"{type(exc).__name__}: {exc}"})
+            cases.append(case)
+            if not args.json:
+                print(f"{status}  {name}" + (f"  — {detail}" if detail else ""))
+            tick()
+    seconds = time.perf_counter() - t_all
+    if args.junit_xml:
+        write_junit(args.junit_xml, "amapf-verify check --batch", cases, seconds)
+    counts = {o: sum(1 for c in cases if c.outcome == o) for o in ("passed", "failure", "error")}
+    if args.json:
+        sys.stdout.write(dumps({"pairs": results, "certified": counts["passed"], "total": len(cases)}))
+    else:
+        print(f"{counts['passed']}/{len(cases)} certified, {counts['failure']} not certified, "
+              f"{counts['error']} malformed or crashed ({seconds:.1f} s)")
+    if crashes:
+        log = write_error_log("check", "\n".join(crashes))
+        print(f"amapf-verify check: internal error on {len(crashes)} pair(s) (tracebacks in {log})", file=sys.stderr)
+        return EXIT_INTERNAL
+    if any(r.get("malformed") for r in results):
+        return EXIT_MALFORMED
+    return EXIT_OK if counts["passed"] == len(cases) else EXIT_FAILED
 
 
 def _summary(cert, out, stream=None) -> None:

@@ -37,8 +37,10 @@ def run(args) -> int:
         raise MalformedInput("must be at least 1", "--search-examples")
     from ..report import write_report
 
-    report, artifacts = run_pipeline(search=not args.no_search, seed=args.seed, search_examples=args.search_examples,
-                                     search_out=Path(args.out) / "search", progress=Progress(), title=args.title)
+    with Progress() as progress:
+        report, artifacts = run_pipeline(search=not args.no_search, seed=args.seed,
+                                         search_examples=args.search_examples, search_out=Path(args.out) / "search",
+                                         progress=progress, title=args.title)
     paths = write_report(report, artifacts, args.out)
     print(summary_line(report))
     print(f"report: {paths['html']}  (also {paths['md'].name}, {paths['json'].name} and "

@@ -81,17 +81,7 @@ def call_with_supported(fn, *args, **kwargs):
     return fn(*args, **{k: v for k, v in kwargs.items() if k in params})
 
 
-class Progress:
-    """One line per stage on stderr — only when stderr is a terminal (house rule), silent otherwise."""
-
-    def __init__(self, enabled: "bool | None" = None, stream=None):
-        self.stream = stream or sys.stderr
-        self.enabled = self.stream.isatty() if enabled is None else enabled
-        self.t0 = time.perf_counter()
-
-    def __call__(self, text: str) -> None:
-        if self.enabled:
-            print(f"[{time.perf_counter() - self.t0:7.1f} s] {text}", file=self.stream, flush=True)
+from ..progress import Progress  # noqa: E402  (one progress mechanism for every command; re-exported)
 
 
 #: (stage label, traceback text) of every stage that crashed in this process — the CLI writes them to a log file
@@ -151,7 +141,9 @@ def folder_suite(path: "str | Path") -> list:
             raise MalformedInput("no instance files (*.json) in the suite folder", str(p))
     else:
         raise MalformedInput("suite not found (give a folder of instance JSON files)", str(p))
-    return [(f.stem, load_instance(f)) for f in files]
+    from ..commands import read_instance  # every file checked up front, as validate checks it (exit 2 before work)
+
+    return [(f.stem, read_instance(str(f))) for f in files]
 
 
 # ----- stages for one instance -------------------------------------------------------------------------------

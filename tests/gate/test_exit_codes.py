@@ -131,7 +131,7 @@ def test_certify_suite_tells_a_planner_crash_from_a_failing_claim(files, tmp_pat
                                                   "goals": [[0, 6], [4, 6], [8, 6]]}))
     assert main(["certify", "--suite", str(suite), "--no-prove", "--json"]) == 4
     captured = capsys.readouterr()
-    err = [ln for ln in captured.err.splitlines() if ln.strip()]
+    err = [ln for ln in captured.err.splitlines() if ln.strip() and not ln.startswith("[")]  # not progress lines
     assert len(err) == 1 and "the planner crashed on instance crash" in err[0] and "Traceback" not in captured.err
     report = json.loads(captured.out)
     verdicts = {c["claim"]: c for c in report["claims"]}
