@@ -29,6 +29,7 @@ class Violation:
     gap: str | None = None
     gap_float: float | None = None
     time: list | None = None  # timed plans: [t_lo, t_hi] (floats) enclosing the instant
+    also_pieces: list | None = None  # other pieces that reported the same contact (merged, see merge_duplicates)
 
     def to_json(self) -> dict:
         return {k: v for k, v in self.__dict__.items() if v is not None}
@@ -44,9 +45,39 @@ def gap_violation(K, kind, describe, where: dict, sq, required) -> "Violation":
     """A violation at squared distance ``sq`` where ``required`` is needed; ``describe(distance_text)`` says what
     came too close, e.g. ``lambda d: f"agent 3 comes within {d} of standing agent 5"``."""
     d, gap = measure(K, sq, required)
-    return Violation(kind, f"{describe(f'{K.to_float(d):.17g}')} (needs {K.to_str(required)})", **where,
+    return Violation(kind, f"{describe(f'{K.to_float(d):.17g}')} (needs {K.to_str(required)}; {shortfall(K, gap)})",
+                     **where,
                      distance=K.to_str(d), distance_float=K.to_float(d), required=K.to_str(required),
                      gap=K.to_str(gap), gap_float=K.to_float(gap))
+
+
+def shortfall(K, gap) -> str:
+    """'short by 6.8e-30' for a negative gap: the size of the violation, so that a rounding-sized one reads as such
+    (the distance itself may print as the bound: 1 − 10⁻³⁰ is 1 in a double)."""
+    size = K.to_float(-gap)
+    if size > 0:
+        return f"short by {size:.2g}"
+    return f"short by {K.to_str(-gap)[:60]} (below the double range)" if K.sign(gap) < 0 else "touching"
+
+
+def merge_duplicates(violations: list) -> list:
+    """One violation per contact: the same agents (or agent and obstacle) at the same exact distance, reported by
+    two adjacent pieces (a contact at the joint of two pieces) or twice, are merged into the first report; the
+    pieces that also reported it are listed under ``also_pieces``."""
+    out, seen = [], {}
+    for v in violations:
+        key = None
+        if v.gap is not None:
+            key = (v.check, v.move, v.agent, v.other_agent, v.obstacle, v.distance)
+        if key is not None and key in seen:
+            first = seen[key]
+            if v.piece is not None and v.piece != first.piece and v.piece not in (first.also_pieces or []):
+                first.also_pieces = (first.also_pieces or []) + [v.piece]
+            continue
+        if key is not None:
+            seen[key] = v
+        out.append(v)
+    return out
 
 
 class Minimum:

@@ -9,7 +9,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from .certificate import Violation, measure
+from .certificate import Violation, measure, shortfall
 from .decide import judge
 from .distance import in_span, point_in_polygon, sq_dist_piece_segment
 from .filter import IA, intervals, points_ia, sq_dist_points_segments
@@ -157,7 +157,10 @@ def check_clearance(K, obs: Obstacles, items, r_sq, radius, minimum, out):
 
 def _violation(K, check, where, sq, required, template):
     d, gap = measure(K, sq, required)
-    return Violation(check, template.format(d=f"{K.to_float(d):.17g}"), **where, distance=K.to_str(d), distance_float=K.to_float(d),
+    message = template.format(d=f"{K.to_float(d):.17g}")
+    if message.endswith(")"):  # "(needs r)" → "(needs r; short by …)": the size of the violation
+        message = message[:-1] + f"; {shortfall(K, gap)})"
+    return Violation(check, message, **where, distance=K.to_str(d), distance_float=K.to_float(d),
                      required=K.to_str(required), gap=K.to_str(gap), gap_float=K.to_float(gap))
 
 

@@ -10,7 +10,7 @@ from __future__ import annotations
 import numpy as np
 
 from ..numbers import get_kernel
-from .certificate import Certificate, Minimum, Violation, gap_violation
+from .certificate import Certificate, Minimum, Violation, gap_violation, merge_duplicates
 from .clearance import Obstacles, check_clearance
 from .decide import judge
 from .filter import points_ia
@@ -74,7 +74,7 @@ def certify(instance, plan, kernel="exact", progress=None) -> Certificate:
         counts["exact_evaluations"] += check_timed(K, plan, starts, all_pieces, agent_bound, two_r, agent_min,
                                                    violations)
     check_goals(K, goals, positions, violations)
-    return Certificate(kernel=K.name, kind=plan.kind, radius_text=K.to_str(r), violations=violations,
+    return Certificate(kernel=K.name, kind=plan.kind, radius_text=K.to_str(r), violations=merge_duplicates(violations),
                        min_agent_gap=agent_min.to_json(two_r), min_clearance=clear_min.to_json(r), counts=counts)
 
 

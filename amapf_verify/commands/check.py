@@ -37,14 +37,56 @@ def add_arguments(parser) -> None:
                         "'INSTANCE PLAN' (paths relative to the file; # comments)")
     output_argument(parser, "--junit-xml", metavar="FILE",
                     help="write JUnit XML: one test case per pair (with --batch) or for the one pair")
+    parser.add_argument("--snap", action="store_true",
+                        help="float plans from other planners: snap path ends onto the exact starts/goals and arc "
+                             "ends onto their circles (exactly), report how far each point moved, certify the result")
 
 
-def _certify_pair(instance_path: str, plan_path: str, trace_path, kernel: str, progress: bool = True):
-    """(certificate, ok) for one pair; malformed input raises MalformedInput naming the file."""
+#: violations a float planner's rounding produces (ends off the exact points, arcs off their circles)
+ROUNDING_CHECKS = ("continuity", "arc_off_circle", "wrong_goal", "move_path", "goals")
+
+
+def snap_displacements(plan, snapped) -> list:
+    """[(move, piece or None for the start, distance moved as a float, exact text)] of every point --snap moved."""
+    from ..numbers import get_kernel
+
+    E = get_kernel("exact")
+    out = []
+    for m, (a, b) in enumerate(zip(plan.moves, snapped.moves)):
+        pairs = [(None, a.path.start, b.path.start)] + [(k, pa.to, pb.to) for k, (pa, pb)
+                                                        in enumerate(zip(a.path.pieces, b.path.pieces))]
+        for piece, p, q in pairs:
+            dx, dy = E.num(p[0]) - E.num(q[0]), E.num(p[1]) - E.num(q[1])
+            sq = dx * dx + dy * dy
+            if E.sign(sq) != 0:
+                d = E.sqrt(sq)
+                out.append((m, piece, E.to_float(d), E.to_str(d)))
+    return out
+
+
+def _snap_summary(moved: list) -> str:
+    if not moved:
+        return "--snap moved no point (the plan's ends were exact already)"
+    m, piece, size, _ = max(moved, key=lambda t: t[2])
+    where = f"move {m} " + ("start" if piece is None else f"piece {piece} end")
+    return f"--snap moved {len(moved)} point(s), at most {size:.3g} ({where})"
+
+
+def _certify_pair(instance_path: str, plan_path: str, trace_path, kernel: str, progress: bool = True,
+                  snap: bool = False):
+    """(certificate, ok) for one pair; malformed input raises MalformedInput naming the file.  With ``snap`` the
+    plan is snapped exactly first and ``cert.snap`` says what moved; without, ``cert.snap_hint`` says how much
+    snapping would move when only rounding-sized end/arc violations are found."""
     from ..certify import certify, recheck_trace
+    from ..model import snap_to_exact
 
     instance = read_instance(instance_path)
     plan = load_plan(plan_path)
+    snap_note = None
+    if snap:
+        snapped = snap_to_exact(plan, instance)
+        snap_note = _snap_summary(snap_displacements(plan, snapped))
+        plan = snapped
     trace = load_exact(trace_path, "trace file") if trace_path else None
     try:
         with counter(len(plan.moves), "certify", unit="move", min_total=200, enabled=progress) as tick:
@@ -57,6 +99,15 @@ def _certify_pair(instance_path: str, plan_path: str, trace_path, kernel: str, p
             if path and where.startswith(doc):
                 where = path + where[len(doc):]
         raise MalformedInput(exc.message, where) from None
+    cert.snap = snap_note
+    cert.snap_hint = None
+    if not snap and not cert.certified and any(v.check in ROUNDING_CHECKS for v in cert.violations):
+        moved = snap_displacements(plan, snap_to_exact(plan, instance))
+        if moved:
+            size = max(t[2] for t in moved)
+            cert.snap_hint = (f"{sum(1 for v in cert.violations if v.check in ROUNDING_CHECKS)} violation(s) are "
+                              f"path or arc ends off their exact points by up to {size:.3g}; if that is a float "
+                              "planner's rounding, rerun with --snap")
     return cert, cert.certified and (cert.recheck is None or cert.recheck.agrees)
 
 
@@ -71,8 +122,10 @@ def run(args) -> int:
     if not (args.instance and args.plan):
         raise MalformedInput("give INSTANCE and PLAN (or --batch DIR_OR_LIST)", "arguments")
     t0 = time.perf_counter()
-    cert, ok = _certify_pair(args.instance, args.plan, args.trace, args.kernel)
+    cert, ok = _certify_pair(args.instance, args.plan, args.trace, args.kernel, snap=args.snap)
     out = cert.to_json()
+    if cert.snap or cert.snap_hint:
+        out["snap"] = cert.snap or cert.snap_hint
     if args.output:
         write_json(args.output, out)
     if args.junit_xml:
@@ -92,6 +145,8 @@ def _case(name: str, cert, ok: bool, seconds: float):
     if cert.recheck is not None and not cert.recheck.agrees:
         lines += [f"iteration {d['iteration']} [{d['decision']}]: {d['message']}" for d in cert.recheck.disagreements[:20]]
     head = f"not certified: {len(cert.violations)} violation(s)" + (f"; {lines[0]}" if lines else "")
+    if getattr(cert, "snap_hint", None):
+        head += f" ({cert.snap_hint})"
     return Case("check", name, "failure", head, seconds, "\n".join(lines))
 
 
@@ -146,7 +201,7 @@ def _run_batch(args) -> int:
         for name, inst, plan in pairs:
             t0 = time.perf_counter()
             try:
-                cert, ok = _certify_pair(inst, plan, None, args.kernel, progress=False)
+                cert, ok = _certify_pair(inst, plan, None, args.kernel, progress=False, snap=args.snap)
                 case = _case(name, cert, ok, time.perf_counter() - t0)
                 status = "CERTIFIED" if ok else "NOT CERTIFIED"
                 detail = case.message
@@ -187,24 +242,36 @@ def _run_batch(args) -> int:
     return EXIT_OK if counts["passed"] == len(cases) else EXIT_FAILED
 
 
+def _short(text: str) -> str:
+    return text if len(text) <= 80 else text[:60] + f"… ({len(text)} characters; see --json)"
+
+
 def _summary(cert, out, stream=None) -> None:
     print = functools.partial(builtins.print, file=stream or sys.stdout)  # noqa: A001 — every line to one stream
 
     word = "CERTIFIED" if cert.certified else "NOT CERTIFIED"
     print(f"{word} ({out['kind']} plan, {out['counts']['moves']} moves, kernel {out['kernel']})")
-    for label, key in (("min agent gap", "min_agent_gap"), ("min clearance", "min_clearance")):
+    if getattr(cert, "snap", None):
+        print(f"  {cert.snap}")
+    # one vocabulary with certify and the report: the distance, and the gap = distance − required (< 0: violated)
+    for label, key in (("closest agents", "min_agent_gap"), ("closest obstacle", "min_clearance")):
         m = out[key]
         if m is None:
             continue
         if m.get("exact", True):
-            print(f"  {label}: {m['distance']} ≈ {m['distance_float']:.17g} (needs ≥ {m['required']})")
+            print(f"  {label}: distance {_short(m['distance'])} ≈ {m['distance_float']:.17g} (needs ≥ {m['required']}),"
+                  f" gap {m['gap_float']:.6g}")
         else:
             lo, hi = m["distance_bounds_float"]
-            print(f"  {label}: in [{lo:.17g}, {hi:.17g}] (needs ≥ {m['required']})")
+            glo, ghi = m["gap_bounds_float"]
+            print(f"  {label}: distance in [{lo:.17g}, {hi:.17g}] (needs ≥ {m['required']}), gap in "
+                  f"[{glo:.6g}, {ghi:.6g}] (rigorous float enclosure)")
     for v in cert.violations[:20]:
         print(f"  violation [{v.check}]: {v.message}")
     if len(cert.violations) > 20:
         print(f"  … {len(cert.violations) - 20} more (see --json)")
+    if getattr(cert, "snap_hint", None):
+        print(f"  hint: {cert.snap_hint}")
     if cert.recheck is not None:
         r = cert.recheck
         print(f"trace re-check ({r.trace_kernel} trace, {r.iterations} iterations): "

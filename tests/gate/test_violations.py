@@ -1,0 +1,65 @@
+"""Violations you can see the size of, merged per contact; float plans from other planners (``check --snap``)."""
+
+from __future__ import annotations
+
+import json
+
+import pytest
+
+from amapf_verify.certify import certify
+from amapf_verify.cli import main
+from amapf_verify.model import Instance, Plan, snap_to_exact
+
+
+def _write(tmp_path, name, obj):
+    p = tmp_path / name
+    p.write_text(json.dumps(obj))
+    return str(p)
+
+
+def test_a_rounding_sized_violation_says_how_short(tmp_path, capsys):
+    """The distance prints as 1 (a double cannot tell 1 − 10⁻³⁰ from 1): the shortfall says what is wrong."""
+    inst = {"starts": [[0, 0]], "goals": [[0, 6]], "obstacles": [[["1 - 1e-30", 2], [5, 2], [5, 4], ["1 - 1e-30", 4]]]}
+    plan = {"moves": [{"agent": 0, "goal": 0, "path": {"start": [0, 0], "pieces": [{"line": [0, 6]}]}}]}
+    assert main(["check", _write(tmp_path, "i.json", inst), _write(tmp_path, "p.json", plan)]) == 1
+    out = capsys.readouterr().out
+    assert "within 1 of obstacle 0" in out and "short by 1e-30" in out
+
+
+def test_one_contact_is_one_violation(tmp_path, kernel):
+    """A closest approach at the joint of two pieces is reported once (the second piece listed beside it)."""
+    if kernel.name == "float":
+        pytest.skip("the float kernel's distances at the joint need not be equal")
+    inst = Instance.from_json({"starts": [[0, 0], [4, 3]], "goals": [[0, 6], [8, 3]]})
+    plan = Plan.from_json({"moves": [
+        {"agent": 0, "goal": 0, "path": {"start": [0, 0], "pieces": [{"line": ["5/2", 3]}, {"line": [0, 6]}]}},
+        {"agent": 1, "goal": 1, "path": {"start": [4, 3], "pieces": [{"line": [8, 3]}]}}]})
+    cert = certify(inst, plan, kernel=kernel.name)
+    gaps = [v for v in cert.violations if v.check == "agent_gap"]
+    assert len(gaps) == 1 and gaps[0].also_pieces == [1] and gaps[0].piece == 0
+    assert "short by 0.5" in gaps[0].message
+
+
+def _float_plan(tmp_path, name="corridor"):
+    import planner
+
+    inst = planner.embedded.load(name)
+    res = planner.plan(inst, algorithm="relaxed", kernel="float")
+    return inst, res.plan, _write(tmp_path, "i.json", inst.to_json()), _write(tmp_path, "p.json",
+                                                                             res.plan.to_json("float"))
+
+
+def test_check_says_snap_exists_and_snap_certifies_the_snapped_plan(tmp_path, capsys):
+    inst, plan, ipath, ppath = _float_plan(tmp_path)
+    raw = certify(inst, plan, kernel="exact")
+    assert any(v.check == "arc_off_circle" for v in raw.violations)  # the float planner's arcs end off-circle
+    assert main(["check", ipath, ppath]) == 1
+    out = capsys.readouterr().out
+    assert "rerun with --snap" in out and "by up to" in out
+    expected = certify(inst, snap_to_exact(plan, inst), kernel="exact")
+    code = main(["check", ipath, ppath, "--snap", "--json"])
+    result = json.loads(capsys.readouterr().out)
+    assert code == (0 if expected.certified else 1)
+    assert not any(v["check"] == "arc_off_circle" for v in result["violations"])
+    moved = float(result["snap"].split("at most ")[1].split()[0])
+    assert result["snap"].startswith("--snap moved") and 0 < moved < 1e-12
