@@ -103,7 +103,8 @@ def run(args) -> int:
             where = c.get("files", {}).get("instance", "")
             print(f"  [{c['kind']}] m={c['m']} {c['summary'][:200]}" + (f"\n    stored: {where}" if where else ""))
         if not result["counterexamples"] and result.get("closest_margin") is not None:
-            print(f"  closest candidate: margin {result['closest_margin']:.3g} (0 or below would be a counterexample)")
+            print(f"  closest candidate: margin {result['closest_margin']:.3g} (a counterexample has a margin below 0; "
+                  "0 is touching, which is allowed)")
     sys.stdout.flush()
     return EXIT_FAILED if result["counterexamples"] else EXIT_OK
 

@@ -6,8 +6,9 @@ Verdicts, strongest first:
 * ``holds on every run`` — checked exactly on every instance of the suite (not a universal proof);
 * ``not exercised`` — the suite never reached the case the claim is about (e.g. no 6(b) move);
 * ``refuted`` / ``fails on a run`` — a proof engine found an exact counterexample / a run violated the claim;
-* ``unknown`` — the prover's budget ran out; ``not available`` / ``error`` — the part that checks it is missing or
-  crashed.
+* ``undecided`` — the prover's budget ran out (``prove`` says status ``unknown``, exit 3);
+* ``skipped`` — not requested (``certify --no-prove``); ``not available`` — the part that checks it is missing;
+  ``error`` — it crashed (exit 4; never read as a refutation).
 
 Built from the report model only, so ``report`` renders the same table from stored results.
 """
@@ -128,9 +129,11 @@ def _run_verdict(agg: dict, ok: bool, exercised: bool, needs: tuple) -> str:
 def _universal(report: dict, agg: dict, lemma: str, n: int, claim: str) -> dict:
     proof = _proof(report, lemma)
     status = proof.get("status")
-    verdict = {"certified": "certified", "refuted": "refuted", "unknown": "unknown", "error": "error"}.get(
+    verdict = {"certified": "certified", "refuted": "refuted", "unknown": "undecided", "error": "error"}.get(
         status, "not available" if status in (None, "not available") else str(status))
     how = proof.get("method") or ("prove " + lemma + ": " + (proof.get("message") or "not run"))
+    if not proof and (report.get("proofs") or {}).get("status") == "skipped":
+        verdict, how = "skipped", f"prove {lemma}: skipped (--no-prove); not part of the verdict"
     evidence = []
     if proof.get("counterexample"):
         evidence.append(f"counterexample {proof['counterexample']}")

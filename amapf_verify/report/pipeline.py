@@ -185,6 +185,45 @@ def _cost_bound(cost, lower_bound, m: int, radius) -> dict:
             "compared_in": "float"}
 
 
+def _cost_bound_enclosed(plan, trace, m: int, radius) -> "dict | None":
+    """Theorem 6's bound decided by rigorous enclosures: the plan's cost and the lower bound (the first optimal
+    assignment's paths, from the trace) as arb balls of the exact path lengths; None without a plan and trace.
+
+    cost − lower bound is ≥ 0 by construction (every moved path is at least its geodesic; the assignment is
+    optimal), so its enclosure is shown clamped at 0: a float difference of −1.4·10⁻¹⁴ is rounding, never printed.
+    """
+    from flint import arb
+
+    from ..geometry.lengths import bounds, path_length
+    from ..model.plan import read_path
+
+    try:
+        first = trace["iterations"][0]["assignment"]
+        paths = trace["paths"]
+    except (KeyError, IndexError, TypeError):
+        return None
+    cost = arb(0)
+    for mv in plan.moves:
+        cost += path_length(mv.path.start, mv.path.pieces)
+    lb = arb(0)
+    for entry in first:
+        p = entry["path"]
+        start, pieces = read_path(paths[p] if isinstance(p, int) else p, "trace")
+        lb += path_length(start, pieces)
+    excess = cost - lb
+    bound = arb(4 * m) * (arb(int(radius.numerator)) / int(radius.denominator))
+    lo, hi = bounds(excess)
+    within = True if excess <= bound else False if excess > bound else None  # arb: True only when certain
+    c_lo, c_hi = bounds(cost)
+    l_lo, l_hi = bounds(lb)
+    return {"cost": {"exact": f"in [{c_lo:.17g}, {c_hi:.17g}]", "float": float(cost.mid())},
+            "lower_bound": {"exact": f"in [{l_lo:.17g}, {l_hi:.17g}]", "float": float(lb.mid())},
+            "cost_enclosure": [c_lo, c_hi], "lower_bound_enclosure": [l_lo, l_hi],
+            "excess": {"exact": f"in [{max(lo, 0.0):.17g}, {hi:.17g}]", "float": max(float(excess.mid()), 0.0)},
+            "excess_enclosure": [max(lo, 0.0), hi], "bound": number(4 * m * radius), "within_bound": within,
+            "compared_in": "arb enclosures of the exact path lengths"}
+
+
 def _plan(instance: Instance, kernel: str, artifacts: InstanceArtifacts) -> dict:
     plan = need("planner", "plan")
     result = plan(instance, algorithm="relaxed", kernel=kernel)
@@ -192,7 +231,10 @@ def _plan(instance: Instance, kernel: str, artifacts: InstanceArtifacts) -> dict
     rec = {"status": "ok" if solved else "failed", "solved": solved, "kernel": kernel, "algorithm": "relaxed",
            "steps": _steps(get(result, "steps")), "cost": number(get(result, "cost")),
            "lower_bound": number(get(result, "lower_bound"))}
-    rec.update(_cost_bound(get(result, "cost"), get(result, "lower_bound"), instance.m, instance.radius))
+    enclosed = None
+    if solved and get(result, "plan") is not None and get(result, "trace") is not None:
+        enclosed = _cost_bound_enclosed(get(result, "plan"), get(result, "trace"), instance.m, instance.radius)
+    rec.update(enclosed or _cost_bound(get(result, "cost"), get(result, "lower_bound"), instance.m, instance.radius))
     if solved and rec["within_bound"] is False:
         rec["status"] = "failed"
     error = get(result, "error")
@@ -516,6 +558,8 @@ def run_pipeline(suite=None, *, kernels=("float", "exact"), prove: bool = True, 
         artifacts[name] = art
     report["instances"] = instances
     report["lemmas"] = prove_all(progress, sharp=sharp) if prove else []
+    if not prove:  # asked not to prove: the lemma claims read "skipped", not "not available"
+        report["proofs"] = {"status": "skipped"}
     report["search"] = (search_stage(seed, search_examples, progress, out=search_out) if search
                         else {"status": "skipped"})
     report["versions"] = versions()

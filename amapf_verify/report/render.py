@@ -20,7 +20,7 @@ from . import figures as F
 from .claims import sharp_text
 from .values import kernel_of
 
-VERDICT_CLASS = {"certified": "ok", "holds on every run": "ok", "not exercised": "warn", "unknown": "warn",
+VERDICT_CLASS = {"certified": "ok", "holds on every run": "ok", "not exercised": "warn", "unknown": "warn", "undecided": "warn", "skipped": "warn",
                  "not available": "warn", "refuted": "bad", "fails on a run": "bad", "error": "bad"}
 
 
@@ -232,6 +232,25 @@ def stage_problems(report: dict) -> list:
     return out
 
 
+def float_violations(fc: dict) -> str:
+    """What the float plan's violations are and how big: a float planner's rounding (arc ends off their circles,
+    contacts short by ~10⁻¹⁶), which is what the exact kernel is for."""
+    listed = fc.get("violation_list") or []
+    by: dict = {}
+    worst = None
+    for v in listed:
+        by[v.get("check", "other")] = by.get(v.get("check", "other"), 0) + 1
+        g = v.get("gap_float")
+        if isinstance(g, (int, float)) and g < 0 and (worst is None or -g > worst):
+            worst = -g
+    kinds = ", ".join(f"{n} {k}" for k, n in sorted(by.items()))
+    more = f" (first {len(listed)} listed)" if fc.get("violations", 0) > len(listed) else ""
+    size = f"; the largest contact shortfall is {worst:.2g}" if worst is not None else ""
+    return (f"{fc.get('violations', 0)} violations{more}: {kinds}{size} — the float planner's rounding, not a "
+            "defect of the algorithm; the verdict rests on the exact kernel's plan, and `check --snap` "
+            "snaps a float plan's ends exactly")
+
+
 def informative_problems(report: dict) -> list:
     """What went wrong in the float-kernel run (never part of the verdict: the exact run is certified)."""
     out = []
@@ -241,8 +260,7 @@ def informative_problems(report: dict) -> list:
             out.append((f"{rec['name']}: plan (float)", plan.get("status"), plan.get("error") or plan.get("message", "")))
         fc = rec.get("float_certificate")
         if fc and fc.get("status") not in ("certified", None):
-            out.append((f"{rec['name']}: float plan, certified exactly", fc.get("status"),
-                        f"{fc.get('violations', 0)} violations"))
+            out.append((f"{rec['name']}: float plan, certified exactly", fc.get("status"), float_violations(fc)))
         fr = rec.get("float_recheck")
         if fr and fr.get("disagreements"):
             by = ", ".join(f"{k} {v}" for k, v in (fr.get("by_decision") or {}).items())
@@ -279,7 +297,8 @@ def search_lines(report: dict) -> list:
              f"(budget {s.get('max_examples')} examples), {s.get('found', 0)} counterexamples found."]
     if s.get("closest_margin") is not None:
         lines.append(f"Closest approach to a violation among them (the margin the search minimises): "
-                     f"{s['closest_margin']:.6g} (0 means touching, which is allowed).")
+                     f"{s['closest_margin']:.6g} (a counterexample has a margin below 0; 0 is touching, which is "
+                     "allowed).")
     for ce in s.get("counterexamples", []):
         lines.append(f"- counterexample: {ce if not isinstance(ce, dict) else ce.get('path') or ce.get('margin') or ce}")
     return lines

@@ -30,7 +30,7 @@ def test_refuted_lemma_and_failed_certificate():
                                                                           "counterexample": {"C": [0, 1]}},
                              {"lemma": "lemma4", "status": "unknown"}])
     v = verdicts(r)
-    assert v["Lemma 2"] == "refuted" and v["Lemma 4"] == "unknown"
+    assert v["Lemma 2"] == "refuted" and v["Lemma 4"] == "undecided"
     assert not report_certified(r)
     bad = report_model(instance={"certificate": {"status": "failed", "certified": False, "violations": 1},
                                  "certified": False})
