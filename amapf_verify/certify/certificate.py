@@ -30,6 +30,8 @@ class Violation:
     gap_float: float | None = None
     time: list | None = None  # timed plans: [t_lo, t_hi] (floats) enclosing the instant
     also_pieces: list | None = None  # other pieces that reported the same contact (merged, see merge_duplicates)
+    point: dict | None = None  # the moving centre at the closest approach: {"exact": [x, y], "float": [x, y]}
+    parameter: float | None = None  # where on the piece: t in [0, 1] (segment), fraction of the turn (arc)
 
     def to_json(self) -> dict:
         return {k: v for k, v in self.__dict__.items() if v is not None}

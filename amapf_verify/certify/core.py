@@ -19,6 +19,22 @@ from .motion import Seg, check_continuity, check_structure, kpoint, move_pieces
 from .sequential import check_move_against_standing
 
 
+#: violations located (closest-approach point) per certificate; the rest keep move/piece/size only
+MAX_LOCATED = 200
+
+
+def _locate(K, instance, plan, violations) -> None:
+    """Attach the closest-approach point to each contact violation of a sequential plan (see :mod:`.witness`)."""
+    if plan.kind != "sequential":
+        return
+    from .witness import locate
+
+    for v in [v for v in violations if v.gap is not None][:MAX_LOCATED]:
+        where = locate(K, instance, plan, v)
+        if where is not None:
+            v.point, v.parameter = where["point"], where["parameter"]
+
+
 def certify(instance, plan, kernel="exact", progress=None) -> Certificate:
     """Certify ``plan`` for ``instance``; raises MalformedInput when the plan does not fit the instance.
     ``progress(done, total)``, if given, is called after every move (the CLI shows it on a terminal)."""
@@ -74,7 +90,9 @@ def certify(instance, plan, kernel="exact", progress=None) -> Certificate:
         counts["exact_evaluations"] += check_timed(K, plan, starts, all_pieces, agent_bound, two_r, agent_min,
                                                    violations)
     check_goals(K, goals, positions, violations)
-    return Certificate(kernel=K.name, kind=plan.kind, radius_text=K.to_str(r), violations=merge_duplicates(violations),
+    violations = merge_duplicates(violations)
+    _locate(K, instance, plan, violations)
+    return Certificate(kernel=K.name, kind=plan.kind, radius_text=K.to_str(r), violations=violations,
                        min_agent_gap=agent_min.to_json(two_r), min_clearance=clear_min.to_json(r), counts=counts)
 
 

@@ -37,6 +37,8 @@ def add_arguments(parser) -> None:
                         "'INSTANCE PLAN' (paths relative to the file; # comments)")
     output_argument(parser, "--junit-xml", metavar="FILE",
                     help="write JUnit XML: one test case per pair (with --batch) or for the one pair")
+    output_argument(parser, "--figure", metavar="OUT.png",
+                    help="draw the instance, the plan and a marked closest approach for each violation (PNG)")
     parser.add_argument("--snap", action="store_true",
                         help="float plans from other planners: snap path ends onto the exact starts/goals and arc "
                              "ends onto their circles (exactly), report how far each point moved, certify the result")
@@ -111,12 +113,17 @@ def _certify_pair(instance_path: str, plan_path: str, trace_path, kernel: str, p
     return cert, cert.certified and (cert.recheck is None or cert.recheck.agrees)
 
 
+def required_extras(args) -> list:
+    return [("report", "check --figure")] if args.figure else []
+
+
 def run(args) -> int:
     if args.output == STDOUT and args.json:
         raise MalformedInput("-o - and --json both write to standard output; choose one", "-o")
     if args.batch:
-        if args.instance or args.plan or args.trace or args.output:
-            raise MalformedInput("--batch takes the pairs from DIR_OR_LIST: give no INSTANCE, PLAN, --trace or -o",
+        if args.instance or args.plan or args.trace or args.output or args.figure:
+            raise MalformedInput("--batch takes the pairs from DIR_OR_LIST: give no INSTANCE, PLAN, --trace, -o or "
+                                 "--figure",
                                  "--batch")
         return _run_batch(args)
     if not (args.instance and args.plan):
@@ -126,6 +133,8 @@ def run(args) -> int:
     out = cert.to_json()
     if cert.snap or cert.snap_hint:
         out["snap"] = cert.snap or cert.snap_hint
+    if args.figure:
+        _figure(args, cert)
     if args.output:
         write_json(args.output, out)
     if args.junit_xml:
@@ -136,6 +145,20 @@ def run(args) -> int:
     else:  # with -o - the certificate is standard output: the summary goes to stderr
         _summary(cert, out, sys.stderr if args.output == STDOUT else sys.stdout)
     return EXIT_OK if ok else EXIT_FAILED
+
+
+def _figure(args, cert) -> None:
+    from ..model import snap_to_exact
+    from ..outputs import write_atomic
+    from ..report.figures import png_bytes, violations_figure
+
+    instance = read_instance(args.instance)
+    plan = load_plan(args.plan)
+    if args.snap:
+        plan = snap_to_exact(plan, instance)
+    word = "certified" if cert.certified else f"{len(cert.violations)} violation(s)"
+    write_atomic(args.figure, png_bytes(violations_figure(instance, plan, cert.violations,
+                                                          f"{Path(args.plan).name}: {word}")))
 
 
 def _case(name: str, cert, ok: bool, seconds: float):
@@ -242,6 +265,24 @@ def _run_batch(args) -> int:
     return EXIT_OK if counts["passed"] == len(cases) else EXIT_FAILED
 
 
+def _location(v) -> str:
+    """' — move 0, piece 1 at t = 0.5, at (2.5, 3)': where to look (exact text in --json / -o)."""
+    parts = []
+    if v.move is not None:
+        parts.append(f"move {v.move}")
+    if v.piece is not None:
+        parts.append(f"piece {v.piece}" + (f" at t = {v.parameter:.6g}" if v.parameter is not None else "")
+                     + (f" (also piece{'s' if len(v.also_pieces) > 1 else ''} "
+                        f"{', '.join(map(str, v.also_pieces))})" if v.also_pieces else ""))
+    if v.time is not None:
+        parts.append(f"time in [{v.time[0]:.6g}, {v.time[1]:.6g}]")
+    text = ", ".join(parts)
+    if v.point is not None:
+        x, y = v.point["float"]
+        text += f", at ({x:.9g}, {y:.9g})"
+    return f" — {text}" if text else ""
+
+
 def _short(text: str) -> str:
     return text if len(text) <= 80 else text[:60] + f"… ({len(text)} characters; see --json)"
 
@@ -267,7 +308,7 @@ def _summary(cert, out, stream=None) -> None:
             print(f"  {label}: distance in [{lo:.17g}, {hi:.17g}] (needs ≥ {m['required']}), gap in "
                   f"[{glo:.6g}, {ghi:.6g}] (rigorous float enclosure)")
     for v in cert.violations[:20]:
-        print(f"  violation [{v.check}]: {v.message}")
+        print(f"  violation [{v.check}]: {v.message}{_location(v)}")
     if len(cert.violations) > 20:
         print(f"  … {len(cert.violations) - 20} more (see --json)")
     if getattr(cert, "snap_hint", None):

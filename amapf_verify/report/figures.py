@@ -423,3 +423,28 @@ def cost_figure(rows: list) -> Figure:
     ax.legend(loc="lower right", fontsize=8)
     ax.grid(True, axis="x", lw=0.3, alpha=0.5)
     return fig
+
+
+def violations_figure(instance: Instance, plan: Plan, violations: list, title: str) -> Figure:
+    """The plan with every located violation marked: the moving disc at its closest approach (red), numbered
+    like the list ``check`` prints, so a human sees where a contact is too close."""
+    fig = plan_figure(instance, plan, None, title)
+    ax = fig.axes[0]
+    r = fnum(instance.radius)
+    first = True
+    for n, v in enumerate(violations):
+        point = getattr(v, "point", None) if not isinstance(v, dict) else v.get("point")
+        if not point:
+            continue
+        x, y = point["float"]
+        ax.add_patch(Circle((x, y), r, fill=False, ec="red", lw=1.4, ls="--", zorder=6,
+                            label="closest approach of a violation" if first else None))
+        ax.plot([x], [y], marker="x", color="red", ms=8, zorder=7)
+        ax.annotate(str(n), (x, y), xytext=(4, 4), textcoords="offset points", color="red", fontsize=8, zorder=7)
+        first = False
+    if not first:
+        handles, labels = ax.get_legend_handles_labels()
+        for legend in list(fig.legends):
+            legend.remove()
+        fig.legend(handles, labels, loc="outside lower center", ncol=2, fontsize=7.5, frameon=False)
+    return fig

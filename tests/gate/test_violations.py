@@ -63,3 +63,40 @@ def test_check_says_snap_exists_and_snap_certifies_the_snapped_plan(tmp_path, ca
     assert not any(v["check"] == "arc_off_circle" for v in result["violations"])
     moved = float(result["snap"].split("at most ")[1].split()[0])
     assert result["snap"].startswith("--snap moved") and 0 < moved < 1e-12
+
+
+@pytest.mark.parametrize("moves,standing,point,t", [
+    ([{"line": [0, 6]}], [["3/2", 3], [9, 3]], ["0", "3"], 0.5),  # interior of a segment
+    ([{"line": ["5/2", 3]}, {"line": [0, 6]}], [[4, 3], [8, 3]], ["5/2", "3"], 1.0),  # a joint
+    ([{"arc": {"center": [0, 3], "to": [0, 6], "ccw": True}}], [["9/2", 3], [9, 3]], ["3", "3"], 0.5),  # an arc
+])
+def test_a_violation_says_where(moves, standing, point, t, exact_kernel):
+    """The closest approach on the offending piece, exactly (ground truth: the geometry of each case)."""
+    inst = Instance.from_json({"starts": [[0, 0], standing[0]], "goals": [[0, 6], standing[1]]})
+    plan = Plan.from_json({"moves": [
+        {"agent": 0, "goal": 0, "path": {"start": [0, 0], "pieces": moves}},
+        {"agent": 1, "goal": 1, "path": {"start": standing[0], "pieces": [{"line": standing[1]}]}}]})
+    cert = certify(inst, plan, kernel=exact_kernel.name)
+    v = [v for v in cert.violations if v.check == "agent_gap"][0]
+    assert [exact_kernel.cmp(exact_kernel.num(a), exact_kernel.num(b)) for a, b in zip(v.point["exact"], point)] == [0, 0]
+    assert v.parameter == pytest.approx(t) and v.move == 0
+
+
+def test_a_clearance_violation_says_where(tmp_path):
+    inst = Instance.from_json({"starts": [[0, 0]], "goals": [[0, 6]],
+                               "obstacles": [[["1 - 1e-30", 2], [5, 2], [5, 4], ["1 - 1e-30", 4]]]})
+    plan = Plan.from_json({"moves": [{"agent": 0, "goal": 0, "path": {"start": [0, 0], "pieces": [{"line": [0, 6]}]}}]})
+    v = certify(inst, plan).violations[0]
+    assert v.check == "clearance" and v.point["exact"][0] == "0" and v.point["exact"][1] in ("2", "4")
+
+
+def test_check_figure_draws_the_violations(tmp_path, capsys):
+    inst = {"starts": [[0, 0], [4, 3]], "goals": [[0, 6], [8, 3]]}
+    plan = {"moves": [
+        {"agent": 0, "goal": 0, "path": {"start": [0, 0], "pieces": [{"line": ["5/2", 3]}, {"line": [0, 6]}]}},
+        {"agent": 1, "goal": 1, "path": {"start": [4, 3], "pieces": [{"line": [8, 3]}]}}]}
+    png = tmp_path / "v.png"
+    assert main(["check", _write(tmp_path, "i.json", inst), _write(tmp_path, "p.json", plan), "--figure", str(png)]) == 1
+    assert png.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
+    out = capsys.readouterr().out
+    assert "move 0, piece 0 at t = 1 (also piece 1), at (2.5, 3)" in out
