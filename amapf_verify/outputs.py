@@ -29,9 +29,8 @@ STDOUT = "-"
 
 # ----- declaring path arguments ----------------------------------------------------------------------------
 def _declare(parser, attr: str, entry) -> None:
-    specs = list(getattr(parser, attr, []))
-    specs.append(entry)
-    setattr(parser, attr, specs)
+    # kept as a parser default, so a nested sub-command (``import movingai``) carries its own declarations
+    parser.set_defaults(**{attr: list(parser.get_default(attr) or []) + [entry]})
 
 
 def output_argument(parser, *flags, kind: str = "file", stdout: bool = False, **kwargs):
@@ -51,9 +50,9 @@ def input_argument(parser, *flags, **kwargs):
 
 
 def declared(parser) -> dict:
-    """The declarations made on ``parser`` (cli.py stores them as parser defaults)."""
-    return {"_gate_outputs": list(getattr(parser, "_gate_outputs", [])),
-            "_gate_inputs": list(getattr(parser, "_gate_inputs", []))}
+    """The declarations made on ``parser`` (parser defaults; empty lists for a command that declared none)."""
+    return {"_gate_outputs": list(parser.get_default("_gate_outputs") or []),
+            "_gate_inputs": list(parser.get_default("_gate_inputs") or [])}
 
 
 # ----- checking ----------------------------------------------------------------------------------------------

@@ -71,9 +71,14 @@ def scale_instance(instance, k: int):
         return [(x * f, y * f) for x, y in ps]
 
     bounds = None if instance.bounds is None else tuple(pts(instance.bounds))
+    extra = {}
+    if getattr(instance, "shapes", None) is not None:  # polygons with holes, as given
+        from .instance import Shape
+
+        extra["shapes"] = tuple(Shape(pts(s.shell), [pts(h) for h in s.holes]) for s in instance.shapes)
     return dataclasses.replace(instance, starts=pts(instance.starts), goals=pts(instance.goals),
                                obstacles=[pts(p) for p in instance.obstacles], radius=instance.radius * f,
-                               bounds=bounds)
+                               bounds=bounds, **extra)
 
 
 def scale_plan(plan, k: int):

@@ -38,11 +38,14 @@ COMMANDS = {
         "check": ["check", "{bad}", "{plan}", "-o", "{out}"],
         "certify --suite": ["certify", "--suite", "{bad}", "--no-prove", "--out", "{outdir}"],
         "prove lemma3 --instance": ["prove", "lemma3", "--trace", "{trace}", "--instance", "{bad}"],
+        "export discopygal": ["export", "discopygal", "{bad}", "-o", "{out}"],
+        "import discopygal": ["import", "discopygal", "{bad}", "-o", "{out}"],
     },
     "plans": {
         "check": ["check", "{inst}", "{bad}", "-o", "{out}"],
         "check --kernel float": ["check", "{inst}", "{bad}", "--kernel", "float", "-o", "{out}"],
         "report": ["report", "{bad}", "--out", "{outdir}"],
+        "export discopygal": ["export", "discopygal", "{inst}", "{bad}", "-o", "{out}"],
     },
     "traces": {
         "check --trace": ["check", "{inst}", "{plan}", "--trace", "{bad}", "-o", "{out}"],
@@ -140,6 +143,8 @@ def test_bad_command_line_value(label, value, tmp_path, capsys):
     ["check", "{inst}", "{plan}", "-o", "{link}"], ["plan", "{inst}", "-o", "{link}"],
     ["plan", "embedded:../x", "-o", "{out}"], ["plan", "embedded:../../in/inst", "-o", "{out}"],
     ["plan", "{inst}", "-o", "/dev/full"],
+    ["export", "discopygal", "{inst}", "-o", "{inst}"], ["import", "discopygal", "{inst}", "-o", "{inst}"],
+    ["import", "movingai", "{inst}", "--agents", "1", "-o", "{link}"],
 ], ids=lambda a: " ".join(a))
 def test_inputs_are_never_destroyed(argv, tmp_path, capsys):
     values = _good_inputs(tmp_path)

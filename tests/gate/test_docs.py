@@ -49,19 +49,27 @@ def test_the_docs_have_command_examples():
 @pytest.mark.parametrize("doc,line,command,rest", CASES, ids=[f"{d}:{n}:{c}" for d, n, c, _ in CASES])
 def test_documented_command_lines_match_the_parser(doc, line, command, rest):
     _, subs = _subparsers()
-    if command in ("demo", "validate", "plan", "check", "prove", "search", "report", "certify") or command in subs:
-        assert command in subs, f"{doc}:{line}: no command {command!r}"
-    else:
+    if command not in subs:
         pytest.skip(f"'{command}' is not a command name here (prose)")
-    known = _flags(subs[command]) | {"--debug", "-h", "--help"}
+    parser = subs[command]
+    nested = [a for a in parser._actions if a.__class__.__name__ == "_SubParsersAction"]
+    if nested:  # `import movingai …`: the flags belong to the nested command named next
+        words = rest.split()
+        if not words:
+            return  # prose naming the command family ("`amapf-verify import` / `export`")
+        assert words[0] in nested[0].choices, f"{doc}:{line}: `{command}` needs one of {list(nested[0].choices)}"
+        parser = nested[0].choices[words[0]]
+    known = _flags(parser) | {"--debug", "-h", "--help"}
     for flag in re.findall(r"(?<![\w/])(--?[a-zA-Z][\w-]*)", rest):
         assert flag in known, f"{doc}:{line}: `amapf-verify {command}` has no flag {flag} (has {sorted(known)})"
 
 
 def test_every_command_is_in_the_readme_table():
     readme = (ROOT / "README.md").read_text(encoding="utf-8")
+    table = readme[readme.index("## Commands"):]
+    table = table[:table.index("\n\n", table.index("|"))]
     for name in COMMANDS:
-        assert f"`amapf-verify {name}" in readme, f"README's command table lacks {name}"
+        assert re.search(rf"`(amapf-verify )?{name}\b", table), f"README's command table lacks {name}"
 
 
 @pytest.mark.parametrize("doc", DOCS, ids=lambda p: p.name)

@@ -177,6 +177,8 @@ def test_bad_output_paths_are_exit_2_before_any_work(case, files, tmp_path, monk
     ["demo", "--out", "{i}"], ["search", "--target", "collision", "--out", "{i}"],
     ["prove", "lemma1", "--certificate", "{i}"], ["report", "{p}", "--out", "{i}"],
     ["certify", "--suite", "{i}", "--out", "{i}"],
+    ["export", "discopygal", "{i}", "-o", "{t}"], ["import", "discopygal", "{i}", "-o", "{i}"],
+    ["import", "movingai", "{i}", "-o", "{i}/x.json"],
 ])
 def test_every_command_checks_its_outputs_first(argv, files, tmp_path, capsys):
     inst, plan = files("i.json", INSTANCE), files("p.json", GOOD_PLAN)
