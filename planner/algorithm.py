@@ -449,9 +449,21 @@ class _Planner:
             self.phases["constructions"] += time.perf_counter() - t0
             it += 1
             if self.progress:
-                print(f"\r  planned {it}/{self.m} moves", end="", file=sys.stderr, flush=True)
+                self.progress_tick()
         if self.progress:
-            print(file=sys.stderr)
+            self.progress_done()
+
+    def progress_tick(self) -> None:
+        from amapf_verify.progress import counter
+
+        if getattr(self, "_counter", None) is None:
+            self._counter = counter(self.m, "plan", unit="move")
+            self._counter.__enter__()
+        self._counter.tick()
+
+    def progress_done(self) -> None:
+        if getattr(self, "_counter", None) is not None:
+            self._counter.__exit__(None, None, None)
 
     def _points_at_2r(self, gamma: GPath, tau_pt):
         """Every point of γ_j at distance exactly 2r from τ (Lemma 3's crossings), in order along γ_j, a point
@@ -538,8 +550,8 @@ def plan(instance, algorithm: str = "relaxed", kernel: str = "exact", *, trace: 
         raise ValueError(f"unknown algorithm {algorithm!r} (choose from {', '.join(ALGORITHMS)})")
     K = get_kernel(kernel)
     t_start = time.perf_counter()
-    if progress is None:
-        progress = sys.stderr.isatty()
+    if progress is None:  # a bar on a terminal, a line every few seconds in a log (amapf_verify.progress)
+        progress = True
     planner = None
     t_req = 0.0
     try:

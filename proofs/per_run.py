@@ -25,6 +25,17 @@ def _pt(p):
     return (K.num(p[0]), K.num(p[1]))
 
 
+def _simple_obstacles(instance: dict) -> list:
+    """The obstacles as simple polygons: a polygon with holes ({"shell", "holes"}) is cut into simple pieces by
+    the instance reader, as every other consumer sees it."""
+    raw = instance.get("obstacles", [])
+    if all(isinstance(o, list) for o in raw):
+        return raw
+    from amapf_verify.model import Instance
+
+    return Instance.from_json(instance).obstacles
+
+
 def _d2(p, q):
     return (p[0] - q[0]) * (p[0] - q[0]) + (p[1] - q[1]) * (p[1] - q[1])
 
@@ -192,7 +203,7 @@ def check_trace(trace: dict, instance: dict) -> dict:
     two_r2 = 4 * r * r
     sep2 = 12 * r * r
     clear2 = 5 * r * r
-    obstacles = [[_pt(p) for p in poly] for poly in instance.get("obstacles", [])]
+    obstacles = [[_pt(p) for p in poly] for poly in _simple_obstacles(instance)]
     goals = [_pt(g) for g in instance["goals"]]
     starts = [_pt(s) for s in instance["starts"]]
     viol, counts = [], {"lemma1": 0, "lemma2": 0, "lemma3": 0, "lemma4": 0}

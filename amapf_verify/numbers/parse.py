@@ -243,7 +243,12 @@ def read_exact_rational(value, where: str) -> mpq:
     from ..errors import MalformedInput
     from . import exact
 
-    x = read_exact_number(value, where)
+    try:
+        x = read_exact_number(value, where)
+    except MalformedInput as exc:
+        if not isinstance(value, str):
+            raise
+        raise MalformedInput(f"expected a decimal or p/q, got {_short(value)} ({exc.message})", where) from None
     if isinstance(x, mpq):
         return x
     try:
