@@ -89,7 +89,8 @@ class Progress:
                 if self._closed or not self.enabled:
                     return
                 now = time.perf_counter()
-                if self._label is not None and now - self._last >= self.interval:
+                if (self._label is not None and now - self._last >= self.interval
+                        and now - self._since >= self.interval):
                     self._print(f"still running: {self._label} ({_clock(now - self._since)} so far)")
 
 

@@ -184,7 +184,10 @@ def snap_to_exact(plan: Plan, instance=None) -> Plan:
             cur = to
         times = None if mv.times is None else [K.num(t) for t in mv.times]
         moves.append(Move(mv.agent, mv.goal, Path(start, pieces), times, dict(mv.info)))
-    return Plan(moves=moves, radius=K.num(plan.radius), kind=plan.kind, algorithm=plan.algorithm, kernel=plan.kernel)
+    radius = K.num(plan.radius)
+    if instance is not None and float(plan.radius) == float(instance.radius):  # the double nearest the exact radius
+        radius = K.num(instance.radius)
+    return Plan(moves=moves, radius=radius, kind=plan.kind, algorithm=plan.algorithm, kernel=plan.kernel)
 
 
 def plan_output_json(plan: Plan, instance=None) -> dict:

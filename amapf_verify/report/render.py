@@ -131,6 +131,11 @@ def make_figures(report: dict, artifacts: dict, counterexamples: "list | None" =
                         f"{ce.get('kind', '')}: {ce.get('summary', '')}",
                         F.counterexample_figure(f"Search counterexample ({ce.get('kind', '')})", instance=inst)))
     for k, ce in enumerate(counterexamples or []):
+        if ce.get("violations") and ce.get("plan") is not None:  # a certificate's violations, at their places
+            out.append((f"violations-{k}.png", ce["title"], ce.get("caption", "") + " Red: each violation's closest "
+                        "approach (the moving disc), numbered as in the certificate.",
+                        F.violations_figure(ce["instance"], ce["plan"], ce["violations"], ce["title"])))
+            continue
         out.append((f"counterexample-{k}.png", ce["title"], ce.get("caption", ""),
                     F.counterexample_figure(ce["title"], instance=ce.get("instance"), points=ce.get("points"),
                                             plan=ce.get("plan"), trace=ce.get("trace"))))

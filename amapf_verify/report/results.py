@@ -159,6 +159,8 @@ def load_results(paths: list, title: str = "amapf-verify report"):
                 report["results"].append({"file": rel, "kind": "plan certificate",
                                           "status": "certified" if ok else "failed",
                                           "detail": f"{n} violations"})
+                if n:  # drawn with its instance and plan when they sit beside it (_folder_figures)
+                    folders.setdefault(f.parent, {}).setdefault("certificate", []).append((f, obj))
             elif kind == "recheck":
                 ok = bool(obj.get("agrees"))
                 n = len(obj.get("disagreements") or [])
@@ -251,7 +253,12 @@ def _folder_figures(folder: Path, kinds: dict, report: dict, root: Path) -> list
         stored = (any(v.get("found") for _, v in verdicts) or "counterexamples" in below.parts)
         title = f"{'Counterexample' if stored else 'Instance'} {inst.name or f.stem} ({folder.name})"
         trace = traces[0][1] if len(traces) == 1 else None
+        certs = kinds.get("certificate", [])
+        violations = (certs[0][1].get("violations") or []) if len(certs) == 1 and plan is not None else []
+        if violations:
+            title = f"Violations of {plans[0][0].name} ({folder.name})"
         out.append({"title": title, "instance": inst, "plan": plan, "trace": trace, "found_counterexample": stored,
+                    "violations": violations,
                     "caption": (verdicts[0][1].get("summary", "") + ". " if verdicts else "") + f"From {f}"
                                + (f" with plan {plans[0][0].name}" if plan is not None else "")
                                + (f"; trace {traces[0][0].name}" if traces else "") + "."})

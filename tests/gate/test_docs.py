@@ -87,3 +87,17 @@ def test_documented_defaults_match_the_parser(doc):
         if owners and value.split()[0].replace(".", "").isdigit():
             assert value.split()[0] in defaults or any(d.startswith(value.split()[0]) for d in defaults), (
                 f"{doc.name}: {flag} documented default {value!r}, parser's {sorted(defaults)}")
+
+
+def test_ci_runs_the_readme_test_command_verbatim():
+    """`.ci/run` and the README's install-and-test command must not drift apart."""
+    readme = (ROOT / "README.md").read_text(encoding="utf-8")
+    blocks = re.findall(r"```\n(python3 -m venv .venv[^\n]*pytest[^\n]*)\n```", readme)
+    assert blocks, "the README's test command is missing"
+    assert blocks[0] in (ROOT / ".ci" / "run").read_text(encoding="utf-8")
+    assert "'.[test]'" in blocks[0]  # and [test] pulls every extra:
+    import tomllib
+
+    extras = tomllib.loads((ROOT / "pyproject.toml").read_text())["project"]["optional-dependencies"]
+    assert any(dep.startswith("amapf-verify[all]") for dep in extras["test"])
+    assert set(extras) >= {"proofs", "report", "search", "all", "test"}

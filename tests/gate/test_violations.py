@@ -100,3 +100,17 @@ def test_check_figure_draws_the_violations(tmp_path, capsys):
     assert png.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
     out = capsys.readouterr().out
     assert "move 0, piece 0 at t = 1 (also piece 1), at (2.5, 3)" in out
+
+
+def test_report_draws_a_certificates_violations(tmp_path, capsys):
+    folder = tmp_path / "run"
+    folder.mkdir()
+    inst = {"starts": [[0, 0], [4, 3]], "goals": [[0, 6], [8, 3]]}
+    plan = {"moves": [
+        {"agent": 0, "goal": 0, "path": {"start": [0, 0], "pieces": [{"line": ["5/2", 3]}, {"line": [0, 6]}]}},
+        {"agent": 1, "goal": 1, "path": {"start": [4, 3], "pieces": [{"line": [8, 3]}]}}]}
+    i, p = _write(folder, "instance.json", inst), _write(folder, "plan.json", plan)
+    assert main(["check", i, p, "-o", str(folder / "cert.json")]) == 1
+    assert main(["report", str(folder), "--out", str(tmp_path / "rep")]) == 1
+    figures = json.loads((tmp_path / "rep" / "report.json").read_text())["figures"]
+    assert any(f["file"].startswith("violations-") for f in figures)
