@@ -138,3 +138,50 @@ class counter:
         if self.bar is not None:
             self.bar.close()
         return False
+
+
+class bar:
+    """A tqdm-like bar (``update(n)``, ``close()``, a context manager): tqdm on a terminal, otherwise one line every
+    few seconds (with an ETA when ``total`` is known)."""
+
+    def __init__(self, total: "int | None", desc: str, unit: str = "it", stream=None, interval: float = INTERVAL,
+                 **tqdm_options):
+        self.stream = stream or sys.stderr
+        self.total, self.desc, self.unit, self.interval = total, desc, unit, interval
+        self.n = 0
+        self.t0 = self._last = time.perf_counter()
+        self._tqdm = None
+        if _is_tty(self.stream):
+            from tqdm import tqdm
+
+            self._tqdm = tqdm(total=total, unit=unit, desc=desc, file=self.stream, **tqdm_options)
+
+    def update(self, n: int = 1) -> None:
+        self.n += n
+        if self._tqdm is not None:
+            self._tqdm.update(n)
+            return
+        now = time.perf_counter()
+        if now - self._last < self.interval:
+            return
+        self._last = now
+        elapsed = now - self.t0
+        done = f"{self.n}/{self.total} {self.unit}s" if self.total else f"{self.n} {self.unit}s"
+        eta = ""
+        if self.total and self.n:
+            eta = f", ETA {_clock(elapsed * (self.total - self.n) / self.n)}"
+        try:
+            print(f"{self.desc}: {done}, {_clock(elapsed)} elapsed{eta}", file=self.stream, flush=True)
+        except (OSError, ValueError):
+            self.interval = float("inf")
+
+    def close(self) -> None:
+        if self._tqdm is not None:
+            self._tqdm.close()
+
+    def __enter__(self):
+        return self
+
+    def __exit__(self, *exc):
+        self.close()
+        return False

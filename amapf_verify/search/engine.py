@@ -201,8 +201,8 @@ def run_search(target: str, *, max_examples: "int | None" = None, budget_seconds
     store = CounterexampleStore(out) if out is not None else None
     # one example database per target and separation: replays go to the search that found them
     database = str(store.database_dir(target, sep_sq_text)) if (store is not None and use_database) else None
-    if progress is None:
-        progress = sys.stderr.isatty()
+    if progress is None:  # a bar on a terminal, a line every few seconds in a log (amapf_verify.progress)
+        progress = True
     t0 = time.perf_counter()
     specs = [{"target": target, "options": {"algorithm": algorithm, "kernel": kernel},
               "separation_sq": str(sep_sq), "separation": sep_text, "arm": k % n_arms, "seed": seed * 1000 + k,
@@ -239,9 +239,9 @@ def _execute(specs, executor, workers, progress, total, budget):
     if executor is None and (workers <= 1 or len(specs) == 1):
         if not progress:
             return [search_shard(spec) for spec in specs]
-        from tqdm import tqdm
+        from ..progress import bar as progress_bar
 
-        with tqdm(total=total, unit="inst", file=sys.stderr, desc="search") as bar:
+        with progress_bar(total=total, unit="inst", desc="search") as bar:
             sink = _BarSink(bar)
             return [search_shard(dict(spec, progress=sink)) for spec in specs]
     own = executor is None
@@ -279,10 +279,10 @@ class _BarSink:
 def _show_progress(queue, futures, total, budget):
     import queue as queue_mod
 
-    from tqdm import tqdm
+    from ..progress import bar as progress_bar
 
-    bar = tqdm(total=total, unit="inst", file=sys.stderr, desc="search",
-               postfix=None if budget is None else {"budget": f"{budget:g}s"})
+    bar = progress_bar(total=total, unit="inst", desc="search",
+                       postfix=None if budget is None else {"budget": f"{budget:g}s"})
     try:
         while not all(f.done() for f in futures):
             try:
