@@ -211,3 +211,16 @@ def test_output_files_respect_the_umask(files, tmp_path, capsys):
     finally:
         os.umask(old)
     assert (os.stat(tmp_path / "c.json").st_mode & 0o777) == 0o644
+
+
+def test_an_undecidable_sign_is_exit_3_not_a_traceback(files, monkeypatch, capsys):
+    """The exact kernel refuses rather than guesses (ExactnessError): that is "undecided", exit 3, one line."""
+    from amapf_verify.numbers import ExactnessError
+
+    def undecided(*_a, **_k):
+        raise ExactnessError("sign undecided at 4194304 bits")
+
+    monkeypatch.setattr("amapf_verify.certify.certify", undecided)
+    assert main(["check", files("i.json", INSTANCE), files("p.json", GOOD_PLAN)]) == 3
+    err = capsys.readouterr().err.strip().splitlines()
+    assert len(err) == 1 and "undecided" in err[0] and "Traceback" not in err[0]
