@@ -33,6 +33,7 @@ COMMANDS = {
     "plan": "plan with the original (separation 4) or relaxed (2√3) algorithm",
     "check": "certify a plan's collision-freedom exactly (independent of the planner)",
     "prove": "certify the paper's lemmas universally and find their sharp constants",
+    "check-theorem5": "decide whether some optimal assignment of an instance has no standalone goal (Theorem 5)",
     "search": "hunt counterexamples near the constraint bounds",
     "report": "render a report from stored certificates and counterexamples",
     "certify": "CI certification run over a suite of instances",
@@ -41,7 +42,7 @@ COMMANDS = {
 }
 
 #: commands whose module is not named after them (``import`` is a Python keyword)
-COMMAND_MODULES = {"import": "import_scene"}
+COMMAND_MODULES = {"import": "import_scene", "check-theorem5": "check_theorem5"}
 
 
 DESCRIPTION = ("Exact-arithmetic verification for anonymous multi-agent path finding with large (disc) agents: "

@@ -39,6 +39,8 @@ COMMANDS = {
         "certify --suite": ["certify", "--suite", "{bad}", "--no-prove", "--out", "{outdir}"],
         "prove lemma3 --instance": ["prove", "lemma3", "--trace", "{trace}", "--instance", "{bad}"],
         "export discopygal": ["export", "discopygal", "{bad}", "-o", "{out}"],
+        "check-theorem5": ["check-theorem5", "{bad}", "-o", "{out}"],
+        "plan --allow-below-bound": ["plan", "{bad}", "--allow-below-bound", "-o", "{out}"],
         "import discopygal": ["import", "discopygal", "{bad}", "-o", "{out}"],
     },
     "plans": {
@@ -145,6 +147,7 @@ def test_bad_command_line_value(label, value, tmp_path, capsys):
     ["plan", "{inst}", "-o", "/dev/full"],
     ["export", "discopygal", "{inst}", "-o", "{inst}"], ["import", "discopygal", "{inst}", "-o", "{inst}"],
     ["import", "movingai", "{inst}", "--agents", "1", "-o", "{link}"],
+    ["check-theorem5", "{inst}", "-o", "{inst}"], ["check-theorem5", "{inst}", "-o", "{link}"],
 ], ids=lambda a: " ".join(a))
 def test_inputs_are_never_destroyed(argv, tmp_path, capsys):
     values = _good_inputs(tmp_path)
