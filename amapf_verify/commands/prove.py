@@ -170,7 +170,10 @@ def run(args) -> int:
         for r in results:
             par = ", ".join(f"{k}={v}" for k, v in r.get("params", {}).items())
             how = f" by {r['method']}" if r["status"] != "skipped" else f" ({r['method']})"
-            print(f"{r['lemma']}: {r['status']}{how} in {r['seconds']:.2f}s" + (f" ({par})" if par else ""))
+            status = r["status"]
+            if r["lemma"] == "lemma3" and status == "certified":  # per-run checks: the report's word for them
+                status = "holds on every run checked (not a universal proof)"
+            print(f"{r['lemma']}: {status}{how} in {r['seconds']:.2f}s" + (f" ({par})" if par else ""))
             for c in r.get("cases", []):
                 print(f"  case {c['case']}: proved by {', '.join(c['proved_by']) or '-'}")
             if r.get("scopes"):
