@@ -13,10 +13,11 @@ import importlib.util
 from .errors import MalformedInput
 
 #: extra → the modules it provides (import names)
-EXTRAS = {"proofs": ("z3", "cvc5"), "report": ("matplotlib",), "search": ("hypothesis",)}
+EXTRAS = {"proofs": ("z3", "cvc5"), "report": ("matplotlib",), "search": ("hypothesis",), "sweep": ("distributed",)}
 #: import name → (extra, distribution name)
 MODULES = {"z3": ("proofs", "z3-solver"), "cvc5": ("proofs", "cvc5"), "matplotlib": ("report", "matplotlib"),
-           "hypothesis": ("search", "hypothesis")}
+           "hypothesis": ("search", "hypothesis"), "distributed": ("sweep", "dask[distributed]"),
+           "dask": ("sweep", "dask[distributed]")}
 
 
 class MissingExtra(MalformedInput):

@@ -28,21 +28,29 @@ def add_arguments(parser) -> None:
     parser.add_argument("--no-prove", action="store_true", help="skip the universal lemma proofs")
     output_argument(parser, "--junit-xml", metavar="FILE",
                     help="also write JUnit XML (one test case per instance, per claim and per lemma proof)")
+    from ..engines import add_engine_arguments
+
+    add_engine_arguments(parser)  # where the per-instance checks run; see docs/sweep.md
 
 
 def required_extras(args) -> list:
     needs = [] if args.no_prove else [("proofs", "certify (the lemma proofs; or --no-prove)")]
+    if getattr(args, "engine", "local") == "dask":
+        needs.append(("sweep", "certify --engine dask"))
     return needs + ([("report", "certify --out (the report's figures)")] if args.out else [])
 
 
 def run(args) -> int:
+    from ..engines import engine_from_args, start
     from ..report import pipeline
 
     suite = folder_suite(args.suite) if args.suite else None
     del pipeline.CRASHES[:]
-    with Progress() as progress:
+    engine = engine_from_args(args)
+    with start(engine), Progress() as progress:
         report, artifacts = run_pipeline(suite, kernels=("exact",), prove=not args.no_prove, sharp=False,
-                                         search=False, progress=progress, title="amapf-verify certify")
+                                         search=False, progress=progress, title="amapf-verify certify",
+                                         engine=engine if args.engine != "local" else None)
     if args.out:
         from ..report import write_report
 
@@ -104,10 +112,11 @@ def crashed_stages(report: dict) -> list:
     for rec in report.get("instances", []):
         stages = [(f"plan ({k})", v) for k, v in rec.get("plans", {}).items()]
         stages += [(key, rec.get(key) or {}) for key in ("validation", "certificate", "recheck", "float_recheck",
-                                                          "float_certificate", "lemma_checks")]
+                                                          "float_certificate", "lemma_checks", "error")]
         for label, st in stages:
             if isinstance(st, dict) and st.get("status") == "error":
-                who = "the planner" if label.startswith("plan") else f"stage {label}"
+                who = ("the planner" if label.startswith("plan") else "the engine's worker" if label == "error"
+                       else f"stage {label}")
                 out.append(f"{who} crashed on instance {rec.get('name')}: {st.get('message', '')[:200]}"
                            + (f" at {st['where']}" if st.get("where") else ""))
     for lem in report.get("lemmas", []):

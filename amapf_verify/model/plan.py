@@ -23,7 +23,7 @@ from dataclasses import dataclass, field
 from ..errors import MalformedInput
 from ..jsonio import load_exact, loads_exact
 from ..numbers import exact, get_kernel
-from ..numbers.parse import read_exact_number
+from ..numbers.parse import NumberSyntaxError
 
 PLAN_KINDS = ("sequential", "timed")
 
@@ -144,7 +144,8 @@ def snap_to_exact(plan: Plan, instance=None) -> Plan:
 
     With ``instance``, a move's first point and last point are also replaced by its agent's exact start and its
     goal's exact position when they are the doubles nearest to them (a float planner cannot write 1/3 or 2√3-ish
-    input coordinates exactly): the first and last pieces are then straight or arc pieces to the exact points.
+    input coordinates exactly): the first and last pieces are then straight or arc pieces to the exact points.  The
+    radius likewise becomes the instance's exact radius when it is the double nearest to it (1/5, say).
 
     A float planner's arc end is off its circle by rounding (~10⁻¹⁶), which makes the path discontinuous in exact
     terms.  Here each number becomes the exact rational of its double, and each arc's ``to`` is moved radially onto
@@ -185,7 +186,7 @@ def snap_to_exact(plan: Plan, instance=None) -> Plan:
         times = None if mv.times is None else [K.num(t) for t in mv.times]
         moves.append(Move(mv.agent, mv.goal, Path(start, pieces), times, dict(mv.info)))
     radius = K.num(plan.radius)
-    if instance is not None and float(plan.radius) == float(instance.radius):  # the double nearest the exact radius
+    if instance is not None and float(plan.radius) == float(instance.radius):  # a float planner's 1/5 is a double
         radius = K.num(instance.radius)
     return Plan(moves=moves, radius=radius, kind=plan.kind, algorithm=plan.algorithm, kernel=plan.kernel)
 
@@ -222,8 +223,18 @@ def read_path(raw, where: str) -> tuple:
 
 
 def exact_number(value, where: str):
-    """A plan number as an exact-kernel number (the one reader of every input's numbers)."""
-    return read_exact_number(value, where)
+    """A plan number as an exact-kernel number: int, exact-decimal mpq, or number-grammar text."""
+    if isinstance(value, bool) or value is None:
+        raise MalformedInput(f"expected a number, got {value!r}", where)
+    if isinstance(value, str):
+        try:
+            return get_kernel("exact").num(value)
+        except NumberSyntaxError as exc:
+            raise MalformedInput(str(exc), where) from None
+    try:
+        return exact.rational(value)
+    except (TypeError, ValueError):
+        raise MalformedInput(f"expected a number, got {value!r}", where) from None
 
 
 def exact_pair(value, where: str) -> tuple:

@@ -48,7 +48,7 @@ def _aggregate(report: dict) -> dict:
         agg["instances"] += 1
         plan = rec.get("plans", {}).get("exact", {})
         for stage, key in ((plan, "plan"), (rec.get("certificate", {}), "certify"), (rec.get("recheck", {}), "recheck"),
-                           (rec.get("lemma_checks", {}), "lemma checks")):
+                           (rec.get("lemma_checks", {}), "lemma checks"), (rec.get("error") or {}, "engine")):
             if stage.get("status") == "not available":
                 agg["missing"].add(key)
             elif stage.get("status") == "error":  # a crash is no evidence either way: never "fails on a run"

@@ -18,7 +18,7 @@ from ..jsonio import dumps, write_atomic
 from ..model import plan_output_json
 from . import figures as F
 from .claims import sharp_text, theorem5_tight
-from .values import kernel_of
+from .values import jsonable, kernel_of  # noqa: F401  (jsonable re-exported)
 
 VERDICT_CLASS = {"certified": "ok", "holds on every run": "ok", "not exercised": "warn", "unknown": "warn", "undecided": "warn", "skipped": "warn",
                  "not available": "warn", "refuted": "bad", "fails on a run": "bad", "error": "bad"}
@@ -26,24 +26,6 @@ VERDICT_CLASS = {"certified": "ok", "holds on every run": "ok", "not exercised":
 
 def safe_name(name: str) -> str:
     return re.sub(r"[^A-Za-z0-9_.-]+", "_", str(name)).strip("_") or "instance"
-
-
-def jsonable(obj):
-    """A value the producer handed over (kernel numbers, tuples) as exact JSON (numbers as exact grammar text)."""
-    if obj is None or isinstance(obj, (bool, int, str)):
-        return obj
-    if isinstance(obj, float):
-        if not math.isfinite(obj):
-            raise ValueError("NaN/Infinity cannot be written exactly")
-        return obj
-    if isinstance(obj, dict):
-        return {str(k): jsonable(v) for k, v in obj.items()}
-    if isinstance(obj, (list, tuple)):
-        return [jsonable(v) for v in obj]
-    if hasattr(obj, "to_json") and callable(obj.to_json):
-        return jsonable(obj.to_json())
-    K = kernel_of(obj)
-    return K.to_json(K.num(obj) if K.name == "exact" else obj)
 
 
 # ----- artifacts and figures ---------------------------------------------------------------------------------

@@ -8,6 +8,8 @@ nearest double for people and plots.  Timings live only under keys named ``secon
 
 from __future__ import annotations
 
+import math
+
 import platform
 from importlib import metadata
 
@@ -119,3 +121,21 @@ def to_json_value(obj):
         return number(obj)
     except TypeError:
         return str(obj)
+
+
+def jsonable(obj):
+    """A value the producer handed over (kernel numbers, tuples) as exact JSON (numbers as exact grammar text)."""
+    if obj is None or isinstance(obj, (bool, int, str)):
+        return obj
+    if isinstance(obj, float):
+        if not math.isfinite(obj):
+            raise ValueError("NaN/Infinity cannot be written exactly")
+        return obj
+    if isinstance(obj, dict):
+        return {str(k): jsonable(v) for k, v in obj.items()}
+    if isinstance(obj, (list, tuple)):
+        return [jsonable(v) for v in obj]
+    if hasattr(obj, "to_json") and callable(obj.to_json):
+        return jsonable(obj.to_json())
+    K = kernel_of(obj)
+    return K.to_json(K.num(obj) if K.name == "exact" else obj)

@@ -41,6 +41,7 @@ COMMANDS = {
         "export discopygal": ["export", "discopygal", "{bad}", "-o", "{out}"],
         "check-theorem5": ["check-theorem5", "{bad}", "-o", "{out}"],
         "plan --allow-below-bound": ["plan", "{bad}", "--allow-below-bound", "-o", "{out}"],
+        "sweep --instances": ["sweep", "--instances", "{bad}", "--out", "{outdir}"],
         "import discopygal": ["import", "discopygal", "{bad}", "-o", "{out}"],
     },
     "plans": {

@@ -185,6 +185,7 @@ def test_bad_output_paths_are_exit_2_before_any_work(case, files, tmp_path, monk
     ["certify", "--suite", "{i}", "--out", "{i}"],
     ["export", "discopygal", "{i}", "-o", "{t}"], ["import", "discopygal", "{i}", "-o", "{i}"],
     ["import", "movingai", "{i}", "-o", "{i}/x.json"],
+    ["sweep", "--instances", "{t}", "--out", "{i}"], ["sweep", "--generate", "--out", "{i}/sub"],
 ])
 def test_every_command_checks_its_outputs_first(argv, files, tmp_path, capsys):
     inst, plan = files("i.json", INSTANCE), files("p.json", GOOD_PLAN)
@@ -230,3 +231,13 @@ def test_an_undecidable_sign_is_exit_3_not_a_traceback(files, monkeypatch, capsy
     assert main(["check", files("i.json", INSTANCE), files("p.json", GOOD_PLAN)]) == 3
     err = capsys.readouterr().err.strip().splitlines()
     assert len(err) == 1 and "undecided" in err[0] and "Traceback" not in err[0]
+
+
+def test_an_instance_lost_on_an_engine_is_an_error_not_a_failed_claim():
+    from amapf_verify.commands.certify import crashed_stages
+    from amapf_verify.report.claims import claims
+
+    report = {"instances": [{"name": "x", "m": 2, "certified": False,
+                             "error": {"status": "error", "message": "lost on the processes engine: boom"}}]}
+    assert all(c["verdict"] in ("error", "not available") for c in claims(report))
+    assert crashed_stages(report) and "x" in crashed_stages(report)[0]
