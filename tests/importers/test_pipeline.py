@@ -40,6 +40,10 @@ def test_float_plan_of_a_radius_without_a_double_is_judged(tmp_path):
     assert main(["import", "movingai", str(INSTANCES / "movingai_rooms.map"), str(INSTANCES / "movingai_rooms.scen"),
                  "-o", str(inst)]) == 0
     assert load_exact(inst)["radius"] == "1/5"
-    assert main(["plan", str(inst), "--kernel", "float", "-o", str(plan)]) == 0
-    assert load_exact(plan)["radius"] == "1/5"
-    assert main(["check", str(inst), str(plan)]) in (0, 1)
+    # plan writes only what the independent certifier accepts: a float plan that grazes a corner by rounding is
+    # exit 1 with nothing written; either way never exit 2 over the radius
+    code = main(["plan", str(inst), "--kernel", "float", "-o", str(plan)])
+    assert code in (0, 1) and plan.exists() == (code == 0)
+    if code == 0:
+        assert load_exact(plan)["radius"] == "1/5"
+        assert main(["check", str(inst), str(plan)]) == 0
