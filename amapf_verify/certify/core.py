@@ -10,13 +10,29 @@ from __future__ import annotations
 import numpy as np
 
 from ..numbers import get_kernel
-from .certificate import Certificate, Minimum, Violation, gap_violation
+from .certificate import Certificate, Minimum, Violation, gap_violation, merge_duplicates
 from .clearance import Obstacles, check_clearance
 from .decide import judge
 from .filter import points_ia
 from .goals import check_goals
 from .motion import Seg, check_continuity, check_structure, kpoint, move_pieces
 from .sequential import check_move_against_standing
+
+
+#: violations located (closest-approach point) per certificate; the rest keep move/piece/size only
+MAX_LOCATED = 200
+
+
+def _locate(K, instance, plan, violations) -> None:
+    """Attach the closest-approach point to each contact violation of a sequential plan (see :mod:`.witness`)."""
+    if plan.kind != "sequential":
+        return
+    from .witness import locate
+
+    for v in [v for v in violations if v.gap is not None][:MAX_LOCATED]:
+        where = locate(K, instance, plan, v)
+        if where is not None:
+            v.point, v.parameter = where["point"], where["parameter"]
 
 
 def certify(instance, plan, kernel="exact", progress=None) -> Certificate:
@@ -74,6 +90,8 @@ def certify(instance, plan, kernel="exact", progress=None) -> Certificate:
         counts["exact_evaluations"] += check_timed(K, plan, starts, all_pieces, agent_bound, two_r, agent_min,
                                                    violations)
     check_goals(K, goals, positions, violations)
+    violations = merge_duplicates(violations)
+    _locate(K, instance, plan, violations)
     return Certificate(kernel=K.name, kind=plan.kind, radius_text=K.to_str(r), violations=violations,
                        min_agent_gap=agent_min.to_json(two_r), min_clearance=clear_min.to_json(r), counts=counts)
 

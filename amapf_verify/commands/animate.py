@@ -12,12 +12,14 @@ from __future__ import annotations
 import sys
 
 from ..errors import EXIT_FAILED, EXIT_OK, MalformedInput
+from ..outputs import input_argument, output_argument
+from . import read_instance
 
 
 def add_arguments(parser) -> None:
-    parser.add_argument("instance", metavar="INSTANCE", help="instance JSON file, or embedded:NAME")
-    parser.add_argument("plan", metavar="PLAN", help="plan JSON file (sequential or timed)")
-    parser.add_argument("-o", "--output", metavar="FILE", required=True, help="animation file (.gif or .html)")
+    input_argument(parser, "instance", metavar="INSTANCE", help="instance JSON file, or embedded:NAME")
+    input_argument(parser, "plan", metavar="PLAN", help="plan JSON file (sequential or timed)")
+    output_argument(parser, "-o", "--output", metavar="FILE", required=True, help="animation file (.gif or .html)")
     parser.add_argument("--frames", type=int, default=120, help="number of frames (default 120)")
     parser.add_argument("--fps", type=int, default=20, help="frames per second (default 20)")
 
@@ -26,11 +28,10 @@ def run(args) -> int:
     from ..certify import certify
     from ..model import load_plan
     from ..report.animation import animate
-    from .schedule import load_instance_spec
 
     if args.frames < 2 or args.fps < 1:
         raise MalformedInput("--frames must be ≥ 2 and --fps ≥ 1", "arguments")
-    instance = load_instance_spec(args.instance)
+    instance = read_instance(args.instance)
     plan = load_plan(args.plan)
     cert = certify(instance, plan, kernel="exact")
     fmt = animate(instance, plan, args.output, certificate=cert, frames=args.frames, fps=args.fps)

@@ -1,80 +1,318 @@
-"""``amapf-verify check INSTANCE PLAN [--trace TRACE] [--kernel K] [--json] [-o CERT]``: certify a plan exactly.
+"""``amapf-verify check INSTANCE PLAN [--trace TRACE] [--kernel K] [--json] [-o CERT] [--junit-xml FILE]``, or
+``check --batch DIR_OR_LIST [--junit-xml FILE]``: certify plans exactly.
 
 Exit 0 when certified (and, with ``--trace``, every recorded decision is confirmed), 1 when not, 2 when the
-instance, plan or trace is malformed.  See docs/certify.md.
+instance, plan or trace is malformed (with ``--batch``: after every pair ran), 4 on an internal error.
+See docs/certify.md.
 """
 
 from __future__ import annotations
 
+import builtins
+import functools
 import sys
+import time
+from pathlib import Path
 
 from ..errors import EXIT_FAILED, EXIT_OK, MalformedInput
 from ..jsonio import dumps, load_exact, write_json
-from ..model import load_instance, load_plan
-from . import add_json_argument, add_kernel_argument
+from ..junit import Case, write_junit
+from ..model import load_plan
+from ..outputs import STDOUT, input_argument, output_argument
+from ..progress import counter
+from . import add_json_argument, add_kernel_argument, read_instance
 
 
 def add_arguments(parser) -> None:
-    parser.add_argument("instance", help="instance JSON file")
-    parser.add_argument("plan", help="plan JSON file")
-    parser.add_argument("--trace", help="planner trace JSON: re-check every recorded decision exactly")
+    input_argument(parser, "instance", nargs="?", help="instance JSON file")
+    input_argument(parser, "plan", nargs="?", help="plan JSON file")
+    input_argument(parser, "--trace", help="planner trace JSON: re-check every recorded decision exactly")
     add_kernel_argument(parser)
     add_json_argument(parser)
-    parser.add_argument("-o", "--output", metavar="CERT", help="write the certificate JSON to this file")
+    output_argument(parser, "-o", "--output", metavar="CERT", stdout=True,
+                    help="write the certificate JSON to this file ('-': standard output)")
+    input_argument(parser, "--batch", metavar="DIR_OR_LIST",
+                   help="certify many (instance, plan) pairs: a folder (each NAME.plan.json with NAME.json beside "
+                        "it, and each sub-folder holding instance.json and plan.json) or a text file of lines "
+                        "'INSTANCE PLAN' (paths relative to the file; # comments)")
+    output_argument(parser, "--junit-xml", metavar="FILE",
+                    help="write JUnit XML: one test case per pair (with --batch) or for the one pair")
+    output_argument(parser, "--figure", metavar="OUT.png",
+                    help="draw the instance, the plan and a marked closest approach for each violation (PNG)")
+    parser.add_argument("--snap", action="store_true",
+                        help="float plans from other planners: snap path ends onto the exact starts/goals and arc "
+                             "ends onto their circles (exactly), report how far each point moved, certify the result")
+
+
+#: violations a float planner's rounding produces (ends off the exact points, arcs off their circles)
+ROUNDING_CHECKS = ("continuity", "arc_off_circle", "wrong_goal", "move_path", "goals")
+
+
+def snap_displacements(plan, snapped) -> list:
+    """[(move, piece or None for the start, distance moved as a float, exact text)] of every point --snap moved."""
+    from ..numbers import get_kernel
+
+    E = get_kernel("exact")
+    out = []
+    for m, (a, b) in enumerate(zip(plan.moves, snapped.moves)):
+        pairs = [(None, a.path.start, b.path.start)] + [(k, pa.to, pb.to) for k, (pa, pb)
+                                                        in enumerate(zip(a.path.pieces, b.path.pieces))]
+        for piece, p, q in pairs:
+            dx, dy = E.num(p[0]) - E.num(q[0]), E.num(p[1]) - E.num(q[1])
+            sq = dx * dx + dy * dy
+            if E.sign(sq) != 0:
+                d = E.sqrt(sq)
+                out.append((m, piece, E.to_float(d), E.to_str(d)))
+    return out
+
+
+def _snap_summary(moved: list) -> str:
+    if not moved:
+        return "--snap moved no point (the plan's ends were exact already)"
+    m, piece, size, _ = max(moved, key=lambda t: t[2])
+    where = f"move {m} " + ("start" if piece is None else f"piece {piece} end")
+    return f"--snap moved {len(moved)} point(s), at most {size:.3g} ({where})"
+
+
+def _certify_pair(instance_path: str, plan_path: str, trace_path, kernel: str, progress: bool = True,
+                  snap: bool = False):
+    """(certificate, ok) for one pair; malformed input raises MalformedInput naming the file.  With ``snap`` the
+    plan is snapped exactly first and ``cert.snap`` says what moved; without, ``cert.snap_hint`` says how much
+    snapping would move when only rounding-sized end/arc violations are found."""
+    from ..certify import certify, recheck_trace
+    from ..model import snap_to_exact
+
+    instance = read_instance(instance_path)
+    plan = load_plan(plan_path)
+    snap_note = None
+    if snap:
+        snapped = snap_to_exact(plan, instance)
+        snap_note = _snap_summary(snap_displacements(plan, snapped))
+        plan = snapped
+    trace = load_exact(trace_path, "trace file") if trace_path else None
+    try:
+        with counter(len(plan.moves), "certify", unit="move", min_total=200, enabled=progress) as tick:
+            cert = certify(instance, plan, kernel=kernel, progress=lambda done, total: tick())
+        if trace is not None:
+            cert.recheck = recheck_trace(instance, trace, kernel=kernel)
+    except MalformedInput as exc:  # name the file, not just the document
+        where = exc.where or ""
+        for doc, path in (("plan", plan_path), ("trace", trace_path)):
+            if path and where.startswith(doc):
+                where = path + where[len(doc):]
+        raise MalformedInput(exc.message, where) from None
+    cert.snap = snap_note
+    cert.snap_hint = None
+    if not snap and not cert.certified and any(v.check in ROUNDING_CHECKS for v in cert.violations):
+        moved = snap_displacements(plan, snap_to_exact(plan, instance))
+        if moved:
+            size = max(t[2] for t in moved)
+            cert.snap_hint = (f"{sum(1 for v in cert.violations if v.check in ROUNDING_CHECKS)} violation(s) are "
+                              f"path or arc ends off their exact points by up to {size:.3g}; if that is a float "
+                              "planner's rounding, rerun with --snap")
+    return cert, cert.certified and (cert.recheck is None or cert.recheck.agrees)
+
+
+def required_extras(args) -> list:
+    return [("report", "check --figure")] if args.figure else []
 
 
 def run(args) -> int:
-    from ..certify import certify, recheck_trace
-
-    instance = load_instance(args.instance)
-    plan = load_plan(args.plan)
-    trace = load_exact(args.trace, "trace file") if args.trace else None
-    bar = None
-    if sys.stderr.isatty() and len(plan.moves) >= 200:  # long runs show progress on a terminal only
-        from tqdm import tqdm
-
-        bar = tqdm(total=len(plan.moves), unit="move", desc="certify", file=sys.stderr, leave=False)
-    try:
-        cert = certify(instance, plan, kernel=args.kernel,
-                       progress=(lambda done, total: bar.update(1)) if bar is not None else None)
-        if trace is not None:
-            cert.recheck = recheck_trace(instance, trace, kernel=args.kernel)
-    except MalformedInput as exc:  # name the file, not just the document
-        where = exc.where or ""
-        for doc, path in (("plan", args.plan), ("trace", args.trace)):
-            if where.startswith(doc):
-                where = path + where[len(doc):]
-        raise MalformedInput(exc.message, where) from None
-    finally:
-        if bar is not None:
-            bar.close()
-    ok = cert.certified and (cert.recheck is None or cert.recheck.agrees)
+    if args.output == STDOUT and args.json:
+        raise MalformedInput("-o - and --json both write to standard output; choose one", "-o")
+    if args.batch:
+        if args.instance or args.plan or args.trace or args.output or args.figure:
+            raise MalformedInput("--batch takes the pairs from DIR_OR_LIST: give no INSTANCE, PLAN, --trace, -o or "
+                                 "--figure",
+                                 "--batch")
+        return _run_batch(args)
+    if not (args.instance and args.plan):
+        raise MalformedInput("give INSTANCE and PLAN (or --batch DIR_OR_LIST)", "arguments")
+    t0 = time.perf_counter()
+    cert, ok = _certify_pair(args.instance, args.plan, args.trace, args.kernel, snap=args.snap)
     out = cert.to_json()
+    if cert.snap or cert.snap_hint:
+        out["snap"] = cert.snap or cert.snap_hint
+    if args.figure:
+        _figure(args, cert)
     if args.output:
         write_json(args.output, out)
+    if args.junit_xml:
+        write_junit(args.junit_xml, "amapf-verify check", [_case(args.plan, cert, ok, time.perf_counter() - t0)],
+                    time.perf_counter() - t0)
     if args.json:
         sys.stdout.write(dumps(out))
-    else:
-        _summary(cert, out)
+    else:  # with -o - the certificate is standard output: the summary goes to stderr
+        _summary(cert, out, sys.stderr if args.output == STDOUT else sys.stdout)
     return EXIT_OK if ok else EXIT_FAILED
 
 
-def _summary(cert, out) -> None:
+def _figure(args, cert) -> None:
+    from ..model import snap_to_exact
+    from ..outputs import write_atomic
+    from ..report.figures import png_bytes, violations_figure
+
+    instance = read_instance(args.instance)
+    plan = load_plan(args.plan)
+    if args.snap:
+        plan = snap_to_exact(plan, instance)
+    word = "certified" if cert.certified else f"{len(cert.violations)} violation(s)"
+    write_atomic(args.figure, png_bytes(violations_figure(instance, plan, cert.violations,
+                                                          f"{Path(args.plan).name}: {word}")))
+
+
+def _case(name: str, cert, ok: bool, seconds: float):
+    if ok:
+        return Case("check", name, "passed", seconds=seconds)
+    lines = [f"[{v.check}] {v.message}" for v in cert.violations[:20]]
+    if cert.recheck is not None and not cert.recheck.agrees:
+        lines += [f"iteration {d['iteration']} [{d['decision']}]: {d['message']}" for d in cert.recheck.disagreements[:20]]
+    head = f"not certified: {len(cert.violations)} violation(s)" + (f"; {lines[0]}" if lines else "")
+    if getattr(cert, "snap_hint", None):
+        head += f" ({cert.snap_hint})"
+    return Case("check", name, "failure", head, seconds, "\n".join(lines))
+
+
+def batch_pairs(spec: str) -> list:
+    """The (name, instance, plan) pairs of a --batch folder or list file, in a deterministic order."""
+    p = Path(spec)
+    pairs = []
+    if p.is_dir():
+        for plan in sorted(p.rglob("*.plan.json")):
+            inst = plan.with_name(plan.name[: -len(".plan.json")] + ".json")
+            if not inst.is_file():
+                raise MalformedInput(f"no instance {inst.name} beside {plan.name}", str(plan.parent))
+            pairs.append((str(plan.relative_to(p)), str(inst), str(plan)))
+        for inst in sorted(p.rglob("instance.json")):
+            plan = inst.with_name("plan.json")
+            if plan.is_file():
+                pairs.append((str(plan.relative_to(p)), str(inst), str(plan)))
+        if not pairs:
+            raise MalformedInput("no NAME.plan.json (with NAME.json) and no instance.json + plan.json found", spec)
+        return pairs
+    if not p.is_file():
+        raise MalformedInput("--batch folder or list file not found", spec)
+    try:
+        lines = p.read_text(encoding="utf-8").splitlines()
+    except (OSError, UnicodeDecodeError) as exc:
+        raise MalformedInput(f"cannot read the list: {exc}", spec) from None
+    for n, line in enumerate(lines, 1):
+        text = line.split("#", 1)[0].strip()
+        if not text:
+            continue
+        parts = text.split()
+        if len(parts) != 2:
+            raise MalformedInput(f"expected 'INSTANCE PLAN', got {text[:80]!r}", f"{spec}:{n}")
+        inst, plan = (str((p.parent / q) if not Path(q).is_absolute() else Path(q)) for q in parts)
+        pairs.append((parts[1], inst, plan))
+    if not pairs:
+        raise MalformedInput("the list names no pairs", spec)
+    return pairs
+
+
+def _run_batch(args) -> int:
+    """Certify every pair; one line per pair; malformed pairs and crashes are recorded and the rest still run.
+    Exit: 4 if a pair crashed, else 2 if one was malformed, else 1 if one is not certified, else 0."""
+    import traceback
+
+    from ..errors import EXIT_INTERNAL, EXIT_MALFORMED, write_error_log
+
+    pairs = batch_pairs(args.batch)
+    t_all = time.perf_counter()
+    cases, results, crashes = [], [], []
+    with counter(len(pairs), "check --batch", unit="pair") as tick:
+        for name, inst, plan in pairs:
+            t0 = time.perf_counter()
+            try:
+                cert, ok = _certify_pair(inst, plan, None, args.kernel, progress=False, snap=args.snap)
+                case = _case(name, cert, ok, time.perf_counter() - t0)
+                status = "CERTIFIED" if ok else "NOT CERTIFIED"
+                detail = case.message
+                results.append({"name": name, "instance": inst, "plan": plan, "certified": ok,
+                                "violations": len(cert.violations)})
+            except MalformedInput as exc:
+                case = Case("check", name, "error", f"malformed input: {exc}", time.perf_counter() - t0)
+                status, detail = "MALFORMED", str(exc)
+                results.append({"name": name, "instance": inst, "plan": plan, "certified": False,
+                                "malformed": str(exc)})
+            except Exception as exc:  # noqa: BLE001 — one pair's crash must not hide the others' verdicts
+                tb = "".join(traceback.format_exception(type(exc), exc, exc.__traceback__))
+                crashes.append(f"== {name}\n{tb}")
+                case = Case("check", name, "error", f"internal error: {type(exc).__name__}: {exc}",
+                            time.perf_counter() - t0, tb)
+                status, detail = "INTERNAL ERROR", f"{type(exc).__name__}: {exc}"
+                results.append({"name": name, "instance": inst, "plan": plan, "certified": False,
+                                "internal_error": f"{type(exc).__name__}: {exc}"})
+            cases.append(case)
+            if not args.json:
+                print(f"{status}  {name}" + (f"  — {detail}" if detail else ""))
+            tick()
+    seconds = time.perf_counter() - t_all
+    if args.junit_xml:
+        write_junit(args.junit_xml, "amapf-verify check --batch", cases, seconds)
+    counts = {o: sum(1 for c in cases if c.outcome == o) for o in ("passed", "failure", "error")}
+    if args.json:
+        sys.stdout.write(dumps({"pairs": results, "certified": counts["passed"], "total": len(cases)}))
+    else:
+        print(f"{counts['passed']}/{len(cases)} certified, {counts['failure']} not certified, "
+              f"{counts['error']} malformed or crashed ({seconds:.1f} s)")
+    if crashes:
+        log = write_error_log("check", "\n".join(crashes))
+        print(f"amapf-verify check: internal error on {len(crashes)} pair(s) (tracebacks in {log})", file=sys.stderr)
+        return EXIT_INTERNAL
+    if any(r.get("malformed") for r in results):
+        return EXIT_MALFORMED
+    return EXIT_OK if counts["passed"] == len(cases) else EXIT_FAILED
+
+
+def _location(v) -> str:
+    """' — move 0, piece 1 at t = 0.5, at (2.5, 3)': where to look (exact text in --json / -o)."""
+    parts = []
+    if v.move is not None:
+        parts.append(f"move {v.move}")
+    if v.piece is not None:
+        parts.append(f"piece {v.piece}" + (f" at t = {v.parameter:.6g}" if v.parameter is not None else "")
+                     + (f" (also piece{'s' if len(v.also_pieces) > 1 else ''} "
+                        f"{', '.join(map(str, v.also_pieces))})" if v.also_pieces else ""))
+    if v.time is not None:
+        parts.append(f"time in [{v.time[0]:.6g}, {v.time[1]:.6g}]")
+    text = ", ".join(parts)
+    if v.point is not None:
+        x, y = v.point["float"]
+        text += f", at ({x:.9g}, {y:.9g})"
+    return f" — {text}" if text else ""
+
+
+def _short(text: str) -> str:
+    return text if len(text) <= 80 else text[:60] + f"… ({len(text)} characters; see --json)"
+
+
+def _summary(cert, out, stream=None) -> None:
+    print = functools.partial(builtins.print, file=stream or sys.stdout)  # noqa: A001 — every line to one stream
+
     word = "CERTIFIED" if cert.certified else "NOT CERTIFIED"
     print(f"{word} ({out['kind']} plan, {out['counts']['moves']} moves, kernel {out['kernel']})")
-    for label, key in (("min agent gap", "min_agent_gap"), ("min clearance", "min_clearance")):
+    if getattr(cert, "snap", None):
+        print(f"  {cert.snap}")
+    # one vocabulary with certify and the report: the distance, and the gap = distance − required (< 0: violated)
+    for label, key in (("closest agents", "min_agent_gap"), ("closest obstacle", "min_clearance")):
         m = out[key]
         if m is None:
             continue
         if m.get("exact", True):
-            print(f"  {label}: {m['distance']} ≈ {m['distance_float']:.17g} (needs ≥ {m['required']})")
+            print(f"  {label}: distance {_short(m['distance'])} ≈ {m['distance_float']:.17g} (needs ≥ {m['required']}),"
+                  f" gap {m['gap_float']:.6g}")
         else:
             lo, hi = m["distance_bounds_float"]
-            print(f"  {label}: in [{lo:.17g}, {hi:.17g}] (needs ≥ {m['required']})")
+            glo, ghi = m["gap_bounds_float"]
+            print(f"  {label}: distance in [{lo:.17g}, {hi:.17g}] (needs ≥ {m['required']}), gap in "
+                  f"[{glo:.6g}, {ghi:.6g}] (rigorous float enclosure)")
     for v in cert.violations[:20]:
-        print(f"  violation [{v.check}]: {v.message}")
+        print(f"  violation [{v.check}]: {v.message}{_location(v)}")
     if len(cert.violations) > 20:
         print(f"  … {len(cert.violations) - 20} more (see --json)")
+    if getattr(cert, "snap_hint", None):
+        print(f"  hint: {cert.snap_hint}")
     if cert.recheck is not None:
         r = cert.recheck
         print(f"trace re-check ({r.trace_kernel} trace, {r.iterations} iterations): "

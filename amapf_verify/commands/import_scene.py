@@ -12,16 +12,19 @@ formats and the choices made (symbols, coordinates, radius, numbers) are in docs
 
 from __future__ import annotations
 
+import sys
+
 from ..errors import EXIT_OK, MalformedInput
 from ..jsonio import write_json
+from ..outputs import input_argument, output_argument
 
 
 def add_arguments(parser) -> None:
     sub = parser.add_subparsers(dest="format", metavar="FORMAT", required=True)
     mai = sub.add_parser("movingai", help="a MovingAI .map grid (and .scen scenario)",
                          description="a MovingAI .map grid; agents from a .scen, or --agents N drawn with --seed")
-    mai.add_argument("map", metavar="MAP", help="the .map file")
-    mai.add_argument("scen", metavar="SCEN", nargs="?", help="a .scen file: agents from its rows, in order")
+    input_argument(mai, "map", metavar="MAP", help="the .map file")
+    input_argument(mai, "scen", metavar="SCEN", nargs="?", help="a .scen file: agents from its rows, in order")
     mai.add_argument("--agents", type=int, metavar="N",
                      help="number of agents: the first N usable scenario rows, or N pairs drawn without a scenario")
     mai.add_argument("--seed", type=int, default=0, metavar="S",
@@ -29,20 +32,22 @@ def add_arguments(parser) -> None:
     mai.add_argument("--radius", default="1/5", metavar="R",
                      help="disc radius in cells, exact (decimal or p/q), 0 < R ≤ 1/2; the default 1/5 makes every "
                           "free-cell centre a valid start/goal of the relaxed algorithm")
-    mai.add_argument("-o", "--output", required=True, metavar="INSTANCE", help="instance JSON to write")
+    output_argument(mai, "-o", "--output", required=True, metavar="INSTANCE", stdout=True,
+                    help="instance JSON to write ('-': standard output)")
     mai.set_defaults(_import=_run_movingai)
 
     dpg = sub.add_parser("discopygal", help="a DiscoPygal scene JSON",
                          description="a DiscoPygal scene: ObstaclePolygon obstacles, RobotDisc robots of one radius")
-    dpg.add_argument("scene", metavar="SCENE", help="the scene JSON file")
-    dpg.add_argument("-o", "--output", required=True, metavar="INSTANCE", help="instance JSON to write")
+    input_argument(dpg, "scene", metavar="SCENE", help="the scene JSON file")
+    output_argument(dpg, "-o", "--output", required=True, metavar="INSTANCE", stdout=True,
+                    help="instance JSON to write ('-': standard output)")
     dpg.set_defaults(_import=_run_discopygal)
 
 
 def run(args) -> int:
     obj, summary = args._import(args)
     write_json(args.output, obj)
-    print(f"{summary} -> {args.output}")
+    print(f"{summary} -> {args.output}", file=sys.stderr if args.output == "-" else sys.stdout)
     return EXIT_OK
 
 

@@ -12,6 +12,7 @@ import time
 from concurrent.futures import ThreadPoolExecutor
 
 from amapf_verify.errors import EXIT_FAILED, EXIT_OK, EXIT_UNKNOWN, MalformedInput
+from amapf_verify.outputs import input_argument, output_argument
 
 CHOICES = ("lemma1", "lemma2", "lemma3", "lemma4", "theorem5", "all")
 
@@ -25,12 +26,12 @@ def add_arguments(parser) -> None:
     parser.add_argument("--timeout", type=float, default=30.0, help="per-solver-call budget in seconds (default 30)")
     parser.add_argument("--engines", default="bnb,z3,cvc5", help="comma list of bnb, z3, cvc5 (default all)")
     parser.add_argument("--no-search", action="store_true", help="no numeric counterexample search (SMT models only)")
-    parser.add_argument("--certificate", metavar="DIR", help="write one certificate JSON per lemma into DIR")
-    parser.add_argument("--check-certificate", metavar="FILE", help="re-check a certificate file and exit")
+    output_argument(parser, "--certificate", kind="dir", metavar="DIR", help="write one certificate JSON per lemma into DIR")
+    input_argument(parser, "--check-certificate", metavar="FILE", help="re-check a certificate file and exit")
     parser.add_argument("--free-space", action="store_true",
                         help="theorem5: only the obstacle-free statement (geodesics are segments)")
-    parser.add_argument("--trace", metavar="FILE", help="lemma3: check a planner trace (needs --instance)")
-    parser.add_argument("--instance", metavar="FILE", help="lemma3: the trace's instance")
+    input_argument(parser, "--trace", metavar="FILE", help="lemma3: check a planner trace (needs --instance)")
+    input_argument(parser, "--instance", metavar="FILE", help="lemma3: the trace's instance")
 
 
 def _parse_sets(items):
@@ -52,6 +53,9 @@ def _lemma3(args) -> dict:
     if args.trace:
         if not args.instance:
             raise MalformedInput("--trace needs --instance", where="--trace")
+        from amapf_verify.commands import read_instance
+
+        read_instance(args.instance)  # the instance reader every command uses (refuses what validate refuses)
         rep = per_run.check_files(args.trace, args.instance)
         return per_run.as_result(rep)
     try:
@@ -75,17 +79,22 @@ def _lemma3(args) -> dict:
     return result
 
 
+def required_extras(args) -> list:
+    # even --engines bnb needs z3: it machine-checks that each case's box is implied by its constraints
+    if args.check_certificate or args.lemma == "lemma3":
+        return []
+    return [("proofs", "prove (the SMT solvers; lemma3 and --check-certificate run without them)")]
+
+
 def run(args) -> int:
     from proofs.certificate import check_certificate, dump, make_certificate
     from proofs.engine import prove, sharpness
     from proofs.lemmas import LEMMAS, UNIVERSAL, resolve_params
 
     if args.check_certificate:
-        try:
-            with open(args.check_certificate) as fh:
-                cert = json.load(fh)
-        except (OSError, ValueError) as exc:
-            raise MalformedInput(f"cannot read certificate: {exc}", where=args.check_certificate) from None
+        from amapf_verify.jsonio import load_strict
+
+        cert = load_strict(args.check_certificate, "certificate")
         try:
             ok, msgs = check_certificate(cert)
         except (KeyError, TypeError, ValueError, AttributeError) as exc:
@@ -128,11 +137,10 @@ def run(args) -> int:
             r = prove(lem, P, engines=engines, timeout=args.timeout, pool=pool, search=not args.no_search)
             results.append(r)
             if args.certificate:
-                import os
+                from amapf_verify.outputs import make_output_dir, write_atomic
 
-                os.makedirs(args.certificate, exist_ok=True)
-                with open(os.path.join(args.certificate, f"{lem.name}.json"), "w") as fh:
-                    fh.write(dump(make_certificate(lem, P, r)) + "\n")
+                write_atomic(make_output_dir(args.certificate) / f"{lem.name}.json",
+                             dump(make_certificate(lem, P, r)) + "\n")
         if want5:
             proved = {(r["lemma"], tuple(sorted(r["params"].items()))): r for r in results if "params" in r}
             results.append(_theorem5(args, sep5, engines, pool, proved))
@@ -162,7 +170,10 @@ def run(args) -> int:
         for r in results:
             par = ", ".join(f"{k}={v}" for k, v in r.get("params", {}).items())
             how = f" by {r['method']}" if r["status"] != "skipped" else f" ({r['method']})"
-            print(f"{r['lemma']}: {r['status']}{how} in {r['seconds']:.2f}s" + (f" ({par})" if par else ""))
+            status = r["status"]
+            if r["lemma"] == "lemma3" and status == "certified":  # per-run checks: the report's word for them
+                status = "holds on every run checked (not a universal proof)"
+            print(f"{r['lemma']}: {status}{how} in {r['seconds']:.2f}s" + (f" ({par})" if par else ""))
             for c in r.get("cases", []):
                 print(f"  case {c['case']}: proved by {', '.join(c['proved_by']) or '-'}")
             if r.get("scopes"):
@@ -224,12 +235,11 @@ def _theorem5(args, sep, engines, pool, known=None) -> dict:
                        scopes=scopes, known=known)
     raw = r.pop("_raw")
     if args.certificate:
-        import os
+        from amapf_verify.outputs import make_output_dir, write_atomic
 
-        os.makedirs(args.certificate, exist_ok=True)
+        folder = make_output_dir(args.certificate)
         for k, (lem, P, res) in enumerate(raw):
-            with open(os.path.join(args.certificate, f"theorem5.{k}.{lem.name}.json"), "w") as fh:
-                fh.write(dump(make_certificate(lem, P, res)) + "\n")
+            write_atomic(folder / f"theorem5.{k}.{lem.name}.json", dump(make_certificate(lem, P, res)) + "\n")
     return r
 
 

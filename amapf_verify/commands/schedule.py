@@ -12,31 +12,22 @@ import sys
 
 from ..errors import EXIT_FAILED, EXIT_OK
 from ..jsonio import write_json
-from . import add_json_argument
+from ..outputs import input_argument, output_argument
+from . import add_json_argument, read_instance
 
 
 def add_arguments(parser) -> None:
-    parser.add_argument("instance", metavar="INSTANCE", help="instance JSON file, or embedded:NAME")
-    parser.add_argument("plan", metavar="PLAN", help="sequential plan JSON file (any plan that check certifies)")
-    parser.add_argument("-o", "--output", metavar="TIMED", required=True, help="where to write the timed plan")
+    input_argument(parser, "instance", metavar="INSTANCE", help="instance JSON file, or embedded:NAME")
+    input_argument(parser, "plan", metavar="PLAN", help="sequential plan JSON file (any plan that check certifies)")
+    output_argument(parser, "-o", "--output", metavar="TIMED", required=True, stdout=True,
+                    help="where to write the timed plan ('-': standard output)")
     add_json_argument(parser)
-
-
-def load_instance_spec(spec: str):
-    """An instance file, or ``embedded:NAME`` (the planner's shipped instances)."""
-    if spec.startswith("embedded:"):
-        from planner import embedded
-
-        return embedded.load(spec[len("embedded:"):])
-    from ..model import load_instance
-
-    return load_instance(spec)
 
 
 def run(args) -> int:
     from ..model import load_plan
 
-    instance = load_instance_spec(args.instance)
+    instance = read_instance(args.instance)
     plan = load_plan(args.plan)
     return schedule_and_write(instance, plan, args.output, args.json, "schedule")[0]
 

@@ -13,6 +13,7 @@ from __future__ import annotations
 import sys
 
 from ..errors import EXIT_FAILED, EXIT_OK, MalformedInput
+from ..outputs import output_argument
 from . import add_json_argument, add_kernel_argument
 
 DEFAULT_MAX_EXAMPLES = 200
@@ -64,13 +65,18 @@ def add_arguments(parser) -> None:
     parser.add_argument("--algorithm", choices=("relaxed", "original"), default="relaxed",
                         help="planner algorithm (default relaxed)")
     add_kernel_argument(parser, default="exact")
-    parser.add_argument("--out", default="search-results", metavar="DIR",
+    output_argument(parser, "--out", kind="dir", default="search-results", metavar="DIR",
                         help="folder for counterexamples and hypothesis's example database (default "
                              "./search-results)")
     from ..engines import add_engine_arguments
 
     add_engine_arguments(parser)
     add_json_argument(parser)
+
+
+def required_extras(args) -> list:
+    needs = [("search", "search"), ("report", "search (pictures of the counterexamples)")]
+    return needs + ([("sweep", "search --engine dask")] if getattr(args, "engine", "local") == "dask" else [])
 
 
 def run(args) -> int:
@@ -108,7 +114,8 @@ def run(args) -> int:
             where = c.get("files", {}).get("instance", "")
             print(f"  [{c['kind']}] m={c['m']} {c['summary'][:200]}" + (f"\n    stored: {where}" if where else ""))
         if not result["counterexamples"] and result.get("closest_margin") is not None:
-            print(f"  closest candidate: margin {result['closest_margin']:.3g} (0 or below would be a counterexample)")
+            print(f"  closest candidate: margin {result['closest_margin']:.3g} (a counterexample has a margin below 0; "
+                  "0 is touching, which is allowed)")
     sys.stdout.flush()
     return EXIT_FAILED if result["counterexamples"] else EXIT_OK
 

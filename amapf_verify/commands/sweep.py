@@ -17,6 +17,7 @@ from __future__ import annotations
 import sys
 
 from ..errors import EXIT_FAILED, EXIT_OK, MalformedInput
+from ..outputs import input_argument, output_argument
 from . import add_kernel_argument
 
 
@@ -39,12 +40,17 @@ def _list(text: str, what: str, kind=str) -> list:
     return out
 
 
+def required_extras(args) -> list:
+    needs = [("report", "sweep (its plots)")]
+    return needs + ([("sweep", "sweep --engine dask")] if getattr(args, "engine", "local") == "dask" else [])
+
+
 def add_arguments(parser) -> None:
     from ..engines import add_engine_arguments
 
     source = parser.add_mutually_exclusive_group(required=True)
-    source.add_argument("--instances", metavar="DIR", help="a folder of instance JSON files: one run each")
-    source.add_argument("--movingai", nargs="+", metavar=("MAP", "SCEN"),
+    input_argument(source, "--instances", metavar="DIR", help="a folder of instance JSON files: one run each")
+    input_argument(source, "--movingai", nargs="+", metavar=("MAP", "SCEN"),
                         help="a MovingAI .map (and .scen): one run per --agents count")
     source.add_argument("--generate", action="store_true",
                         help="a grid of generated tight packings: one run per (m, separation, clearance, "
@@ -71,7 +77,8 @@ def add_arguments(parser) -> None:
     parser.add_argument("--table", choices=("auto", "parquet", "csv"), default="auto",
                         help="results table format (auto: Parquet when pyarrow is installed, else CSV)")
     add_engine_arguments(parser)
-    parser.add_argument("--out", required=True, metavar="DIR", help="output folder (resumed if it has results)")
+    output_argument(parser, "--out", kind="dir", required=True, metavar="DIR",
+                    help="output folder (resumed if it has results)")
     parser.add_argument("--quiet", action="store_true", help="no progress on stderr")
 
 

@@ -59,6 +59,18 @@ def classify(obj) -> str:
     return "unknown"
 
 
+def _check_input(kind: str, obj, path: Path) -> None:
+    """Instances and plans given as results are read by the same readers as every command (malformed: exit 2),
+    whether or not a figure is drawn from them."""
+    if kind == "plan":
+        Plan.from_json(obj, str(path))
+    elif kind == "instance":
+        from ..model.validation import check_well_formed
+        from ..numbers import get_kernel
+
+        check_well_formed(get_kernel("exact"), Instance.from_json(obj, str(path)), str(path))
+
+
 def _files(path: Path) -> list:
     if path.is_file():
         return [path]
@@ -147,6 +159,8 @@ def load_results(paths: list, title: str = "amapf-verify report"):
                 report["results"].append({"file": rel, "kind": "plan certificate",
                                           "status": "certified" if ok else "failed",
                                           "detail": f"{n} violations"})
+                if n:  # drawn with its instance and plan when they sit beside it (_folder_figures)
+                    folders.setdefault(f.parent, {}).setdefault("certificate", []).append((f, obj))
             elif kind == "recheck":
                 ok = bool(obj.get("agrees"))
                 n = len(obj.get("disagreements") or [])
@@ -179,7 +193,9 @@ def load_results(paths: list, title: str = "amapf-verify report"):
             elif kind == "search verdict":
                 folders.setdefault(f.parent, {}).setdefault(kind, []).append((f, obj))
             else:
-                folders.setdefault(f.parent, {}).setdefault(kind, []).append((f, load_exact(f, kind)))
+                exact_obj = load_exact(f, kind)
+                _check_input(kind, exact_obj, f)
+                folders.setdefault(f.parent, {}).setdefault(kind, []).append((f, exact_obj))
         for folder, kinds in sorted(folders.items(), key=lambda kv: str(kv[0])):
             figures += _folder_figures(folder, kinds, report, root)
     if searches:
@@ -237,7 +253,12 @@ def _folder_figures(folder: Path, kinds: dict, report: dict, root: Path) -> list
         stored = (any(v.get("found") for _, v in verdicts) or "counterexamples" in below.parts)
         title = f"{'Counterexample' if stored else 'Instance'} {inst.name or f.stem} ({folder.name})"
         trace = traces[0][1] if len(traces) == 1 else None
+        certs = kinds.get("certificate", [])
+        violations = (certs[0][1].get("violations") or []) if len(certs) == 1 and plan is not None else []
+        if violations:
+            title = f"Violations of {plans[0][0].name} ({folder.name})"
         out.append({"title": title, "instance": inst, "plan": plan, "trace": trace, "found_counterexample": stored,
+                    "violations": violations,
                     "caption": (verdicts[0][1].get("summary", "") + ". " if verdicts else "") + f"From {f}"
                                + (f" with plan {plans[0][0].name}" if plan is not None else "")
                                + (f"; trace {traces[0][0].name}" if traces else "") + "."})
