@@ -187,15 +187,25 @@ class DeepRaster:
     """Square cells of side h each of which lies wholly closer than a bound to the obstacles: a cell whose centre is
     in the obstacle region when h/√2 is below the bound (minus slack and the rounding of the float region).  A
     segment with a sample point in such a cell is out of F — decided by one array lookup per sample, so the many
-    candidate edges that run into a building are dropped before any distance is computed.  Samples are taken every
-    h along the segment, from its start, in rounds that double (an early exit per segment, as in
-    :meth:`BlockerGrid.blocked`); the raster only prunes (a sample that misses a deep cell proves nothing)."""
+    candidate edges that run into a building are dropped before any distance is computed.  The samples march from
+    the segment's start and stop at the first deep one (an early exit per segment, as in
+    :meth:`BlockerGrid.blocked`); each step is as long as the sample's cell allows — its distance to the nearest
+    deep cell (scipy's Euclidean distance transform, in cells, less √2 for the cells' extent), at least one cell —
+    so a long edge through open space costs a few samples (sphere tracing).  The raster only prunes: a sample that
+    misses a deep cell proves nothing, and the step length only decides how many deep cells are seen."""
 
     def __init__(self, origin, cell, deep):
+        from scipy.ndimage import distance_transform_edt
+
         self.origin = np.asarray(origin, dtype=float)
         self.cell = float(cell)
         self.deep = np.asarray(deep, dtype=bool)  # indexed [ix, iy]
         self.shape = np.array(self.deep.shape, dtype=np.int64)
+        if self.deep.any():
+            clear = distance_transform_edt(~self.deep) - math.sqrt(2)
+            self.step = (np.maximum(clear, 1.0) * self.cell).ravel()
+        else:
+            self.step = None
 
     @classmethod
     def of_region(cls, shapes, lo, hi, bound, max_cells=1 << 22):
@@ -218,33 +228,34 @@ class DeepRaster:
         deep = shapely.contains_xy(region, X.ravel(), Y.ravel()).reshape(X.shape)
         return cls(lo, cell, deep)
 
-    def hits(self, A, B) -> np.ndarray:
-        """Mask over segments [A_i, B_i]: some sample point lies in a deep cell."""
+    def hits(self, A, B, where=False):
+        """Mask over segments [A_i, B_i]: some sample point lies in a deep cell (with ``where``, also the arc
+        length along the segment of that sample, NaN where none)."""
         A = np.asarray(A, dtype=float).reshape(-1, 2)
         B = np.asarray(B, dtype=float).reshape(-1, 2)
         k = len(A)
         out = np.zeros(k, dtype=bool)
-        if not k or not self.deep.any():
-            return out
+        found = np.full(k, np.nan)
+        if not k or self.step is None:
+            return (out, found) if where else out
         ax, ay, dx, dy = A[:, 0], A[:, 1], B[:, 0] - A[:, 0], B[:, 1] - A[:, 1]
-        n = np.ceil(np.hypot(dx, dy) / self.cell).astype(np.int64) + 1  # samples, both ends included
+        L = np.hypot(dx, dy)
         inv = 1.0 / self.cell
         ox, oy = self.origin
         nx, ny = int(self.shape[0]), int(self.shape[1])
         flat = self.deep.ravel()
         live = np.arange(k)
-        first, step = 0, 4
+        pos = np.zeros(k)  # arc length of each segment's next sample
         while len(live):
-            per = np.minimum(n[live] - first, step)
-            seg = np.repeat(live, per)
-            j = first + np.arange(len(seg)) - np.repeat(np.cumsum(per) - per, per)
-            t = j / np.maximum(n[seg] - 1, 1)
-            ix = np.floor((ax[seg] + t * dx[seg] - ox) * inv).astype(np.int64)
-            iy = np.floor((ay[seg] + t * dy[seg] - oy) * inv).astype(np.int64)
+            t = np.divide(pos[live], L[live], out=np.zeros(len(live)), where=L[live] > 0)
+            ix = np.floor((ax[live] + t * dx[live] - ox) * inv).astype(np.int64)
+            iy = np.floor((ay[live] + t * dy[live] - oy) * inv).astype(np.int64)
             valid = (ix >= 0) & (ix < nx) & (iy >= 0) & (iy < ny)
-            hit = flat[np.where(valid, ix * ny + iy, 0)] & valid
-            out[seg[hit]] = True
-            first += step
-            step = min(2 * step, 256)
-            live = live[~out[live] & (n[live] > first)]
-        return out
+            c = np.where(valid, ix * ny + iy, 0)
+            hit = flat[c] & valid
+            out[live[hit]] = True
+            found[live[hit]] = pos[live[hit]]
+            at_end = pos[live] >= L[live]
+            pos[live] = np.minimum(pos[live] + np.where(valid, self.step[c], self.cell), L[live])
+            live = live[~hit & ~at_end]
+        return (out, found) if where else out

@@ -82,11 +82,10 @@ def test_deep_raster_hit_means_a_point_exactly_within_the_bound(polys, queries, 
     raster = DeepRaster.of_region(shapes, (-1.0, -1.0), (20.0, 20.0), bound)
     A = np.array([q[0] for q in queries])
     B = np.array([q[1] for q in queries])
-    hits = raster.hits(A, B)
+    hits, where = raster.hits(A, B, where=True)
     for i in np.nonzero(hits)[0]:
-        # the sample points the raster looks at, rebuilt: one of them is within the bound
-        n = int(np.ceil(np.hypot(*(B[i] - A[i])) / raster.cell)) + 1
-        ts = np.arange(n) / max(n - 1, 1)
-        close = [t for t in ts if EXACT.cmp(_region_sq_distance(A[i] + t * (B[i] - A[i]), polys),
-                                            EXACT.num(Fraction(bound)) ** 2) < 0]
+        # the sample the raster found is exactly within the bound
+        L = np.hypot(*(B[i] - A[i]))
+        x = A[i] + (where[i] / L if L > 0 else 0.0) * (B[i] - A[i])
+        close = EXACT.cmp(_region_sq_distance(x, polys), EXACT.num(Fraction(bound)) ** 2) < 0
         assert close, f"segment {i} dropped but no sample is within {bound} of the obstacles"
