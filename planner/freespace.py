@@ -81,7 +81,9 @@ class FreeSpace:
                 lo, hi = np.array(self.bounds_f[:2]) - self.rf, np.array(self.bounds_f[2:]) + self.rf
             else:
                 lo, hi = edges.reshape(-1, 2).min(axis=0), edges.reshape(-1, 2).max(axis=0)
-            self.deep = DeepRaster.of_region(self.shapes, lo, hi, self.rf - 3 * self.slack)
+            # its set-up costs one point-in-region test per cell: worth it only in proportion to the obstacles
+            self.deep = DeepRaster.of_region(self.shapes, lo, hi, self.rf - 3 * self.slack,
+                                             max_cells=min(1 << 21, max(1 << 12, 512 * len(edges))))
         # the vertices a geodesic can bend round (obstacle region locally convex), decided once, exactly, on the
         # instance's rationals so that every kernel builds the same circles
         Kx = get_kernel("exact")
