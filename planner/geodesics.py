@@ -3,12 +3,14 @@
 Shortest paths in F (section 3; F = centres ≥ r from obstacles and walls, ≥ 2r from filled goals) consist of
 straight segments tangent to *wrap circles* and arcs along them: radius r round the obstacle vertices where the
 obstacle region is locally convex (:func:`amapf_verify.geometry.wrap_vertices`), radius 2r round filled goals.
-The graph's nodes are the starts, the goals and the tangent points (point–circle tangents and circle–circle
-bitangents), each tangent point twice — once per sense of travel round its circle (a path arriving along a
-tangent must turn the way the tangent touches).  Edges: start→goal segments, start→tangent point, tangent
-point→goal, bitangents (both ways, sense flipped on the way back) and arcs between consecutive tangent points of
-a circle (ccw nodes linked ccw, cw nodes cw).  Every candidate is first admitted by the float accelerator
-(:meth:`FreeSpace.admit`, conservative: it only prunes what is clearly outside F), lengths are floats for
+The graph's nodes are the starts, the goals and the tangent points
+(point–circle tangents and circle–circle bitangents), each once per sense of travel round its circle a geodesic
+can have there (a path arriving along a tangent must turn the way the tangent touches): a start's tangent point in
+the sense of arrival, a goal's in the sense of departure, a bitangent's ends in both.  Edges: start→goal segments,
+start→tangent point, tangent point→goal, bitangents (both ways, sense flipped on the way back) and arcs between
+consecutive nodes of one sense on a circle (ccw nodes linked ccw, cw nodes cw).  Every candidate is first admitted
+by the float accelerator (:meth:`FreeSpace.admit_segments`, in bulk, conservative: it only prunes what is clearly
+outside F; a cheap cone test at wrap vertices comes first), lengths are floats for
 ``scipy.sparse.csgraph.dijkstra``; the path finally used is rebuilt with exact kernel coordinates
 (:func:`amapf_verify.geometry.tangents_point_circle`, :func:`~amapf_verify.geometry.bitangents`) and each piece
 is checked exactly (:meth:`FreeSpace.piece_in_free_space`).  An edge the accelerator admitted but the exact check
