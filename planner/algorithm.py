@@ -37,7 +37,6 @@ from .columns import columns, path_clear_of
 from .freespace import FreeSpace
 from .geodesics import EdgeRejected, SegmentCandidates, TangentGraph
 from .paths import GPath, Seg
-from .progress import Progress
 
 ALGORITHMS = ("relaxed", "original")
 #: separation requirement (in units of r) of each algorithm; clearance is √5 r for both
@@ -539,7 +538,6 @@ class _Planner:
             self.D[apart] = np.inf
             self.exact_at[apart] = 0
             self.lap.cost_changed(range(self.m))
-        meter = Progress(self.m, "planned") if self.progress else None
         while self.rem_starts:
             if self.assign is None:
                 self.solve_assignment()
@@ -624,10 +622,22 @@ class _Planner:
             it += 1
             if it == 1:
                 self.phases["first_iteration"] = time.perf_counter() - self.t_created
-            if meter is not None:
-                meter.update(it)
-        if meter is not None:
-            meter.close()
+            if self.progress:
+                self.progress_tick()
+        if self.progress:
+            self.progress_done()
+
+    def progress_tick(self) -> None:
+        from amapf_verify.progress import counter
+
+        if getattr(self, "_counter", None) is None:
+            self._counter = counter(self.m, "plan", unit="move")
+            self._counter.__enter__()
+        self._counter.tick()
+
+    def progress_done(self) -> None:
+        if getattr(self, "_counter", None) is not None:
+            self._counter.__exit__(None, None, None)
 
     def _standing_json(self, mover):
         """The standing centres (the other remaining starts, then the filled goals) as trace JSON; each point's
@@ -723,8 +733,8 @@ def plan(instance, algorithm: str = "relaxed", kernel: str = "exact", *, trace: 
         raise ValueError(f"unknown algorithm {algorithm!r} (choose from {', '.join(ALGORITHMS)})")
     K = get_kernel(kernel)
     t_start = time.perf_counter()
-    if progress is None:
-        progress = sys.stderr.isatty()
+    if progress is None:  # a bar on a terminal, a line every few seconds in a log (amapf_verify.progress)
+        progress = True
     planner = None
     t_req = 0.0
     try:

@@ -13,15 +13,18 @@ from __future__ import annotations
 import json
 
 from ..errors import EXIT_FAILED, EXIT_OK, EXIT_UNKNOWN
+from ..errors import MalformedInput
 from ..jsonio import write_json
+from ..outputs import input_argument, output_argument
 from . import add_json_argument
 
 EXIT = {"no-standalone-goal": EXIT_FAILED, "standalone": EXIT_OK, "undecided": EXIT_UNKNOWN}
 
 
 def add_arguments(parser) -> None:
-    parser.add_argument("instance", metavar="INSTANCE", help="instance JSON file, or embedded:NAME")
-    parser.add_argument("-o", "--output", metavar="FILE", help="also write the verdict JSON (with the counterexample)")
+    input_argument(parser, "instance", metavar="INSTANCE", help="instance JSON file, or embedded:NAME")
+    output_argument(parser, "-o", "--output", metavar="FILE", stdout=True,
+                    help="also write the verdict JSON (with the counterexample; '-': standard output)")
     add_json_argument(parser)
 
 
@@ -35,6 +38,8 @@ def run(args) -> int:
     res = check_instance(instance)
     res["instance"] = instance.to_json() if res["verdict"] == "no-standalone-goal" else instance.name
     res["scope"] = "the instance as given (no goal filled)"
+    if args.output == "-" and args.json:
+        raise MalformedInput("-o - and --json both write to standard output; choose one", "-o")
     if args.output:
         write_json(args.output, res)
     if args.json:

@@ -10,14 +10,15 @@ from __future__ import annotations
 from pathlib import Path
 
 from ..errors import EXIT_FAILED, EXIT_OK, MalformedInput
-from ..report import Progress, run_pipeline, write_report
+from ..outputs import output_argument
+from ..report import Progress, run_pipeline
 from ..report.pipeline import DEFAULT_SEARCH_EXAMPLES, DEFAULT_SEED
 
 DEFAULT_OUT = "reports/demo"
 
 
 def add_arguments(parser) -> None:
-    parser.add_argument("--out", default=DEFAULT_OUT, metavar="DIR",
+    output_argument(parser, "--out", kind="dir", default=DEFAULT_OUT, metavar="DIR",
                         help=f"folder for report.html, report.md, report.json and the figures (default: {DEFAULT_OUT})")
     parser.add_argument("--seed", type=int, default=DEFAULT_SEED, help=f"seed of the search (default: {DEFAULT_SEED})")
     parser.add_argument("--search-examples", type=int, default=DEFAULT_SEARCH_EXAMPLES, metavar="N",
@@ -26,11 +27,20 @@ def add_arguments(parser) -> None:
     parser.add_argument("--title", default="amapf-verify demo: the embedded suite", help="title of the report")
 
 
+def required_extras(args) -> list:
+    needs = [("proofs", "demo (the lemma proofs)"), ("report", "demo (the report's figures)")]
+    return needs + ([] if args.no_search else [("search", "demo (the adversarial search; or --no-search)")])
+
+
 def run(args) -> int:
     if args.search_examples < 1:
         raise MalformedInput("must be at least 1", "--search-examples")
-    report, artifacts = run_pipeline(search=not args.no_search, seed=args.seed, search_examples=args.search_examples,
-                                     search_out=Path(args.out) / "search", progress=Progress(), title=args.title)
+    from ..report import write_report
+
+    with Progress() as progress:
+        report, artifacts = run_pipeline(search=not args.no_search, seed=args.seed,
+                                         search_examples=args.search_examples, search_out=Path(args.out) / "search",
+                                         progress=progress, title=args.title)
     paths = write_report(report, artifacts, args.out)
     print(summary_line(report))
     print(f"report: {paths['html']}  (also {paths['md'].name}, {paths['json'].name} and "

@@ -8,23 +8,33 @@ starts, goals and radius (docs/formats.md, "Import and export").  Exit 0 when wr
 
 from __future__ import annotations
 
+import sys
+
 from ..errors import EXIT_OK
 from ..jsonio import write_atomic
+from ..model import load_plan
+from ..outputs import input_argument, output_argument
+from . import read_instance
 
 
 def add_arguments(parser) -> None:
     sub = parser.add_subparsers(dest="format", metavar="FORMAT", required=True)
     dpg = sub.add_parser("discopygal", help="a DiscoPygal scene JSON",
                          description="an instance (and a plan's assignment) as a DiscoPygal scene JSON")
-    dpg.add_argument("instance", metavar="INSTANCE", help="instance JSON file")
-    dpg.add_argument("plan", metavar="PLAN", nargs="?", help="a plan of the instance: robots follow its assignment")
-    dpg.add_argument("-o", "--output", required=True, metavar="SCENE", help="DiscoPygal scene JSON to write")
+    input_argument(dpg, "instance", metavar="INSTANCE", help="instance JSON file")
+    input_argument(dpg, "plan", metavar="PLAN", nargs="?", help="a plan of the instance: robots follow its assignment")
+    output_argument(dpg, "-o", "--output", required=True, metavar="SCENE", stdout=True,
+                    help="DiscoPygal scene JSON to write ('-': standard output)")
 
 
 def run(args) -> int:
     from ..importers.discopygal import export_discopygal
 
+    read_instance(args.instance)  # refuse what validate refuses, with its message
+    if args.plan:
+        load_plan(args.plan)  # the one plan reader (strict numbers)
     text = export_discopygal(args.instance, args.plan)
     write_atomic(args.output, text)
-    print(f"{args.instance}{' with the assignment of ' + args.plan if args.plan else ''} -> {args.output}")
+    print(f"{args.instance}{' with the assignment of ' + args.plan if args.plan else ''} -> {args.output}",
+          file=sys.stderr if args.output == "-" else sys.stdout)
     return EXIT_OK

@@ -10,21 +10,27 @@ counterexample is among the results, 1 otherwise, 2 when a result is malformed.
 from __future__ import annotations
 
 from ..errors import EXIT_FAILED, EXIT_OK
-from ..report.render import write_report
+from ..outputs import input_argument, output_argument
 from ..report.results import load_results
 
 DEFAULT_OUT = "reports/report"
 
 
 def add_arguments(parser) -> None:
-    parser.add_argument("results", nargs="+", metavar="RESULTS",
+    input_argument(parser, "results", nargs="+", metavar="RESULTS",
                         help="result files or folders (reports, certificates, proofs, search counterexamples)")
-    parser.add_argument("--out", default=DEFAULT_OUT, metavar="DIR",
+    output_argument(parser, "--out", kind="dir", default=DEFAULT_OUT, metavar="DIR",
                         help=f"folder for report.html, report.md, report.json and the figures (default: {DEFAULT_OUT})")
     parser.add_argument("--title", default="amapf-verify report", help="title of the report")
 
 
+def required_extras(args) -> list:
+    return [("report", "report (its figures)")]
+
+
 def run(args) -> int:
+    from ..report.render import write_report
+
     report, artifacts, figures = load_results(args.results, title=args.title)
     paths = write_report(report, artifacts, args.out, extra_counterexamples=figures)
     verdict = "CERTIFIED" if report["certified"] else "NOT CERTIFIED"

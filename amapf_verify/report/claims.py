@@ -6,8 +6,9 @@ Verdicts, strongest first:
 * ``holds on every run`` — checked exactly on every instance of the suite (not a universal proof);
 * ``not exercised`` — the suite never reached the case the claim is about (e.g. no 6(b) move);
 * ``refuted`` / ``fails on a run`` — a proof engine found an exact counterexample / a run violated the claim;
-* ``unknown`` — the prover's budget ran out; ``not available`` / ``error`` — the part that checks it is missing or
-  crashed.
+* ``undecided`` — the prover's budget ran out (``prove`` says status ``unknown``, exit 3);
+* ``skipped`` — not requested (``certify --no-prove``); ``not available`` — the part that checks it is missing;
+  ``error`` — it crashed (exit 4; never read as a refutation).
 
 Built from the report model only, so ``report`` renders the same table from stored results.
 """
@@ -42,14 +43,17 @@ def _aggregate(report: dict) -> dict:
     """Counts over the suite: what ran, what held."""
     agg = {"instances": 0, "iterations": 0, "steps": {"5": 0, "6a": 0, "6b": 0}, "solved": 0, "certified": 0,
            "within_bound": 0, "recheck_ok": 0, "lemma_checked": {1: 0, 2: 0, 3: 0, 4: 0},
-           "lemma_failed": {1: 0, 2: 0, 3: 0, 4: 0}, "missing": set(), "standalone_missing": 0}
+           "lemma_failed": {1: 0, 2: 0, 3: 0, 4: 0}, "missing": set(), "standalone_missing": 0, "crashed": []}
     for rec in report.get("instances", []):
         agg["instances"] += 1
         plan = rec.get("plans", {}).get("exact", {})
         for stage, key in ((plan, "plan"), (rec.get("certificate", {}), "certify"), (rec.get("recheck", {}), "recheck"),
-                           (rec.get("lemma_checks", {}), "lemma checks")):
-            if stage.get("status") in ("not available", "error"):
+                           (rec.get("lemma_checks", {}), "lemma checks"), (rec.get("error") or {}, "engine")):
+            if stage.get("status") == "not available":
                 agg["missing"].add(key)
+            elif stage.get("status") == "error":  # a crash is no evidence either way: never "fails on a run"
+                agg["crashed"].append(f"the {'planner' if key == 'plan' else key} crashed on instance "
+                                      f"{rec.get('name')} ({stage.get('message', '')[:120]})")
         if plan.get("solved"):
             agg["solved"] += 1
             for k, v in plan.get("steps", {}).items():
@@ -144,6 +148,8 @@ def _sharp_text(sharp) -> str:
 
 
 def _run_verdict(agg: dict, ok: bool, exercised: bool, needs: tuple) -> str:
+    if agg["crashed"]:
+        return "error"
     if any(n in agg["missing"] for n in needs):
         return "not available"
     if agg["instances"] == 0:
@@ -156,9 +162,11 @@ def _run_verdict(agg: dict, ok: bool, exercised: bool, needs: tuple) -> str:
 def _universal(report: dict, agg: dict, lemma: str, n: int, claim: str) -> dict:
     proof = _proof(report, lemma)
     status = proof.get("status")
-    verdict = {"certified": "certified", "refuted": "refuted", "unknown": "unknown", "error": "error"}.get(
+    verdict = {"certified": "certified", "refuted": "refuted", "unknown": "undecided", "error": "error"}.get(
         status, "not available" if status in (None, "not available") else str(status))
     how = proof.get("method") or ("prove " + lemma + ": " + (proof.get("message") or "not run"))
+    if not proof and (report.get("proofs") or {}).get("status") == "skipped":
+        verdict, how = "skipped", f"prove {lemma}: skipped (--no-prove); not part of the verdict"
     evidence = []
     if proof.get("counterexample"):
         evidence.append(f"counterexample {proof['counterexample']}")
@@ -227,6 +235,10 @@ def claims(report: dict) -> list:
                "(lower bound: the first optimal assignment, ≤ OPT)",
         "evidence": f"{agg['solved']}/{n} solved, {agg['certified']}/{n} certified, "
                     f"{agg['within_bound']}/{n} within the 4mr bound" + search_text}
+    for row in rows.values():  # an "error" verdict says what crashed, not what failed
+        if row["verdict"] == "error" and agg["crashed"]:
+            row["evidence"] = "; ".join(agg["crashed"][:3]) + (f" (and {len(agg['crashed']) - 3} more)"
+                                                                 if len(agg["crashed"]) > 3 else "")
     return [rows[c] for c in ORDER]
 
 

@@ -81,17 +81,12 @@ def call_with_supported(fn, *args, **kwargs):
     return fn(*args, **{k: v for k, v in kwargs.items() if k in params})
 
 
-class Progress:
-    """One line per stage on stderr — only when stderr is a terminal (house rule), silent otherwise."""
+from ..progress import Progress  # noqa: E402  (one progress mechanism for every command; re-exported)
 
-    def __init__(self, enabled: "bool | None" = None, stream=None):
-        self.stream = stream or sys.stderr
-        self.enabled = self.stream.isatty() if enabled is None else enabled
-        self.t0 = time.perf_counter()
 
-    def __call__(self, text: str) -> None:
-        if self.enabled:
-            print(f"[{time.perf_counter() - self.t0:7.1f} s] {text}", file=self.stream, flush=True)
+#: (stage label, traceback text) of every stage that crashed in this process — the CLI writes them to a log file
+#: (they are not part of the report model, which stays byte-identical between runs)
+CRASHES: list = []
 
 
 def run_stage(fn, progress: Progress, label: str) -> dict:
@@ -108,6 +103,7 @@ def run_stage(fn, progress: Progress, label: str) -> dict:
         frame = traceback.extract_tb(exc.__traceback__)[-1]
         where = f"{Path(frame.filename).name}:{frame.lineno}"
         record = {"status": "error", "message": f"{type(exc).__name__}: {exc}"[:500], "where": where}
+        CRASHES.append((label, "".join(traceback.format_exception(type(exc), exc, exc.__traceback__))))
     record["seconds"] = round(time.perf_counter() - t0, 3)
     if record["status"] not in ("ok", "certified"):
         progress(f"  {label}: {record['status']}" + (f" — {record['message']}" if record.get("message") else ""))
@@ -125,6 +121,7 @@ class InstanceArtifacts:
     rechecks: dict = field(default_factory=dict)  # trace kernel → DecisionReport
     counterexample: "Instance | None" = None
     counterexample_state: "dict | None" = None
+    timed_plan: "Plan | None" = None  # the certified concurrent schedule of the exact plan (issue 13)
 
 
 # ----- the suite ---------------------------------------------------------------------------------------------
@@ -145,7 +142,9 @@ def folder_suite(path: "str | Path") -> list:
             raise MalformedInput("no instance files (*.json) in the suite folder", str(p))
     else:
         raise MalformedInput("suite not found (give a folder of instance JSON files)", str(p))
-    return [(f.stem, load_instance(f)) for f in files]
+    from ..commands import read_instance  # every file checked up front, as validate checks it (exit 2 before work)
+
+    return [(f.stem, read_instance(str(f))) for f in files]
 
 
 # ----- stages for one instance -------------------------------------------------------------------------------
@@ -187,6 +186,45 @@ def _cost_bound(cost, lower_bound, m: int, radius) -> dict:
             "compared_in": "float"}
 
 
+def _cost_bound_enclosed(plan, trace, m: int, radius) -> "dict | None":
+    """Theorem 6's bound decided by rigorous enclosures: the plan's cost and the lower bound (the first optimal
+    assignment's paths, from the trace) as arb balls of the exact path lengths; None without a plan and trace.
+
+    cost − lower bound is ≥ 0 by construction (every moved path is at least its geodesic; the assignment is
+    optimal), so its enclosure is shown clamped at 0: a float difference of −1.4·10⁻¹⁴ is rounding, never printed.
+    """
+    from flint import arb
+
+    from ..geometry.lengths import bounds, path_length
+    from ..model.plan import read_path
+
+    try:
+        first = trace["iterations"][0]["assignment"]
+        paths = trace["paths"]
+    except (KeyError, IndexError, TypeError):
+        return None
+    cost = arb(0)
+    for mv in plan.moves:
+        cost += path_length(mv.path.start, mv.path.pieces)
+    lb = arb(0)
+    for entry in first:
+        p = entry["path"]
+        start, pieces = read_path(paths[p] if isinstance(p, int) else p, "trace")
+        lb += path_length(start, pieces)
+    excess = cost - lb
+    bound = arb(4 * m) * (arb(int(radius.numerator)) / int(radius.denominator))
+    lo, hi = bounds(excess)
+    within = True if excess <= bound else False if excess > bound else None  # arb: True only when certain
+    c_lo, c_hi = bounds(cost)
+    l_lo, l_hi = bounds(lb)
+    return {"cost": {"exact": f"in [{c_lo:.17g}, {c_hi:.17g}]", "float": float(cost.mid())},
+            "lower_bound": {"exact": f"in [{l_lo:.17g}, {l_hi:.17g}]", "float": float(lb.mid())},
+            "cost_enclosure": [c_lo, c_hi], "lower_bound_enclosure": [l_lo, l_hi],
+            "excess": {"exact": f"in [{max(lo, 0.0):.17g}, {hi:.17g}]", "float": max(float(excess.mid()), 0.0)},
+            "excess_enclosure": [max(lo, 0.0), hi], "bound": number(4 * m * radius), "within_bound": within,
+            "compared_in": "arb enclosures of the exact path lengths"}
+
+
 def _plan(instance: Instance, kernel: str, artifacts: InstanceArtifacts) -> dict:
     plan = need("planner", "plan")
     result = plan(instance, algorithm="relaxed", kernel=kernel)
@@ -194,7 +232,10 @@ def _plan(instance: Instance, kernel: str, artifacts: InstanceArtifacts) -> dict
     rec = {"status": "ok" if solved else "failed", "solved": solved, "kernel": kernel, "algorithm": "relaxed",
            "steps": _steps(get(result, "steps")), "cost": number(get(result, "cost")),
            "lower_bound": number(get(result, "lower_bound"))}
-    rec.update(_cost_bound(get(result, "cost"), get(result, "lower_bound"), instance.m, instance.radius))
+    enclosed = None
+    if solved and get(result, "plan") is not None and get(result, "trace") is not None:
+        enclosed = _cost_bound_enclosed(get(result, "plan"), get(result, "trace"), instance.m, instance.radius)
+    rec.update(enclosed or _cost_bound(get(result, "cost"), get(result, "lower_bound"), instance.m, instance.radius))
     if solved and rec["within_bound"] is False:
         rec["status"] = "failed"
     error = get(result, "error")
@@ -228,6 +269,29 @@ def _certify(instance: Instance, plan: "Plan | None", artifacts: "InstanceArtifa
             "violations": len(violations), "violation_list": violations[:20],
             "min_agent_gap": minimum(get(cert, "min_agent_gap")),
             "min_clearance": minimum(get(cert, "min_clearance"))}
+
+
+def _schedule(instance: Instance, plan: "Plan | None", artifacts: InstanceArtifacts) -> dict:
+    """The exact plan scheduled concurrently (``amapf_verify.schedule``) and the timed plan certified: the
+    makespan row — sequential time Σ|γ_i|, makespan, lower bound max_i |γ_i|, their ratio."""
+    schedule = need("amapf_verify.schedule", "schedule")
+    if plan is None:
+        return {"status": "failed", "certified": False, "message": "no plan to schedule"}
+    result = schedule(instance, plan, check_input=False)  # the certificate stage has judged the input already
+    row = result.summary()
+    artifacts.certificates["timed"] = result.certificate
+    certified = bool(row["certified"])
+    if certified:
+        artifacts.timed_plan = result.plan
+    undecided = sum(v.check == "undecided" for v in result.certificate.violations)
+    # lengths are transcendental (arcs): doubles of rigorous enclosures, named *_float; the makespan is exact
+    return {"status": "certified" if certified else "failed", "certified": certified,
+            "sequential_time_float": row["sequential_time"], "makespan": number(row["makespan_exact"]),
+            "lower_bound_float": row["lower_bound"], "ratio_float": row["ratio"], "speedup_float": row["speedup"],
+            "undecided": undecided, "repairs": row["repairs"], "violations": len(result.certificate.violations),
+            "min_agent_gap": minimum(result.certificate.min_agent_gap),
+            # the stage's own "seconds" is its total (run_stage); the split is kept one level down
+            "split": {"seconds": {"schedule": row["seconds_schedule"], "certify": row["seconds_certify"]}}}
 
 
 def _exact_text_number(text, approx) -> dict:
@@ -340,10 +404,19 @@ def check_instance(name: str, instance: Instance, kernels=("float", "exact"), pr
     rec["plans"] = {}
     for k in kernels:
         rec["plans"][k] = run_stage(lambda k=k: _plan(instance, k, art), progress, f"{name}: plan (relaxed, {k})")
+    if rec["plans"].get("exact", {}).get("status") == "error":  # nothing downstream has a plan or a trace
+        skipped = {"status": "skipped", "message": "the planner crashed on this instance"}
+        for key in ("certificate", "recheck", "lemma_checks"):
+            rec[key] = dict(skipped)
+        rec["certified"] = False
+        return rec, art
     rec["certificate"] = run_stage(lambda: _certify(instance, art.plans.get("exact"), art, "exact"), progress,
                                    f"{name}: certify the exact plan")
     rec["recheck"] = run_stage(lambda: _recheck(instance, art.traces.get("exact"), "exact", art), progress,
                                f"{name}: re-check the exact trace")
+    if rec["certificate"].get("certified"):  # only a certified plan is scheduled
+        rec["schedule"] = run_stage(lambda: _schedule(instance, art.plans.get("exact"), art), progress,
+                                    f"{name}: schedule concurrently, certify the timed plan")
     if "float" in kernels:
         rec["float_recheck"] = run_stage(lambda: _recheck(instance, art.traces.get("float"), "float", art), progress,
                                          f"{name}: re-check the float trace exactly")
@@ -362,7 +435,7 @@ def check_instance_task(task: dict) -> dict:
     "kernels"}`` in, ``{"record", "artifacts"}`` out, all plain JSON — the record exactly as the local run
     makes it, the artifacts as the report writes them (plans, traces, certificates, re-checks)."""
     from ..model import plan_output_json
-    from .render import jsonable
+    from .values import jsonable  # not .render: a worker needs no matplotlib
 
     instance = Instance.from_json(task["instance"], task["name"])
     rec, art = check_instance(task["name"], instance, kernels=tuple(task["kernels"]))
@@ -581,6 +654,8 @@ def run_pipeline(suite=None, *, kernels=("float", "exact"), prove: bool = True, 
         artifacts[name] = art
     report["instances"] = instances
     report["lemmas"] = prove_all(progress, sharp=sharp) if prove else []
+    if not prove:  # asked not to prove: the lemma claims read "skipped", not "not available"
+        report["proofs"] = {"status": "skipped"}
     report["search"] = (search_stage(seed, search_examples, progress, out=search_out) if search
                         else {"status": "skipped"})
     report["versions"] = versions()

@@ -17,33 +17,16 @@ from pathlib import Path
 from ..jsonio import dumps, write_atomic
 from ..model import plan_output_json
 from . import figures as F
+from .animation import animate, schedule_figure
 from .claims import sharp_text, theorem5_tight
-from .values import kernel_of
+from .values import jsonable, kernel_of  # noqa: F401  (jsonable re-exported)
 
-VERDICT_CLASS = {"certified": "ok", "holds on every run": "ok", "not exercised": "warn", "unknown": "warn",
+VERDICT_CLASS = {"certified": "ok", "holds on every run": "ok", "not exercised": "warn", "unknown": "warn", "undecided": "warn", "skipped": "warn",
                  "not available": "warn", "refuted": "bad", "fails on a run": "bad", "error": "bad"}
 
 
 def safe_name(name: str) -> str:
     return re.sub(r"[^A-Za-z0-9_.-]+", "_", str(name)).strip("_") or "instance"
-
-
-def jsonable(obj):
-    """A value the producer handed over (kernel numbers, tuples) as exact JSON (numbers as exact grammar text)."""
-    if obj is None or isinstance(obj, (bool, int, str)):
-        return obj
-    if isinstance(obj, float):
-        if not math.isfinite(obj):
-            raise ValueError("NaN/Infinity cannot be written exactly")
-        return obj
-    if isinstance(obj, dict):
-        return {str(k): jsonable(v) for k, v in obj.items()}
-    if isinstance(obj, (list, tuple)):
-        return [jsonable(v) for v in obj]
-    if hasattr(obj, "to_json") and callable(obj.to_json):
-        return jsonable(obj.to_json())
-    K = kernel_of(obj)
-    return K.to_json(K.num(obj) if K.name == "exact" else obj)
 
 
 # ----- artifacts and figures ---------------------------------------------------------------------------------
@@ -68,6 +51,9 @@ def write_artifacts(report: dict, artifacts: dict, out: Path) -> None:
         for key, rc in sorted(art.rechecks.items()):
             files[f"recheck_{key}"] = str(base / f"recheck-{key}.json")
             write_atomic(out / files[f"recheck_{key}"], dumps(jsonable(rc)))
+        if getattr(art, "timed_plan", None) is not None:
+            files["plan_timed"] = str(base / "plan-timed.json")
+            write_atomic(out / files["plan_timed"], dumps(art.timed_plan.to_json("exact")))
         if art.counterexample is not None:
             files["counterexample"] = str(base / "counterexample.json")
             write_atomic(out / files["counterexample"], dumps(art.counterexample.to_json()))
@@ -121,6 +107,15 @@ def make_figures(report: dict, artifacts: dict, counterexamples: "list | None" =
                         f"6(b): {steps.get('6b', 0)}; the segment each 6(a)/6(b) move adds is drawn thick, its "
                         "junction marked ✕.",
                         F.plan_figure(art.instance, plan, trace, f"Plan for {rec['name']} (relaxed, {kernel})")))
+        if getattr(art, "timed_plan", None) is not None:
+            sched = rec.get("schedule", {})
+            out.append((f"schedule-{name}.png", f"Concurrent schedule for {rec['name']}",
+                        f"The same paths, every robot starting as early as it safely can; paths coloured by start "
+                        f"time (dark first), discs at four instants of the makespan (dark blue: moving). Makespan "
+                        f"{sched.get('makespan', {}).get('float', 0):.4g} against max|γ| "
+                        f"{sched.get('lower_bound_float', 0):.4g} and Σ|γ| {sched.get('sequential_time_float', 0):.4g};"
+                        " the timed plan is certified exactly in space-time.",
+                        schedule_figure(art.instance, art.timed_plan, f"Concurrent schedule: {rec['name']}")))
         if art.counterexample is not None:
             out.append((f"counterexample-{name}.png", f"Counterexample state from {rec['name']}",
                         "The planner's saved state where no standalone goal exists.",
@@ -135,10 +130,35 @@ def make_figures(report: dict, artifacts: dict, counterexamples: "list | None" =
                         f"{ce.get('kind', '')}: {ce.get('summary', '')}",
                         F.counterexample_figure(f"Search counterexample ({ce.get('kind', '')})", instance=inst)))
     for k, ce in enumerate(counterexamples or []):
+        if ce.get("violations") and ce.get("plan") is not None:  # a certificate's violations, at their places
+            out.append((f"violations-{k}.png", ce["title"], ce.get("caption", "") + " Red: each violation's closest "
+                        "approach (the moving disc), numbered as in the certificate.",
+                        F.violations_figure(ce["instance"], ce["plan"], ce["violations"], ce["title"])))
+            continue
         out.append((f"counterexample-{k}.png", ce["title"], ce.get("caption", ""),
                     F.counterexample_figure(ce["title"], instance=ce.get("instance"), points=ce.get("points"),
                                             plan=ce.get("plan"), trace=ce.get("trace"))))
     return out
+
+
+def schedule_rows(report: dict) -> list:
+    """The makespan table: per instance, sequential time Σ|γ|, makespan, lower bound max|γ|, ratio."""
+    rows = [["instance", "m", "Σ|γ| (sequential)", "makespan", "max|γ| (lower bound)", "makespan / max|γ|",
+             "speed-up", "timed plan", "undecided"]]
+    for rec in report.get("instances", []):
+        s = rec.get("schedule")
+        if not s or "makespan" not in s:
+            continue
+        rows.append([rec["name"], rec["m"], f"{s['sequential_time_float']:.4f}", f"{s['makespan']['float']:.4f}",
+                     f"{s['lower_bound_float']:.4f}", f"{s['ratio_float']:.4f}", f"{s['speedup_float']:.2f}×",
+                     "certified" if s.get("certified") else "NOT certified", s.get("undecided", 0)])
+    return rows
+
+
+SCHEDULE_NOTE = ("Concurrent schedules (`amapf-verify schedule`): the certified plan's paths, every robot starting "
+                 "as early as it safely can, unit speed up to rational piece durations ≥ the lengths (within "
+                 "10⁻⁹); every time exact, the timed plan certified exactly in space-time before it is kept. "
+                 "Σ|γ| is the sequential plan's execution time; no schedule beats the longest path max|γ|.")
 
 
 def lemma_counterexamples(report: dict) -> list:
@@ -236,6 +256,25 @@ def stage_problems(report: dict) -> list:
     return out
 
 
+def float_violations(fc: dict) -> str:
+    """What the float plan's violations are and how big: a float planner's rounding (arc ends off their circles,
+    contacts short by ~10⁻¹⁶), which is what the exact kernel is for."""
+    listed = fc.get("violation_list") or []
+    by: dict = {}
+    worst = None
+    for v in listed:
+        by[v.get("check", "other")] = by.get(v.get("check", "other"), 0) + 1
+        g = v.get("gap_float")
+        if isinstance(g, (int, float)) and g < 0 and (worst is None or -g > worst):
+            worst = -g
+    kinds = ", ".join(f"{n} {k}" for k, n in sorted(by.items()))
+    more = f" (first {len(listed)} listed)" if fc.get("violations", 0) > len(listed) else ""
+    size = f"; the largest contact shortfall is {worst:.2g}" if worst is not None else ""
+    return (f"{fc.get('violations', 0)} violations{more}: {kinds}{size} — the float planner's rounding, not a "
+            "defect of the algorithm; the verdict rests on the exact kernel's plan, and `check --snap` "
+            "snaps a float plan's ends exactly")
+
+
 def informative_problems(report: dict) -> list:
     """What went wrong in the float-kernel run (never part of the verdict: the exact run is certified)."""
     out = []
@@ -245,8 +284,7 @@ def informative_problems(report: dict) -> list:
             out.append((f"{rec['name']}: plan (float)", plan.get("status"), plan.get("error") or plan.get("message", "")))
         fc = rec.get("float_certificate")
         if fc and fc.get("status") not in ("certified", None):
-            out.append((f"{rec['name']}: float plan, certified exactly", fc.get("status"),
-                        f"{fc.get('violations', 0)} violations"))
+            out.append((f"{rec['name']}: float plan, certified exactly", fc.get("status"), float_violations(fc)))
         fr = rec.get("float_recheck")
         if fr and fr.get("disagreements"):
             by = ", ".join(f"{k} {v}" for k, v in (fr.get("by_decision") or {}).items())
@@ -283,7 +321,8 @@ def search_lines(report: dict) -> list:
              f"(budget {s.get('max_examples')} examples), {s.get('found', 0)} counterexamples found."]
     if s.get("closest_margin") is not None:
         lines.append(f"Closest approach to a violation among them (the margin the search minimises): "
-                     f"{s['closest_margin']:.6g} (0 means touching, which is allowed).")
+                     f"{s['closest_margin']:.6g} (a counterexample has a margin below 0; 0 is touching, which is "
+                     "allowed).")
     for ce in s.get("counterexamples", []):
         lines.append(f"- counterexample: {ce if not isinstance(ce, dict) else ce.get('path') or ce.get('margin') or ce}")
     return lines
@@ -320,6 +359,10 @@ def render_markdown(report: dict, figs: list) -> str:
         parts += ["", "## Instances (relaxed algorithm, exact kernel)", "", _md_table(instance_rows(report)), "",
                   "Kernel disagreements: decisions of the float-kernel run that the exact re-check overturns. "
                   "min agent gap / min clearance: as the certifier reports them, exact text and float."]
+    if len(schedule_rows(report)) > 1:
+        parts += ["", "## Concurrent schedules", "", _md_table(schedule_rows(report)), "", SCHEDULE_NOTE]
+        if report.get("animation"):
+            parts += ["", f"Animation of {report['animation']['instance']}: `{report['animation']['file']}`."]
     if report.get("lemmas"):
         parts += ["", "## Lemma proofs", "", _md_table(lemma_rows(report))]
     if report.get("search") or report.get("instances"):
@@ -406,6 +449,12 @@ def render_html(report: dict, figs: list, pngs: dict) -> str:
                                nowrap=(0, 3, 4, 12)),
                   "<p class=\"small\">Kernel disagreements: decisions of the float-kernel run overturned by the exact "
                   "re-check. Gaps and clearances as the certifier reports them: exact text (≈ float).</p>"]
+    if len(schedule_rows(report)) > 1:
+        parts += ["<h2>Concurrent schedules</h2>", _html_table(schedule_rows(report), numeric=(1, 2, 3, 4, 5, 6, 8)),
+                  f"<p class=\"small\">{e(SCHEDULE_NOTE)}</p>"]
+        if report.get("animation"):
+            parts.append(f"<p>Animation of {e(report['animation']['instance'])}: "
+                         f"<a href=\"{e(report['animation']['file'])}\">{e(report['animation']['file'])}</a>.</p>")
     if report.get("lemmas"):
         parts += ["<h2>Lemma proofs</h2>", _html_table(lemma_rows(report), numeric=(3,), nowrap=(0, 1))]
     if report.get("search") or report.get("instances"):
@@ -426,6 +475,25 @@ def render_html(report: dict, figs: list, pngs: dict) -> str:
 
 
 # ----- the folder ----------------------------------------------------------------------------------------------
+def _write_animation(report: dict, artifacts: dict, out: Path) -> None:
+    """One animation (GIF) of a timed plan: the instance with the most moves (ties: the first in the report)."""
+    best = None
+    for rec in report.get("instances", []):
+        art = artifacts.get(rec["name"])
+        timed = getattr(art, "timed_plan", None) if art is not None else None
+        if timed is not None and (best is None or len(timed.moves) > len(best[1].timed_plan.moves)):
+            best = (rec, art)
+    if best is None:
+        report.pop("animation", None)
+        return
+    rec, art = best
+    fname = f"animation-{safe_name(rec['name'])}.gif"
+    animate(art.instance, art.timed_plan, out / fname, certificate=art.certificates.get("timed"), frames=30,
+            fps=10, title=f"{rec['name']}: concurrent schedule")
+    report["animation"] = {"file": fname, "instance": rec["name"], "frames": 30}
+
+
+
 def write_report(report: dict, artifacts: dict, out: "str | Path", extra_counterexamples: "list | None" = None) -> dict:
     """Write the whole report folder; returns ``{"json", "md", "html", "figures"}`` paths."""
     from .claims import claims
@@ -443,6 +511,7 @@ def write_report(report: dict, artifacts: dict, out: "str | Path", extra_counter
         pngs[fname] = F.png_bytes(fig)
         write_atomic(out / fname, pngs[fname])
     report["figures"] = [{"file": f, "title": t, "caption": c} for f, t, c, _ in figs]
+    _write_animation(report, artifacts, out)
     write_atomic(out / "report.json", dumps(report))
     write_atomic(out / "report.md", render_markdown(report, figs))
     write_atomic(out / "report.html", render_html(report, figs, pngs))

@@ -205,8 +205,8 @@ def run_search(target: str, *, max_examples: "int | None" = None, budget_seconds
     store = CounterexampleStore(out) if out is not None else None
     # one example database per target and separation: replays go to the search that found them
     database = str(store.database_dir(target, sep_sq_text)) if (store is not None and use_database) else None
-    if progress is None:
-        progress = sys.stderr.isatty()
+    if progress is None:  # a bar on a terminal, a line every few seconds in a log (amapf_verify.progress)
+        progress = True
     t0 = time.perf_counter()
     specs = [{"target": target, "options": {"algorithm": algorithm, "kernel": kernel},
               "separation_sq": str(sep_sq), "separation": sep_text, "arm": k % n_arms, "seed": seed * 1000 + k,
@@ -251,10 +251,10 @@ def _execute(specs, executor, workers, progress, total, budget):
         raise TypeError("executor must be an amapf_verify.engines.Engine (JSON in, JSON out)")
     bar = None
     if progress:
-        from tqdm import tqdm
+        from ..progress import bar as progress_bar
 
-        bar = tqdm(total=total, unit="inst", file=sys.stderr, desc="search",
-                   postfix=None if budget is None else {"budget": f"{budget:g}s"})
+        bar = progress_bar(total=total, unit="inst", desc="search",
+                           postfix=None if budget is None else {"budget": f"{budget:g}s"})
     results = {}
     try:
         if own:

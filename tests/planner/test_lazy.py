@@ -1,8 +1,6 @@
 """The lazy refresh: a stale pair the assignment picks is recomputed, never trusted; the incremental assignment
-and its duals agree with scipy's solver; the progress meter reports.  Ground truth: scipy's
+and its duals agree with scipy's solver.  Ground truth: scipy's
 ``linear_sum_assignment`` on geodesic matrices from a freshly built tangent graph (none of the lazy bookkeeping)."""
-
-import io
 
 import numpy as np
 import pytest
@@ -12,7 +10,6 @@ from planner.algorithm import _Planner
 from planner.assignment import IncrementalAssignment
 from planner.freespace import FreeSpace
 from planner.geodesics import TangentGraph
-from planner.progress import Progress
 
 from .test_algorithm import generic_instance
 
@@ -112,11 +109,3 @@ def test_the_incremental_assignment_and_its_duals_match_scipy():
             j = int(rng.choice(np.nonzero(A.active_col)[0]))
             C[:, j] += rng.uniform(0, 3, m)  # entries only ever rise
             A.cost_changed([j])
-
-
-def test_progress_writes_a_line_when_not_on_a_terminal():
-    out = io.StringIO()
-    meter = Progress(10, "planned", stream=out, every=0.0)
-    meter.update(3)
-    meter.close()
-    assert "planned 3/10 moves" in out.getvalue() and "ETA" in out.getvalue()
