@@ -28,7 +28,7 @@ from fractions import Fraction
 import numpy as np
 
 from ..errors import MalformedInput
-from ..model.plan import exact_pair
+from ..geometry.lengths import path_length_ball
 
 #: float filter: a comparison is decided in doubles only when it is farther from its bound than this, relative to
 #: the magnitudes involved (1 + |u_i| + |v_j| + the instance's coordinate scale).  Every input is rounded once
@@ -60,48 +60,6 @@ def _ball(x: Fraction):
     import flint
 
     return flint.arb(flint.fmpq(x.numerator, x.denominator))
-
-
-def path_length_ball(path: dict):
-    """A rigorous arb enclosure of the length of a path (plan/trace JSON): segments √(Δx²+Δy²), arcs ρ·θ with θ
-    from atan2 — transcendental, hence arb balls rather than the algebraic exact kernel."""
-    import flint
-
-    from ..numbers import get_kernel
-
-    K = get_kernel("exact")
-
-    def ball(v):
-        lo, hi = K.interval(v)
-        return flint.arb(lo).union(flint.arb(hi))
-
-    cur = [ball(v) for v in exact_pair(path["start"], "path.start")]
-    total = flint.arb(0)
-    out_pts = []  # exact end points so far (for the zero-arc test)
-    for pc in path["pieces"]:
-        if "line" in pc:
-            out_pts.append(exact_pair(pc["line"], "line"))
-            nxt = [ball(v) for v in out_pts[-1]]
-            dx, dy = nxt[0] - cur[0], nxt[1] - cur[1]
-            total += (dx * dx + dy * dy).nonnegative_part().sqrt()
-        else:
-            a = pc["arc"]
-            c = [ball(v) for v in exact_pair(a["center"], "arc.center")]
-            prev = out_pts[-1] if out_pts else exact_pair(path["start"], "path.start")
-            nxt = [ball(v) for v in exact_pair(a["to"], "arc.to")]
-            u, v = (cur[0] - c[0], cur[1] - c[1]), (nxt[0] - c[0], nxt[1] - c[1])
-            rho = (u[0] * u[0] + u[1] * u[1]).nonnegative_part().sqrt()
-            cross, dot = u[0] * v[1] - u[1] * v[0], u[0] * v[0] + u[1] * v[1]
-            theta = flint.arb.atan2(cross if a["ccw"] else -cross, dot)  # turn in the arc's sense, in (−π, π]
-            if theta < 0:  # certainly negative: the arc turns more than π
-                theta += 2 * flint.arb.pi()
-            elif not theta > 0:  # the ball holds 0: a zero arc if the ends coincide exactly, else either way
-                same = all(K.sign(p - q) == 0 for p, q in zip(exact_pair(a["to"], "arc.to"), prev))
-                theta = flint.arb(0) if same else theta.union(theta + 2 * flint.arb.pi())
-            total += rho * theta
-            out_pts.append(exact_pair(a["to"], "arc.to"))
-        cur = nxt
-    return total
 
 
 def _bound(b):

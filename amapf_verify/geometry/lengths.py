@@ -26,7 +26,8 @@ def ball(K, x) -> arb:
 
 
 def path_length(start, pieces, kernel="exact") -> arb:
-    """Length of a path (``model.plan`` Line / Arc pieces with exact numbers) as a ball containing it."""
+    """Length of a path (``model.plan`` Line / Arc pieces with exact numbers) as a ball containing it.  An arc
+    whose turn the ball cannot sign is a zero arc when its ends coincide exactly, else covered both ways."""
     from ..model.plan import Arc
 
     K = get_kernel(kernel)
@@ -38,22 +39,28 @@ def path_length(start, pieces, kernel="exact") -> arb:
             c = (K.num(pc.center[0]), K.num(pc.center[1]))
             ax, ay = ball(K, cur[0] - c[0]), ball(K, cur[1] - c[1])
             bx, by = ball(K, to[0] - c[0]), ball(K, to[1] - c[1])
-            rho = (ax * ax + ay * ay).sqrt()
+            rho = (ax * ax + ay * ay).nonnegative_part().sqrt()
             cross, dot = ax * by - ay * bx, ax * bx + ay * by
-            theta = arb.atan2(cross, dot)  # signed angle from a to b in (−π, π]
-            if not pc.ccw:
-                theta = -theta
-            # a full turn's worth of sign: θ in [0, 2π) measured in the arc's direction
-            if theta < 0:
+            theta = arb.atan2(cross if pc.ccw else -cross, dot)  # turn in the arc's sense, in (−π, π]
+            if theta < 0:  # certainly negative: the arc turns more than π
                 theta = theta + 2 * arb.pi()
-            elif not theta >= 0:  # undecided sign (an almost-full or almost-empty turn): cover both
-                theta = theta.union(theta + 2 * arb.pi())
+            elif not theta > 0:  # the ball holds 0: a zero arc if the ends coincide exactly, else either way
+                same = K.sign(to[0] - cur[0]) == 0 and K.sign(to[1] - cur[1]) == 0
+                theta = arb(0) if same else theta.union(theta + 2 * arb.pi())
             total += rho * theta
         else:
             dx, dy = ball(K, to[0] - cur[0]), ball(K, to[1] - cur[1])
-            total += (dx * dx + dy * dy).sqrt()
+            total += (dx * dx + dy * dy).nonnegative_part().sqrt()
         cur = to
     return total
+
+
+def path_length_ball(path: dict) -> arb:
+    """:func:`path_length` of a path JSON object (plan or trace), read exactly by ``model.read_path``."""
+    from ..model.plan import read_path
+
+    start, pieces = read_path(path, "path")
+    return path_length(start, pieces)
 
 
 def bounds(b: arb) -> tuple:

@@ -30,7 +30,7 @@ import math
 import time
 import traceback
 
-from ..certify.optimality import path_length_ball  # noqa: F401  (the cost-bound target's rigorous lengths)
+from ..geometry.lengths import path_length_ball  # the cost-bound target's rigorous lengths
 from ..model import Instance
 
 TARGETS = ("collision", "theorem5", "decision", "cost-bound", "lemma")
