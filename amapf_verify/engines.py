@@ -385,11 +385,11 @@ def add_engine_arguments(parser, default: str = "processes") -> None:
     parser.add_argument("--scheduler", metavar="ADDRESS", default=None,
                         help="a running dask scheduler (tcp://host:8786) for --engine dask; without it a "
                              "LocalCluster is started and stopped for the run")
-    parser.add_argument("--workers", type=_positive_int, default=None, metavar="N",
+    parser.add_argument("--workers", type=positive_int, default=None, metavar="N",
                         help="worker processes for processes / a LocalCluster (default: every core)")
 
 
-def _positive_int(text):
+def positive_int(text):
     import argparse
 
     try:

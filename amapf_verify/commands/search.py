@@ -13,22 +13,11 @@ from __future__ import annotations
 import sys
 
 from ..errors import EXIT_FAILED, EXIT_OK, MalformedInput
+from ..engines import positive_int as _positive_int
 from ..outputs import output_argument
 from . import add_json_argument, add_kernel_argument
 
 DEFAULT_MAX_EXAMPLES = 200
-
-
-def _positive_int(text):
-    import argparse
-
-    try:
-        value = int(text)
-    except ValueError:
-        raise argparse.ArgumentTypeError(f"expected a positive integer, got {text!r}") from None
-    if value <= 0:
-        raise argparse.ArgumentTypeError(f"expected a positive integer, got {text!r}")
-    return value
 
 
 def _positive_float(text):

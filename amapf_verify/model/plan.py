@@ -22,8 +22,8 @@ from dataclasses import dataclass, field
 
 from ..errors import MalformedInput
 from ..jsonio import load_exact, loads_exact
-from ..numbers import exact, get_kernel
-from ..numbers.parse import NumberSyntaxError
+from ..numbers import get_kernel
+from ..numbers.parse import read_exact_number
 
 PLAN_KINDS = ("sequential", "timed")
 
@@ -223,18 +223,8 @@ def read_path(raw, where: str) -> tuple:
 
 
 def exact_number(value, where: str):
-    """A plan number as an exact-kernel number: int, exact-decimal mpq, or number-grammar text."""
-    if isinstance(value, bool) or value is None:
-        raise MalformedInput(f"expected a number, got {value!r}", where)
-    if isinstance(value, str):
-        try:
-            return get_kernel("exact").num(value)
-        except NumberSyntaxError as exc:
-            raise MalformedInput(str(exc), where) from None
-    try:
-        return exact.rational(value)
-    except (TypeError, ValueError):
-        raise MalformedInput(f"expected a number, got {value!r}", where) from None
+    """A plan number as an exact-kernel number: the one number reader every input uses."""
+    return read_exact_number(value, where)
 
 
 def exact_pair(value, where: str) -> tuple:
