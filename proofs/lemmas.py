@@ -438,14 +438,21 @@ def resolve_params(lemma: Lemma, overrides: dict[str, str]) -> dict[str, Expr]:
     for k, text in overrides.items():
         if k not in names:
             raise MalformedInput(f"{lemma.name} has no parameter {k!r} (it has {', '.join(sorted(names))})", where="--set")
-        try:
-            v = parse_value(text)
-        except NumberSyntaxError as exc:
-            raise MalformedInput(str(exc), where="--set") from None
-        if not (v.is_real and v.is_positive):
-            raise MalformedInput(f"{k}={text}: must be a positive real", where="--set")
-        vals[k] = v
+        vals[k] = parse_set_value(k, text)
     return vals
+
+
+def parse_set_value(name: str, text: str) -> Expr:
+    """One ``--set NAME=VALUE`` value: exact text of the number grammar, a positive real."""
+    from amapf_verify.errors import MalformedInput
+
+    try:
+        v = parse_value(text)
+    except NumberSyntaxError as exc:
+        raise MalformedInput(str(exc), where="--set") from None
+    if not (v.is_real and v.is_positive):
+        raise MalformedInput(f"{name}={text}: must be a positive real", where="--set")
+    return v
 
 # the lemmas of Theorem 5's argument (proofs/theorem5.py) join the registry, so certificates name them too
 from . import theorem5 as _theorem5  # noqa: E402,F401

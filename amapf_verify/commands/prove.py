@@ -210,18 +210,9 @@ def run(args) -> int:
 
 def _theorem5_sep(sets):
     """Theorem 5's separation: ``--set sep=VALUE`` or the paper's 2√3 (exact, positive)."""
-    from proofs.lemmas import parse_value
+    from proofs.lemmas import parse_set_value
 
-    from amapf_verify.numbers.parse import NumberSyntaxError
-
-    text = sets.get("sep", "2*sqrt(3)")
-    try:
-        v = parse_value(text)
-    except NumberSyntaxError as exc:
-        raise MalformedInput(str(exc), where="--set") from None
-    if not (v.is_real and v.is_positive):
-        raise MalformedInput(f"sep={text}: must be a positive real", where="--set")
-    return v
+    return parse_set_value("sep", sets.get("sep", "2*sqrt(3)"))
 
 
 def _theorem5(args, sep, engines, pool, known=None) -> dict:
