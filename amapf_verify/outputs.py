@@ -4,10 +4,14 @@ Every command declares its path arguments with :func:`output_argument` / :func:`
 in ``OUTPUTS`` / ``INPUTS`` beside ``add_arguments``); ``cli.main`` calls :func:`check_outputs` on the parsed
 arguments before the command runs, so a bad output path is exit 2 in milliseconds, not after minutes of work:
 
-* a file output must be ``-`` (standard output, where the argument allows it), a new name whose nearest existing
-  folder is writable (missing folders are created at write time), or an existing *regular* file that is writable
-  — a directory, a device, a FIFO or a socket is refused (renaming over ``/dev/full`` would replace the node);
-* a folder output must be an existing writable folder or creatable (no regular file on its way);
+* a file output must be ``-`` (standard output, where the argument allows it), a new name, or an existing
+  *regular* file that is writable — a directory, a device, a FIFO or a socket is refused (renaming over
+  ``/dev/full`` would replace the node);
+* the folder a file output goes into, and a folder output itself, is *proved* writable (:func:`prove_writable`):
+  missing folders are created, a temporary file is created in the folder, one byte written to it and removed.
+  Asking ``os.access`` is not enough: root passes it on ``/proc``, on a read-only mount and on a full disk, and a
+  write there fails only after the work is done.  Folders created by the proof are removed again (the command
+  creates them when it writes), so a run that stops on bad input leaves nothing behind;
 * no output may be an input (the same name, a symbolic or a hard link to it: compared by device and inode).
 
 Files are written through a temporary file beside the target and renamed (:func:`write_atomic`), so a failed run
@@ -103,7 +107,7 @@ def check_output_file(path: str, where: str, inputs=(), allow_stdout: bool = Fal
                                  "replace it", where)
         if not os.access(text, os.W_OK):
             raise MalformedInput(f"{text!r} is not writable", where)
-    _check_creatable_parent(Path(text).parent, text, where)
+    prove_writable(Path(text).parent, text, where)
 
 
 def check_output_dir(path: str, where: str, inputs=()) -> None:
@@ -113,13 +117,9 @@ def check_output_dir(path: str, where: str, inputs=()) -> None:
         raise MalformedInput("empty output folder", where)
     _refuse_inputs(text, where, inputs)
     p = Path(text)
-    if p.exists():
-        if not p.is_dir():
-            raise MalformedInput(f"{text!r} exists and is not a folder", where)
-        if not os.access(p, os.W_OK | os.X_OK):
-            raise MalformedInput(f"folder {text!r} is not writable", where)
-        return
-    _check_creatable_parent(p.parent, text, where)
+    if p.exists() and not p.is_dir():
+        raise MalformedInput(f"{text!r} exists and is not a folder", where)
+    prove_writable(p, text, where)
 
 
 def _refuse_inputs(text: str, where: str, inputs) -> None:
@@ -131,23 +131,68 @@ def _refuse_inputs(text: str, where: str, inputs) -> None:
             raise MalformedInput(f"output {text!r} is the input {inp!r}; refusing to overwrite an input", where)
 
 
-def _check_creatable_parent(parent: Path, text: str, where: str) -> None:
-    """The nearest existing ancestor must be a writable folder (missing ones are created when writing)."""
-    probe = parent if str(parent) else Path(".")
-    while True:
+def prove_writable(folder: Path, text: str, where: str) -> None:
+    """Prove that ``folder`` can hold the output ``text``: create the missing folders, create a temporary file in
+    it, write one byte, remove it; then remove the folders created here.  Any failure is MalformedInput naming the
+    path and the reason (the operating system's words)."""
+    folder = folder if str(folder) else Path(".")
+    missing = []
+    probe = folder
+    while True:  # the nearest existing ancestor must be a folder
         try:
             st = os.stat(probe)
         except FileNotFoundError:
             if probe == probe.parent:
                 break
+            missing.append(probe)
             probe = probe.parent
             continue
         except (OSError, ValueError) as exc:
-            raise MalformedInput(f"cannot create {text!r}: {exc.strerror or exc}", where) from None
+            raise MalformedInput(f"cannot write {text!r}: {_reason(exc)}", where) from None
         if not stat.S_ISDIR(st.st_mode):
-            raise MalformedInput(f"cannot create {text!r}: {str(probe)!r} is not a folder", where)
-        if not os.access(probe, os.W_OK | os.X_OK):
-            raise MalformedInput(f"cannot create {text!r}: folder {str(probe)!r} is not writable", where)
+            raise MalformedInput(f"cannot write {text!r}: {str(probe)!r} is not a folder", where)
+        break
+    created = []
+    try:
+        for sub in reversed(missing):
+            try:
+                os.mkdir(sub)
+            except FileExistsError:  # made meanwhile by someone else: fine if it is a folder (the probe tells)
+                continue
+            except OSError as exc:
+                raise MalformedInput(f"cannot write {text!r}: cannot create folder {str(sub)!r}: {_reason(exc)}",
+                                     where) from None
+            created.append(sub)
+        try:
+            fd, tmp = tempfile.mkstemp(prefix=".amapf-verify-probe.", suffix=".tmp", dir=str(folder))
+        except OSError as exc:
+            raise MalformedInput(f"cannot write {text!r}: cannot create a file in {str(folder)!r}: {_reason(exc)}",
+                                 where) from None
+        try:
+            try:
+                # a full device lets an empty file be created and refuses the first byte (no fsync: its cost
+                # is the disk's, and the block reservation at write time is what reports a full disk)
+                os.write(fd, b"\0")
+            finally:
+                os.close(fd)
+        except OSError as exc:
+            raise MalformedInput(f"cannot write {text!r}: writing in {str(folder)!r} fails: {_reason(exc)}",
+                                 where) from None
+        finally:
+            _remove_quietly(tmp, os.unlink)
+    finally:
+        for sub in reversed(created):
+            _remove_quietly(sub, os.rmdir)
+
+
+def _reason(exc: BaseException) -> str:
+    return getattr(exc, "strerror", None) or str(exc)
+
+
+def _remove_quietly(path, remove) -> None:
+    try:
+        remove(path)
+    except OSError:  # already gone, or (a folder) someone put a file in it meanwhile: leave it
         return
 
 

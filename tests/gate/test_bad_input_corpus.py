@@ -149,6 +149,9 @@ def test_bad_command_line_value(label, value, tmp_path, capsys):
     ["export", "discopygal", "{inst}", "-o", "{inst}"], ["import", "discopygal", "{inst}", "-o", "{inst}"],
     ["import", "movingai", "{inst}", "--agents", "1", "-o", "{link}"],
     ["check-theorem5", "{inst}", "-o", "{inst}"], ["check-theorem5", "{inst}", "-o", "{link}"],
+    # unwritable outputs (issue 19, item 1): refused before any work, not after it
+    ["check", "{inst}", "{plan}", "-o", "/proc/no/such/dir/cert.json"], ["demo", "--out", "/proc/no/such/dir"],
+    ["plan", "{inst}", "-o", "{inst}/plan.json"], ["sweep", "--instances", "{inst}", "--out", "/proc/sweep"],
 ], ids=lambda a: " ".join(a))
 def test_inputs_are_never_destroyed(argv, tmp_path, capsys):
     values = _good_inputs(tmp_path)
