@@ -14,7 +14,7 @@ from pathlib import Path
 
 from .errors import MalformedInput
 from .outputs import write_atomic  # noqa: F401  (the one atomic writer; re-exported for existing callers)
-from .numbers.parse import NumberSyntaxError, decimal_to_rational, integer_text
+from .numbers.parse import NumberSyntaxError, decimal_text, decimal_to_rational, integer_text
 
 
 #: deepest nesting of arrays/objects any input may have (the formats need 6; Python's reader would recurse)
@@ -24,8 +24,52 @@ _STRING = re.compile(r'"(?:[^"\\]|\\.)*"', re.DOTALL)
 _BRACKETS = bytes.maketrans(b"[{]}", b"\x01\x01\x02\x02")
 
 
+class _Constant:
+    """Stands for a NaN / Infinity literal while the document is re-read to find where it is."""
+
+    def __init__(self, name: str):
+        self.name = name
+
+
 def _reject_constant(name: str):
     raise MalformedInput(f"{name} is not a number this format accepts")
+
+
+def _constant_path(value, path: str = "") -> "tuple[str, str] | None":
+    """(the JSON path of the first NaN / Infinity in ``value``, its literal), e.g. ``moves[0].path.start[1]``."""
+    if isinstance(value, _Constant):
+        return path, value.name
+    items = value.items() if isinstance(value, dict) else enumerate(value) if isinstance(value, list) else ()
+    for key, item in items:
+        sub = f"{path}[{key}]" if isinstance(key, int) else (f"{path}.{key}" if path else str(key))
+        found = _constant_path(item, sub)
+        if found is not None:
+            return found
+    return None
+
+
+def shown(value, limit: int = 60) -> str:
+    """A parsed JSON value as the user wrote it, for messages: exact decimals as decimals (``5.5``, not
+    ``mpq(11,2)``), other rationals as ``p/q``, strings quoted, lists and objects as JSON; cut at ``limit``."""
+    text = _shown(value)
+    return text if len(text) <= limit else text[: limit - 3] + "..."
+
+
+def _shown(value) -> str:
+    if isinstance(value, bool) or value is None:
+        return json.dumps(value)
+    if isinstance(value, str):
+        return json.dumps(value, ensure_ascii=False)
+    if isinstance(value, list):
+        return "[" + ", ".join(_shown(v) for v in value) + "]"
+    if isinstance(value, dict):
+        return "{" + ", ".join(f"{json.dumps(str(k))}: {_shown(v)}" for k, v in value.items()) + "}"
+    if isinstance(value, int):
+        return str(value)
+    if hasattr(value, "numerator") and hasattr(value, "denominator"):  # mpq, Fraction: decimal when it terminates
+
+        return decimal_text(value)
+    return str(value)
 
 
 def _no_duplicate_keys(pairs):
@@ -68,6 +112,11 @@ def _parse(text: str, where: str, parse_float):
         return json.loads(text, parse_float=parse_decimal, parse_int=parse_int, parse_constant=_reject_constant,
                           object_pairs_hook=_no_duplicate_keys)
     except MalformedInput as exc:
+        if exc.message.endswith("is not a number this format accepts"):  # say where the NaN / Infinity is
+            found = _constant_path(json.loads(text, parse_float=str, parse_int=str, parse_constant=_Constant))
+            if found is not None:
+                raise MalformedInput(f"{found[1]} is not a number (JSON numbers are finite; write the value)",
+                                     f"{where}: {found[0]}" if found[0] else where) from None
         raise MalformedInput(exc.message, where) from None
     except json.JSONDecodeError as exc:
         raise MalformedInput(f"invalid JSON: {exc.msg} at line {exc.lineno} column {exc.colno}", where) from None

@@ -61,8 +61,18 @@ def check_structure(instance, plan, where: str = "plan") -> None:
     of range, a radius different from the instance's, decreasing times.  Everything else is a violation."""
     m = len(instance.starts)
     if plan.radius != instance.radius:
-        raise MalformedInput(f"plan radius {plan.radius} differs from the instance radius {instance.radius}",
-                             f"{where}: radius")
+        from ..jsonio import shown
+        from ..numbers import get_kernel
+
+        def text(x):
+            return shown(x) if hasattr(x, "denominator") else get_kernel("exact").to_str(x)
+
+        hint = ""
+        if float(plan.radius) == float(instance.radius):  # a float planner wrote the double nearest 1/3, say
+            hint = (" — it is the double nearest to it, a float planner's rounding: check --snap reads it as the "
+                    "instance radius")
+        raise MalformedInput(f"plan radius {text(plan.radius)} differs from the instance radius "
+                             f"{text(instance.radius)}{hint}", f"{where}: radius")
     for i, mv in enumerate(plan.moves):
         if mv.agent >= m:
             raise MalformedInput(f"agent {mv.agent} out of range (the instance has {m} agents)",

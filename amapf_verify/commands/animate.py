@@ -13,7 +13,7 @@ import sys
 
 from ..errors import EXIT_FAILED, EXIT_OK, MalformedInput
 from ..outputs import input_argument, output_argument
-from . import read_instance
+from . import read_instance_and_plan
 
 
 def add_arguments(parser) -> None:
@@ -26,13 +26,11 @@ def add_arguments(parser) -> None:
 
 def run(args) -> int:
     from ..certify import certify
-    from ..model import load_plan
     from ..report.animation import animate
 
     if args.frames < 2 or args.fps < 1:
         raise MalformedInput("--frames must be ≥ 2 and --fps ≥ 1", "arguments")
-    instance = read_instance(args.instance)
-    plan = load_plan(args.plan)
+    instance, plan = read_instance_and_plan(args.instance, args.plan)
     cert = certify(instance, plan, kernel="exact")
     fmt = animate(instance, plan, args.output, certificate=cert, frames=args.frames, fps=args.fps)
     word = "certified" if cert.certified else f"NOT certified ({len(cert.violations)} violation(s) marked)"

@@ -20,7 +20,7 @@ from ..junit import Case, write_junit
 from ..model import load_plan
 from ..outputs import STDOUT, input_argument, output_argument
 from ..progress import counter
-from . import add_json_argument, add_kernel_argument, read_instance
+from . import add_json_argument, add_kernel_argument, read_instance, read_instance_and_plan
 
 
 def add_arguments(parser) -> None:
@@ -82,8 +82,7 @@ def _certify_pair(instance_path: str, plan_path: str, trace_path, kernel: str, p
     from ..certify import certify, recheck_trace
     from ..model import snap_to_exact
 
-    instance = read_instance(instance_path)
-    plan = load_plan(plan_path)
+    instance, plan = read_instance_and_plan(instance_path, plan_path)
     snap_note = None
     if snap:
         snapped = snap_to_exact(plan, instance)

@@ -13,7 +13,7 @@ import sys
 from ..errors import EXIT_FAILED, EXIT_OK
 from ..jsonio import write_json
 from ..outputs import input_argument, output_argument
-from . import add_json_argument, read_instance
+from . import add_json_argument, read_instance_and_plan
 
 
 def add_arguments(parser) -> None:
@@ -25,10 +25,7 @@ def add_arguments(parser) -> None:
 
 
 def run(args) -> int:
-    from ..model import load_plan
-
-    instance = read_instance(args.instance)
-    plan = load_plan(args.plan)
+    instance, plan = read_instance_and_plan(args.instance, args.plan)
     return schedule_and_write(instance, plan, args.output, args.json, "schedule")[0]
 
 

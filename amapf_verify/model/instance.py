@@ -27,7 +27,7 @@ from dataclasses import dataclass, field
 from gmpy2 import mpq
 
 from ..errors import MalformedInput
-from ..jsonio import load_exact, loads_exact
+from ..jsonio import load_exact, loads_exact, shown
 from ..numbers import exact
 from ..numbers.parse import decimal_to_rational, read_exact_rational
 
@@ -47,8 +47,7 @@ def exact_point(value, where: str) -> Point:
 
 
 def _short(value) -> str:
-    text = repr(value)
-    return text if len(text) <= 60 else text[:57] + "..."
+    return shown(value)
 
 
 def _points(value, where: str) -> list[Point]:
@@ -158,6 +157,9 @@ class Instance:
             raise MalformedInput("an instance is a JSON object", where)
         known = {"radius", "obstacles", "starts", "goals", "bounds", "name", "source"}
         unknown = sorted(set(obj) - known)
+        if "moves" in obj and "starts" not in obj:
+            raise MalformedInput("this is a plan (it has 'moves'), not an instance (which has 'starts' and "
+                                 "'goals')", where)
         if unknown:
             raise MalformedInput(f"unknown field {unknown[0]!r} (fields: {', '.join(sorted(known))})", where)
         for key in ("starts", "goals"):

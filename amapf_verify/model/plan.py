@@ -21,7 +21,7 @@ import os
 from dataclasses import dataclass, field
 
 from ..errors import MalformedInput
-from ..jsonio import load_exact, loads_exact
+from ..jsonio import load_exact, loads_exact, shown
 from ..numbers import get_kernel
 from ..numbers.parse import read_exact_number
 
@@ -111,6 +111,8 @@ class Plan:
         """Read a plan exactly (numbers into the exact kernel)."""
         if not isinstance(obj, dict):
             raise MalformedInput("a plan is a JSON object", where)
+        if "moves" not in obj and "starts" in obj:
+            raise MalformedInput("this is an instance (it has 'starts'), not a plan (which has 'moves')", where)
         if "moves" not in obj or not isinstance(obj["moves"], list):
             raise MalformedInput("missing list field 'moves'", where)
         kind = obj.get("kind", "sequential")
@@ -209,6 +211,7 @@ def read_path(raw, where: str) -> tuple:
     pieces = []
     for k, pc in enumerate(raw["pieces"]):
         pw = f"{where}.pieces[{k}]"
+        _check_piece_keys(pc, pw)
         if isinstance(pc, dict) and set(pc) == {"line"}:
             pieces.append(Line(exact_pair(pc["line"], f"{pw}.line")))
         elif isinstance(pc, dict) and set(pc) == {"arc"} and isinstance(pc["arc"], dict):
@@ -222,6 +225,39 @@ def read_path(raw, where: str) -> tuple:
     return start, pieces
 
 
+#: the keys of each piece kind (the one key naming the kind, and the keys of its object when it has one)
+PIECE_KEYS = {"line": None, "arc": ("center", "to", "ccw")}
+
+
+def _check_piece_keys(pc, where: str) -> None:
+    """Name an unknown or missing key of a piece, rather than repeating the whole piece grammar."""
+    kinds = " or ".join(f'"{k}"' for k in PIECE_KEYS)
+    if not isinstance(pc, dict):
+        raise MalformedInput(f"a piece is a JSON object with one key, {kinds}; got {shown(pc)}", where)
+    named = [k for k in pc if k in PIECE_KEYS]
+    unknown = [k for k in pc if k not in PIECE_KEYS]
+    if unknown:
+        extra = f" beside {named[0]!r}" if named else ""
+        raise MalformedInput(f"unknown key {unknown[0]!r}{extra} in a piece (a piece has one key, {kinds})", where)
+    if len(named) != 1:
+        raise MalformedInput(f"a piece has exactly one key, {kinds}; got {len(named)}", where)
+    kind = named[0]
+    fields = PIECE_KEYS[kind]
+    if fields is not None:
+        inner = pc[kind]
+        if not isinstance(inner, dict):
+            raise MalformedInput(f"{kind} must be an object with keys {', '.join(fields)}; got {shown(inner)}",
+                                 f"{where}.{kind}")
+        for key in inner:
+            if key not in fields:
+                raise MalformedInput(f"unknown key {key!r} in an {kind} (its keys: {', '.join(fields)})",
+                                     f"{where}.{kind}")
+        for key in fields:
+            if key not in inner:
+                raise MalformedInput(f"missing key {key!r} in an {kind} (its keys: {', '.join(fields)})",
+                                     f"{where}.{kind}")
+
+
 def exact_number(value, where: str):
     """A plan number as an exact-kernel number: the one number reader every input uses."""
     return read_exact_number(value, where)
@@ -229,7 +265,7 @@ def exact_number(value, where: str):
 
 def exact_pair(value, where: str) -> tuple:
     if not isinstance(value, (list, tuple)) or len(value) != 2:
-        raise MalformedInput(f"expected a point [x, y], got {value!r}"[:120], where)
+        raise MalformedInput(f"expected a point [x, y], got {shown(value)}", where)
     return (exact_number(value[0], f"{where}[0]"), exact_number(value[1], f"{where}[1]"))
 
 

@@ -3,15 +3,17 @@
 Grammar (the same one every kernel's ``to_str`` writes)::
 
     expr    := term (("+" | "-") term)*
-    term    := unary ("*" unary)* ["/" unary ("*" unary)*]     -- at most one "/" per term: 4/1/2 is ambiguous
+    term    := unary ("*" unary)* ["/" unary]     -- one "/" per term, last: 4/1/2 and 6/2*3 are ambiguous
     unary   := ("-" | "+") unary | atom
     atom    := NUMBER | "sqrt" "(" expr ")" | "(" expr ")"
     NUMBER  := DIGITS ["." DIGITS] [("e" | "E") ["+" | "-"] DIGITS]  |  "." DIGITS [exponent]
     DIGITS  := one or more of the ASCII digits 0-9
 
 Spaces between tokens are allowed; nothing else is (no ``_`` digit separators, no non-ASCII digits such as
-``"١"``, no comments, no names but ``sqrt``).  ``"4/1/2"`` is refused rather than read one way here and another
-way elsewhere: write ``"(4/1)/2"`` or ``"4/(1/2)"``.  A DECIMAL is the exact decimal it spells (``"1e-19"`` is
+``"١"``, no comments, no names but ``sqrt``).  ``"4/1/2"`` and ``"6/2*3"`` are refused rather than read one way
+here and another way elsewhere (``6/2*3`` is 9 to Python and 1 to a reader of p/q): write ``"(4/1)/2"`` or
+``"4/(1/2)"``, ``"(6/2)*3"`` or ``"6/(2*3)"``.  A product may come before the slash: ``"7*sqrt(3)/4"``, which is
+how every kernel's ``to_str`` writes.  A DECIMAL is the exact decimal it spells (``"1e-19"`` is
 10⁻¹⁹), never a binary float.
 
 Every number text is bounded *before* anything is expanded, so no input can hang the reader or exhaust the stack:
@@ -79,6 +81,28 @@ def decimal_to_rational(text: str) -> mpq:
     if significant:
         value = value * mpq(10) ** exponent if exponent >= 0 else value / mpq(10) ** (-exponent)
     return -value if m.group("sign") == "-" else value
+
+
+def decimal_text(q, max_digits: int = 40) -> str:
+    """A rational as the user would write it in a message: the exact decimal when it terminates in at most
+    ``max_digits`` digits (``11/2`` → ``5.5``), else ``p/q``.  The inverse of :func:`decimal_to_rational` for
+    messages; writers keep the kernels' ``to_str``."""
+    q = mpq(q)
+    if q.denominator == 1:
+        return str(q.numerator)
+    den, twos, fives = mpz(q.denominator), 0, 0
+    while den % 2 == 0:
+        den //= 2
+        twos += 1
+    while den % 5 == 0:
+        den //= 5
+        fives += 1
+    places = max(twos, fives)
+    if den != 1 or places > max_digits:
+        return f"{q.numerator}/{q.denominator}"
+    scaled = abs(q.numerator) * (mpz(10) ** places // q.denominator)
+    whole, frac = divmod(int(scaled), 10 ** places)
+    return f"{'-' if q < 0 else ''}{whole}.{str(frac).rjust(places, '0').rstrip('0')}"
 
 
 def integer_text(text: str) -> int:
@@ -153,6 +177,9 @@ def parse_expression(text: str, number: Callable, sqrt: Callable):
         divided = False
         while peek() in ("*", "/"):
             tok = take()
+            if divided and tok[1] == "*":
+                raise NumberSyntaxError(f"a '*' after '/' at position {tok[2]} in {_short(src)} is ambiguous; "
+                                        "use parentheses, e.g. (a/b)*c or a/(b*c)")
             rhs = unary()
             if tok[1] == "*":
                 value = value * rhs
@@ -221,7 +248,7 @@ def read_exact_number(value, where: str):
     from .kernel import get_kernel
 
     if isinstance(value, bool) or value is None:
-        raise MalformedInput(f"expected a number, got {value!r}", where)
+        raise MalformedInput(f"expected a number, got {_shown(value)}", where)
     if isinstance(value, str):
         try:
             return get_kernel("exact").num(value)
@@ -235,7 +262,7 @@ def read_exact_number(value, where: str):
     try:
         return exact.rational(value)
     except (TypeError, ValueError):
-        raise MalformedInput(f"expected a number, got {str(value)[:60]!r}", where) from None
+        raise MalformedInput(f"expected a number, got {_shown(value)}", where) from None
 
 
 def read_exact_rational(value, where: str) -> mpq:
@@ -254,4 +281,10 @@ def read_exact_rational(value, where: str) -> mpq:
     try:
         return exact.rational(x)
     except (TypeError, ValueError):
-        raise MalformedInput(f"expected a rational number (a decimal or p/q), got {str(value)[:60]!r}", where) from None
+        raise MalformedInput(f"expected a rational number (a decimal or p/q), got {_shown(value)}", where) from None
+
+
+def _shown(value) -> str:
+    from ..jsonio import shown  # the one renderer of an input value in a message (jsonio imports this module)
+
+    return shown(value)

@@ -69,7 +69,8 @@ VALUE_COMMANDS = {
 
 
 #: (kind, case, command) pairs where the case is not malformed: the file is only wrong relative to an instance
-NOT_MALFORMED_FOR = {("plans", "agent_out_of_range", "report"): "report reads a lone plan without an instance"}
+NOT_MALFORMED_FOR = {("plans", "agent_out_of_range", "report"): "report reads a lone plan without an instance",
+                     ("plans", "an_instance", "report"): "report reads instances as well as plans"}
 
 
 def _cases():
