@@ -67,10 +67,17 @@ def check_structure(instance, plan, where: str = "plan") -> None:
         def text(x):
             return shown(x) if hasattr(x, "denominator") else get_kernel("exact").to_str(x)
 
+        from ..model.snap import DEFAULT_TOLERANCE
+
         hint = ""
+        E = get_kernel("exact")
+        r_plan, r_inst = E.num(plan.radius), E.num(instance.radius)
         if float(plan.radius) == float(instance.radius):  # a float planner wrote the double nearest 1/3, say
             hint = (" — it is the double nearest to it, a float planner's rounding: check --snap reads it as the "
                     "instance radius")
+        elif E.cmp(abs(r_plan - r_inst), E.num(DEFAULT_TOLERANCE) * r_inst) <= 0:  # 0.333333: 6 digits printed
+            hint = (f" — within {DEFAULT_TOLERANCE} r of it, as printed with few digits: check --snap reads it as "
+                    "the instance radius")
         raise MalformedInput(f"plan radius {text(plan.radius)} differs from the instance radius "
                              f"{text(instance.radius)}{hint}", f"{where}: radius")
     for i, mv in enumerate(plan.moves):
@@ -95,18 +102,29 @@ def check_continuity(K, move_index, move, pieces, current, goal_point, out) -> l
     from .certificate import Violation
 
     agent = move.agent
-    if not same_point(K, pieces[0].a if pieces else kpoint(K, move.path.start), current):
-        out.append(Violation("continuity", f"move {move_index} starts away from where agent {agent} stands",
-                             move=move_index, agent=agent, piece=0))
+
+    def off(p, q) -> dict:  # how far: a rounding-sized offset reads as such (fields of Violation)
+        d = K.sqrt(sq(K, p, q))
+        return {"distance": K.to_str(d), "distance_float": K.to_float(d)}
+
+    first = pieces[0].a if pieces else kpoint(K, move.path.start)
+    if not same_point(K, first, current):
+        far = off(first, current)
+        out.append(Violation("continuity", f"move {move_index} starts {far['distance_float']:.3g} away from where "
+                             f"agent {agent} stands", move=move_index, agent=agent, piece=0, **far))
     usable = []
     for k, p in enumerate(pieces):
         ok = not isinstance(p, ArcP) or K.cmp(sq(K, p.b, p.c), p.rho_sq) == 0
         if not ok:
-            out.append(Violation("arc_off_circle", f"arc {k} of move {move_index} ends off its circle "
-                                 "(|to − center| ≠ |from − center|)", move=move_index, agent=agent, piece=k))
+            shift = K.sqrt(sq(K, p.b, p.c)) - K.sqrt(p.rho_sq)
+            shift = shift if K.sign(shift) >= 0 else -shift
+            out.append(Violation("arc_off_circle", f"arc {k} of move {move_index} ends {K.to_float(shift):.3g} off "
+                                 "its circle (|to − center| ≠ |from − center|)", move=move_index, agent=agent,
+                                 piece=k, distance=K.to_str(shift), distance_float=K.to_float(shift)))
         usable.append(ok)
     end = pieces[-1].b if pieces else kpoint(K, move.path.start)
     if not same_point(K, end, goal_point):
-        out.append(Violation("wrong_goal", f"move {move_index} ends away from its goal {move.goal}",
-                             move=move_index, agent=agent))
+        far = off(end, goal_point)
+        out.append(Violation("wrong_goal", f"move {move_index} ends {far['distance_float']:.3g} away from its goal "
+                             f"{move.goal}", move=move_index, agent=agent, **far))
     return usable

@@ -18,6 +18,8 @@ from ..errors import EXIT_FAILED, EXIT_OK, MalformedInput
 from ..jsonio import dumps, load_exact, write_json
 from ..junit import Case, write_junit
 from ..model import load_plan
+from ..model.snap import DEFAULT_TOLERANCE, TOLERANCE_LIMIT, end_offsets, parse_tolerance
+from ..model.snap import summary as snap_summary
 from ..outputs import STDOUT, input_argument, output_argument
 from ..progress import counter
 from . import add_json_argument, add_kernel_argument, read_instance, read_instance_and_plan
@@ -39,55 +41,45 @@ def add_arguments(parser) -> None:
                     help="write JUnit XML: one test case per pair (with --batch) or for the one pair")
     output_argument(parser, "--figure", metavar="OUT.png",
                     help="draw the instance, the plan and a marked closest approach for each violation (PNG)")
-    parser.add_argument("--snap", action="store_true",
-                        help="float plans from other planners: snap path ends onto the exact starts/goals and arc "
-                             "ends onto their circles (exactly), report how far each point moved, certify the result")
+    parser.add_argument("--snap", nargs="?", const=DEFAULT_TOLERANCE, default=None, metavar="TOL",
+                        help="plans from other planners: snap path ends within TOL·r of the exact starts/goals onto "
+                             "them, arc ends within TOL·r onto their circles, and a radius within TOL·r onto the "
+                             f"instance's (exactly); report the largest move; certify the result (TOL in units of "
+                             f"r, default {DEFAULT_TOLERANCE}; write --snap=TOL)")
 
 
 #: violations a float planner's rounding produces (ends off the exact points, arcs off their circles)
 ROUNDING_CHECKS = ("continuity", "arc_off_circle", "wrong_goal", "move_path", "goals")
 
 
-def snap_displacements(plan, snapped) -> list:
-    """[(move, piece or None for the start, distance moved as a float, exact text)] of every point --snap moved."""
-    from ..numbers import get_kernel
-
-    E = get_kernel("exact")
-    out = []
-    for m, (a, b) in enumerate(zip(plan.moves, snapped.moves)):
-        pairs = [(None, a.path.start, b.path.start)] + [(k, pa.to, pb.to) for k, (pa, pb)
-                                                        in enumerate(zip(a.path.pieces, b.path.pieces))]
-        for piece, p, q in pairs:
-            dx, dy = E.num(p[0]) - E.num(q[0]), E.num(p[1]) - E.num(q[1])
-            sq = dx * dx + dy * dy
-            if E.sign(sq) != 0:
-                d = E.sqrt(sq)
-                out.append((m, piece, E.to_float(d), E.to_str(d)))
-    return out
-
-
-def _snap_summary(moved: list) -> str:
-    if not moved:
-        return "--snap moved no point (the plan's ends were exact already)"
-    m, piece, size, _ = max(moved, key=lambda t: t[2])
-    where = f"move {m} " + ("start" if piece is None else f"piece {piece} end")
-    return f"--snap moved {len(moved)} point(s), at most {size:.3g} ({where})"
+def _snap_tolerance(args):
+    """The exact --snap tolerance, or None without --snap.  ``check --snap INSTANCE PLAN`` would give INSTANCE
+    to --snap as its value (an optional value takes the next word): that is said, not guessed."""
+    if args.snap is None:
+        return None
+    try:
+        return parse_tolerance(args.snap)
+    except MalformedInput:
+        if not args.batch and not args.plan:
+            raise MalformedInput(f"--snap took {args.snap!r} as its tolerance; write --snap=TOL, or put --snap "
+                                 "after INSTANCE PLAN", "--snap") from None
+        raise
 
 
 def _certify_pair(instance_path: str, plan_path: str, trace_path, kernel: str, progress: bool = True,
-                  snap: bool = False):
-    """(certificate, ok) for one pair; malformed input raises MalformedInput naming the file.  With ``snap`` the
-    plan is snapped exactly first and ``cert.snap`` says what moved; without, ``cert.snap_hint`` says how much
-    snapping would move when only rounding-sized end/arc violations are found."""
+                  snap=None):
+    """(certificate, ok) for one pair; malformed input raises MalformedInput naming the file.  With ``snap`` (the
+    tolerance, in units of r) the plan is snapped exactly first and ``cert.snap`` says what moved; without,
+    ``cert.snap_hint`` says how far the ends are off when only rounding-sized end/arc violations are found."""
     from ..certify import certify, recheck_trace
     from ..model import snap_to_exact
 
     instance, plan = read_instance_and_plan(instance_path, plan_path)
     snap_note = None
-    if snap:
-        snapped = snap_to_exact(plan, instance)
-        snap_note = _snap_summary(snap_displacements(plan, snapped))
-        plan = snapped
+    if snap is not None:
+        moved = []
+        plan = snap_to_exact(plan, instance, tolerance=snap, moved=moved)
+        snap_note = snap_summary(moved, instance.radius, snap, end_offsets(plan, instance))
     trace = load_exact(trace_path, "trace file") if trace_path else None
     try:
         with counter(len(plan.moves), "certify", unit="move", min_total=200, enabled=progress) as tick:
@@ -102,14 +94,41 @@ def _certify_pair(instance_path: str, plan_path: str, trace_path, kernel: str, p
         raise MalformedInput(exc.message, where) from None
     cert.snap = snap_note
     cert.snap_hint = None
-    if not snap and not cert.certified and any(v.check in ROUNDING_CHECKS for v in cert.violations):
-        moved = snap_displacements(plan, snap_to_exact(plan, instance))
-        if moved:
-            size = max(t[2] for t in moved)
-            cert.snap_hint = (f"{sum(1 for v in cert.violations if v.check in ROUNDING_CHECKS)} violation(s) are "
-                              f"path or arc ends off their exact points by up to {size:.3g}; if that is a float "
-                              "planner's rounding, rerun with --snap")
+    if snap is None and not cert.certified and any(v.check in ROUNDING_CHECKS for v in cert.violations):
+        cert.snap_hint = _snap_hint(plan, instance, cert)
     return cert, cert.certified and (cert.recheck is None or cert.recheck.agrees)
+
+
+def _snap_hint(plan, instance, cert) -> "str | None":
+    """How far the path ends and arc ends are off, in units of r, and which --snap would move them."""
+    from ..model import snap_to_exact
+    from ..numbers import get_kernel
+
+    E = get_kernel("exact")
+    r = float(instance.radius)
+    sizes = [E.to_float(d) for _m, _w, d in end_offsets(plan, instance)]
+    moved = []
+    snap_to_exact(plan, instance, tolerance=TOLERANCE_LIMIT - E.num("1e-9"), moved=moved)
+    sizes += [t.distance_float for t in moved if t.what == "arc end"]
+    size = max(sizes, default=0.0) / r
+    if not 0 < size < TOLERANCE_LIMIT:  # a move of r or more is not rounding: no hint
+        return None
+    n = sum(1 for v in cert.violations if v.check in ROUNDING_CHECKS)
+    if size <= float(parse_tolerance(None)):
+        how = "rerun with --snap"
+    else:
+        how = f"rerun with --snap={_round_up(size)} (the default {DEFAULT_TOLERANCE} r does not reach them)"
+    return (f"{n} violation(s) are path or arc ends off their exact points by up to {size:.3g} r; if that is "
+            f"another planner's rounding, {how}")
+
+
+def _round_up(x: float) -> str:
+    """A tolerance text just above x: 1.2e-05 → 2e-05."""
+    import math
+
+    exp = math.floor(math.log10(x))
+    lead = math.ceil(x / 10 ** exp * (1 + 1e-12))
+    return f"{lead}e{exp}" if lead < 10 else f"1e{exp + 1}"
 
 
 def required_extras(args) -> list:
@@ -117,6 +136,7 @@ def required_extras(args) -> list:
 
 
 def run(args) -> int:
+    tolerance = _snap_tolerance(args)
     if args.output == STDOUT and args.json:
         raise MalformedInput("-o - and --json both write to standard output; choose one", "-o")
     if args.batch:
@@ -128,7 +148,7 @@ def run(args) -> int:
     if not (args.instance and args.plan):
         raise MalformedInput("give INSTANCE and PLAN (or --batch DIR_OR_LIST)", "arguments")
     t0 = time.perf_counter()
-    cert, ok = _certify_pair(args.instance, args.plan, args.trace, args.kernel, snap=args.snap)
+    cert, ok = _certify_pair(args.instance, args.plan, args.trace, args.kernel, snap=tolerance)
     out = cert.to_json()
     if cert.snap or cert.snap_hint:
         out["snap"] = cert.snap or cert.snap_hint
@@ -153,8 +173,8 @@ def _figure(args, cert) -> None:
 
     instance = read_instance(args.instance)
     plan = load_plan(args.plan)
-    if args.snap:
-        plan = snap_to_exact(plan, instance)
+    if args.snap is not None:
+        plan = snap_to_exact(plan, instance, tolerance=_snap_tolerance(args))
     word = "certified" if cert.certified else f"{len(cert.violations)} violation(s)"
     write_atomic(args.figure, png_bytes(violations_figure(instance, plan, cert.violations,
                                                           f"{Path(args.plan).name}: {word}")))
@@ -217,13 +237,14 @@ def _run_batch(args) -> int:
     from ..errors import EXIT_INTERNAL, EXIT_MALFORMED, write_error_log
 
     pairs = batch_pairs(args.batch)
+    tolerance = _snap_tolerance(args)
     t_all = time.perf_counter()
     cases, results, crashes = [], [], []
     with counter(len(pairs), "check --batch", unit="pair") as tick:
         for name, inst, plan in pairs:
             t0 = time.perf_counter()
             try:
-                cert, ok = _certify_pair(inst, plan, None, args.kernel, progress=False, snap=args.snap)
+                cert, ok = _certify_pair(inst, plan, None, args.kernel, progress=False, snap=tolerance)
                 case = _case(name, cert, ok, time.perf_counter() - t0)
                 status = "CERTIFIED" if ok else "NOT CERTIFIED"
                 detail = case.message

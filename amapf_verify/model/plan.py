@@ -141,46 +141,60 @@ class Plan:
         return cls(moves=moves, radius=radius, kind=kind, algorithm=obj.get("algorithm"), kernel=obj.get("kernel"))
 
 
-def snap_to_exact(plan: Plan, instance=None) -> Plan:
+def snap_to_exact(plan: Plan, instance=None, tolerance=None, moved: "list | None" = None) -> Plan:
     """The plan with every number made exact and every arc ending exactly on its circle.
 
     With ``instance``, a move's first point and last point are also replaced by its agent's exact start and its
-    goal's exact position when they are the doubles nearest to them (a float planner cannot write 1/3 or 2√3-ish
-    input coordinates exactly): the first and last pieces are then straight or arc pieces to the exact points.  The
-    radius likewise becomes the instance's exact radius when it is the double nearest to it (1/5, say).
+    goal's exact position when they are close to them: with ``tolerance`` None, when they are the doubles nearest
+    to them (a float planner cannot write 1/3 or 2√3-ish input coordinates exactly); with a ``tolerance`` (an
+    exact number, in units of r: ``check --snap=TOL``), when they lie within ``tolerance · r`` of them.  The
+    first and last pieces are then straight or arc pieces to the exact points.  The radius likewise becomes the
+    instance's exact radius when it is the double nearest to it (1/5, say), or within ``tolerance · r``.
 
     A float planner's arc end is off its circle by rounding (~10⁻¹⁶), which makes the path discontinuous in exact
     terms.  Here each number becomes the exact rational of its double, and each arc's ``to`` is moved radially onto
     the circle through the arc's start: ``c + (to − c)·√(ρ² / |to − c|²)``, ρ² = |start − c|² — a single square root
-    of a rational when the arc starts at a rational point.  The next piece starts where the snapped arc ends, so the
-    result is a continuous path; the certifier then decides its safety exactly like any other plan.
+    of a rational when the arc starts at a rational point (with a ``tolerance``: only when that moves it at most
+    ``tolerance · r``).  The next piece starts where the snapped arc ends, so the result is a continuous path; the
+    certifier then decides its safety exactly like any other plan.  Every number moved is appended to ``moved``
+    (:class:`~amapf_verify.model.snap.Moved`), when given.
     """
+    from .snap import Moved, snap_point, snap_value
+
     K = get_kernel("exact")
+    r = K.num(instance.radius if instance is not None else plan.radius)
+    limit = None if tolerance is None else K.num(tolerance) * r
+    record = moved if moved is not None else []
 
     def pt(p):
         return (K.num(p[0]), K.num(p[1]))
 
-    def snapped(p, exact_point):
-        if exact_point is not None and all(float(v) == float(e) for v, e in zip(p, exact_point)):
-            return (K.num(exact_point[0]), K.num(exact_point[1]))
-        return pt(p)
+    def snapped(p, exact_point, what, m, piece):
+        q, d = snap_point(p, exact_point, limit)
+        if d is not None:
+            record.append(Moved(what, m, piece, d, K.to_float(d)))
+        return q
 
     moves = []
-    for mv in plan.moves:
+    for m, mv in enumerate(plan.moves):
         s_exact = g_exact = None
         if instance is not None and mv.agent < len(instance.starts) and mv.goal < len(instance.goals):
             s_exact, g_exact = instance.starts[mv.agent], instance.goals[mv.goal]
-        cur = snapped(mv.path.start, s_exact)
+        cur = snapped(mv.path.start, s_exact, "start", m, None)
         start, pieces = cur, []
         for k, pc in enumerate(mv.path.pieces):
-            to = snapped(pc.to, g_exact) if k == len(mv.path.pieces) - 1 else pt(pc.to)
+            to = snapped(pc.to, g_exact, "end", m, k) if k == len(mv.path.pieces) - 1 else pt(pc.to)
             if isinstance(pc, Arc):
                 c = pt(pc.center)
                 rho_sq = (cur[0] - c[0]) ** 2 + (cur[1] - c[1]) ** 2
                 d_sq = (to[0] - c[0]) ** 2 + (to[1] - c[1]) ** 2
                 if K.sign(d_sq) > 0 and K.cmp(d_sq, rho_sq) != 0:
-                    f = K.sqrt(rho_sq / d_sq)
-                    to = (c[0] + (to[0] - c[0]) * f, c[1] + (to[1] - c[1]) * f)
+                    shift = K.sqrt(d_sq) - K.sqrt(rho_sq)  # the radial move onto the circle
+                    shift = shift if K.sign(shift) > 0 else -shift
+                    if limit is None or K.cmp(shift, limit) <= 0:
+                        f = K.sqrt(rho_sq / d_sq)
+                        to = (c[0] + (to[0] - c[0]) * f, c[1] + (to[1] - c[1]) * f)
+                        record.append(Moved("arc end", m, k, shift, K.to_float(shift)))
                 pieces.append(Arc(c, to, pc.ccw))
             else:
                 pieces.append(Line(to))
@@ -188,8 +202,10 @@ def snap_to_exact(plan: Plan, instance=None) -> Plan:
         times = None if mv.times is None else [K.num(t) for t in mv.times]
         moves.append(Move(mv.agent, mv.goal, Path(start, pieces), times, dict(mv.info)))
     radius = K.num(plan.radius)
-    if instance is not None and float(plan.radius) == float(instance.radius):  # a float planner's 1/5 is a double
-        radius = K.num(instance.radius)
+    if instance is not None:  # a float planner's 1/5 is a double; a 6-digit printer's 1/3 is 0.333333
+        radius, d = snap_value(plan.radius, instance.radius, limit)
+        if d is not None:
+            record.append(Moved("radius", None, None, d, K.to_float(d)))
     return Plan(moves=moves, radius=radius, kind=plan.kind, algorithm=plan.algorithm, kernel=plan.kernel)
 
 

@@ -63,6 +63,7 @@ VALUE_COMMANDS = {
     "validate --separation": ["validate", "{inst}", "--separation", "{value}"],
     "validate --clearance": ["validate", "{inst}", "--clearance", "{value}"],
     "prove --set": ["prove", "lemma2", "--set", "s={value}", "--engines", "bnb", "--no-search"],
+    "check --snap=": ["check", "{inst}", "{plan}", "--snap={value}"],
     "search --separation": ["search", "--target", "collision", "--max-examples", "1", "--separation", "{value}",
                             "--out", "{outdir}"],
 }

@@ -106,8 +106,8 @@ def test_a_radius_that_is_the_double_nearest_a_third_suggests_snap(tmp_path, cap
 
 
 def test_a_radius_that_is_just_different_does_not_suggest_snap(tmp_path, capsys):
-    line = _error(tmp_path, capsys, _plan({"line": [4, 6]}, radius=0.3333), instance=dict(INSTANCE, radius="1/3"))
-    assert "plan radius 0.3333 differs" in line and "--snap" not in line
+    line = _error(tmp_path, capsys, _plan({"line": [4, 6]}, radius=0.33), instance=dict(INSTANCE, radius="1/3"))
+    assert "plan radius 0.33 differs" in line and "--snap" not in line
 
 
 # ----- the number grammar: docs/formats.md and the reader agree ----------------------------------------------

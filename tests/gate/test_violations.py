@@ -62,7 +62,7 @@ def test_check_says_snap_exists_and_snap_certifies_the_snapped_plan(tmp_path, ca
     assert code == (0 if expected.certified else 1)
     assert not any(v["check"] == "arc_off_circle" for v in result["violations"])
     moved = float(result["snap"].split("at most ")[1].split()[0])
-    assert result["snap"].startswith("--snap moved") and 0 < moved < 1e-12
+    assert result["snap"].startswith("--snap (tolerance 0.001 r) moved") and 0 < moved < 1e-12
 
 
 @pytest.mark.parametrize("moves,standing,point,t", [
