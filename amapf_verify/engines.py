@@ -18,6 +18,14 @@ Failures are never dropped:
 
 Tasks may report progress with :func:`task_progress` (a count of units done): it reaches the caller's
 ``progress`` callback from every engine (in process; a manager queue from the pool; Dask's event topics).
+
+A task function marked with :func:`own_process` runs, on a Dask worker, in a child process of its own (its
+progress relayed over a pipe).  A Dask worker is a threaded process: its event loop uses the global ``random``
+module while a task runs (``dask.sizeof`` samples lists with ``random.sample`` for every message it sends;
+comm retries jitter with ``random.random``).  Hypothesis seeds and watches that global state around each draw,
+so a search shard drawing in a worker thread sees it advanced mid-draw — it warns "Do not use the random module
+inside strategies", and shrinking and replay lose their determinism.  The process pool's workers run one task
+in one thread, so they need no such isolation.
 """
 
 from __future__ import annotations
@@ -28,6 +36,8 @@ import json
 import os
 import queue as queue_mod
 import socket
+import subprocess
+import sys
 import threading
 import time
 import uuid
@@ -85,6 +95,12 @@ class Incidents:
 _progress_sink = threading.local()
 
 
+def own_process(function):
+    """Mark a task function to run in a process of its own on a Dask worker (see the module docstring)."""
+    function.needs_own_process = True
+    return function
+
+
 def task_progress(n: int = 1) -> None:
     """Report ``n`` more units of work done from inside a task (no-op when nobody listens)."""
     sink = getattr(_progress_sink, "sink", None)
@@ -118,7 +134,11 @@ def run_task(function: str, key: str, payload: str, channel=None) -> str:
     else:
         _progress_sink.sink = None
     try:
-        result = resolve(function)(json.loads(payload))
+        fn = resolve(function)
+        if dask_worker is not None and getattr(fn, "needs_own_process", False):
+            result = _run_in_child(function, payload, _progress_sink.sink)
+        else:
+            result = fn(json.loads(payload))
         return json.dumps({"version": __version__, "worker": worker, "result": result}, allow_nan=False)
     except BaseException as exc:
         if dask_worker is not None:
@@ -126,6 +146,62 @@ def run_task(function: str, key: str, payload: str, channel=None) -> str:
         raise
     finally:
         _progress_sink.sink = None
+
+
+#: the child's protocol on its standard output: one line per message
+_CHILD_PROGRESS, _CHILD_RESULT = "amapf-verify-progress ", "amapf-verify-result "
+
+
+def _run_in_child(function: str, payload: str, sink) -> object:
+    """Run a task in a fresh interpreter (``subprocess``, not ``multiprocessing``: a Dask worker is a daemonic
+    process, which may not have multiprocessing children).  The payload goes in on stdin; progress and the result
+    come back as lines on stdout; the child's stderr (its warnings, a traceback) is passed on to this worker's."""
+    env = dict(os.environ, PYTHONPATH=os.pathsep.join(p for p in sys.path if p))  # what this worker imports
+    proc = subprocess.Popen([sys.executable, "-c", "from amapf_verify.engines import _child_main; _child_main()",
+                             function], stdin=subprocess.PIPE, stdout=subprocess.PIPE, stderr=subprocess.PIPE,
+                            text=True, encoding="utf-8", env=env)
+    errors: list = []
+
+    def relay_stderr():
+        for line in proc.stderr:
+            errors.append(line)
+            sys.stderr.write(line)
+
+    relay = threading.Thread(target=relay_stderr, daemon=True)
+    relay.start()
+    proc.stdin.write(payload)
+    proc.stdin.close()
+    result, have_result = None, False
+    for line in proc.stdout:
+        if line.startswith(_CHILD_PROGRESS):
+            if sink is not None:
+                sink(int(line[len(_CHILD_PROGRESS):]))
+        elif line.startswith(_CHILD_RESULT):
+            result, have_result = json.loads(line[len(_CHILD_RESULT):]), True
+    code = proc.wait()
+    relay.join()
+    if code != 0 or not have_result:
+        last = next((ln.strip() for ln in reversed(errors) if ln.strip()), f"exit status {code}")
+        raise RuntimeError(f"the task's own process failed: {last}")
+    return result
+
+
+def _child_main() -> None:
+    """The child of :func:`_run_in_child`: the task named in argv, its payload on stdin."""
+    out = sys.stdout
+    lock = threading.Lock()
+
+    def progress(n):
+        with lock:
+            out.write(f"{_CHILD_PROGRESS}{int(n)}\n")
+            out.flush()
+
+    sys.stdout = sys.stderr  # whatever the task prints must not mix with the protocol
+    _progress_sink.sink = progress
+    result = resolve(sys.argv[1])(json.loads(sys.stdin.read()))
+    with lock:
+        out.write(_CHILD_RESULT + json.dumps(result, allow_nan=False) + "\n")
+        out.flush()
 
 
 def _describe(exc: BaseException) -> str:

@@ -21,7 +21,9 @@ import json
 import os
 import sys
 import time
+import warnings
 
+from ..engines import own_process
 from ..jsonio import dumps
 from .targets import TARGETS, TargetUnavailable, examine
 
@@ -86,6 +88,7 @@ def instance_key(instance_json: dict) -> str:
     return hashlib.sha256(dumps(instance_json).encode()).hexdigest()[:12]
 
 
+@own_process  # hypothesis draws need the global random state to themselves (see amapf_verify.engines)
 def search_shard(spec: dict) -> dict:
     """Run one shard (see the module docstring).  ``spec``: target, options (algorithm, kernel), separation_sq
     (text of a rational), separation (text), arm (index into :func:`target_arms`), seed, max_examples or
@@ -108,6 +111,7 @@ def search_shard(spec: dict) -> dict:
     from ..engines import task_progress
 
     state = {"examined": 0, "last": None, "closest": None, "unreported": 0, "reported_at": time.time()}
+    examples = hashlib.sha256()  # the examined instances in order: what "same seed, same examples" compares
 
     def report(force=False):
         if state["unreported"] and (force or time.time() - state["reported_at"] > 0.2):
@@ -127,6 +131,7 @@ def search_shard(spec: dict) -> dict:
         if deadline is not None and time.time() > deadline:
             raise _BudgetSpent()
         data = instance.to_json()
+        examples.update(instance_key(data).encode())
         verdict = examine(target, data, options)
         state["examined"] += 1
         state["unreported"] += 1
@@ -145,17 +150,22 @@ def search_shard(spec: dict) -> dict:
     # (Private hypothesis attributes, checked by tests/search/test_search.py: determinism and replay.)
     probe._hypothesis_internal_use_seed = int(spec.get("seed", 0))
     probe._hypothesis_internal_database_key = f"amapf-verify search {target} arm {spec.get('arm', 0)}".encode()
-    try:
-        probe()
-    except CounterexampleFound:
-        pass
-    except Unsatisfiable:
-        pass  # this arm draws no valid instance at this separation: it examined nothing, which the result says
-    except _BudgetSpent:
-        pass  # time is up: keep the smallest counterexample seen (hypothesis accepts only smaller ones)
+    with warnings.catch_warnings(record=True) as caught:  # recorded for the result, and shown as they would be
+        warnings.simplefilter("default")
+        try:
+            probe()
+        except CounterexampleFound:
+            pass
+        except Unsatisfiable:
+            pass  # this arm draws no valid instance at this separation: it examined nothing, which the result says
+        except _BudgetSpent:
+            pass  # time is up: keep the smallest counterexample seen (hypothesis accepts only smaller ones)
+    for w in caught:
+        warnings.showwarning(w.message, w.category, w.filename, w.lineno)
     report(force=True)
     found = [state["last"]] if state["last"] is not None else []
-    return {"examined": state["examined"], "found": found, "closest": state["closest"]}
+    return {"examined": state["examined"], "found": found, "closest": state["closest"],
+            "examples": examples.hexdigest(), "warnings": [f"{w.category.__name__}: {w.message}" for w in caught]}
 
 
 def run_search(target: str, *, max_examples: "int | None" = None, budget_seconds: "float | None" = None,

@@ -37,6 +37,23 @@ FLAKY = textwrap.dedent('''
 
     def always_raise(payload):
         raise ValueError(f"task {payload['n']} always fails")
+
+
+    def own_pid(payload):
+        from amapf_verify.engines import task_progress
+
+        task_progress(payload["n"])
+        return {"pid": os.getpid()}
+
+
+    def own_raise(payload):
+        raise ValueError(f"task {payload['n']} fails in its own process")
+
+
+    from amapf_verify.engines import own_process
+
+    own_process(own_pid)
+    own_process(own_raise)
 ''')
 
 

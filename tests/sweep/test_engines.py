@@ -85,6 +85,24 @@ def test_tasks_report_progress_on_every_engine(name, flaky_module, dask_engine):
     assert len(out) == 3 and sum(seen) == 12
 
 
+def test_an_own_process_task_runs_in_a_child_of_the_dask_worker(flaky_module, dask_engine):
+    """amapf_verify.engines.own_process: on Dask the task runs in a fresh process (not a worker process), its
+    progress is relayed, and its failure comes back as the task's error."""
+    import os
+
+    seen = []
+    out = {o.key: o for o in dask_engine.map(f"{flaky_module}:own_pid", {"a": {"n": 3}, "b": {"n": 4}},
+                                             progress=seen.append)}
+    deadline = time.monotonic() + 10
+    while sum(seen) < 7 and time.monotonic() < deadline:
+        time.sleep(0.05)
+    workers = set(dask_engine.client.run(os.getpid).values())
+    assert all(o.ok for o in out.values()) and sum(seen) == 7
+    assert not {o.result["pid"] for o in out.values()} & (workers | {os.getpid()})
+    failed = next(iter(dask_engine.map(f"{flaky_module}:own_raise", {"c": {"n": 5}})))
+    assert not failed.ok and "fails in its own process" in failed.error
+
+
 def test_scheduler_needs_the_dask_engine():
     with pytest.raises(ValueError, match="--scheduler needs --engine dask"):
         Engine("processes", scheduler="tcp://127.0.0.1:1")
