@@ -3,17 +3,16 @@
 Grammar (the same one every kernel's ``to_str`` writes)::
 
     expr    := term (("+" | "-") term)*
-    term    := unary ("*" unary)* ["/" unary]     -- one "/" per term, last: 4/1/2 and 6/2*3 are ambiguous
+    term    := unary (("*" | "/") unary)*     -- left to right, at most one "/" per term: 4/1/2 is ambiguous
     unary   := ("-" | "+") unary | atom
     atom    := NUMBER | "sqrt" "(" expr ")" | "(" expr ")"
     NUMBER  := DIGITS ["." DIGITS] [("e" | "E") ["+" | "-"] DIGITS]  |  "." DIGITS [exponent]
     DIGITS  := one or more of the ASCII digits 0-9
 
 Spaces between tokens are allowed; nothing else is (no ``_`` digit separators, no non-ASCII digits such as
-``"١"``, no comments, no names but ``sqrt``).  ``"4/1/2"`` and ``"6/2*3"`` are refused rather than read one way
-here and another way elsewhere (``6/2*3`` is 9 to Python and 1 to a reader of p/q): write ``"(4/1)/2"`` or
-``"4/(1/2)"``, ``"(6/2)*3"`` or ``"6/(2*3)"``.  A product may come before the slash: ``"7*sqrt(3)/4"``, which is
-how every kernel's ``to_str`` writes.  A DECIMAL is the exact decimal it spells (``"1e-19"`` is
+``"١"``, no comments, no names but ``sqrt``).  ``*`` and ``/`` apply left to right, as in Python: ``"6/2*3"`` is
+(6/2)·3 = 9, not 6/(2·3) — the exact kernel's ``to_str`` writes such terms (``X/2089*Y``).  ``"4/1/2"`` is refused
+rather than read one way here and another way elsewhere: write ``"(4/1)/2"`` or ``"4/(1/2)"``.  A DECIMAL is the exact decimal it spells (``"1e-19"`` is
 10⁻¹⁹), never a binary float.
 
 Every number text is bounded *before* anything is expanded, so no input can hang the reader or exhaust the stack:
@@ -177,9 +176,6 @@ def parse_expression(text: str, number: Callable, sqrt: Callable):
         divided = False
         while peek() in ("*", "/"):
             tok = take()
-            if divided and tok[1] == "*":
-                raise NumberSyntaxError(f"a '*' after '/' at position {tok[2]} in {_short(src)} is ambiguous; "
-                                        "use parentheses, e.g. (a/b)*c or a/(b*c)")
             rhs = unary()
             if tok[1] == "*":
                 value = value * rhs

@@ -4,7 +4,6 @@ and never shows the toolkit's internal representation (``mpq(11,2)``)."""
 from __future__ import annotations
 
 import json
-import re
 from pathlib import Path
 
 import pytest
@@ -111,47 +110,48 @@ def test_a_radius_that_is_just_different_does_not_suggest_snap(tmp_path, capsys)
 
 
 # ----- the number grammar: docs/formats.md and the reader agree ----------------------------------------------
-def _documented_examples() -> tuple:
-    """(read as, refused) examples stated in docs/formats.md's number bullet: `"7*sqrt(3)/4"` is 7·√3/4, and the
-    texts it calls refused."""
+def _number_bullet() -> str:
     text = DOCS.read_text(encoding="utf-8")
-    bullet = text[text.index("* a string holds a decimal"):text.index("* NaN and Infinity")]
-    refused = re.findall(r'`"([^"`]+)"`(?= and `"| are refused)', bullet)
-    written = re.findall(r'`"([^"`]+)"` is ([^,;]+?)(?:,| while)', bullet)
-    return written, refused
+    return " ".join(text[text.index("* a string holds a decimal"):text.index("* NaN and Infinity")].split())
 
 
-def test_the_docs_state_the_division_rule():
-    written, refused = _documented_examples()
-    assert "6/2*3" in refused and "4/1/2" in refused
-    assert ("7*sqrt(3)/4", "7·√3/4") in written
-
-
-@pytest.mark.parametrize("kernel", ["exact", "symbolic", "float"])
-def test_the_reader_refuses_what_the_docs_refuse(kernel):
-    K = get_kernel(kernel)
-    _written, refused = _documented_examples()
-    for text in refused:
-        with pytest.raises(ValueError, match="ambiguous"):
-            K.num(text)
+def test_the_docs_state_the_order_of_products_and_quotients():
+    bullet = _number_bullet()
+    assert '`"6/2*3"` is (6/2)·3 = 9, not 6/(2·3)' in bullet
+    assert '`"7*sqrt(3)/4"` is 7·√3/4' in bullet and '`"4/1/2"` is refused' in bullet
 
 
 @pytest.mark.parametrize("kernel", ["exact", "symbolic"])
-@pytest.mark.parametrize("text,truth", [("7*sqrt(3)/4", 7 * sympy.sqrt(3) / 4), ("(6/2)*3", sympy.Integer(9)),
-                                        ("6/(2*3)", sympy.Integer(1)), ("2*3/4", sympy.Rational(3, 2)),
+@pytest.mark.parametrize("text,truth", [("6/2*3", sympy.Integer(9)), ("7*sqrt(3)/4", 7 * sympy.sqrt(3) / 4),
+                                        ("(6/2)*3", sympy.Integer(9)), ("6/(2*3)", sympy.Integer(1)),
+                                        ("2*3/4*5", sympy.Rational(15, 2)),
                                         ("3/2 + sqrt(3)/4", sympy.Rational(3, 2) + sympy.sqrt(3) / 4)])
 def test_the_reader_computes_what_the_docs_say(kernel, text, truth):
     K = get_kernel(kernel)
     assert sympy.simplify(sympy.sympify(K.to_str(K.num(text))) - truth) == 0  # ground truth: sympy
 
 
-def test_a_product_after_division_in_a_file_is_exit_2_naming_it(tmp_path, capsys):
-    line = _error(tmp_path, capsys, _plan({"line": ["6/2*3", 6]}))
-    assert "moves[1].path.pieces[0].line[0]" in line and "ambiguous" in line and "(a/b)*c" in line
+def test_the_float_kernel_reads_left_to_right_too():
+    assert get_kernel("float").num("6/2*3") == 9.0
+
+
+@pytest.mark.parametrize("kernel", ["exact", "symbolic", "float"])
+def test_the_reader_refuses_what_the_docs_refuse(kernel):
+    with pytest.raises(ValueError, match="ambiguous"):
+        get_kernel(kernel).num("4/1/2")
+
+
+def test_the_writers_quotient_then_product_reads_back():
+    """The exact kernel writes terms like X/2089*Y; read left to right they are the number written."""
+    K = get_kernel("exact")
+    x = K.num("18576/2089") * (K.num("3") - K.sqrt(K.num("2064/25")) / K.num("2089")) / K.num("7")
+    y = K.sqrt(K.num(2)) * x
+    for v in (x, y, x * y):
+        assert K.sign(K.num(K.to_str(v)) - v) == 0
 
 
 def test_reading_errors_are_malformed_input():
-    with pytest.raises(MalformedInput):
-        from amapf_verify.numbers.parse import read_exact_number
+    from amapf_verify.numbers.parse import read_exact_number
 
-        read_exact_number("6/2*3", "here")
+    with pytest.raises(MalformedInput, match="ambiguous"):
+        read_exact_number("4/1/2", "here")
