@@ -24,6 +24,7 @@ from __future__ import annotations
 
 import sys
 import time
+import dataclasses
 from dataclasses import dataclass, field
 
 import numpy as np
@@ -115,6 +116,8 @@ class PlanResult:
     counters: dict = field(default_factory=dict)
     kernel: str = "exact"
     algorithm: str = "relaxed"
+    #: float kernel: the margin kept from every bound (:func:`float_margin`; None for exact kernels)
+    float_margin: "dict | None" = None
 
     @property
     def cost_bound_ok(self) -> "bool | None":
@@ -146,14 +149,48 @@ class _Recomputed(Exception):
     """A column had to be computed again while the assigned paths were built: solve the assignment again."""
 
 
+#: the float kernel's rounding bound, relative to the instance scale (the largest coordinate): every float the
+#: planner compares is a short chain (tangent points: a square root, a few products and sums; distances: the
+#: same) of operations on coordinates at most the scale, each adding a relative error ≤ 2⁻⁵³; 2⁻⁴⁰ leaves a
+#: factor 2¹³ over one rounding.  The exact certifier is the proof: a float plan is written only if it certifies.
+FLOAT_ROUNDING = 2.0 ** -40
+
+
+def float_margin(instance, algorithm: str, check: bool = True) -> dict:
+    """The float planner's rigorous margin (issue 19.4): plan the instance at the radius r' = r + 2B, B =
+    FLOAT_ROUNDING · scale, with the float contact tolerance B, so that every contact the float planner accepts
+    at r' − B (up to a rounding below B) is ≥ r + B − B' > r exactly — corners, walls and filled goals wrapped at
+    r', standing agents passed at 2r'.  Possible only where the instance's slack allows it: the requirements must
+    still hold at r' (decided exactly).  Returns ``{"applied": True, "radius": r', "tolerance": B, "delta":
+    2B/r}`` or ``{"applied": False, "reason": ...}`` for an instance too tight for any margin (plan it with the
+    exact kernel)."""
+    from .freespace import instance_scale
+
+    E = get_kernel("exact")
+    bound = FLOAT_ROUNDING * instance_scale(instance)
+    r = E.num(instance.radius)
+    wider = r + E.num(2 * bound)  # a double is an exact rational
+    delta = 2 * bound / float(instance.radius)
+    if check:
+        try:
+            check_requirements(dataclasses.replace(instance, radius=wider), algorithm)
+        except RequirementViolation:
+            return {"applied": False, "delta": delta,
+                    "reason": f"the instance is tight: it does not meet the {algorithm} algorithm's requirements "
+                              f"at r·(1 + {delta:.2g}), so the float planner can keep no margin from its bounds; "
+                              "its float plan may touch them by rounding — plan it with the exact kernel"}
+    return {"applied": True, "radius": wider, "tolerance": bound, "delta": delta}
+
+
 class _Planner:
-    def __init__(self, instance, algorithm, kernel, record_trace, progress, incremental=True):
+    def __init__(self, instance, algorithm, kernel, record_trace, progress, incremental=True,
+                 float_tolerance: "float | None" = None):
         self.incremental = incremental
         self.t_created = time.perf_counter()
         self.inst = instance
         self.algorithm = algorithm
         self.K = K = get_kernel(kernel)
-        self.fs = FreeSpace(K, instance)
+        self.fs = FreeSpace(K, instance, float_tolerance)
         self.record_trace = record_trace
         self.progress = progress
         m = instance.m
@@ -720,7 +757,7 @@ def _path_json(K, path: GPath) -> dict:
 
 def plan(instance, algorithm: str = "relaxed", kernel: str = "exact", *, trace: bool = True,
          check: bool = True, progress: "bool | None" = None, raise_errors: bool = False,
-         incremental: bool = True) -> PlanResult:
+         incremental: bool = True, margin: bool = True) -> PlanResult:
     """Plan ``instance`` with the paper's ``algorithm`` ("relaxed" | "original") deciding with ``kernel``.
 
     Returns a :class:`PlanResult`.  Requirements violated (``check``), no standalone goal (Theorem 5 false on the
@@ -728,7 +765,9 @@ def plan(instance, algorithm: str = "relaxed", kernel: str = "exact", *, trace: 
     goal, ``counterexample`` / ``counterexample_state``) — or raise :class:`RequirementViolation` /
     :class:`NoStandaloneGoal` / :class:`PlannerError` with ``raise_errors=True``.  Never a plan that was not
     produced by the algorithm to the end.  ``incremental=False`` recomputes every geodesic and re-solves the
-    assignment at every iteration (the reference the incremental bookkeeping is tested and benchmarked against)."""
+    assignment at every iteration (the reference the incremental bookkeeping is tested and benchmarked against).
+    ``margin`` (float kernel): keep :func:`float_margin` from every bound where the instance allows it (a run at
+    r' that fails is repeated without it, and the result says so in ``float_margin``)."""
     if algorithm not in ALGORITHMS:
         raise ValueError(f"unknown algorithm {algorithm!r} (choose from {', '.join(ALGORITHMS)})")
     K = get_kernel(kernel)
@@ -737,15 +776,31 @@ def plan(instance, algorithm: str = "relaxed", kernel: str = "exact", *, trace: 
         progress = True
     planner = None
     t_req = 0.0
+    margin_wanted, margin = margin, None
     try:
         if check:
             t0 = time.perf_counter()
             check_requirements(instance, algorithm)
             t_req = time.perf_counter() - t0
-        planner = _Planner(instance, algorithm, K.name, trace, progress and instance.m >= 50, incremental)
+        planned, tolerance = instance, None
+        if not K.exact and margin_wanted:  # the float planner keeps a margin from every bound where it can
+            margin = float_margin(instance, algorithm, check=check)
+            if margin["applied"]:
+                planned = dataclasses.replace(instance, radius=margin["radius"])
+                tolerance = margin["tolerance"]
+        planner = _Planner(planned, algorithm, K.name, trace, progress and instance.m >= 50, incremental,
+                           float_tolerance=tolerance)
         planner.phases["requirements"] = t_req
         planner.run()
     except PlannerError as exc:
+        if margin is not None and margin["applied"] and not isinstance(exc, RequirementViolation):
+            # the run at r' failed where the instance's own radius may not: plan without the margin, and say so
+            res = plan(instance, algorithm, kernel, trace=trace, check=False, progress=progress,
+                       raise_errors=raise_errors, incremental=incremental, margin=False)
+            return dataclasses.replace(res, float_margin={
+                "applied": False, "delta": margin["delta"],
+                "reason": f"planning at r·(1 + {margin['delta']:.2g}) failed ({exc}); planned without a margin, "
+                          "so its float plan may touch the bounds by rounding — plan it with the exact kernel"})
         if raise_errors:
             raise
         state = getattr(exc, "state", None)
@@ -760,9 +815,26 @@ def plan(instance, algorithm: str = "relaxed", kernel: str = "exact", *, trace: 
                           counters=planner.counters if planner else {})
     seconds = time.perf_counter() - t_start
     cost = float(sum(p.length for p in planner.moves))
-    res = PlanResult(True, planner.plan(), planner.trace() if trace else None, cost,
+    out_plan, out_trace = planner.plan(), planner.trace() if trace else None
+    if margin is not None and margin["applied"]:  # planned at r', valid (with the margin) at the instance's r
+        out_plan = dataclasses.replace(out_plan, radius=K.num(instance.radius))
+        if out_trace is not None:
+            out_trace["radius"] = K.to_json(K.num(instance.radius))
+            out_trace["float_margin"] = {"planned_radius": get_kernel("exact").to_str(margin["radius"]),
+                                         "delta": margin["delta"]}
+    res = PlanResult(True, out_plan, out_trace, cost,
                      planner.lower_bound if planner.lower_bound is not None else 0.0, planner.steps, seconds,
                      phases=planner.phases, moves=planner.moves, kernel=K.name, algorithm=algorithm,
-                     counters=planner.counters)
+                     counters=planner.counters, float_margin=_margin_record(margin))
     res._radius = float(instance.radius)
     return res
+
+
+def _margin_record(margin) -> "dict | None":
+    """What a result says of the float margin (plain JSON)."""
+    if margin is None:
+        return None
+    if not margin["applied"]:
+        return {"applied": False, "delta": margin["delta"], "reason": margin["reason"]}
+    return {"applied": True, "delta": margin["delta"],
+            "planned_radius": get_kernel("exact").to_str(margin["radius"])}

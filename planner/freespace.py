@@ -30,26 +30,33 @@ MARGIN = 1e-6
 FLOAT_TOLERANCE = 1e-9
 
 
-class FreeSpace:
-    """F for an instance, with filled goals added as the run goes (:meth:`fill`)."""
+def instance_scale(instance) -> float:
+    """The largest coordinate magnitude of the instance (at least 1 and r): what the float tolerances scale with."""
+    coords = [abs(float(c)) for p in list(instance.starts) + list(instance.goals) for c in p]
+    coords += [abs(float(c)) for poly in instance.obstacles for v in poly for c in v]
+    if instance.bounds is not None:
+        coords += [abs(float(c)) for p in instance.bounds for c in p]
+    return max([1.0, float(instance.radius)] + coords)
 
-    def __init__(self, K, instance):
+
+class FreeSpace:
+    """F for an instance, with filled goals added as the run goes (:meth:`fill`).  ``tolerance``: the float
+    kernel's contact tolerance (absolute; default FLOAT_TOLERANCE · scale) — the float planner's margin run
+    (:func:`planner.algorithm.float_margin`) gives a smaller one."""
+
+    def __init__(self, K, instance, tolerance: "float | None" = None):
         self.K = K
         self.instance = instance
         self.r = K.num(instance.radius)
         self.r_sq = self.r * self.r
         self.four_r_sq = 4 * self.r_sq
         self.rf = float(instance.radius)
-        coords = [abs(float(c)) for p in list(instance.starts) + list(instance.goals) for c in p]
-        coords += [abs(float(c)) for poly in instance.obstacles for v in poly for c in v]
-        if instance.bounds is not None:
-            coords += [abs(float(c)) for p in instance.bounds for c in p]
-        self.scale = max([1.0, self.rf] + coords)
+        self.scale = instance_scale(instance)
         self.slack = SLACK * self.scale
         self.margin = MARGIN * self.scale
         # bounds the F test compares with: exact kernels use r² and 4r²; the float kernel cannot decide the
         # contacts geodesics make by construction (distance exactly r or 2r) and accepts them within FLOAT_TOLERANCE
-        self.tol = 0.0 if K.exact else FLOAT_TOLERANCE * self.scale
+        self.tol = 0.0 if K.exact else (FLOAT_TOLERANCE * self.scale if tolerance is None else tolerance)
         if K.exact:
             self.r_sq_check, self.four_r_sq_check = self.r_sq, self.four_r_sq
         else:

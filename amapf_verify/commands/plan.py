@@ -115,8 +115,13 @@ def run(args) -> int:
         summary["error"] = f"the independent certifier rejects the plan: {rejection}"
         if args.kernel != "float":  # an exact planner's plan that fails certification is a planner bug
             raise InternalError(f"{summary['error']} (a planner bug; no plan written)")
-        print(f"amapf-verify plan: {summary['error']} (float-kernel rounding; plan with --kernel exact; "
-              "no plan written)", file=sys.stderr)
+        margin = res.float_margin or {}
+        summary["float_margin"] = margin
+        if margin.get("applied") is False:  # a tight instance: the float planner could keep no margin
+            why = f"{margin['reason']}; no plan written"
+        else:
+            why = "float-kernel rounding beyond the planner's margin; plan with --kernel exact; no plan written"
+        print(f"amapf-verify plan: {summary['error']} ({why})", file=sys.stderr)
         if args.json:
             print(json.dumps(summary))
         return 1

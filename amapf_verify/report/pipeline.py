@@ -122,6 +122,7 @@ class InstanceArtifacts:
     counterexample: "Instance | None" = None
     counterexample_state: "dict | None" = None
     timed_plan: "Plan | None" = None  # the certified concurrent schedule of the exact plan (issue 13)
+    float_margin: "dict | None" = None  # the float planner's margin (planner.algorithm.float_margin), when it ran
 
 
 # ----- the suite ---------------------------------------------------------------------------------------------
@@ -241,6 +242,9 @@ def _plan(instance: Instance, kernel: str, artifacts: InstanceArtifacts) -> dict
     error = get(result, "error")
     if error:
         rec["error"] = str(error)
+    if get(result, "float_margin") is not None:
+        rec["float_margin"] = to_json_value(get(result, "float_margin"))
+        artifacts.float_margin = rec["float_margin"]
     if get(result, "plan") is not None:
         artifacts.plans[kernel] = get(result, "plan")
     if get(result, "trace") is not None:
@@ -269,6 +273,19 @@ def _certify(instance: Instance, plan: "Plan | None", artifacts: "InstanceArtifa
             "violations": len(violations), "violation_list": violations[:20],
             "min_agent_gap": minimum(get(cert, "min_agent_gap")),
             "min_clearance": minimum(get(cert, "min_clearance"))}
+
+
+def _certify_float(instance: Instance, artifacts: InstanceArtifacts) -> dict:
+    """The float plan certified exactly; a plan of an instance too tight for the float planner's margin that
+    fails is said to need the exact kernel (status "needs the exact kernel", the reason in words), not "failed"."""
+    rec = _certify(instance, artifacts.plans["float"], artifacts, "float")
+    margin = artifacts.float_margin or {}
+    if margin:
+        rec["float_margin"] = margin
+    if not rec["certified"] and margin.get("applied") is False:
+        rec["status"] = "needs the exact kernel"
+        rec["message"] = margin.get("reason", "the instance is too tight for the float planner's margin")
+    return rec
 
 
 def _schedule(instance: Instance, plan: "Plan | None", artifacts: InstanceArtifacts) -> dict:
@@ -422,7 +439,7 @@ def check_instance(name: str, instance: Instance, kernels=("float", "exact"), pr
                                          f"{name}: re-check the float trace exactly")
         rec["kernel_disagreements"] = rec["float_recheck"].get("disagreements")
         if "float" in art.plans:
-            rec["float_certificate"] = run_stage(lambda: _certify(instance, art.plans["float"], art, "float"), progress,
+            rec["float_certificate"] = run_stage(lambda: _certify_float(instance, art), progress,
                                                  f"{name}: certify the float plan exactly")
     rec["lemma_checks"] = run_stage(lambda: _lemma_checks(instance, art.traces.get("exact")), progress,
                                     f"{name}: per-run lemma checks")

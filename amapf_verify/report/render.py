@@ -283,7 +283,9 @@ def informative_problems(report: dict) -> list:
         if plan and plan.get("status") not in ("ok", None):
             out.append((f"{rec['name']}: plan (float)", plan.get("status"), plan.get("error") or plan.get("message", "")))
         fc = rec.get("float_certificate")
-        if fc and fc.get("status") not in ("certified", None):
+        if fc and fc.get("status") == "needs the exact kernel":  # tight: no margin for the float planner
+            out.append((f"{rec['name']}: float plan, certified exactly", fc.get("status"), fc.get("message", "")))
+        elif fc and fc.get("status") not in ("certified", None):
             out.append((f"{rec['name']}: float plan, certified exactly", fc.get("status"), float_violations(fc)))
         fr = rec.get("float_recheck")
         if fr and fr.get("disagreements"):

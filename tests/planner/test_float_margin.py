@@ -1,0 +1,116 @@
+"""Float plans that certify (issue 19, item 4): the float planner keeps a margin from every bound where the
+instance's slack allows it, so its plans pass the *exact* certifier; an instance too tight for any margin is
+said to need the exact kernel.  Ground truth: the exact certifier (never the float planner's own checks)."""
+
+from __future__ import annotations
+
+import dataclasses
+import json
+
+import pytest
+
+import planner
+from amapf_verify.certify import certify
+from amapf_verify.cli import main
+from amapf_verify.model import load_plan, plan_output_json
+from amapf_verify.numbers import get_kernel
+from amapf_verify.sweep.generate import generated_instance
+from planner.algorithm import FLOAT_ROUNDING, RequirementViolation, check_requirements, float_margin
+from planner.freespace import instance_scale
+
+E = get_kernel("exact")
+
+#: float plans the exact certifier rejected before the margin (contacts short by 10⁻¹⁷ … 10⁻¹⁵)
+FAILED_BEFORE = ["corridor", "filled_goal_wrap", "movingai_rooms"]
+SWEEP_FAILED_BEFORE = [(8, "2sqrt3", 0, 8), (8, "2sqrt3", 1, 3), (8, "4", 1, 10)]
+
+
+def _has_slack(instance, delta) -> bool:
+    try:
+        check_requirements(dataclasses.replace(instance, radius=E.num(instance.radius) * (1 + E.num(delta))),
+                           "relaxed")
+        return True
+    except RequirementViolation:
+        return False
+
+
+def _float_plan_certifies(instance) -> tuple:
+    res = planner.plan(instance, algorithm="relaxed", kernel="float", trace=False, progress=False)
+    assert res.solved, res.error
+    cert = certify(instance, load_plan(plan_output_json(res.plan, instance)), kernel="exact")
+    return cert.certified, res, cert
+
+
+@pytest.mark.parametrize("name", FAILED_BEFORE)
+def test_embedded_float_plans_certify_exactly(name):
+    instance = planner.embedded.load(name)
+    ok, res, cert = _float_plan_certifies(instance)
+    assert res.float_margin["applied"] is True
+    assert ok, [v.message for v in cert.violations[:3]]
+    assert float(res.plan.radius) == float(instance.radius)  # planned at r', written for the instance's r
+
+
+@pytest.mark.parametrize("m,sep,obstacles,seed", SWEEP_FAILED_BEFORE, ids=lambda v: str(v))
+def test_sweep_float_plans_certify_exactly(m, sep, obstacles, seed):
+    instance = generated_instance(m, sep, "sqrt5", obstacles, seed)
+    assert _has_slack(instance, "1e-9")  # in the target set: slack ≥ 10⁻⁹ r
+    ok, res, cert = _float_plan_certifies(instance)
+    assert ok, [v.message for v in cert.violations[:3]]
+
+
+@pytest.mark.slow
+@pytest.mark.parametrize("name", planner.embedded.names())
+def test_every_embedded_float_plan_certifies_or_is_said_tight(name):
+    instance = planner.embedded.load(name)
+    ok, res, _cert = _float_plan_certifies(instance)
+    if res.float_margin["applied"]:
+        assert ok
+    else:
+        assert not _has_slack(instance, "1e-9") and "exact kernel" in res.float_margin["reason"]
+
+
+def test_the_margin_is_exact_and_above_the_rounding_bound():
+    instance = planner.embedded.load("corridor")
+    margin = float_margin(instance, "relaxed")
+    bound = FLOAT_ROUNDING * instance_scale(instance)
+    assert margin["applied"] and margin["tolerance"] == bound
+    assert margin["radius"] == E.num(instance.radius) + E.num(2 * bound)  # r' = r + 2B, an exact rational
+    # a contact the float planner accepts (≥ r' − B, up to a rounding < B) is > r: the margin exceeds the bound
+    assert margin["radius"] - E.num(instance.radius) > E.num(bound)
+
+
+def test_a_tight_instance_is_planned_without_a_margin_and_said_so():
+    instance = planner.embedded.load("mixed_shapes")  # an obstacle at exactly the clearance √5·r
+    assert not _has_slack(instance, "1e-12")
+    margin = float_margin(instance, "relaxed")
+    assert margin["applied"] is False and "tight" in margin["reason"] and "exact kernel" in margin["reason"]
+
+
+def test_plan_says_a_tight_instance_needs_the_exact_kernel(tmp_path, capsys):
+    out = tmp_path / "plan.json"
+    code = main(["plan", "embedded:mixed_shapes", "--kernel", "float", "-o", str(out)])
+    err = capsys.readouterr().err
+    if code == 0:  # the float plan happened to certify: written, and nothing to explain
+        assert json.loads(out.read_text())["moves"]
+        return
+    assert code == 1 and not out.exists()
+    assert "the instance is tight" in err and "plan it with the exact kernel" in err
+
+
+def test_plan_writes_the_float_plan_of_an_instance_with_slack(tmp_path):
+    out = tmp_path / "plan.json"
+    assert main(["plan", "embedded:corridor", "--kernel", "float", "-o", str(out)]) == 0
+    assert main(["check", "embedded:corridor", str(out)]) == 0
+
+
+def test_the_demo_says_a_tight_float_plan_needs_the_exact_kernel():
+    """The demo's float-certificate stage: "needs the exact kernel" with the reason, never a bare "failed"."""
+    from amapf_verify.report.pipeline import InstanceArtifacts, _certify_float, _plan
+
+    instance = planner.embedded.load("mixed_shapes")
+    art = InstanceArtifacts(instance)
+    _plan(instance, "float", art)
+    rec = _certify_float(instance, art)
+    assert rec["status"] in ("certified", "needs the exact kernel")
+    if rec["status"] != "certified":
+        assert "exact kernel" in rec["message"] and rec["float_margin"]["applied"] is False
