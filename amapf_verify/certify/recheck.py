@@ -45,6 +45,9 @@ class DecisionReport:
     checked: dict = field(default_factory=dict)
     #: the assignments' optimality certificates (:mod:`.optimality`); None when the trace records none
     optimality: "dict | None" = None
+    #: a float trace planned with a margin (``float_margin.planned_radius``): the radius its decisions were made
+    #: at, and re-checked at (exact text); None otherwise
+    planned_radius: "str | None" = None
 
     @property
     def agrees(self) -> bool:
@@ -53,7 +56,7 @@ class DecisionReport:
     def to_json(self) -> dict:
         return {"agrees": self.agrees, "trace_kernel": self.trace_kernel, "kernel": self.kernel,
                 "iterations": self.iterations, "checked": self.checked, "disagreements": self.disagreements,
-                "optimality": self.optimality}
+                "optimality": self.optimality, "planned_radius": self.planned_radius}
 
 
 # ----- reading the trace -----------------------------------------------------------------------------------
@@ -173,6 +176,10 @@ def recheck_trace(instance, trace, kernel="exact") -> DecisionReport:
     tk = trace.get("kernel", "unknown")
     report = DecisionReport(trace_kernel=str(tk), kernel=K.name)
     float_trace = tk == "float"
+    margin = trace.get("float_margin") if float_trace else None
+    if isinstance(margin, dict) and margin.get("planned_radius") is not None:
+        instance = _at_planned_radius(instance, margin["planned_radius"])
+        report.planned_radius = str(margin["planned_radius"])
     r = K.num(instance.radius)
     bound = 4 * r * r
     starts = [(K.num(x), K.num(y)) for x, y in instance.starts]
@@ -354,6 +361,25 @@ def recheck_trace(instance, trace, kernel="exact") -> DecisionReport:
     report.checked = counts
     _recheck_optimality(instance, trace, report, disagree)
     return report
+
+
+#: a float planner's margin is a rounding-sized widening of the radius; more is not a margin
+MAX_MARGIN = "1e-6"
+
+
+def _at_planned_radius(instance, text):
+    """The instance at the radius a float planner with a margin planned at (planner.algorithm.float_margin: r' =
+    r + 2B): its decisions are re-checked where they were made; the plan itself is certified at r."""
+    import dataclasses
+
+    from ..numbers.parse import read_exact_rational
+
+    wider = read_exact_rational(text, "trace: float_margin.planned_radius")
+    r = instance.radius
+    if not r <= wider <= r * (1 + read_exact_rational(MAX_MARGIN, "")):
+        raise MalformedInput(f"planned radius {text} is not within a relative {MAX_MARGIN} above the instance "
+                             f"radius", "trace: float_margin.planned_radius")
+    return dataclasses.replace(instance, radius=wider)
 
 
 def _recheck_optimality(instance, trace, report, disagree) -> None:

@@ -336,7 +336,9 @@ def _summary(cert, out, stream=None) -> None:
     if cert.recheck is not None:
         r = cert.recheck
         print(f"trace re-check ({r.trace_kernel} trace, {r.iterations} iterations): "
-              + ("every decision confirmed" if r.agrees else f"{len(r.disagreements)} disagreement(s)"))
+              + ("every decision confirmed" if r.agrees else f"{len(r.disagreements)} disagreement(s)")
+              + (f" at the radius the float planner planned at, {_short(r.planned_radius)} (its margin)"
+                 if getattr(r, "planned_radius", None) else ""))
         for d in r.disagreements[:20]:
             print(f"  iteration {d['iteration']} [{d['decision']}]: {d['message']}")
         if r.optimality is not None:

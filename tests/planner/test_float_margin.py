@@ -114,3 +114,20 @@ def test_the_demo_says_a_tight_float_plan_needs_the_exact_kernel():
     assert rec["status"] in ("certified", "needs the exact kernel")
     if rec["status"] != "certified":
         assert "exact kernel" in rec["message"] and rec["float_margin"]["applied"] is False
+
+
+def test_the_float_trace_is_rechecked_at_the_radius_it_was_planned_at():
+    """The float planner's decisions were made at r'; the exact re-check takes r' from the trace (bounded: a
+    margin is rounding-sized) and confirms them there, while the plan itself is certified at r."""
+    from amapf_verify.certify import recheck_trace
+    from amapf_verify.errors import MalformedInput
+
+    instance = planner.embedded.load("corridor")
+    res = planner.plan(instance, algorithm="relaxed", kernel="float", progress=False)
+    assert res.trace["float_margin"]["planned_radius"] == res.float_margin["planned_radius"]
+    report = recheck_trace(instance, json.loads(json.dumps(res.trace)))
+    assert report.agrees, report.disagreements[:3]
+    assert report.planned_radius == res.float_margin["planned_radius"]
+    bad = dict(res.trace, float_margin={"planned_radius": "2"})
+    with pytest.raises(MalformedInput, match="planned radius"):
+        recheck_trace(instance, bad)
