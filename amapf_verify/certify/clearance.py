@@ -10,9 +10,10 @@ from __future__ import annotations
 import numpy as np
 
 from .certificate import Violation, measure, shortfall
-from .decide import judge
+from ..numbers.filtered import judge
 from .distance import in_span, point_in_polygon, sq_dist_piece_segment
-from .filter import IA, intervals, points_ia, sq_dist_points_segments
+from ..numbers.interval import IntervalArray, enclose
+from .filter import points_ia, sq_dist_points_segments
 from .motion import ArcP, Seg, same_point
 
 
@@ -39,28 +40,28 @@ class Obstacles:
             self.boxes.append((xs.lo.min(), ys.lo.min(), xs.hi.max(), ys.hi.max()))
 
 
-def _t(ia: IA) -> IA:
-    return IA(ia.lo.T, ia.hi.T, ia.rigorous)
+def _t(ia: IntervalArray) -> IntervalArray:
+    return IntervalArray(ia.lo.T, ia.hi.T, ia.rigorous)
 
 
-def _orient(ax, ay, bx, by, cx, cy) -> IA:
+def _orient(ax, ay, bx, by, cx, cy) -> IntervalArray:
     """cross(b − a, c − a) with a, b rows (k × 1) and c columns (1 × E) or any broadcastable shapes."""
     return (bx - ax) * (cy - ay) - (by - ay) * (cx - ax)
 
 
-def _col(ia: IA) -> IA:
-    return IA(ia.lo[None, :], ia.hi[None, :], ia.rigorous)
+def _col(ia: IntervalArray) -> IntervalArray:
+    return IntervalArray(ia.lo[None, :], ia.hi[None, :], ia.rigorous)
 
 
-def _row(ia: IA) -> IA:
-    return IA(ia.lo[:, None], ia.hi[:, None], ia.rigorous)
+def _row(ia: IntervalArray) -> IntervalArray:
+    return IntervalArray(ia.lo[:, None], ia.hi[:, None], ia.rigorous)
 
 
-def _same_side(o1: IA, o2: IA):
+def _same_side(o1: IntervalArray, o2: IntervalArray):
     return ((o1.lo > 0) & (o2.lo > 0)) | ((o1.hi < 0) & (o2.hi < 0))
 
 
-def enclose_pieces_edges(K, obs: Obstacles, pieces) -> IA:
+def enclose_pieces_edges(K, obs: Obstacles, pieces) -> IntervalArray:
     """Enclosures (pieces × edges) of the squared piece-to-edge distance.  Segments: the four end-to-other
     distances, or [0, ·] unless one segment is decided strictly on one side of the other's line.  Arcs: at least
     (dist(centre, edge) − ρ)², at most the distance of either end of the arc."""
@@ -80,7 +81,7 @@ def enclose_pieces_edges(K, obs: Obstacles, pieces) -> IA:
         # a point piece (an idle agent, a zero-length segment) is just its point: the edge ends measured against a
         # zero-length segment would only widen the enclosure (its direction is undefined in intervals)
         point = np.array([same_point(K, pieces[i].a, pieces[i].b) for i in seg_idx])[:, None]
-        m4 = IA(np.where(point, d1.lo, m4.lo), np.where(point, d1.hi, m4.hi), m4.rigorous)
+        m4 = IntervalArray(np.where(point, d1.lo, m4.lo), np.where(point, d1.hi, m4.hi), m4.rigorous)
         A, B, C, D = (_row(sax), _row(say)), (_row(sbx), _row(sby)), (_col(eax), _col(eay)), (_col(ebx), _col(eby))
         apart = (_same_side(_orient(*A, *B, *C), _orient(*A, *B, *D))
                  | _same_side(_orient(*C, *D, *A), _orient(*C, *D, *B)))
@@ -90,13 +91,13 @@ def enclose_pieces_edges(K, obs: Obstacles, pieces) -> IA:
         cx, cy = points_ia(K, [pieces[i].c for i in arc_idx])
         aax, aay = points_ia(K, [pieces[i].a for i in arc_idx])
         abx, aby = points_ia(K, [pieces[i].b for i in arc_idx])
-        rho = _row(intervals(K, [pieces[i].rho_sq for i in arc_idx]).sqrt())
+        rho = _row(enclose(K, [pieces[i].rho_sq for i in arc_idx]).sqrt())
         centre = _t(sq_dist_points_segments(eax, eay, ebx, eby, cx, cy)).sqrt()
         lower = (centre - rho).nonneg().square()
         ends = _t(sq_dist_points_segments(eax, eay, ebx, eby, aax, aay)).minimum(
             _t(sq_dist_points_segments(eax, eay, ebx, eby, abx, aby)))
         lo[arc_idx], hi[arc_idx] = lower.lo, ends.hi
-    return IA(lo, hi, obs.ea[0].rigorous)
+    return IntervalArray(lo, hi, obs.ea[0].rigorous)
 
 
 def check_clearance(K, obs: Obstacles, items, r_sq, radius, minimum, out):

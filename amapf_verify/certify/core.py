@@ -12,7 +12,7 @@ import numpy as np
 from ..numbers import get_kernel
 from .certificate import Certificate, Minimum, Violation, gap_violation, merge_duplicates
 from .clearance import Obstacles, check_clearance
-from .decide import judge
+from ..numbers.filtered import judge
 from .filter import points_ia
 from .goals import check_goals
 from .motion import Seg, check_continuity, check_structure, kpoint, move_pieces
@@ -108,10 +108,12 @@ def _idle_pairs(K, idle, starts, bound, required, minimum, out) -> int:
 
 
 def _pairwise_points(K, agents, pts, px, py, bound, required, minimum, out) -> int:
-    from .filter import IA
+    from ..numbers.interval import IntervalArray
 
-    X = IA(px.lo[:, None], px.hi[:, None], px.rigorous) - IA(px.lo[None, :], px.hi[None, :], px.rigorous)
-    Y = IA(py.lo[:, None], py.hi[:, None], py.rigorous) - IA(py.lo[None, :], py.hi[None, :], py.rigorous)
+    X = IntervalArray(px.lo[:, None], px.hi[:, None], px.rigorous) - IntervalArray(px.lo[None, :], px.hi[None, :],
+                                                                                    px.rigorous)
+    Y = IntervalArray(py.lo[:, None], py.hi[:, None], py.rigorous) - IntervalArray(py.lo[None, :], py.hi[None, :],
+                                                                                    py.rigorous)
     enc = X.square() + Y.square()
     n = len(pts)
     upper = np.triu(np.ones((n, n), dtype=bool), 1)

@@ -4,7 +4,7 @@ at distance ≥ 2r from every standing centre (eq. 2 of the paper for one moving
 from __future__ import annotations
 
 from .certificate import gap_violation
-from .decide import judge
+from ..numbers.filtered import judge
 from .distance import sq_dist_point_piece
 from .filter import PieceBatch, points_ia, sq_dist_to_points
 

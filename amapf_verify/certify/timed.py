@@ -375,7 +375,7 @@ def branch_and_bound(K, pa, pb, u, v, bound_sq):
 # ----- the pairwise check ------------------------------------------------------------------------------------
 def _boxes(K, phases_per_agent):
     """Double boxes enclosing every position each agent ever takes (arcs: their whole circle's box)."""
-    from .filter import intervals
+    from ..numbers.interval import enclose
 
     out = np.empty((len(phases_per_agent), 4))
     for i, phases in enumerate(phases_per_agent):
@@ -387,8 +387,8 @@ def _boxes(K, phases_per_agent):
             if ph.kind == "arc":
                 vals += [ph.piece.c[0], ph.piece.c[1]]
                 radii.append(ph.piece.rho_sq)
-        ia = intervals(K, vals)
-        rho = float(intervals(K, radii).sqrt().hi.max()) if radii else 0.0
+        ia = enclose(K, vals)
+        rho = float(enclose(K, radii).sqrt().hi.max()) if radii else 0.0
         xs_lo, xs_hi, ys_lo, ys_hi = ia.lo[0::2], ia.hi[0::2], ia.lo[1::2], ia.hi[1::2]
         out[i] = (xs_lo.min() - rho, ys_lo.min() - rho, xs_hi.max() + rho, ys_hi.max() + rho)
         if rho:
@@ -421,14 +421,14 @@ def _phase_box(K, ph):
     """A double box enclosing every position of the phase (an arc: its circle's box), cached on the phase."""
     box = ph.box
     if box is None:
-        from .filter import intervals
+        from ..numbers.interval import enclose
 
         vals = [ph.a[0], ph.a[1]] + ([ph.b[0], ph.b[1]] if ph.kind != "stand" else [])
         rho = 0.0
         if ph.kind == "arc":
             vals += [ph.piece.c[0], ph.piece.c[1]]
-            rho = float(intervals(K, [ph.piece.rho_sq]).sqrt().hi.max())
-        ia = intervals(K, vals)
+            rho = float(enclose(K, [ph.piece.rho_sq]).sqrt().hi.max())
+        ia = enclose(K, vals)
         box = tuple(float(x) for x in (
             np.nextafter(ia.lo[0::2].min() - rho, -np.inf), np.nextafter(ia.lo[1::2].min() - rho, -np.inf),
             np.nextafter(ia.hi[0::2].max() + rho, np.inf), np.nextafter(ia.hi[1::2].max() + rho, np.inf)))

@@ -1,19 +1,38 @@
-"""Outward-rounded floating-point intervals: the cheap first stage of every exact sign decision.
+"""Outward-rounded floating-point intervals: the cheap first stage of every exact sign decision (CGAL's
+``Interval_nt``), as scalars (pairs of floats, the exact kernel's per-number filter) and as numpy arrays
+(:class:`IntervalArray`, the batch filters of validation and of the certifier).
 
-Python cannot switch the FPU rounding mode, so each operation is computed with round-to-nearest and the result is
-widened by one ulp on each side (``math.nextafter``).  Round-to-nearest is off by at most half an ulp, so the widened
-interval always contains the true result (CGAL's ``Interval_nt`` gets the same guarantee from directed rounding).
-A NaN bound (0·∞, ∞−∞) is replaced by the whole line, which is always a correct, if useless, enclosure.
+**The one widening rule.**  Python cannot switch the FPU rounding mode, so every operation is evaluated with
+round-to-nearest and each end is then moved one ulp outward with ``nextafter``.  Round-to-nearest is off by at most
+half an ulp, so the widened interval provably contains the true result; ``nextafter`` is exact (no rounding of its
+own, unlike a computed widening such as ``x + |x|·2⁻⁵²``, whose soundness needs a second error argument), saturates
+correctly at ±∞ and never underflows past the subnormals.  The widening is skipped only where the rounded end is
+*proven* exact: a conversion whose double equals the rational (both forms), and — in the numpy arrays — a sum or a
+product whose error-free transformation (Knuth's TwoSum, Dekker's TwoProduct) is exactly zero, or a square root whose
+square is exactly the radicand; where the error is not zero its sign says which single end to widen.  That keeps
+exact input (integers, dyadic decimals: grid maps, Pythagorean points) at zero width, so exact ties stay decidable
+([0, 0] is a proven zero).  The scalar functions skip the error-free transformations: in pure Python they cost more
+than the one ``nextafter`` they could save (skipping is only ever tighter, never needed for soundness).  A NaN end
+(0·∞, ∞ − ∞) becomes the whole line, a correct if useless enclosure.
+
+An :class:`IntervalArray` built with ``rigorous=False`` (the float kernel's) is not widened at all: ``lo == hi`` is
+the plain double and decisions are the float kernel's own (fast, possibly wrong — that is what it is for).
+
+Hand-written because numpy has no interval type and libraries such as ``mpmath.iv`` are scalar and far too slow for
+millions of pairs.
 """
 
 from __future__ import annotations
 
 import math
 
+import numpy as np
+
 INF = math.inf
 _down = math.nextafter
 
 
+# ----- scalars: (lo, hi) pairs of floats ------------------------------------------------------------------------
 def _lo(x: float) -> float:
     return -INF if x != x else _down(x, -INF)
 
@@ -73,3 +92,198 @@ def sign(a: tuple[float, float]) -> int | None:
     if a[0] == 0.0 == a[1]:
         return 0
     return None
+
+
+# ----- numpy arrays ----------------------------------------------------------------------------------------------
+def _vdown(x):
+    with np.errstate(over="ignore", invalid="ignore"):
+        return np.nextafter(x, -INF)
+
+
+def _vup(x):
+    with np.errstate(over="ignore", invalid="ignore"):
+        return np.nextafter(x, INF)
+
+
+_SPLIT = 134217729.0  # 2^27 + 1, Veltkamp's splitter (Dekker's product without FMA)
+_SAFE_BIG = 2.0 ** 995
+SAFE_SMALL = 2.0 ** -900  # below this Dekker's error terms may underflow and lose bits
+
+
+def _two_sum_err(a, b, s):
+    """Knuth's TwoSum: the exact error a + b − s of s = fl(a + b) (valid unless s overflows)."""
+    bv = s - a
+    av = s - bv
+    return (a - av) + (b - bv)
+
+
+def _sum_bound(a, b, toward_lo: bool):
+    with np.errstate(invalid="ignore", over="ignore"):
+        s = a + b
+        err = _two_sum_err(a, b, s)
+    ok = np.isfinite(s) & np.isfinite(err)
+    if toward_lo:
+        return np.where(ok & (err >= 0), s, _vdown(s))
+    return np.where(ok & (err <= 0), s, _vup(s))
+
+
+def _two_prod_err(a, b, p):
+    """Dekker's TwoProduct: the exact error a·b − p of p = fl(a·b), valid away from overflow and underflow."""
+    c = _SPLIT * a
+    ah = c - (c - a)
+    al = a - ah
+    c = _SPLIT * b
+    bh = c - (c - b)
+    bl = b - bh
+    return ((ah * bh - p) + ah * bl + al * bh) + al * bl
+
+
+def _prod_bounds(a, b):
+    """(lower, upper) bounds of the exact product a·b for arrays of doubles."""
+    with np.errstate(invalid="ignore", over="ignore", under="ignore"):
+        p = a * b
+        err = _two_prod_err(a, b, p)
+    aa, ab = np.abs(a), np.abs(b)
+    zero = (a == 0) | (b == 0)
+    trusted = np.isfinite(p) & np.isfinite(err) & (aa < _SAFE_BIG) & (ab < _SAFE_BIG) & (np.abs(p) > SAFE_SMALL)
+    lo = np.where(zero, 0.0, np.where(trusted & (err >= 0), p, _vdown(p)))
+    hi = np.where(zero, 0.0, np.where(trusted & (err <= 0), p, _vup(p)))
+    return lo, hi
+
+
+def _plain_prod_bounds(a, b):
+    with np.errstate(invalid="ignore", over="ignore"):
+        p = a * b
+    return p, p
+
+
+def _sqrt_bound(x, toward_lo: bool):
+    with np.errstate(invalid="ignore", under="ignore", over="ignore"):
+        r = np.sqrt(np.maximum(x, 0.0))
+        p = r * r
+        err = _two_prod_err(r, r, p)
+    exact = (p == x) & (err == 0) & np.isfinite(r) & ((x > SAFE_SMALL) | (x == 0))
+    if toward_lo:
+        return np.where(x > 0, np.where(exact, r, np.maximum(_vdown(r), 0.0)), 0.0)
+    return np.where(x > 0, np.where(exact, r, _vup(r)), 0.0)
+
+
+def _whole_where_nan(lo, hi):
+    bad = np.isnan(lo) | np.isnan(hi)
+    return np.where(bad, -INF, lo), np.where(bad, INF, hi)
+
+
+class IntervalArray:
+    """Arrays (or numpy scalars) of intervals: ``lo ≤ true value ≤ hi`` elementwise when ``rigorous``; otherwise the
+    plain float evaluation (``rigorous=False``: the float kernel's own answers, never widened)."""
+
+    __slots__ = ("lo", "hi", "rigorous")
+
+    def __init__(self, lo, hi, rigorous: bool = True):
+        self.lo, self.hi, self.rigorous = lo, hi, rigorous
+
+    @classmethod
+    def point(cls, x, rigorous: bool = True) -> "IntervalArray":
+        """Exact doubles as zero-width intervals."""
+        x = np.asarray(x, dtype=float)
+        return cls(x, x.copy(), rigorous)
+
+    def _new(self, lo, hi, other=None):
+        return IntervalArray(lo, hi, self.rigorous and (other is None or other.rigorous))
+
+    def broadcast(self, like) -> "IntervalArray":
+        """This interval (e.g. a scalar) repeated to the shape of the array ``like``."""
+        return self._new(np.full_like(like, self.lo, dtype=float), np.full_like(like, self.hi, dtype=float))
+
+    # arithmetic
+    def __add__(self, o):
+        if not (self.rigorous and o.rigorous):
+            with np.errstate(invalid="ignore", over="ignore"):
+                return self._new(self.lo + o.lo, self.hi + o.hi, o)
+        return self._new(*_whole_where_nan(_sum_bound(self.lo, o.lo, True), _sum_bound(self.hi, o.hi, False)), o)
+
+    def __sub__(self, o):
+        if not (self.rigorous and o.rigorous):
+            with np.errstate(invalid="ignore", over="ignore"):
+                return self._new(self.lo - o.hi, self.hi - o.lo, o)
+        return self._new(*_whole_where_nan(_sum_bound(self.lo, -o.hi, True), _sum_bound(self.hi, -o.lo, False)), o)
+
+    def __neg__(self):
+        return self._new(-self.hi, -self.lo)
+
+    def __mul__(self, o):
+        bounds = _prod_bounds if self.rigorous and o.rigorous else _plain_prod_bounds
+        c = [bounds(x, y) for x, y in ((self.lo, o.lo), (self.lo, o.hi), (self.hi, o.lo), (self.hi, o.hi))]
+        lo = np.minimum(np.minimum(c[0][0], c[1][0]), np.minimum(c[2][0], c[3][0]))  # NaN propagates
+        hi = np.maximum(np.maximum(c[0][1], c[1][1]), np.maximum(c[2][1], c[3][1]))
+        return self._new(*_whole_where_nan(lo, hi), o)
+
+    def square(self):
+        """x² (tighter than x·x: never negative)."""
+        bounds = _prod_bounds if self.rigorous else _plain_prod_bounds
+        l_lo, l_hi = bounds(self.lo, self.lo)
+        h_lo, h_hi = bounds(self.hi, self.hi)
+        lo = np.where(self.lo >= 0, l_lo, np.where(self.hi <= 0, h_lo, 0.0))
+        hi = np.maximum(l_hi, h_hi)
+        return self._new(np.where(np.isnan(lo), 0.0, np.maximum(lo, 0.0)), np.where(np.isnan(hi), INF, hi))
+
+    def reciprocal(self):
+        """1/x; the whole line where the interval holds 0."""
+        zero_in = (self.lo <= 0) & (self.hi >= 0)
+        with np.errstate(divide="ignore", invalid="ignore", over="ignore"):
+            r_lo = 1.0 / np.where(zero_in, 1.0, self.hi)
+            r_hi = 1.0 / np.where(zero_in, 1.0, self.lo)
+        if self.rigorous:
+            r_lo, r_hi = _vdown(r_lo), _vup(r_hi)
+        return self._new(np.where(zero_in, -INF, r_lo), np.where(zero_in, INF, r_hi))
+
+    def __truediv__(self, o):
+        inv = o.reciprocal()
+        out = self * inv
+        zero_in = (o.lo <= 0) & (o.hi >= 0)
+        return self._new(np.where(zero_in, -INF, out.lo), np.where(zero_in, INF, out.hi), o)
+
+    def sqrt(self):
+        """√x of a quantity known to be ≥ 0 (negative lower ends are clamped to 0)."""
+        if self.rigorous:
+            return self._new(_sqrt_bound(self.lo, True), _sqrt_bound(self.hi, False))
+        with np.errstate(invalid="ignore"):
+            return self._new(np.sqrt(np.maximum(self.lo, 0.0)), np.sqrt(np.maximum(self.hi, 0.0)))
+
+    # lattice and shape
+    def minimum(self, o):
+        return self._new(np.minimum(self.lo, o.lo), np.minimum(self.hi, o.hi), o)
+
+    def maximum(self, o):
+        return self._new(np.maximum(self.lo, o.lo), np.maximum(self.hi, o.hi), o)
+
+    def nonneg(self):
+        """The part ≥ 0 (for quantities known to be non-negative)."""
+        return self._new(np.maximum(self.lo, 0.0), np.maximum(self.hi, 0.0))
+
+    def take(self, idx):
+        return self._new(self.lo[idx], self.hi[idx])
+
+    @staticmethod
+    def where(mask, a: "IntervalArray", b: "IntervalArray") -> "IntervalArray":
+        return IntervalArray(np.where(mask, a.lo, b.lo), np.where(mask, a.hi, b.hi), a.rigorous and b.rigorous)
+
+
+# ----- kernel numbers → interval arrays --------------------------------------------------------------------------
+def enclose(K, values, rigorous: bool | None = None) -> IntervalArray:
+    """Kernel numbers as a 1-D interval array: the kernel's rigorous double enclosures (``K.interval``).  By default
+    (``rigorous=None``) exact kernels get rigorous arithmetic and the float kernel its own plain doubles; pass
+    ``rigorous=True`` to widen the float kernel's doubles too (validation's filters do)."""
+    if rigorous is None:
+        rigorous = K.exact
+    if K.exact or rigorous:
+        pairs = np.array([K.interval(v) for v in values], dtype=float).reshape(-1, 2)
+        return IntervalArray(pairs[:, 0].copy(), pairs[:, 1].copy(), rigorous)
+    arr = np.array([float(v) for v in values], dtype=float)
+    return IntervalArray(arr, arr.copy(), False)
+
+
+def enclose_scalar(K, x) -> IntervalArray:
+    """One kernel number (or a number string) as a 0-d rigorous interval."""
+    lo, hi = K.interval(K.num(x) if isinstance(x, str) else x)
+    return IntervalArray(np.float64(lo), np.float64(hi), True)

@@ -2,7 +2,6 @@
 inputs (exact ties, 10⁻¹⁷…10⁻¹⁹ perturbations, coordinates with radicals); and random inputs must be decided
 almost always (otherwise the filter is useless)."""
 
-from fractions import Fraction as Fr
 
 import numpy as np
 import pytest
@@ -12,54 +11,13 @@ from hypothesis import strategies as st
 from amapf_verify import geometry as G
 from amapf_verify.geometry import ArcPiece, batch
 from amapf_verify.numbers import get_kernel
+from amapf_verify.numbers.filtered import resolve
 
 E = get_kernel("exact")
 
 
 def examples(n):
     return settings(max_examples=n, suppress_health_check=[HealthCheck.function_scoped_fixture])
-
-
-# ----- the interval operations enclose the true results --------------------------------------------------------
-doubles = st.one_of(st.floats(-1e6, 1e6, allow_nan=False), st.integers(-1000, 1000).map(float),
-                    st.floats(-1e-300, 1e-300, allow_nan=False), st.sampled_from([0.1, 1 / 3, 2.0 ** 52 + 1]))
-
-
-def _iv(lo, hi):
-    return batch.Iv(np.array([lo]), np.array([hi]))
-
-
-def _contains(iv, exact):
-    lo, hi = float(iv.lo[0]), float(iv.hi[0])
-    return (lo == -np.inf or Fr(lo) <= exact) and (hi == np.inf or exact <= Fr(hi))
-
-
-@settings(max_examples=300)
-@given(doubles, doubles)
-def test_interval_ops_enclose(a, b):
-    A, B = _iv(a, a), _iv(b, b)
-    fa, fb = Fr(a), Fr(b)
-    assert _contains(batch.iv_add(A, B), fa + fb)
-    assert _contains(batch.iv_sub(A, B), fa - fb)
-    assert _contains(batch.iv_mul(A, B), fa * fb)
-    assert _contains(batch.iv_sqr(A), fa * fa)
-    if b > 0:
-        assert _contains(batch.iv_div_pos(A, B), fa / fb)
-    if a >= 0:
-        r = batch.iv_sqrt(A)
-        assert Fr(float(r.lo[0])) ** 2 <= fa and (r.hi[0] == np.inf or fa <= Fr(float(r.hi[0])) ** 2)
-
-
-def test_exact_results_stay_exact():
-    """Error-free transformations keep exact results point intervals, so exact ties are proven."""
-    s = batch.iv_sub(_iv(3.0, 3.0), _iv(3.0, 3.0))
-    assert s.lo[0] == s.hi[0] == 0.0
-    p = batch.iv_mul(_iv(3.0, 3.0), _iv(7.0, 7.0))
-    assert p.lo[0] == p.hi[0] == 21.0
-    q = batch.iv_mul(_iv(0.1, 0.1), _iv(3.0, 3.0))  # inexact: widened on the side the error points to
-    assert q.lo[0] < q.hi[0] and _contains(q, Fr(0.1) * 3)
-    r = batch.iv_sqrt(_iv(16.0, 16.0))
-    assert r.lo[0] == r.hi[0] == 4.0
 
 
 # ----- near-tight configurations -------------------------------------------------------------------------------
@@ -173,5 +131,5 @@ def test_filter_with_each_kernels_numbers(name):
 def test_resolve_fills_undecided():
     pts = [(E.num(3), E.num(4)), (E.sqrt(E.num(3)) * 2, E.num(0)), (E.num(10), E.num(0))]
     signs, und = batch.compare_sq_dist_points_point(E, pts, (E.num(0), E.num(0)), E.num(12))
-    out = batch.resolve(signs, und, lambda i: G.compare_sq(E, G.squared_distance(E, pts[i], (0, 0)), 12))
+    out = resolve(signs, und, lambda i: G.compare_sq(E, G.squared_distance(E, pts[i], (0, 0)), 12))
     assert out.tolist() == [1, 0, 1]
