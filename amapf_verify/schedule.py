@@ -39,6 +39,7 @@ from scipy.spatial import cKDTree
 
 from .certify import certify
 from .certify.motion import Seg, move_pieces, same_point
+from .geometry.lengths import piece_length_ball, turn_ball
 from .model.plan import Move, Plan
 from .numbers import exact, get_kernel
 
@@ -95,28 +96,13 @@ class Schedule:
 
 
 # ----- exact durations ---------------------------------------------------------------------------------------
-def _ball(K, x):
-    lo, hi = K.interval(x)
-    return flint.arb(lo).union(flint.arb(hi))
-
-
-def length_ball(K, piece):
-    """A rigorous arb enclosure of a piece's length (segments √, arcs ρ·θ with the turn's quadrant exact)."""
-    if isinstance(piece, Seg):
-        dx, dy = _ball(K, piece.b[0] - piece.a[0]), _ball(K, piece.b[1] - piece.a[1])
-        return (dx * dx + dy * dy).nonnegative_part().sqrt()
-    from .certify.timed import turn_ball
-
-    return _ball(K, piece.rho_sq).nonnegative_part().sqrt() * abs(turn_ball(K, piece))
-
-
 def duration(K, piece):
     """The least multiple of 1/DURATION_DENOMINATOR at or above every value of a rigorous enclosure of the piece's
     length (so ≥ the length, by < 10⁻⁹ plus the enclosure's width); 0 for a point piece (an arc whose ends
     coincide turns 0: the format cannot express a full turn)."""
     if same_point(K, piece.a, piece.b):
         return exact.rational(0)
-    scaled = length_ball(K, piece) * DURATION_DENOMINATOR
+    scaled = piece_length_ball(K, piece) * DURATION_DENOMINATOR
     n = max(1, math.ceil(float(scaled.upper())) - 1)  # a guess from below (the double may round either way)
     while not flint.arb(n) >= scaled:  # rigorous: n is at or above every value of the ball
         n += 1
@@ -132,8 +118,6 @@ def _pieces_float(K, pieces):
         if isinstance(p, Seg):
             out.append(("line", a, b))
         else:
-            from .certify.timed import turn_ball
-
             c = (K.to_float(p.c[0]), K.to_float(p.c[1]))
             out.append(("arc", a, b, c, float(turn_ball(K, p).mid())))
     return out
@@ -222,7 +206,7 @@ def schedule(instance, plan, step: "float | None" = None, margin: "float | None"
     for ps in pieces:
         total = flint.arb(0)
         for p in ps:
-            total += length_ball(K, p)
+            total += piece_length_ball(K, p)
         lengths.append((float(total.lower()), float(total.upper())))
     totals = [float(sum(d, exact.rational(0))) for d in durations]
 

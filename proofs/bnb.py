@@ -21,7 +21,7 @@ import time
 import sympy as sp
 from gmpy2 import mpq
 
-from .interval import compile_expr, to_mpq
+from .rational_interval import compile_expr, to_mpq
 
 
 def certificate_expr(case, cert: dict) -> sp.Expr:
@@ -58,7 +58,7 @@ def concave_max(phi: sp.Expr, symbols) -> sp.Expr | None:
 
 def _is_nonpositive(v: sp.Expr) -> bool:
     """Sound test v ≤ 0 for a constant: exact for rationals, else a rigorous arb enclosure (False if undecided)."""
-    from .interval import enclose
+    from .rational_interval import enclose
 
     v = sp.simplify(sp.sympify(v))
     if v.is_Rational:

@@ -5,7 +5,7 @@ per case: its variables, box, constraints (as text), the B&B proof tree or the s
 answers (solver, version, time).  :func:`check_certificate` re-verifies it **without re-running any search**:
   * it rebuilds the cases from the statement and insists the recorded constraints and boxes are identical;
   * B&B: it replays the recorded tree — every leaf box must close by the recorded rule under exact rational
-    interval arithmetic (its own ~20-line evaluator over sympy trees, shared only with :mod:`proofs.interval`);
+    interval arithmetic (its own ~20-line evaluator over sympy trees, shared only with :mod:`proofs.rational_interval`);
   * symbolic: it recomputes Φ = Σλg, checks Hessian ⪯ 0 and max Φ ≤ 0 with sympy;
   * a refutation: it substitutes the exact counterexample into the original statement (exact kernel).
 SMT answers are recorded for information; the checker does not trust them (they carry no proof object).
@@ -20,7 +20,7 @@ import json
 import sympy as sp
 
 from .bnb import certificate_expr, concave_max, _is_nonpositive
-from .interval import compile_expr, to_mpq
+from .rational_interval import compile_expr, to_mpq
 from .lemmas import LEMMAS, parse_value, value_text
 
 FORMAT = "amapf-verify-lemma-certificate/1"

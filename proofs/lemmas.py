@@ -100,7 +100,7 @@ def _S(name):
 
 def _ub(v) -> sp.Rational:
     """A rational upper bound of a nonnegative algebraic number (outer boxes need rational corners)."""
-    from .interval import enclose
+    from .rational_interval import enclose
 
     v = sp.simplify(sp.sympify(v))
     if v.is_Rational:
@@ -110,7 +110,7 @@ def _ub(v) -> sp.Rational:
 
 
 def _lb(v) -> sp.Rational:
-    from .interval import enclose
+    from .rational_interval import enclose
 
     v = sp.simplify(sp.sympify(v))
     if v.is_Rational:

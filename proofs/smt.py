@@ -53,7 +53,7 @@ def encode(case) -> dict:
     for i, c in enumerate(_constants(exprs)):
         k = sp.Symbol(f"_k{i}", real=True)
         mp = sp.minimal_polynomial(c, k)
-        from .interval import enclose
+        from .rational_interval import enclose
 
         lo, hi = enclose(c)
         consts.append({"name": k.name, "minpoly": _tree(sp.expand(mp)), "lo": str(lo), "hi": str(hi)})

@@ -344,7 +344,7 @@ def prove_theorem5(sep, engines=("bnb", "z3", "cvc5"), timeout: float = 30.0, po
 def key_counterexample(sep):
     """An exact counterexample to ``t5_key`` for sep < 4/√3: s = (0,0), t = (σ,0), t′ = (σ/2, y) with a rational
     y in [σ√3/2, 2) (so |st′| = |tt′| ≥ σ = |st| and the height y < 2), checked by exact substitution."""
-    from .interval import enclose
+    from .rational_interval import enclose
 
     sep = sp.nsimplify(sep)
     if not sep.is_Rational or not bool(sep < SIGMA_FREE):

@@ -29,6 +29,7 @@ import numpy as np
 
 from ..errors import MalformedInput
 from ..geometry.lengths import path_length_ball
+from ..numbers.arb import to_arb
 
 #: float filter: a comparison is decided in doubles only when it is farther from its bound than this, relative to
 #: the magnitudes involved (1 + |u_i| + |v_j| + the instance's coordinate scale).  Every input is rounded once
@@ -54,12 +55,6 @@ class OptimalityReport:
         return {"verdict": self.verdict, "pairs": self.pairs, "decided_exactly": self.decided_exactly,
                 "attested_bounds_used": self.attested_bounds_used, "gap": list(self.gap),
                 "violations": [list(p) for p in self.violations[:20]], "ties": [list(p) for p in self.ties[:20]]}
-
-
-def _ball(x: Fraction):
-    import flint
-
-    return flint.arb(flint.fmpq(x.numerator, x.denominator))
 
 
 def _bound(b):
@@ -140,7 +135,7 @@ def check_assignment(starts, goals, assignment: dict, lengths: dict, u: dict, v:
     # ----- 2. gap -------------------------------------------------------------------------------------------
     total = flint.arb(0)
     for a in A:
-        total += lengths[a] - _ball(u[a]) - _ball(v[assignment[a]])
+        total += lengths[a] - to_arb(u[a]) - to_arb(v[assignment[a]])
     rep.gap = (_float_down(total), _float_up(total))
     # ----- 3. near-tight pairs must not close a cycle -----------------------------------------------------------
     gap_hi = rep.gap[1]

@@ -24,6 +24,8 @@ import math
 import flint
 import numpy as np
 
+from ..geometry.lengths import turn_ball
+from ..numbers.arb import to_arb
 from .certificate import Violation, gap_violation, measure
 from .distance import cross, dot, sq_dist_arc_arc, sq_dist_point_arc, sq_dist_segment_arc, vec
 from .motion import ArcP, Seg, same_point, sq
@@ -175,37 +177,24 @@ def rigid_rotation_sq(K, pa, pb):
 
 
 # ----- branch and bound with arb balls ---------------------------------------------------------------------
-def _ball(K, x):
-    """An arb ball holding x: exact numbers at the working precision (a rational rounded outward, an algebraic
-    number by arb evaluation of its expression), so 10⁻³⁰ differences stay visible; other kernels' doubles."""
-    if K.name == "exact":
-        from ..numbers import exact as ex
-
-        if isinstance(x, ex.Real):
-            return ex._arb_eval(x, flint.ctx.prec, {})
-        return ex._arb_eval(ex.rational(x), flint.ctx.prec, {})
-    lo, hi = K.interval(x) if K.exact else (float(x), float(x))
-    return flint.arb(lo).union(flint.arb(hi))
-
-
 class _BallPhase:
     """A phase with its data as arb balls, to enclose positions over a time ball."""
 
     def __init__(self, K, ph):
         self.kind = ph.kind
-        self.a = (_ball(K, ph.a[0]), _ball(K, ph.a[1]))
+        self.a = (to_arb(ph.a[0]), to_arb(ph.a[1]))
         if ph.kind == "stand":
             return
-        self.t0 = _ball(K, ph.t0)
-        span = _ball(K, ph.t1) - self.t0
+        self.t0 = to_arb(ph.t0)
+        span = to_arb(ph.t1) - self.t0
         if ph.kind == "line":
-            self.rate = ((_ball(K, ph.b[0]) - self.a[0]) / span, (_ball(K, ph.b[1]) - self.a[1]) / span)
+            self.rate = ((to_arb(ph.b[0]) - self.a[0]) / span, (to_arb(ph.b[1]) - self.a[1]) / span)
             return
         arc = ph.piece
-        self.c = (_ball(K, arc.c[0]), _ball(K, arc.c[1]))
-        u, w = vec(arc.c, arc.a), vec(arc.c, arc.b)
-        self.rel = (_ball(K, u[0]), _ball(K, u[1]))
-        self.omega = _sweep(K, arc, u, w) / span
+        self.c = (to_arb(arc.c[0]), to_arb(arc.c[1]))
+        u = vec(arc.c, arc.a)
+        self.rel = (to_arb(u[0]), to_arb(u[1]))
+        self.omega = turn_ball(K, arc) / span
 
     def velocity(self, T):
         """Enclosure of the velocity over the time ball T (constant on a line, rotating on an arc)."""
@@ -230,11 +219,6 @@ class _BallPhase:
         return (self.c[0] + x * cs - y * sn, self.c[1] + x * sn + y * cs)
 
 
-def turn_ball(K, arc):
-    """The signed angle an arc piece turns (counter-clockwise positive), as an arb ball."""
-    return _sweep(K, arc, vec(arc.c, arc.a), vec(arc.c, arc.b))
-
-
 def ball_phase(K, ph) -> "_BallPhase":
     """The phase's balls at the branch-and-bound precision, made once per phase."""
     if ph.balls is None:
@@ -257,28 +241,13 @@ def _sq_enclosure(K, pa, pb, u, v, memo):
         for t in (u, v):  # u, v are phase ends: the same few numbers again and again
             hit = memo.get(("ball", id(t)))
             if hit is None or hit[1] is not t:
-                hit = memo[("ball", id(t))] = (_ball(K, t), t)
+                hit = memo[("ball", id(t))] = (to_arb(t), t)
             balls.append(hit[0])
         T = balls[0].union(balls[1])
         (ax, ay), (bx, by) = A.at(T), B.at(T)
         return (ax - bx) ** 2 + (ay - by) ** 2
     finally:
         flint.ctx.prec = old
-
-
-def _sweep(K, arc, u, w):
-    """The signed angle turned by the arc (counter-clockwise positive), as a ball.  The quadrant is decided
-    exactly, so atan2 is only ever asked for an angle in [0, π] (no branch cut inside a ball)."""
-    c, d = cross(u, w), dot(u, w)
-    sc, sd = K.sign(c), K.sign(d)
-    if sc == 0:  # a zero turn (or a zero radius) or exactly a half turn
-        phi = flint.arb.pi() if sd < 0 else flint.arb(0)
-    else:
-        phi = flint.arb.atan2(abs(_ball(K, c)), _ball(K, d))  # the unsigned angle from u to w, in (0, π)
-    two_pi = 2 * flint.arb.pi()
-    if arc.ccw:  # turn in [0, 2π)
-        return phi if sc >= 0 else two_pi - phi
-    return -phi if sc <= 0 else phi - two_pi  # clockwise: turn in (−2π, 0]
 
 
 def branch_and_bound(K, pa, pb, u, v, bound_sq):
@@ -300,7 +269,7 @@ def branch_and_bound(K, pa, pb, u, v, bound_sq):
     flint.ctx.prec = BNB_PREC
     try:
         A, B = ball_phase(K, pa), ball_phase(K, pb)
-        bound = _ball(K, bound_sq)
+        bound = to_arb(bound_sq)
         u_lo, u_hi = K.interval(u) if K.exact else (float(u), float(u))
         v_lo, v_hi = K.interval(v) if K.exact else (float(v), float(v))
 
@@ -326,7 +295,7 @@ def branch_and_bound(K, pa, pb, u, v, bound_sq):
 
         best_up = np.inf
         touch = {}  # "u" / "v": the end is an exact contact (distance exactly the bound)
-        for name, t, ball, exact_t in (("u", u_lo, _ball(K, u), u), ("v", v_lo, _ball(K, v), v)):
+        for name, t, ball, exact_t in (("u", u_lo, to_arb(u), u), ("v", v_lo, to_arb(v), v)):
             d = dist_sq(ball)
             if d < bound:
                 return ("violated", t, float(d.upper()))
@@ -466,7 +435,7 @@ def check_pair(K, i, j, phases_i, phases_j, bound, required, minimum, out, memo=
             if u is not None and v is not None:  # where both are during [u, v]: often far apart in time
                 enc = _sq_enclosure(K, pa, pb, u, v, memo)
                 if bound_ball is None:
-                    bound_ball = _ball(K, bound)
+                    bound_ball = to_arb(bound)
                 if enc >= bound_ball and float(enc.lower()) > minimum.hi:
                     continue  # safe, and too far apart to hold the minimum
             where = {"move": pa.move if pa.move is not None else pb.move, "agent": i,

@@ -1,28 +1,52 @@
-"""Rigorous enclosures of path lengths (arb balls, python-flint): what Theorem 6's cost bound is decided with.
+"""Rigorous enclosures of lengths and turns (arb balls, python-flint): what Theorem 6's cost bound, the
+optimality certificate and the schedule's exact durations are decided with, and the arc turns the timed certifier
+rotates by.
 
 A segment's length is √(dx² + dy²) of exact numbers; an arc's is ρ·θ with θ an angle — transcendental, so not an
-exact-kernel number.  Each exact number enters as an arb ball containing it (from the kernel's rigorous double
-enclosure), and arb's operations keep containment, so the sum over a plan is a ball that contains the true cost.
+exact-kernel number.  Each exact number enters as an arb ball containing it (:mod:`amapf_verify.numbers.arb`), and arb's operations keep
+containment, so the sum over a plan is a ball that contains the true cost.  The turn of an arc takes its numbers at
+their exact value (:func:`~amapf_verify.numbers.arb.to_arb`); the plan cost and the schedule's lengths take their
+non-rational inputs from the kernel's double enclosure (:func:`~amapf_verify.numbers.arb.interval_to_arb`), the
+construction the reference report's digits were made with.
 """
 
 from __future__ import annotations
 
 from flint import arb
+from gmpy2 import mpq
 
 from ..numbers import get_kernel
+from ..numbers.arb import interval_to_arb, to_arb
+from .predicates import cross, dot, vsub
 
 
-def ball(K, x) -> arb:
-    """An arb ball containing the kernel number x (rational: exact; otherwise its rigorous double enclosure)."""
-    from gmpy2 import mpq
+def turn_ball(K, arc) -> arb:
+    """The signed angle an arc piece (start ``a``, end ``b``, centre ``c``, sense ``ccw``) turns, counter-clockwise
+    positive, as a ball: in [0, 2π) counter-clockwise, (−2π, 0] clockwise.  The quadrant is decided exactly, so
+    atan2 is only ever asked for an angle in [0, π] (no branch cut inside a ball)."""
+    u, w = vsub(arc.a, arc.c), vsub(arc.b, arc.c)
+    c, d = cross(u, w), dot(u, w)
+    sc, sd = K.sign(c), K.sign(d)
+    if sc == 0:  # a zero turn (or a zero radius) or exactly a half turn
+        phi = arb.pi() if sd < 0 else arb(0)
+    else:
+        phi = arb.atan2(abs(to_arb(c)), to_arb(d))  # the unsigned angle from u to w, in (0, π)
+    two_pi = 2 * arb.pi()
+    if arc.ccw:  # turn in [0, 2π)
+        return phi if sc >= 0 else two_pi - phi
+    return -phi if sc <= 0 else phi - two_pi  # clockwise: turn in (−2π, 0]
 
-    if isinstance(x, (int, mpq)):
-        q = mpq(x)
-        return arb(int(q.numerator)) / int(q.denominator)
-    lo, hi = K.interval(x)
-    mid = (lo + hi) / 2
-    rad = (hi - lo) / 2 + abs(mid) * 2.0 ** -52 + 2.0 ** -1074  # the midpoint's own rounding, outward
-    return arb(mid, rad)
+
+def piece_length_ball(K, piece) -> arb:
+    """A rigorous enclosure of a motion piece's length: a segment (``a``, ``b``) √(dx² + dy²), an arc (also ``c``,
+    ``rho_sq``, ``ccw``) ρ·|θ| with the turn's quadrant decided exactly."""
+    def enclosed(x):  # the schedule's construction: the exact ball of the double enclosure
+        return interval_to_arb(*K.interval(x))
+
+    if getattr(piece, "c", None) is None:  # a segment (the certifier's Seg has no centre)
+        dx, dy = enclosed(piece.b[0] - piece.a[0]), enclosed(piece.b[1] - piece.a[1])
+        return (dx * dx + dy * dy).nonnegative_part().sqrt()
+    return enclosed(piece.rho_sq).nonnegative_part().sqrt() * abs(turn_ball(K, piece))
 
 
 def path_length(start, pieces, kernel="exact") -> arb:
@@ -31,14 +55,18 @@ def path_length(start, pieces, kernel="exact") -> arb:
     from ..model.plan import Arc
 
     K = get_kernel(kernel)
+
+    def enclosed(x):  # rationals exactly, other numbers from their double enclosure (midpoint form)
+        return to_arb(x) if isinstance(x, (int, mpq)) else interval_to_arb(*K.interval(x), rounded_midpoint=True)
+
     total = arb(0)
     cur = (K.num(start[0]), K.num(start[1]))
     for pc in pieces:
         to = (K.num(pc.to[0]), K.num(pc.to[1]))
         if isinstance(pc, Arc):
             c = (K.num(pc.center[0]), K.num(pc.center[1]))
-            ax, ay = ball(K, cur[0] - c[0]), ball(K, cur[1] - c[1])
-            bx, by = ball(K, to[0] - c[0]), ball(K, to[1] - c[1])
+            ax, ay = enclosed(cur[0] - c[0]), enclosed(cur[1] - c[1])
+            bx, by = enclosed(to[0] - c[0]), enclosed(to[1] - c[1])
             rho = (ax * ax + ay * ay).nonnegative_part().sqrt()
             cross, dot = ax * by - ay * bx, ax * bx + ay * by
             theta = arb.atan2(cross if pc.ccw else -cross, dot)  # turn in the arc's sense, in (−π, π]
@@ -49,7 +77,7 @@ def path_length(start, pieces, kernel="exact") -> arb:
                 theta = arb(0) if same else theta.union(theta + 2 * arb.pi())
             total += rho * theta
         else:
-            dx, dy = ball(K, to[0] - cur[0]), ball(K, to[1] - cur[1])
+            dx, dy = enclosed(to[0] - cur[0]), enclosed(to[1] - cur[1])
             total += (dx * dx + dy * dy).nonnegative_part().sqrt()
         cur = to
     return total

@@ -31,6 +31,7 @@ import gmpy2
 from gmpy2 import mpq, mpz
 
 from . import interval as iv
+from .arb import to_arb
 
 MPQ = type(mpq(0))
 MPZ = type(mpz(0))
@@ -374,7 +375,7 @@ def _sign_by_arb(x: Real) -> int:
     bits = separation_bits(x)
     prec = 128
     while True:
-        ball = _arb_eval(x, prec, {})
+        ball = to_arb(x, prec)
         if ball > 0:
             SIGN_STATS["arb"] += 1
             return 1
@@ -397,47 +398,6 @@ def _sign_by_arb(x: Real) -> int:
         prec = max(2 * prec, min(int(bits) + 64, 4 * prec))
 
 
-def _arb_leaf(q: MPQ):
-    return flint.arb(flint.fmpq(int(q.numerator), int(q.denominator)))
-
-
-def _arb_eval(x, prec: int, memo: dict):
-    """Rigorous arb ball for x at the given working precision (memoised over the DAG)."""
-    if isinstance(x, MPQ):
-        old = flint.ctx.prec
-        flint.ctx.prec = prec
-        try:
-            return _arb_leaf(x)
-        finally:
-            flint.ctx.prec = old
-    key = id(x)
-    hit = memo.get(key)
-    if hit is not None:
-        return hit
-    a = _arb_eval(x.a, prec, memo)
-    b = _arb_eval(x.b, prec, memo) if x.b is not None else None
-    old = flint.ctx.prec
-    flint.ctx.prec = prec
-    try:
-        op = x.op
-        if op == "+":
-            r = a + b
-        elif op == "-":
-            r = a - b
-        elif op == "*":
-            r = a * b
-        elif op == "/":
-            r = a / b
-        elif op == "neg":
-            r = -a
-        else:  # sqrt: the radicand is known to be ≥ 0, so only its non-negative part matters
-            r = a.sqrt() if a > 0 else a.nonnegative_part().sqrt()
-    finally:
-        flint.ctx.prec = old
-    memo[key] = r
-    return r
-
-
 # ----- conversion -----------------------------------------------------------------------------------------
 def to_float(x) -> float:
     """The correctly rounded double of x (display and float-kernel conversion; never used for decisions).
@@ -453,7 +413,7 @@ def to_float(x) -> float:
         return 0.0  # a ball round an exact zero never rounds to one double
     prec = 64
     while True:
-        ball = _arb_eval(x, prec, {})
+        ball = to_arb(x, prec)
         if ball.is_finite():
             ends = [_arb_to_float(ball.lower()), _arb_to_float(ball.upper())]
             if ends[0] == ends[1] or prec >= 4096:

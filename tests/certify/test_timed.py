@@ -167,10 +167,9 @@ def test_arc_arc_tangent_sweeps_touch_at_an_interior_instant(exact_kernel):
     assert _above_on_samples(f, t, 4, [sympy.Rational(k, 50) for k in range(51) if k != 25])
     cert = run(8)
     assert cert.certified, cert.violations
-    # 10⁻³⁰ closer: the exact kernel's balls carry the data at 128 bits and find the overlap at t = 1/2; the
-    # symbolic kernel hands the balls doubles, which cannot see it — undecided, never safe
-    expected = ["agent_gap"] if exact_kernel.name == "exact" else ["undecided"]
-    assert checks(run(8 - EPS30)) == expected
+    # 10⁻³⁰ closer: the balls carry the data at 128 bits (numbers.arb.to_arb evaluates the exact kernel's DAG and
+    # the symbolic kernel's sympy tree) and find the overlap at t = 1/2
+    assert checks(run(8 - EPS30)) == ["agent_gap"]
 
 
 def test_segment_meets_arc_exactly_at_the_end_of_their_motion(exact_kernel):

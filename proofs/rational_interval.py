@@ -3,7 +3,9 @@
 Hand-written (instead of arb balls) on purpose: box corners are exact rationals, every operation is exact, so an
 interval bound is a *proof* with no rounding analysis at all, and the certificate checker (:mod:`proofs.certificate`)
 reuses the same thirty lines.  Irrational constants (e.g. √2 when a parameter's square is irrational) are enclosed
-rigorously with an arb ball (python-flint) and enter as a rational interval.
+rigorously with an arb ball (python-flint, :func:`amapf_verify.numbers.arb.to_arb`) and enter as a rational
+interval.  (The float intervals of the filters are :mod:`amapf_verify.numbers.interval`; these are the rational
+ones, named so.)
 
 The evaluation follows the tree as written (no expansion), so ``(x - L)**2`` is bounded as the square of an interval
 — the structure the lemma statements and their certificates are written in.
@@ -14,35 +16,7 @@ from __future__ import annotations
 import sympy as sp
 from gmpy2 import mpq
 
-Interval = tuple  # (lo, hi) of mpq
-
-
-def _arb_of(e):
-    from flint import arb
-
-    if e.is_Integer:
-        return arb(int(e))
-    if e.is_Rational:
-        return arb(int(e.p)) / int(e.q)
-    if isinstance(e, sp.Add):
-        out = arb(0)
-        for a in e.args:
-            out += _arb_of(a)
-        return out
-    if isinstance(e, sp.Mul):
-        out = arb(1)
-        for a in e.args:
-            out *= _arb_of(a)
-        return out
-    if isinstance(e, sp.Pow) and e.exp.is_Rational:
-        b = _arb_of(e.base)
-        if e.exp == sp.Rational(1, 2):
-            return b.sqrt()
-        if e.exp == sp.Rational(-1, 2):
-            return 1 / b.sqrt()
-        if e.exp.is_Integer:
-            return b ** int(e.exp)
-    raise ValueError(f"cannot enclose constant {e}")
+RationalInterval = tuple  # (lo, hi) of mpq: exact rational bounds, no rounding
 
 
 def _arf_to_mpq(a) -> mpq:
@@ -51,7 +25,7 @@ def _arf_to_mpq(a) -> mpq:
     return mpq(m * 2**ex) if ex >= 0 else mpq(m, 2 ** (-ex))
 
 
-def enclose(e) -> Interval:
+def enclose(e) -> RationalInterval:
     """Rational (lo, hi) with lo ≤ e ≤ hi, exact for rationals, an arb ball at 200 bits otherwise."""
     e = sp.sympify(e)
     if e.is_Rational:
@@ -59,10 +33,12 @@ def enclose(e) -> Interval:
         return (q, q)
     from flint import ctx
 
+    from amapf_verify.numbers.arb import to_arb
+
     old = ctx.prec
-    ctx.prec = 200
+    ctx.prec = 200  # the ends are read at the ball's precision too
     try:
-        b = _arb_of(e)
+        b = to_arb(e)
         lo, hi = b.lower(), b.upper()
         return (_arf_to_mpq(lo.mid()), _arf_to_mpq(hi.mid()))
     finally:
