@@ -197,6 +197,7 @@ def _cost_bound_enclosed(plan, trace, m: int, radius) -> "dict | None":
 
     from ..geometry.lengths import bounds, path_length
     from ..model.plan import read_path
+    from ..numbers.arb import to_arb
 
     try:
         first = trace["iterations"][0]["assignment"]
@@ -212,7 +213,7 @@ def _cost_bound_enclosed(plan, trace, m: int, radius) -> "dict | None":
         start, pieces = read_path(paths[p] if isinstance(p, int) else p, "trace")
         lb += path_length(start, pieces)
     excess = cost - lb
-    bound = arb(4 * m) * (arb(int(radius.numerator)) / int(radius.denominator))
+    bound = arb(4 * m) * to_arb(radius)
     lo, hi = bounds(excess)
     within = True if excess <= bound else False if excess > bound else None  # arb: True only when certain
     c_lo, c_hi = bounds(cost)

@@ -32,6 +32,7 @@ import traceback
 
 from ..geometry.lengths import path_length_ball  # the cost-bound target's rigorous lengths
 from ..model import Instance
+from ..numbers.arb import to_arb
 
 TARGETS = ("collision", "theorem5", "decision", "cost-bound", "lemma")
 
@@ -231,7 +232,7 @@ def _cost_bound(instance, options):
     first = trace["iterations"][0]["assignment"] if trace.get("iterations") else []
     lower = sum((path_length_ball(trace["paths"][e["path"]]) for e in first), start=flint.arb(0))
     m, r = instance.m, float(instance.radius)
-    r_exact = flint.arb(flint.fmpq(int(instance.radius.numerator), int(instance.radius.denominator)))
+    r_exact = to_arb(instance.radius)
     excess = cost - lower - 4 * m * r_exact
     found = bool(excess > 0)  # arb: True only when the whole ball is above 0
     undecided = not found and not bool(excess <= 0)
