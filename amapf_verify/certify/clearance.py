@@ -41,7 +41,7 @@ class Obstacles:
 
 
 def _t(ia: IntervalArray) -> IntervalArray:
-    return IntervalArray(ia.lo.T, ia.hi.T, ia.rigorous)
+    return ia.like(ia.lo.T, ia.hi.T)
 
 
 def _orient(ax, ay, bx, by, cx, cy) -> IntervalArray:
@@ -50,11 +50,11 @@ def _orient(ax, ay, bx, by, cx, cy) -> IntervalArray:
 
 
 def _col(ia: IntervalArray) -> IntervalArray:
-    return IntervalArray(ia.lo[None, :], ia.hi[None, :], ia.rigorous)
+    return ia.like(ia.lo[None, :], ia.hi[None, :])
 
 
 def _row(ia: IntervalArray) -> IntervalArray:
-    return IntervalArray(ia.lo[:, None], ia.hi[:, None], ia.rigorous)
+    return ia.like(ia.lo[:, None], ia.hi[:, None])
 
 
 def _same_side(o1: IntervalArray, o2: IntervalArray):
@@ -81,7 +81,7 @@ def enclose_pieces_edges(K, obs: Obstacles, pieces) -> IntervalArray:
         # a point piece (an idle agent, a zero-length segment) is just its point: the edge ends measured against a
         # zero-length segment would only widen the enclosure (its direction is undefined in intervals)
         point = np.array([same_point(K, pieces[i].a, pieces[i].b) for i in seg_idx])[:, None]
-        m4 = IntervalArray(np.where(point, d1.lo, m4.lo), np.where(point, d1.hi, m4.hi), m4.rigorous)
+        m4 = m4.like(np.where(point, d1.lo, m4.lo), np.where(point, d1.hi, m4.hi))
         A, B, C, D = (_row(sax), _row(say)), (_row(sbx), _row(sby)), (_col(eax), _col(eay)), (_col(ebx), _col(eby))
         apart = (_same_side(_orient(*A, *B, *C), _orient(*A, *B, *D))
                  | _same_side(_orient(*C, *D, *A), _orient(*C, *D, *B)))
@@ -97,7 +97,7 @@ def enclose_pieces_edges(K, obs: Obstacles, pieces) -> IntervalArray:
         ends = _t(sq_dist_points_segments(eax, eay, ebx, eby, aax, aay)).minimum(
             _t(sq_dist_points_segments(eax, eay, ebx, eby, abx, aby)))
         lo[arc_idx], hi[arc_idx] = lower.lo, ends.hi
-    return IntervalArray(lo, hi, obs.ea[0].rigorous)
+    return obs.ea[0].like(lo, hi)
 
 
 def check_clearance(K, obs: Obstacles, items, r_sq, radius, minimum, out):

@@ -108,12 +108,8 @@ def _idle_pairs(K, idle, starts, bound, required, minimum, out) -> int:
 
 
 def _pairwise_points(K, agents, pts, px, py, bound, required, minimum, out) -> int:
-    from ..numbers.interval import IntervalArray
-
-    X = IntervalArray(px.lo[:, None], px.hi[:, None], px.rigorous) - IntervalArray(px.lo[None, :], px.hi[None, :],
-                                                                                    px.rigorous)
-    Y = IntervalArray(py.lo[:, None], py.hi[:, None], py.rigorous) - IntervalArray(py.lo[None, :], py.hi[None, :],
-                                                                                    py.rigorous)
+    X = px.like(px.lo[:, None], px.hi[:, None]) - px.like(px.lo[None, :], px.hi[None, :])
+    Y = py.like(py.lo[:, None], py.hi[:, None]) - py.like(py.lo[None, :], py.hi[None, :])
     enc = X.square() + Y.square()
     n = len(pts)
     upper = np.triu(np.ones((n, n), dtype=bool), 1)

@@ -26,8 +26,8 @@ def points_ia(K, pts):
 
 def _grid(ia_rows, ia_cols):
     """Broadcast a length-k and a length-n interval array to k × n."""
-    return (IntervalArray(ia_rows.lo[:, None], ia_rows.hi[:, None], ia_rows.rigorous),
-            IntervalArray(ia_cols.lo[None, :], ia_cols.hi[None, :], ia_cols.rigorous))
+    return (ia_rows.like(ia_rows.lo[:, None], ia_rows.hi[:, None]),
+            ia_cols.like(ia_cols.lo[None, :], ia_cols.hi[None, :]))
 
 
 def _pos(x: IntervalArray):
@@ -57,7 +57,7 @@ def sq_dist_points_segments(ax, ay, bx, by, px, py) -> IntervalArray:
     inside = _pos(t) & _pos(length_sq - t)
     lo = np.where(outside, ends.lo, np.minimum(perp.lo, ends.lo))
     hi = np.where(inside, np.minimum(perp.hi, ends.hi), ends.hi)
-    return IntervalArray(lo, hi, ends.rigorous)
+    return ends.like(lo, hi)
 
 
 def sq_dist_points_arcs(cx, cy, ax, ay, bx, by, rho_sq, px, py) -> IntervalArray:
@@ -70,7 +70,7 @@ def sq_dist_points_arcs(cx, cy, ax, ay, bx, by, rho_sq, px, py) -> IntervalArray
     ux, uy = Px - Cx, Py - Cy
     circle = ((ux.square() + uy.square()).sqrt() - R.sqrt()).square()
     ends = ((Px - Ax).square() + (Py - Ay).square()).minimum((Px - Bx).square() + (Py - By).square())
-    return IntervalArray(np.minimum(circle.lo, ends.lo), ends.hi, ends.rigorous)
+    return ends.like(np.minimum(circle.lo, ends.lo), ends.hi)
 
 
 class PieceBatch:
@@ -102,4 +102,4 @@ def sq_dist_to_points(batch: PieceBatch, px: IntervalArray, py: IntervalArray) -
     if batch.arc_idx:
         r = sq_dist_points_arcs(*batch.ac, *batch.aa, *batch.ab, batch.ar, px, py)
         lo[batch.arc_idx], hi[batch.arc_idx] = r.lo, r.hi
-    return IntervalArray(lo, hi, px.rigorous)
+    return px.like(lo, hi)

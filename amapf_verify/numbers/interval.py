@@ -95,36 +95,23 @@ def sign(a: tuple[float, float]) -> int | None:
 
 
 # ----- numpy arrays ----------------------------------------------------------------------------------------------
-def _vdown(x):
-    with np.errstate(over="ignore", invalid="ignore"):
-        return np.nextafter(x, -INF)
-
-
-def _vup(x):
-    with np.errstate(over="ignore", invalid="ignore"):
-        return np.nextafter(x, INF)
-
-
+# Every helper below runs inside the caller's ``np.errstate(all="ignore")``: ±∞ and NaN are handled explicitly.
 _SPLIT = 134217729.0  # 2^27 + 1, Veltkamp's splitter (Dekker's product without FMA)
 _SAFE_BIG = 2.0 ** 995
 SAFE_SMALL = 2.0 ** -900  # below this Dekker's error terms may underflow and lose bits
-
-
-def _two_sum_err(a, b, s):
-    """Knuth's TwoSum: the exact error a + b − s of s = fl(a + b) (valid unless s overflows)."""
-    bv = s - a
-    av = s - bv
-    return (a - av) + (b - bv)
+_ALL_IGNORED = {"all": "ignore"}
 
 
 def _sum_bound(a, b, toward_lo: bool):
-    with np.errstate(invalid="ignore", over="ignore"):
-        s = a + b
-        err = _two_sum_err(a, b, s)
-    ok = np.isfinite(s) & np.isfinite(err)
+    """A bound of the exact a + b: fl(a + b), moved one ulp outward unless Knuth's TwoSum error (valid unless the
+    sum overflows) shows it is already on the right side."""
+    s = a + b
+    bv = s - a
+    err = (a - (s - bv)) + (b - bv)
+    ok = np.isfinite(err)  # a non-finite s makes err NaN
     if toward_lo:
-        return np.where(ok & (err >= 0), s, _vdown(s))
-    return np.where(ok & (err <= 0), s, _vup(s))
+        return np.where(ok & (err >= 0), s, np.nextafter(s, -INF))
+    return np.where(ok & (err <= 0), s, np.nextafter(s, INF))
 
 
 def _two_prod_err(a, b, p):
@@ -138,34 +125,24 @@ def _two_prod_err(a, b, p):
     return ((ah * bh - p) + ah * bl + al * bh) + al * bl
 
 
-def _prod_bounds(a, b):
-    """(lower, upper) bounds of the exact product a·b for arrays of doubles."""
-    with np.errstate(invalid="ignore", over="ignore", under="ignore"):
-        p = a * b
-        err = _two_prod_err(a, b, p)
-    aa, ab = np.abs(a), np.abs(b)
+def _exact_side(a, b, p):
+    """Where the product p = fl(a·b) is provably a lower / an upper bound of the exact a·b (Dekker's TwoProduct in
+    its valid range; a zero factor makes p = 0 exact)."""
+    err = _two_prod_err(a, b, p)
     zero = (a == 0) | (b == 0)
-    trusted = np.isfinite(p) & np.isfinite(err) & (aa < _SAFE_BIG) & (ab < _SAFE_BIG) & (np.abs(p) > SAFE_SMALL)
-    lo = np.where(zero, 0.0, np.where(trusted & (err >= 0), p, _vdown(p)))
-    hi = np.where(zero, 0.0, np.where(trusted & (err <= 0), p, _vup(p)))
-    return lo, hi
-
-
-def _plain_prod_bounds(a, b):
-    with np.errstate(invalid="ignore", over="ignore"):
-        p = a * b
-    return p, p
+    trusted = (np.isfinite(p) & np.isfinite(err) & (np.abs(a) < _SAFE_BIG) & (np.abs(b) < _SAFE_BIG)
+               & (np.abs(p) > SAFE_SMALL))
+    return zero | (trusted & (err >= 0)), zero | (trusted & (err <= 0))
 
 
 def _sqrt_bound(x, toward_lo: bool):
-    with np.errstate(invalid="ignore", under="ignore", over="ignore"):
-        r = np.sqrt(np.maximum(x, 0.0))
-        p = r * r
-        err = _two_prod_err(r, r, p)
+    r = np.sqrt(np.maximum(x, 0.0))
+    p = r * r
+    err = _two_prod_err(r, r, p)
     exact = (p == x) & (err == 0) & np.isfinite(r) & ((x > SAFE_SMALL) | (x == 0))
     if toward_lo:
-        return np.where(x > 0, np.where(exact, r, np.maximum(_vdown(r), 0.0)), 0.0)
-    return np.where(x > 0, np.where(exact, r, _vup(r)), 0.0)
+        return np.where(x > 0, np.where(exact, r, np.maximum(np.nextafter(r, -INF), 0.0)), 0.0)
+    return np.where(x > 0, np.where(exact, r, np.nextafter(r, INF)), 0.0)
 
 
 def _whole_where_nan(lo, hi):
@@ -175,66 +152,103 @@ def _whole_where_nan(lo, hi):
 
 class IntervalArray:
     """Arrays (or numpy scalars) of intervals: ``lo ≤ true value ≤ hi`` elementwise when ``rigorous``; otherwise the
-    plain float evaluation (``rigorous=False``: the float kernel's own answers, never widened)."""
+    plain float evaluation (``rigorous=False``: the float kernel's own answers, never widened).
 
-    __slots__ = ("lo", "hi", "rigorous")
+    ``prove_exact`` turns on the error-free transformations that keep exact results at zero width (see the module
+    docstring).  Validation's filters need them (exact ties — touching discs on grid maps — must be proven there);
+    the certifier's batches do not (:func:`amapf_verify.numbers.filtered.judge` settles every undecided pair
+    exactly, and the transformations would double the filter's cost), so its arrays are made without."""
 
-    def __init__(self, lo, hi, rigorous: bool = True):
-        self.lo, self.hi, self.rigorous = lo, hi, rigorous
+    __slots__ = ("lo", "hi", "rigorous", "prove_exact")
+
+    def __init__(self, lo, hi, rigorous: bool = True, prove_exact: bool = True):
+        self.lo, self.hi, self.rigorous, self.prove_exact = lo, hi, rigorous, prove_exact
 
     @classmethod
-    def point(cls, x, rigorous: bool = True) -> "IntervalArray":
+    def point(cls, x, rigorous: bool = True, prove_exact: bool = True) -> "IntervalArray":
         """Exact doubles as zero-width intervals."""
         x = np.asarray(x, dtype=float)
-        return cls(x, x.copy(), rigorous)
+        return cls(x, x.copy(), rigorous, prove_exact)
 
     def _new(self, lo, hi, other=None):
-        return IntervalArray(lo, hi, self.rigorous and (other is None or other.rigorous))
+        if other is None:
+            return IntervalArray(lo, hi, self.rigorous, self.prove_exact)
+        return IntervalArray(lo, hi, self.rigorous and other.rigorous, self.prove_exact and other.prove_exact)
+
+    def like(self, lo, hi) -> "IntervalArray":
+        """New bounds with this array's arithmetic (rigour, exactness proofs)."""
+        return IntervalArray(lo, hi, self.rigorous, self.prove_exact)
 
     def broadcast(self, like) -> "IntervalArray":
         """This interval (e.g. a scalar) repeated to the shape of the array ``like``."""
         return self._new(np.full_like(like, self.lo, dtype=float), np.full_like(like, self.hi, dtype=float))
 
-    # arithmetic
-    def __add__(self, o):
+    # arithmetic (the one rule: round to nearest, one ulp outward unless an error-free transformation proves the
+    # rounded end exact; products are tested where both factors are points — exact input, where it matters —
+    # with one TwoProduct instead of four)
+    def _sum(self, a_lo, a_hi, b_lo, b_hi, o):
         if not (self.rigorous and o.rigorous):
-            with np.errstate(invalid="ignore", over="ignore"):
-                return self._new(self.lo + o.lo, self.hi + o.hi, o)
-        return self._new(*_whole_where_nan(_sum_bound(self.lo, o.lo, True), _sum_bound(self.hi, o.hi, False)), o)
+            return self._new(a_lo + b_lo, a_hi + b_hi, o)
+        if self.prove_exact and o.prove_exact:
+            lo, hi = _sum_bound(a_lo, b_lo, True), _sum_bound(a_hi, b_hi, False)
+        else:
+            lo, hi = np.nextafter(a_lo + b_lo, -INF), np.nextafter(a_hi + b_hi, INF)
+        if np.isnan(lo).any() or np.isnan(hi).any():  # ∞ − ∞
+            lo, hi = _whole_where_nan(lo, hi)
+        return self._new(lo, hi, o)
+
+    def __add__(self, o):
+        with np.errstate(**_ALL_IGNORED):
+            return self._sum(self.lo, self.hi, o.lo, o.hi, o)
 
     def __sub__(self, o):
-        if not (self.rigorous and o.rigorous):
-            with np.errstate(invalid="ignore", over="ignore"):
-                return self._new(self.lo - o.hi, self.hi - o.lo, o)
-        return self._new(*_whole_where_nan(_sum_bound(self.lo, -o.hi, True), _sum_bound(self.hi, -o.lo, False)), o)
+        with np.errstate(**_ALL_IGNORED):
+            return self._sum(self.lo, self.hi, -o.hi, -o.lo, o)
 
     def __neg__(self):
         return self._new(-self.hi, -self.lo)
 
     def __mul__(self, o):
-        bounds = _prod_bounds if self.rigorous and o.rigorous else _plain_prod_bounds
-        c = [bounds(x, y) for x, y in ((self.lo, o.lo), (self.lo, o.hi), (self.hi, o.lo), (self.hi, o.hi))]
-        lo = np.minimum(np.minimum(c[0][0], c[1][0]), np.minimum(c[2][0], c[3][0]))  # NaN propagates
-        hi = np.maximum(np.maximum(c[0][1], c[1][1]), np.maximum(c[2][1], c[3][1]))
-        return self._new(*_whole_where_nan(lo, hi), o)
+        with np.errstate(**_ALL_IGNORED):
+            p0, p1, p2, p3 = self.lo * o.lo, self.lo * o.hi, self.hi * o.lo, self.hi * o.hi
+            lo = np.minimum(np.minimum(p0, p1), np.minimum(p2, p3))  # NaN (0·∞) propagates
+            hi = np.maximum(np.maximum(p0, p1), np.maximum(p2, p3))
+            if self.rigorous and o.rigorous:
+                lo_w, hi_w = np.nextafter(lo, -INF), np.nextafter(hi, INF)
+                if self.prove_exact and o.prove_exact:
+                    point = (self.lo == self.hi) & (o.lo == o.hi)
+                    if np.any(point):
+                        low_ok, high_ok = _exact_side(self.lo, o.lo, p0)
+                        lo_w = np.where(point & low_ok, p0, lo_w)
+                        hi_w = np.where(point & high_ok, p0, hi_w)
+                lo, hi = lo_w, hi_w
+            return self._new(*_whole_where_nan(lo, hi), o)
 
     def square(self):
         """x² (tighter than x·x: never negative)."""
-        bounds = _prod_bounds if self.rigorous else _plain_prod_bounds
-        l_lo, l_hi = bounds(self.lo, self.lo)
-        h_lo, h_hi = bounds(self.hi, self.hi)
-        lo = np.where(self.lo >= 0, l_lo, np.where(self.hi <= 0, h_lo, 0.0))
-        hi = np.maximum(l_hi, h_hi)
-        return self._new(np.where(np.isnan(lo), 0.0, np.maximum(lo, 0.0)), np.where(np.isnan(hi), INF, hi))
+        with np.errstate(**_ALL_IGNORED):
+            a, b = self.lo * self.lo, self.hi * self.hi
+            lo = np.where(self.lo >= 0, a, np.where(self.hi <= 0, b, 0.0))
+            hi = np.maximum(a, b)
+            if self.rigorous:
+                lo_w, hi_w = np.nextafter(lo, -INF), np.nextafter(hi, INF)
+                if self.prove_exact:
+                    point = self.lo == self.hi
+                    if np.any(point):
+                        low_ok, high_ok = _exact_side(self.lo, self.lo, a)
+                        lo_w = np.where(point & low_ok, a, lo_w)
+                        hi_w = np.where(point & high_ok, a, hi_w)
+                lo, hi = lo_w, hi_w
+            return self._new(np.maximum(lo, 0.0), hi)  # a NaN end only comes from a NaN input
 
     def reciprocal(self):
         """1/x; the whole line where the interval holds 0."""
         zero_in = (self.lo <= 0) & (self.hi >= 0)
-        with np.errstate(divide="ignore", invalid="ignore", over="ignore"):
+        with np.errstate(**_ALL_IGNORED):
             r_lo = 1.0 / np.where(zero_in, 1.0, self.hi)
             r_hi = 1.0 / np.where(zero_in, 1.0, self.lo)
-        if self.rigorous:
-            r_lo, r_hi = _vdown(r_lo), _vup(r_hi)
+            if self.rigorous:
+                r_lo, r_hi = np.nextafter(r_lo, -INF), np.nextafter(r_hi, INF)
         return self._new(np.where(zero_in, -INF, r_lo), np.where(zero_in, INF, r_hi))
 
     def __truediv__(self, o):
@@ -245,10 +259,14 @@ class IntervalArray:
 
     def sqrt(self):
         """√x of a quantity known to be ≥ 0 (negative lower ends are clamped to 0)."""
-        if self.rigorous:
-            return self._new(_sqrt_bound(self.lo, True), _sqrt_bound(self.hi, False))
-        with np.errstate(invalid="ignore"):
-            return self._new(np.sqrt(np.maximum(self.lo, 0.0)), np.sqrt(np.maximum(self.hi, 0.0)))
+        with np.errstate(**_ALL_IGNORED):
+            if not self.rigorous:
+                return self._new(np.sqrt(np.maximum(self.lo, 0.0)), np.sqrt(np.maximum(self.hi, 0.0)))
+            if self.prove_exact:
+                return self._new(_sqrt_bound(self.lo, True), _sqrt_bound(self.hi, False))
+            lo = np.where(self.lo > 0, np.maximum(np.nextafter(np.sqrt(np.maximum(self.lo, 0.0)), -INF), 0.0), 0.0)
+            hi = np.where(self.hi > 0, np.nextafter(np.sqrt(np.maximum(self.hi, 0.0)), INF), 0.0)
+            return self._new(lo, hi)
 
     # lattice and shape
     def minimum(self, o):
@@ -266,21 +284,18 @@ class IntervalArray:
 
     @staticmethod
     def where(mask, a: "IntervalArray", b: "IntervalArray") -> "IntervalArray":
-        return IntervalArray(np.where(mask, a.lo, b.lo), np.where(mask, a.hi, b.hi), a.rigorous and b.rigorous)
+        return a._new(np.where(mask, a.lo, b.lo), np.where(mask, a.hi, b.hi), b)
 
 
 # ----- kernel numbers → interval arrays --------------------------------------------------------------------------
-def enclose(K, values, rigorous: bool | None = None) -> IntervalArray:
-    """Kernel numbers as a 1-D interval array: the kernel's rigorous double enclosures (``K.interval``).  By default
-    (``rigorous=None``) exact kernels get rigorous arithmetic and the float kernel its own plain doubles; pass
-    ``rigorous=True`` to widen the float kernel's doubles too (validation's filters do)."""
-    if rigorous is None:
-        rigorous = K.exact
-    if K.exact or rigorous:
+def enclose(K, values, prove_exact: bool = False) -> IntervalArray:
+    """Kernel numbers as a 1-D interval array for the certifier's batches: the kernel's rigorous double enclosures
+    (``K.interval``) with rigorous arithmetic in exact kernels, the float kernel's own plain doubles otherwise."""
+    if K.exact:
         pairs = np.array([K.interval(v) for v in values], dtype=float).reshape(-1, 2)
-        return IntervalArray(pairs[:, 0].copy(), pairs[:, 1].copy(), rigorous)
+        return IntervalArray(pairs[:, 0].copy(), pairs[:, 1].copy(), True, prove_exact)
     arr = np.array([float(v) for v in values], dtype=float)
-    return IntervalArray(arr, arr.copy(), False)
+    return IntervalArray(arr, arr.copy(), False, prove_exact)
 
 
 def enclose_scalar(K, x) -> IntervalArray:
