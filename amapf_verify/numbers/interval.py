@@ -4,16 +4,19 @@
 
 **The one widening rule.**  Python cannot switch the FPU rounding mode, so every operation is evaluated with
 round-to-nearest and each end is then moved one ulp outward with ``nextafter``.  Round-to-nearest is off by at most
-half an ulp, so the widened interval provably contains the true result; ``nextafter`` is exact (no rounding of its
-own, unlike a computed widening such as ``x + |x|·2⁻⁵²``, whose soundness needs a second error argument), saturates
-correctly at ±∞ and never underflows past the subnormals.  The widening is skipped only where the rounded end is
-*proven* exact: a conversion whose double equals the rational (both forms), and — in the numpy arrays — a sum or a
-product whose error-free transformation (Knuth's TwoSum, Dekker's TwoProduct) is exactly zero, or a square root whose
-square is exactly the radicand; where the error is not zero its sign says which single end to widen.  That keeps
-exact input (integers, dyadic decimals: grid maps, Pythagorean points) at zero width, so exact ties stay decidable
-([0, 0] is a proven zero).  The scalar functions skip the error-free transformations: in pure Python they cost more
-than the one ``nextafter`` they could save (skipping is only ever tighter, never needed for soundness).  A NaN end
-(0·∞, ∞ − ∞) becomes the whole line, a correct if useless enclosure.
+half an ulp, so the widened interval provably contains the true result.  ``nextafter`` was chosen over a computed
+widening (``x ∓ (|x|·2⁻⁵² + 2⁻¹⁰⁷⁴)``, the certifier's former rule): it is itself exact, so soundness needs no second
+rounding argument, it saturates correctly at ±∞ and steps through the subnormals — and it is one ufunc call.
+The widening may be *skipped* only where the rounded end is proven exact: a conversion whose double equals the
+rational, and — in arrays made with ``prove_exact`` — a sum whose Knuth TwoSum error is zero, a product of two
+point intervals whose Dekker TwoProduct error is zero, a square root whose square is exactly the radicand (a
+non-zero error's sign says which single end to widen).  That keeps exact input (integers, dyadic decimals: grid
+maps, Pythagorean points) at zero width, so exact ties stay decidable ([0, 0] is a proven zero).  Skipping is only
+ever tighter, never needed for soundness, so it is used where it pays: validation's filters (ties between touching
+discs must be proven there); not the scalar functions (in pure Python a TwoProduct costs more than the ``nextafter``
+it saves) and not the certifier's batches (their undecided pairs are decided exactly anyway, and the
+transformations would double the filter's cost).  A NaN end (0·∞, ∞ − ∞) becomes the whole line, a correct if
+useless enclosure.
 
 An :class:`IntervalArray` built with ``rigorous=False`` (the float kernel's) is not widened at all: ``lo == hi`` is
 the plain double and decisions are the float kernel's own (fast, possibly wrong — that is what it is for).

@@ -15,8 +15,8 @@ doubles = st.one_of(st.floats(-1e6, 1e6, allow_nan=False), st.integers(-1000, 10
                     st.floats(-1e-300, 1e-300, allow_nan=False), st.sampled_from([0.1, 1 / 3, 2.0 ** 52 + 1]))
 
 
-def _iv(lo, hi):
-    return IntervalArray(np.array([lo]), np.array([hi]))
+def _iv(lo, hi, prove_exact=True):
+    return IntervalArray(np.array([lo]), np.array([hi]), prove_exact=prove_exact)
 
 
 def _contains(x, exact):
@@ -29,9 +29,10 @@ def _pair_contains(p, exact):
 
 
 @settings(max_examples=300)
-@given(doubles, doubles)
-def test_interval_ops_enclose(a, b):
-    A, B = _iv(a, a), _iv(b, b)
+@given(doubles, doubles, st.booleans())
+def test_interval_ops_enclose(a, b, prove_exact):
+    """With or without the exactness proofs (validation's arrays / the certifier's), every result encloses."""
+    A, B = _iv(a, a, prove_exact), _iv(b, b, prove_exact)
     fa, fb = Fr(a), Fr(b)
     assert _contains(A + B, fa + fb)
     assert _contains(A - B, fa - fb)
@@ -71,6 +72,8 @@ def test_exact_results_stay_exact():
     assert q.lo[0] < q.hi[0] and _contains(q, Fr(0.1) * 3)
     r = _iv(16.0, 16.0).sqrt()
     assert r.lo[0] == r.hi[0] == 4.0
+    w = _iv(3.0, 3.0, prove_exact=False) * _iv(7.0, 7.0, prove_exact=False)  # without the proofs: one ulp out
+    assert w.lo[0] < 21.0 < w.hi[0]
 
 
 def test_plain_mode_is_the_float_evaluation():
