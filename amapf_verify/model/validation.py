@@ -10,7 +10,8 @@ Requirements (paper §3, eq. 4–5; §4 relaxes the first): with disc radius r,
 Every comparison is of a squared distance with an exactly given squared bound (sep²r², 5r²), decided by the
 chosen kernel.  For the ``exact`` and ``symbolic`` kernels the O(m²) pair test and the point–obstacle tests run
 through the numpy interval filters of :mod:`amapf_verify.geometry.batch` first, and only the pairs they cannot
-decide go to the exact predicate; ``float`` evaluates the plain float predicate (what float says).
+decide go to the exact predicate (:func:`amapf_verify.numbers.filtered.resolve`, the filter-then-exact scheme the
+certifier's batches use too); ``float`` evaluates the plain float predicate (what float says).
 
 Malformed input — polygons that are not simple or have zero area or repeated vertices — raises
 :class:`~amapf_verify.errors.MalformedInput` (exit 2); violated requirements are returned as
@@ -28,6 +29,7 @@ from .. import geometry as G
 from ..errors import MalformedInput
 from ..geometry import batch
 from ..numbers import get_kernel
+from ..numbers.filtered import resolve
 from .instance import Instance, load_instance
 
 #: short names accepted for the bounds (``--separation 2sqrt3``)
@@ -203,11 +205,9 @@ def _separation_violations(K, points, sep_sq, stats):
     signs, undecided = batch.pairwise_compare_sq_dist(K, points, sep_sq)
     stats["pairs_exact"] = int(undecided.sum())
     stats["pairs_filtered"] = stats["pairs"] - stats["pairs_exact"]
-    bad = (signs < 0) & ~undecided
-    for i, j in np.argwhere(undecided).tolist():
-        if G.compare_sq(K, G.squared_distance(K, points[i], points[j]), sep_sq) < 0:
-            bad[i, j] = True
-    return [(i, j, G.squared_distance(K, points[i], points[j])) for i, j in np.argwhere(bad).tolist()]
+    exact = resolve(signs, undecided, lambda ij: G.compare_sq(K, G.squared_distance(K, points[ij[0]], points[ij[1]]),
+                                                               sep_sq))
+    return [(i, j, G.squared_distance(K, points[i], points[j])) for i, j in np.argwhere(exact < 0).tolist()]
 
 
 def _by_shape(K, instance, points, polys, found):
