@@ -34,7 +34,7 @@ from scipy.spatial import cKDTree
 sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
 
 import planner  # noqa: E402
-from amapf_verify.model import Instance  # noqa: E402
+from amapf_verify.model import Instance, embedded  # noqa: E402
 from planner.freespace import FreeSpace  # noqa: E402
 from planner.geodesics import TangentGraph  # noqa: E402
 
@@ -115,7 +115,7 @@ def one_run(m, kernel, seed, algorithm, check, full_first) -> dict:
     from amapf_verify.certify.optimality import check_trace_certificates
     from amapf_verify.model import load_plan
 
-    planner.check_requirements(planner.embedded.load("open_field"), "relaxed")  # imports outside the timings
+    planner.check_requirements(embedded.load("open_field"), "relaxed")  # imports outside the timings
     inst = random_instance(m, seed)
     res = planner.plan(inst, algorithm, kernel, trace=check, progress=False)
     row = {"m": m, "kernel": kernel, "solved": res.solved, "error": res.error, "plan": round(res.seconds, 2),

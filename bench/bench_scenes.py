@@ -79,9 +79,10 @@ def main(argv=None):
         rows.append({"case": f"city: {len(inst.obstacles)} touching cells", "pieces": len(inst.obstacles),
                      "seconds_read": round(t_load, 3), **wrap_times(K, inst.obstacles)})
     import planner
+    from amapf_verify.model import embedded
     from amapf_verify.certify import certify
 
-    scene = planner.embedded.load("mixed_shapes")
+    scene = embedded.load("mixed_shapes")
     res, t_plan = timed(lambda: planner.plan(scene, kernel="exact"))
     cert, t_cert = timed(lambda: certify(scene, res.plan))
     rows.append({"case": "mixed_shapes plan + certify (exact)", "seconds_plan": round(t_plan, 3),

@@ -32,7 +32,7 @@ sys.path.insert(0, str(Path(__file__).resolve().parent))
 
 import planner  # noqa: E402
 from bench_planner import CLEARANCE, SEPARATION, obstacle_map, random_instance  # noqa: E402
-from planner import embedded  # noqa: E402
+from amapf_verify.model import embedded  # noqa: E402
 
 from amapf_verify.certify import certify  # noqa: E402
 from amapf_verify.model import Instance, load_plan, plan_output_json  # noqa: E402

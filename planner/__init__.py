@@ -1,14 +1,13 @@
 """The AMAPF-LA planners of the paper: ``original`` (separation 4r, section 4.1) and ``relaxed`` (separation
 2√3 r, section 4.2, steps 6(a)/6(b)), with true geodesics in the free centre space over any number kernel.
 
-``plan(instance, algorithm="relaxed", kernel="exact") -> PlanResult``; ``embedded.names()`` /
-``embedded.load(name)`` give the shipped instances; :func:`check_moves` re-checks a plan's moves exactly.
+``plan(instance, algorithm="relaxed", kernel="exact") -> PlanResult``; :func:`check_moves` re-checks a plan's moves
+exactly.  The shipped instances are the model's (:mod:`amapf_verify.model.embedded`).
 """
 
-from . import embedded
 from .algorithm import (ALGORITHMS, NoStandaloneGoal, PlannerError, PlanResult, RequirementViolation,
                         check_requirements, plan)
 from .safety import check_moves
 
 __all__ = ["ALGORITHMS", "NoStandaloneGoal", "PlanResult", "PlannerError", "RequirementViolation",
-           "check_moves", "check_requirements", "embedded", "plan"]
+           "check_moves", "check_requirements", "plan"]

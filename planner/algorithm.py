@@ -277,7 +277,7 @@ class _Planner:
             self.lap.cost_changed(batch)
         self.phases["geodesics"] += time.perf_counter() - t0
 
-    # ----- every pair (proofs/theorem5_state.py examines every optimal assignment) ------------------------------
+    # ----- every pair (planner/theorem5_state.py examines every optimal assignment) ------------------------------
     @property
     def exact(self) -> np.ndarray:
         """Boolean m × m: the pair's length is its true geodesic length in the current F."""

@@ -21,7 +21,7 @@ def read_instance(spec: str):
     from ..numbers import get_kernel
 
     if spec.startswith("embedded:"):
-        from planner import embedded
+        from amapf_verify.model import embedded
 
         instance = embedded.load(spec[len("embedded:"):])
     else:

@@ -15,7 +15,8 @@ from ..errors import EXIT_FAILED, EXIT_INTERNAL, EXIT_OK, EXIT_UNKNOWN, write_er
 from ..jsonio import dumps
 from ..junit import Case, write_junit
 from ..outputs import input_argument, output_argument
-from ..report import Progress, folder_suite, run_pipeline
+from ..pipeline import folder_suite, run_pipeline
+from ..progress import Progress
 from . import add_json_argument
 
 
@@ -42,7 +43,7 @@ def required_extras(args) -> list:
 
 def run(args) -> int:
     from ..engines import engine_from_args, start
-    from ..report import pipeline
+    from .. import pipeline
 
     suite = folder_suite(args.suite) if args.suite else None
     del pipeline.CRASHES[:]

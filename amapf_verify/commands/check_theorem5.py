@@ -29,7 +29,7 @@ def add_arguments(parser) -> None:
 
 
 def run(args) -> int:
-    from proofs.theorem5_state import check_instance
+    from planner.theorem5_state import check_instance
 
     from ..certify.theorem5 import summary_line
     from .plan import _load

@@ -11,8 +11,8 @@ from pathlib import Path
 
 from ..errors import EXIT_FAILED, EXIT_OK, MalformedInput
 from ..outputs import output_argument
-from ..report import Progress, run_pipeline
-from ..report.pipeline import DEFAULT_SEARCH_EXAMPLES, DEFAULT_SEED
+from ..pipeline import DEFAULT_SEARCH_EXAMPLES, DEFAULT_SEED, run_pipeline
+from ..progress import Progress
 
 DEFAULT_OUT = "reports/demo"
 

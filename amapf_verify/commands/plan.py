@@ -25,7 +25,7 @@ from . import add_json_argument, add_kernel_argument, read_instance
 
 def add_arguments(parser) -> None:
     input_argument(parser, "instance", metavar="INSTANCE",
-                        help="instance JSON file, or embedded:NAME for a shipped instance (planner.embedded)")
+                        help="instance JSON file, or embedded:NAME for a shipped instance (amapf_verify.model.embedded)")
     parser.add_argument("--algorithm", choices=("relaxed", "original"), default="relaxed",
                         help="relaxed (paper 4.2, separation 2√3 r, steps 6(a)/6(b)) or original (4.1, separation "
                              "4r); default relaxed")
@@ -181,7 +181,7 @@ def _no_standalone_below_bound(args, exc, below) -> int:
     """No standalone goal: certify it on the planner's state (every optimal assignment examined exactly, lengths
     exact or arb balls) and write the counterexample — no plan."""
     from ..certify.theorem5 import examine, summary_line
-    from proofs.theorem5_state import planner_state_costs
+    from planner.theorem5_state import planner_state_costs
 
     state = dict(exc.state)
     p = exc.planner

@@ -47,7 +47,7 @@ def _parse_sets(items):
 
 
 def _lemma3(args) -> dict:
-    """Lemma 3 on traces: given --trace/--instance, or the planner's embedded instances when available."""
+    """Lemma 3 on traces: given --trace/--instance, else the planner's exact traces of every embedded instance."""
     from proofs import per_run
 
     if args.trace:
@@ -58,11 +58,9 @@ def _lemma3(args) -> dict:
         read_instance(args.instance)  # the instance reader every command uses (refuses what validate refuses)
         rep = per_run.check_files(args.trace, args.instance)
         return per_run.as_result(rep)
-    try:
-        from planner import embedded, plan
-    except ImportError:  # planner not installed: lemma 3 cannot be run on its traces
-        return {"lemma": "lemma3", "status": "skipped", "method": "skipped: no planner", "seconds": 0.0,
-                "counterexample": None}
+    from planner import plan
+
+    from ..model import embedded
 
     def hook():
         """The exact-kernel traces of the relaxed algorithm on every embedded instance."""

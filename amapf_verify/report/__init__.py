@@ -2,17 +2,17 @@
 
 Public API::
 
-    from amapf_verify.report import run_pipeline, write_report
+    from amapf_verify.pipeline import run_pipeline
+    from amapf_verify.report import write_report
     report, artifacts = run_pipeline()          # the embedded suite: plan, certify, re-check, lemmas, search
     write_report(report, artifacts, "reports/demo")
 
-``run_pipeline`` calls the real parts (planner, certifier, proofs, search, validation); a part that is not built
-yet makes its stage "not available" and the report not certified.  :func:`comparable` strips what may differ
-between two runs on the same inputs (every ``seconds`` key, the library versions).
+The pipeline (:mod:`amapf_verify.pipeline`, a floor above) fills the model; this package owns its rules
+(:mod:`.record`): :func:`comparable` strips what may differ between two runs on the same inputs (every ``seconds``
+key, the library versions).
 """
 
-from .pipeline import (REPORT_FORMAT, InstanceArtifacts, NotAvailable, Progress, check_instance, comparable,
-                       embedded_suite, folder_suite, report_certified, run_pipeline)
+from .record import REPORT_FORMAT, InstanceArtifacts, comparable, instance_certified, report_certified
 from .values import number, strip_seconds, versions
 
 _RENDER = ("render_html", "render_markdown", "write_report")
@@ -27,6 +27,5 @@ def __getattr__(name):
         return getattr(render, name)
     raise AttributeError(f"module {__name__!r} has no attribute {name!r}")
 
-__all__ = ["REPORT_FORMAT", "InstanceArtifacts", "NotAvailable", "Progress", "check_instance", "comparable",
-           "embedded_suite", "folder_suite", "number", "render_html", "render_markdown", "report_certified",
-           "run_pipeline", "strip_seconds", "versions", "write_report"]
+__all__ = ["REPORT_FORMAT", "InstanceArtifacts", "comparable", "instance_certified", "number", "render_html",
+           "render_markdown", "report_certified", "strip_seconds", "versions", "write_report"]

@@ -22,7 +22,7 @@ from pathlib import Path
 from ..errors import MalformedInput
 from ..jsonio import load_exact
 from ..model import Instance, Plan
-from .pipeline import REPORT_FORMAT, InstanceArtifacts, NotAvailable, need, proof_record, report_certified
+from .record import REPORT_FORMAT, InstanceArtifacts, proof_record, report_certified
 from .values import versions
 
 TRACE_PREFIX = "amapf-verify-trace/"
@@ -216,12 +216,9 @@ def load_results(paths: list, title: str = "amapf-verify report"):
 
 
 def _recheck_lemma_certificate(cert: dict, status: str, detail: str):
-    """A lemma certificate is re-verified by the prover's small separate checker (no search is re-run); when that
-    checker is not available the certificate's own verdict is shown as not re-checked."""
-    try:
-        check_certificate = need("proofs.certificate", "check_certificate")
-    except NotAvailable:
-        return status, detail + " (not re-checked: proofs.certificate not available)"
+    """A lemma certificate is re-verified by the prover's small separate checker (no search is re-run)."""
+    from proofs.certificate import check_certificate
+
     ok, messages = check_certificate(cert)
     if not ok:
         return "failed", detail + " — certificate re-check failed: " + "; ".join(map(str, messages))[:300]

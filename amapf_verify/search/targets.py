@@ -159,8 +159,8 @@ def _theorem5(instance, options):
         state = res.counterexample_state
         details = {"conflicts": state.get("conflicts") if state else None}
         if state is not None and not state.get("filled_goals"):
-            # the initial state: certify it (every optimal assignment examined, exactly; proofs/theorem5_state.py)
-            from proofs.theorem5_state import check_instance
+            # the initial state: certify it (every optimal assignment examined, exactly; planner/theorem5_state.py)
+            from planner.theorem5_state import check_instance
 
             check = check_instance(instance)
             details |= {"certified": check["verdict"] == "no-standalone-goal", "check_verdict": check["verdict"]}

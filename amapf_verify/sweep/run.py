@@ -154,7 +154,7 @@ def _no_standalone_goal(row: dict, exc) -> None:
     """The planner found no standalone goal for its optimal assignment; certify it on the planner's state (every
     possibly optimal assignment examined, lengths exact or arb balls: ``amapf_verify.certify.theorem5``) — at
     iteration 0 a certified verdict is a counterexample to Theorem 5 for the instance itself."""
-    from proofs.theorem5_state import planner_state_costs
+    from planner.theorem5_state import planner_state_costs
 
     from ..certify.theorem5 import examine
 

@@ -13,7 +13,7 @@ from amapf_verify.certify import certify, recheck_trace
 from amapf_verify.jsonio import dumps, loads_exact
 from amapf_verify.model import load_instance, load_plan
 
-planner = pytest.importorskip("planner")
+import planner
 pytestmark = pytest.mark.integration
 
 TWO_SQRT3 = 2 * sympy.sqrt(3)

@@ -10,6 +10,7 @@ import flint
 import pytest
 
 import planner
+from amapf_verify.model import embedded
 from amapf_verify.certify import recheck_trace
 from amapf_verify.certify.optimality import check_assignment, check_trace_certificates
 
@@ -63,7 +64,7 @@ def test_attested_bounds_are_used_only_where_given():
 
 @pytest.fixture(scope="module")
 def traced():
-    inst = planner.embedded.load("fig3_step6b")
+    inst = embedded.load("fig3_step6b")
     return inst, planner.plan(inst, "relaxed", "exact").trace
 
 

@@ -83,7 +83,7 @@ def _commands(files, tmp_path):
         "report": (["report", plan, "--out", str(tmp_path / "r")], "amapf_verify.commands.report.load_results"),
         "certify": (["certify", "--suite", inst], "amapf_verify.commands.certify.run_pipeline"),
         "demo": (["demo", "--out", str(tmp_path / "d")], "amapf_verify.commands.demo.run_pipeline"),
-        "check-theorem5": (["check-theorem5", inst], "proofs.theorem5_state.check_instance"),
+        "check-theorem5": (["check-theorem5", inst], "planner.theorem5_state.check_instance"),
         "import": (["import", "discopygal", inst, "-o", str(tmp_path / "out.json")],
                    "amapf_verify.importers.discopygal.import_discopygal"),
         "export": (["export", "discopygal", inst, "-o", str(tmp_path / "out.json")],

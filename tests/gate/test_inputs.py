@@ -87,7 +87,7 @@ def _scaled(instance: dict, exponent: int) -> dict:
 
 @pytest.mark.parametrize("exponent", [-150, 150])
 def test_the_planner_is_scale_invariant(exponent, tmp_path, capsys):
-    from planner import embedded
+    from amapf_verify.model import embedded
 
     from amapf_verify.certify import certify
     from amapf_verify.model import load_instance, load_plan

@@ -43,7 +43,8 @@ def test_one_contact_is_one_violation(tmp_path, kernel):
 def _float_plan(tmp_path, name="corridor"):
     import planner
 
-    inst = planner.embedded.load(name)
+    from amapf_verify.model import embedded
+    inst = embedded.load(name)
     res = planner.plan(inst, algorithm="relaxed", kernel="float")
     return inst, res.plan, _write(tmp_path, "i.json", inst.to_json()), _write(tmp_path, "p.json",
                                                                              res.plan.to_json("float"))

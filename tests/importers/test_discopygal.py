@@ -11,6 +11,7 @@ from hypothesis import given
 from hypothesis import strategies as st
 
 import planner
+from amapf_verify.model import embedded
 from amapf_verify.cli import main
 from amapf_verify.errors import MalformedInput
 from amapf_verify.importers import discopygal as D
@@ -21,7 +22,7 @@ from amapf_verify.model import Instance, validate
 from .helpers import POCKET, blocked_cells_of, rasterise
 
 # the embedded DiscoPygal scene: walls, a triangle, an L given as a closed ring, three robots of radius 0.25
-SCENE = Path(planner.embedded.__file__).parent / "instances" / "discopygal_room.discopygal.json"
+SCENE = Path(embedded.__file__).parent / "instances" / "discopygal_room.discopygal.json"
 
 
 def exact_json(obj):

@@ -5,11 +5,12 @@ from pathlib import Path
 import pytest
 
 import planner
+from amapf_verify.model import embedded
 from amapf_verify.cli import main
 from amapf_verify.jsonio import load_exact
 from amapf_verify.model.instance import exact_point
 
-INSTANCES = Path(planner.embedded.__file__).parent / "instances"
+INSTANCES = Path(embedded.__file__).parent / "instances"
 
 
 @pytest.mark.parametrize("importer", [

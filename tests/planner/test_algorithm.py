@@ -8,6 +8,7 @@ import pytest
 from hypothesis import HealthCheck, given, settings
 
 import planner
+from amapf_verify.model import embedded
 from amapf_verify import strategies
 from amapf_verify.certify import certify
 from amapf_verify.jsonio import dumps
@@ -108,7 +109,7 @@ def test_exact_and_symbolic_agree_on_near_bound_instances(inst):
 
 
 def test_the_trace_has_the_documented_fields():
-    res = planner.plan(planner.embedded.load("fig3_step6b"), "relaxed", "exact")
+    res = planner.plan(embedded.load("fig3_step6b"), "relaxed", "exact")
     tr = res.trace
     assert tr["format"] == "amapf-verify-trace/1" and tr["algorithm"] == "relaxed" and tr["kernel"] == "exact"
     fields = ["index", "remaining_starts", "remaining_goals", "filled_goals", "assignment", "assignment_cost",
@@ -123,7 +124,7 @@ def test_the_trace_has_the_documented_fields():
 
 
 def test_same_input_same_bytes():
-    inst = planner.embedded.load("corridor")
+    inst = embedded.load("corridor")
     a = planner.plan(inst, "relaxed", "exact")
     b = planner.plan(inst, "relaxed", "exact")
     assert dumps(a.plan.to_json("exact")) == dumps(b.plan.to_json("exact"))
@@ -162,7 +163,7 @@ def test_no_standalone_goal_stops_with_the_state():
 def test_original_uses_the_blocking_point_even_when_relaxed_would_not():
     """fig3_step6b is outside the original algorithm's requirements; run unchecked the original step 6 moves the
     blocker to γ_j(t) itself (branch recorded as 6a), the relaxed one to γ_j(t′)."""
-    inst = planner.embedded.load("fig3_step6b")
+    inst = embedded.load("fig3_step6b")
     orig = planner.plan(inst, "original", "exact", check=False)
     assert orig.solved and orig.steps["6b"] == 0 and orig.steps["6a"] >= 1
 

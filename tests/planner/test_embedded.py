@@ -4,12 +4,13 @@ independent certifier), and the 6(a)/6(b) instances really take those branches (
 import pytest
 
 import planner
+from amapf_verify.model import embedded
 from amapf_verify.certify import certify, recheck_trace
 from amapf_verify.model import load_plan
 from amapf_verify.model.validation import validate
 from planner.algorithm import SEPARATION
 
-NAMES = planner.embedded.names()
+NAMES = embedded.names()
 SLOW_SYMBOLIC = {"warehouse", "corridor", "movingai_rooms"}  # sympy decisions on nested radicals: seconds each
 
 SLOW_SYMBOLIC |= {"mixed_shapes"}  # two 6(a) steps round polygon corners: ~10 s in sympy
@@ -22,7 +23,7 @@ def test_the_issue_s_families_are_shipped():
 
 @pytest.mark.parametrize("name", NAMES)
 def test_valid_for_the_relaxed_algorithm(name):
-    assert validate(planner.embedded.load(name), separation=SEPARATION["relaxed"]).valid
+    assert validate(embedded.load(name), separation=SEPARATION["relaxed"]).valid
 
 
 @pytest.mark.parametrize("name", NAMES)
@@ -39,7 +40,7 @@ def test_solved_safe_and_certified_symbolic(name):
 
 
 def _solve_and_certify(name, kernel):
-    inst = planner.embedded.load(name)
+    inst = embedded.load(name)
     res = planner.plan(inst, "relaxed", kernel)
     assert res.solved, res.error
     assert len(res.plan.moves) == inst.m
@@ -54,7 +55,7 @@ def _solve_and_certify(name, kernel):
 
 
 def branches(name, algorithm="relaxed", kernel="exact"):
-    res = planner.plan(planner.embedded.load(name), algorithm, kernel)
+    res = planner.plan(embedded.load(name), algorithm, kernel)
     assert res.solved, res.error
     return [it["branch"] for it in res.trace["iterations"]], res
 
@@ -87,7 +88,7 @@ def test_fig3_takes_step_6b_and_its_hypotheses_hold_exactly(reference):
 
 
 def test_dense_hex_is_packed_just_above_two_root_three(reference):
-    inst = planner.embedded.load("dense_hex")
+    inst = embedded.load("dense_hex")
     K = reference
     pts = list(inst.starts) + list(inst.goals)
     least = min((a[0] - b[0]) ** 2 + (a[1] - b[1]) ** 2 for i, a in enumerate(pts) for b in pts[i + 1:])
@@ -99,7 +100,7 @@ def test_dense_hex_is_packed_just_above_two_root_three(reference):
 
 def test_original_algorithm_on_the_instances_it_accepts():
     for name in NAMES:
-        inst = planner.embedded.load(name)
+        inst = embedded.load(name)
         if validate(inst, separation=SEPARATION["original"]).valid:
             res = planner.plan(inst, "original", "exact")
             assert res.solved, (name, res.error)
@@ -111,7 +112,7 @@ def test_original_algorithm_on_the_instances_it_accepts():
 
 def test_filled_goal_wrap_turns_round_a_filled_goal_at_2r(exact_kernel):
     K = exact_kernel
-    inst = planner.embedded.load("filled_goal_wrap")
+    inst = embedded.load("filled_goal_wrap")
     res = planner.plan(inst, "relaxed", K.name)
     assert res.solved
     filled, wraps = [], 0

@@ -44,7 +44,8 @@ def test_float_plan_is_written_only_if_the_exact_certifier_accepts_it(tmp_path, 
     from amapf_verify.model import plan_output_json, Plan
     import planner
 
-    inst = planner.embedded.load("corridor")
+    from amapf_verify.model import embedded
+    inst = embedded.load("corridor")
     res = planner.plan(inst, algorithm="original", kernel="float")
     expected = certify(inst, Plan.from_json(plan_output_json(res.plan, inst)), kernel="exact").certified
     out = tmp_path / "plan.json"

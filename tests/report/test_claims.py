@@ -1,7 +1,7 @@
 """Verdicts of the claims table follow from the report model (hand-built models whose verdicts are known)."""
 
 from amapf_verify.report.claims import ORDER, claims
-from amapf_verify.report.pipeline import report_certified
+from amapf_verify.report import report_certified
 
 from report_helpers import report_model
 

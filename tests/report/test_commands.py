@@ -5,25 +5,15 @@ import json
 import pytest
 
 from amapf_verify.cli import main
-from amapf_verify.report import check_instance, comparable, strip_seconds
+from amapf_verify.pipeline import check_instance
+from amapf_verify.report import comparable, strip_seconds
 
 from report_helpers import small_instance
 
 
-def _parts_available():
-    try:
-        import planner
-        from amapf_verify.certify import certify, recheck_trace  # noqa: F401
-        from proofs.per_run import check_trace  # noqa: F401
-
-        return hasattr(planner, "plan")
-    except ImportError:
-        return False
-
-
 def test_certify_suite_folder(tmp_path, capsys):
     """The hand-made instance is valid (closest points 10 apart ≥ 2√3; the obstacle [4,6]² is √32 > √5 from every
-    start and goal) and easy; with every part built it must be certified, exit 0."""
+    start and goal) and easy; it must be certified, exit 0."""
     suite = tmp_path / "suite"
     suite.mkdir()
     (suite / "two.json").write_text(json.dumps(small_instance().to_json()))
@@ -32,13 +22,9 @@ def test_certify_suite_folder(tmp_path, capsys):
     rec = out["instances"][0]
     assert rec["name"] == "two" and rec["m"] == 2
     assert rec["validation"]["status"] == "ok" and rec["validation"]["valid"] is True
-    if _parts_available():
-        assert code == 0 and out["certified"] is True
-        assert rec["certificate"]["status"] == "certified"
-        assert rec["plans"]["exact"]["within_bound"] is True
-    else:
-        assert code == 1 and out["certified"] is False
-        assert "not available" in json.dumps(out)
+    assert code == 0 and out["certified"] is True
+    assert rec["certificate"]["status"] == "certified"
+    assert rec["plans"]["exact"]["within_bound"] is True
 
 
 def test_certify_table_and_bad_suite(tmp_path, capsys):
@@ -62,7 +48,7 @@ def test_same_instance_same_record():
 
 @pytest.mark.slow
 def test_embedded_instances_deterministic():
-    planner_embedded = pytest.importorskip("planner.embedded")
+    planner_embedded = __import__("amapf_verify.model.embedded", fromlist=["x"])
     names = planner_embedded.names()
     if not names:
         pytest.skip("the planner ships no embedded instances yet")

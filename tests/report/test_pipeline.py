@@ -1,30 +1,21 @@
-"""Pipeline stages: what "not available" means, crashes reported as errors, and the adapters to the real parts."""
+"""Pipeline stages: crashes reported as errors, and the stages over the real parts."""
 
+import importlib
 import sys
 
 import pytest
 from gmpy2 import mpq
 
 from amapf_verify.model import Line, Move, Path, Plan
-from amapf_verify.report.pipeline import NotAvailable, Progress, _cost_bound, need, run_stage
+from amapf_verify.pipeline import Progress, _cost_bound, run_stage
 
 from report_helpers import small_instance, small_plan
 
 
-def test_need_missing_module_or_name_is_not_available():
-    with pytest.raises(NotAvailable):
-        need("amapf_verify.no_such_part_xyz", "f")
-    with pytest.raises(NotAvailable):
-        need("json", "no_such_function")
-    assert need("json", "dumps") is __import__("json").dumps
-
-
-def test_need_broken_module_is_an_error_not_not_available(tmp_path, monkeypatch):
+def test_a_stage_that_hits_a_missing_library_is_an_error(tmp_path, monkeypatch):
     (tmp_path / "broken_part_for_test.py").write_text("import no_such_third_party_library_xyz\n")
     monkeypatch.syspath_prepend(str(tmp_path))
-    with pytest.raises(ModuleNotFoundError):
-        need("broken_part_for_test", "f")
-    rec = run_stage(lambda: need("broken_part_for_test", "f"), Progress(False), "x")
+    rec = run_stage(lambda: importlib.import_module("broken_part_for_test"), Progress(False), "x")
     assert rec["status"] == "error" and "no_such_third_party_library_xyz" in rec["message"]
     sys.modules.pop("broken_part_for_test", None)
 
@@ -52,8 +43,7 @@ def test_cost_bound_exact_and_float():
 
 
 def test_certify_stage_with_the_real_certifier():
-    pytest.importorskip("amapf_verify.certify")
-    from amapf_verify.report.pipeline import _certify
+    from amapf_verify.pipeline import _certify
 
     rec = _certify(small_instance(), small_plan())
     assert rec["status"] == "certified"

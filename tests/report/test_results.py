@@ -54,7 +54,6 @@ def test_proofs_and_search_results(tmp_path):
 
 
 def test_certificates_from_the_certifier(tmp_path):
-    pytest.importorskip("amapf_verify.certify")
     from amapf_verify.certify import certify
 
     cert = certify(small_instance(), small_plan()).to_json()

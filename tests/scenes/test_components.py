@@ -10,7 +10,7 @@ from amapf_verify.model import load_instance
 
 from .shapes import SCENES
 
-planner = pytest.importorskip("planner")
+import planner
 from planner.components import UnbalancedComponent, terminal_components  # noqa: E402
 
 RING = SCENES["hole"]["obstacles"]

@@ -7,7 +7,7 @@ import pytest
 from amapf_verify.certify import certify
 from amapf_verify.model import load_instance
 
-planner = pytest.importorskip("planner")
+import planner
 
 MIXED_SMALL = {
     "radius": 1,

@@ -11,7 +11,7 @@ from amapf_verify.geometry import polygon_defect
 from amapf_verify.model import Instance, load_instance, validate
 from amapf_verify.numbers import get_kernel
 
-planner = pytest.importorskip("planner")
+import planner
 EXACT = get_kernel("exact")
 
 

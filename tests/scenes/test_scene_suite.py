@@ -11,7 +11,7 @@ from amapf_verify.numbers import get_kernel
 
 from .shapes import SCENES, SYMBOLIC
 
-planner = pytest.importorskip("planner")
+import planner
 
 CASES = [(name, k) for name in SCENES for k in ("float", "exact")] + [(name, "symbolic") for name in SYMBOLIC]
 

@@ -9,11 +9,11 @@ import pytest
 @pytest.mark.slow  # the whole report folder is drawn: ~15 s on an idle machine
 @pytest.mark.integration
 def test_report_has_the_makespan_table_figure_and_animation(tmp_path):
-    from planner import embedded
+    from amapf_verify.model import embedded
 
     from amapf_verify.model import load_plan
     from amapf_verify.report import write_report
-    from amapf_verify.report.pipeline import check_instance
+    from amapf_verify.pipeline import check_instance
 
     rec, art = check_instance("fig1_step6a", embedded.load("fig1_step6a"), kernels=("exact",))
     sched = rec["schedule"]

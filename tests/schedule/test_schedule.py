@@ -114,7 +114,7 @@ def test_a_schedule_moved_earlier_is_caught():
 @pytest.mark.parametrize("name", ["warehouse", "fig3_step6b"])
 def test_embedded_plans_schedule_and_certify(name):
     import planner
-    from planner import embedded
+    from amapf_verify.model import embedded
 
     from amapf_verify.model import plan_output_json
 

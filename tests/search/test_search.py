@@ -8,6 +8,7 @@ import pytest
 from gmpy2 import mpq
 
 import planner
+from amapf_verify.model import embedded
 import planner.algorithm as planner_algorithm
 from amapf_verify.certify import certify
 from amapf_verify.cli import main
@@ -51,8 +52,8 @@ def planted_search(tmp_path_factory):
 
 
 def test_embedded_instances_give_no_collision():
-    for name in planner.embedded.names():
-        inst = planner.embedded.load(name)
+    for name in embedded.names():
+        inst = embedded.load(name)
         if inst.m > 12:
             continue
         v = examine("collision", inst.to_json(), {"algorithm": "relaxed", "kernel": "exact"})
@@ -248,7 +249,7 @@ def test_external_executor_seam():
 def test_float_plans_are_snapped_before_certifying():
     from amapf_verify import strategies as S
 
-    inst = S.as_doubles(planner.embedded.load(planner.embedded.names()[0]))
+    inst = S.as_doubles(embedded.load(embedded.names()[0]))
     v = examine("collision", inst.to_json(), {"algorithm": "relaxed", "kernel": "float"})
     assert v["details"].get("snapped") is True or not v["details"].get("steps")
     # the verdict agrees with certifying the snapped plan directly

@@ -3,7 +3,7 @@
 import json
 
 from amapf_verify.cli import main
-from amapf_verify.report.pipeline import comparable, run_pipeline
+from amapf_verify.pipeline import comparable, run_pipeline
 from amapf_verify.sweep.generate import generated_instance
 
 

@@ -1,4 +1,5 @@
-"""Instances shipped with the planner (``planner/instances/``): used by the tests, the demo and CI.
+"""Instances shipped with the toolkit (``amapf_verify/model/instances/``): read by ``check``, ``validate`` and
+every command through ``embedded:NAME``, the tests, the demo and CI.
 
 Three kinds of file, each one instance named by its stem:
 

@@ -6,9 +6,9 @@ decision exactly (the exact trace must agree with itself, the float trace's disa
 disagreements*) → the per-run lemma checks (Lemmas 1–4 on the actual points).  Then the universal lemma proofs
 (``prove all``) and a short seeded adversarial search near 2√3.
 
-A stage whose part is not built (or not installed) reports ``"not available"`` and the report is then not
-certified; a stage that crashes reports ``"error"`` with the message.  Either way the other stages still run and
-the report says what happened — a report never claims what was not checked.
+Every part is imported plainly, where its stage runs (the SMT solvers, hypothesis and matplotlib are extras that
+the commands require up front).  A stage that crashes reports ``"error"`` with the message; the other stages still
+run and the report says what happened — a report never claims what was not checked.
 
 The outcome is the report model (a JSON-ready dict, ``report.json``) plus in-memory artifacts (instances, plans,
 traces) that the figures are drawn from.
@@ -16,22 +16,16 @@ traces) that the figures are drawn from.
 
 from __future__ import annotations
 
-import importlib
-import inspect
-import sys
 import time
 import traceback
-from dataclasses import dataclass, field
 from pathlib import Path
 
-from ..errors import MalformedInput
-from ..model import Instance, Plan, load_instance, snap_to_exact
-from .values import get, number, strip_seconds, to_json_value, versions
-
-REPORT_FORMAT = "amapf-verify-report/1"
-
-#: the lemmas ``prove all`` certifies universally (Lemma 3 is checked per run, on every 6(b) move)
-UNIVERSAL_LEMMAS = ("lemma1", "lemma2", "lemma4")
+from .errors import MalformedInput
+from .progress import Progress
+from .model import Instance, Plan, load_instance, snap_to_exact
+from .report.record import (REPORT_FORMAT, UNIVERSAL_LEMMAS, InstanceArtifacts, comparable, instance_certified,
+                            proof_record, report_certified)
+from .report.values import get, number, to_json_value, versions
 
 #: the constant whose sharp value is reported for each lemma, and its value in the paper
 PAPER_VALUE = {"lemma1": "sqrt(5)", "lemma2": "2*sqrt(3)", "lemma4": "2*sqrt(3)"}
@@ -45,43 +39,6 @@ DEFAULT_SEED = 0
 DEFAULT_SEARCH_EXAMPLES = 240
 
 
-class NotAvailable(Exception):
-    """A part of the toolkit that a stage calls has not been built or installed."""
-
-
-def need(module: str, *names: str):
-    """``module.name`` for each name, or :class:`NotAvailable` when the module or the name does not exist yet.
-
-    A module that exists but fails to import for another reason (a bug, a missing third-party library inside it)
-    is not "not available": that error propagates and the stage reports it.
-    """
-    try:
-        mod = importlib.import_module(module)
-    except ModuleNotFoundError as exc:
-        missing = exc.name or ""
-        if missing and (module == missing or module.startswith(missing + ".")):
-            raise NotAvailable(f"{module} is not available (not built yet)") from None
-        raise
-    found = []
-    for name in names:
-        if not hasattr(mod, name):
-            raise NotAvailable(f"{module}.{name} is not available (not built yet)")
-        found.append(getattr(mod, name))
-    return found[0] if len(found) == 1 else tuple(found)
-
-
-def call_with_supported(fn, *args, **kwargs):
-    """Call ``fn`` with the keyword arguments its signature accepts (the options of a part may be fewer)."""
-    try:
-        params = inspect.signature(fn).parameters
-    except (TypeError, ValueError):
-        return fn(*args, **kwargs)
-    if any(p.kind is inspect.Parameter.VAR_KEYWORD for p in params.values()):
-        return fn(*args, **kwargs)
-    return fn(*args, **{k: v for k, v in kwargs.items() if k in params})
-
-
-from ..progress import Progress  # noqa: E402  (one progress mechanism for every command; re-exported)
 
 
 #: (stage label, traceback text) of every stage that crashed in this process — the CLI writes them to a log file
@@ -95,8 +52,6 @@ def run_stage(fn, progress: Progress, label: str) -> dict:
     t0 = time.perf_counter()
     try:
         record = fn()
-    except NotAvailable as exc:
-        record = {"status": "not available", "message": str(exc)}
     except MalformedInput:
         raise
     except Exception as exc:  # a crash inside a part is this stage's verdict, reported with where it happened
@@ -110,25 +65,12 @@ def run_stage(fn, progress: Progress, label: str) -> dict:
     return record
 
 
-@dataclass
-class InstanceArtifacts:
-    """What the figures are drawn from (never trusted for verdicts: the certificate is)."""
-
-    instance: Instance
-    plans: dict = field(default_factory=dict)  # kernel name → Plan
-    traces: dict = field(default_factory=dict)  # kernel name → trace dict
-    certificates: dict = field(default_factory=dict)  # "exact" / "float" (plan) → Certificate
-    rechecks: dict = field(default_factory=dict)  # trace kernel → DecisionReport
-    counterexample: "Instance | None" = None
-    counterexample_state: "dict | None" = None
-    timed_plan: "Plan | None" = None  # the certified concurrent schedule of the exact plan (issue 13)
-
-
 # ----- the suite ---------------------------------------------------------------------------------------------
 def embedded_suite() -> list:
     """``[(name, Instance)]`` of the embedded instances, in the planner's order."""
-    names, load = need("planner.embedded", "names", "load")
-    return [(name, load(name)) for name in names()]
+    from .model import embedded
+
+    return [(name, embedded.load(name)) for name in embedded.names()]
 
 
 def folder_suite(path: "str | Path") -> list:
@@ -142,15 +84,16 @@ def folder_suite(path: "str | Path") -> list:
             raise MalformedInput("no instance files (*.json) in the suite folder", str(p))
     else:
         raise MalformedInput("suite not found (give a folder of instance JSON files)", str(p))
-    from ..commands import read_instance  # every file checked up front, as validate checks it (exit 2 before work)
+    from .commands import read_instance  # every file checked up front, as validate checks it (exit 2 before work)
 
     return [(f.stem, read_instance(str(f))) for f in files]
 
 
 # ----- stages for one instance -------------------------------------------------------------------------------
 def _validate(instance: Instance) -> dict:
-    validate = need("amapf_verify.model.validation", "validate")
-    result = call_with_supported(validate, instance, separation="2sqrt3", kernel="exact")
+    from .model.validation import validate
+
+    result = validate(instance, separation="2sqrt3", kernel="exact")
     valid = bool(get(result, "valid"))
     violations = to_json_value(get(result, "violations", []) or [])
     return {"status": "ok" if valid else "failed", "valid": valid, "violations": violations,
@@ -168,7 +111,7 @@ def _cost_bound(cost, lower_bound, m: int, radius) -> dict:
     Path lengths hold π (arcs), so the planner hands them over as floats; the margin 4mr − (cost − lb) is
     reported with the kernel it was compared in.
     """
-    from ..numbers import get_kernel
+    from .numbers import get_kernel
 
     c, lb = number(cost), number(lower_bound)
     if c is None or lb is None:
@@ -195,8 +138,8 @@ def _cost_bound_enclosed(plan, trace, m: int, radius) -> "dict | None":
     """
     from flint import arb
 
-    from ..geometry.lengths import bounds, path_length
-    from ..model.plan import read_path
+    from .geometry.lengths import bounds, path_length
+    from .model.plan import read_path
 
     try:
         first = trace["iterations"][0]["assignment"]
@@ -226,7 +169,8 @@ def _cost_bound_enclosed(plan, trace, m: int, radius) -> "dict | None":
 
 
 def _plan(instance: Instance, kernel: str, artifacts: InstanceArtifacts) -> dict:
-    plan = need("planner", "plan")
+    from planner import plan
+
     result = plan(instance, algorithm="relaxed", kernel=kernel)
     solved = bool(get(result, "solved"))
     rec = {"status": "ok" if solved else "failed", "solved": solved, "kernel": kernel, "algorithm": "relaxed",
@@ -255,7 +199,8 @@ def _plan(instance: Instance, kernel: str, artifacts: InstanceArtifacts) -> dict
 
 def _certify(instance: Instance, plan: "Plan | None", artifacts: "InstanceArtifacts | None" = None,
              key: str = "exact") -> dict:
-    certify = need("amapf_verify.certify", "certify")
+    from .certify import certify
+
     if plan is None:
         return {"status": "failed", "certified": False, "message": "no plan to certify"}
     if plan.kernel == "float":  # certify what the planner writes: the float plan snapped exactly
@@ -274,7 +219,8 @@ def _certify(instance: Instance, plan: "Plan | None", artifacts: "InstanceArtifa
 def _schedule(instance: Instance, plan: "Plan | None", artifacts: InstanceArtifacts) -> dict:
     """The exact plan scheduled concurrently (``amapf_verify.schedule``) and the timed plan certified: the
     makespan row — sequential time Σ|γ_i|, makespan, lower bound max_i |γ_i|, their ratio."""
-    schedule = need("amapf_verify.schedule", "schedule")
+    from .schedule import schedule
+
     if plan is None:
         return {"status": "failed", "certified": False, "message": "no plan to schedule"}
     result = schedule(instance, plan, check_input=False)  # the certificate stage has judged the input already
@@ -322,7 +268,8 @@ def minimum(m):
 
 def _recheck(instance: Instance, trace: "dict | None", produced_by: str,
             artifacts: "InstanceArtifacts | None" = None) -> dict:
-    recheck_trace = need("amapf_verify.certify", "recheck_trace")
+    from .certify import recheck_trace
+
     if trace is None:
         return {"status": "failed", "agrees": False, "message": f"no {produced_by} trace to re-check"}
     report = recheck_trace(instance, trace, kernel="exact")
@@ -345,33 +292,14 @@ def _count_by(items: list, key: str) -> dict:
 
 
 def _lemma_checks(instance: Instance, trace: "dict | None") -> dict:
-    """Per-run lemma checks (Lemma 1 on every added segment, 2 on 6(a), 3 and 4 on 6(b)) on the actual points.
+    """Per-run lemma checks (Lemma 1 on every added segment, 2 on 6(a), 3 and 4 on 6(b)) on the actual points
+    (:func:`proofs.per_run.check_trace`): a violation is a lemma hypothesis the planner broke, a lemma failure a
+    conclusion that failed while its hypotheses held (the lemma itself would be false)."""
+    from proofs.per_run import check_trace
 
-    The agreed API is ``check_trace(instance, trace) -> [{"ok", ...}, ...]``; the prover ships
-    ``check_trace(trace, instance_json) -> {"checked": {lemma: n}, "violations": [...], "lemma_failures": [...]}``.
-    Both are read: a violation is a lemma hypothesis the planner broke, a lemma failure a conclusion that failed
-    while its hypotheses held (the lemma itself would be false).
-    """
-    check_trace = need("proofs.per_run", "check_trace")
     if trace is None:
         return {"status": "failed", "message": "no trace to check"}
-    params = list(inspect.signature(check_trace).parameters)
-    if params and params[0] == "trace":
-        result = check_trace(trace, instance.to_json())
-    else:
-        result = check_trace(instance, trace)
-    if isinstance(result, dict) and "checked" in result:
-        return _lemma_checks_from_counts(to_json_value(result))
-    checks = [to_json_value(c) for c in result]
-    by_lemma: dict = {}
-    for c in checks:
-        lemma = str(c.get("lemma") or c.get("check") or "check")
-        entry = by_lemma.setdefault(lemma, {"checked": 0, "failed": 0})
-        entry["checked"] += 1
-        entry["failed"] += 0 if c.get("ok") else 1
-    failed = [c for c in checks if not c.get("ok")]
-    return {"status": "ok" if not failed else "failed", "checked": len(checks), "failed": len(failed),
-            "by_lemma": dict(sorted(by_lemma.items())), "failures": failed[:20]}
+    return _lemma_checks_from_counts(to_json_value(check_trace(trace, instance.to_json())))
 
 
 def _lemma_checks_from_counts(result: dict) -> dict:
@@ -434,8 +362,8 @@ def check_instance_task(task: dict) -> dict:
     """:func:`check_instance` as an engine task (:mod:`amapf_verify.engines`): ``{"name", "instance" (JSON),
     "kernels"}`` in, ``{"record", "artifacts"}`` out, all plain JSON — the record exactly as the local run
     makes it, the artifacts as the report writes them (plans, traces, certificates, re-checks)."""
-    from ..model import plan_output_json
-    from .values import jsonable  # not .render: a worker needs no matplotlib
+    from .model import plan_output_json
+    from .report.values import jsonable  # not .render: a worker needs no matplotlib
 
     instance = Instance.from_json(task["instance"], task["name"])
     rec, art = check_instance(task["name"], instance, kernels=tuple(task["kernels"]))
@@ -451,13 +379,13 @@ def check_instance_task(task: dict) -> dict:
 def check_suite_on(engine, suite: list, kernels, progress: "Progress | None" = None) -> tuple:
     """Every instance's :func:`check_instance` on an engine; ``(records, artifacts)`` in suite order.  A task the
     engine could not bring back (its worker lost for good) is that instance's ``error`` record, never dropped."""
-    from ..model import load_plan
+    from .model import load_plan
 
     progress = progress or Progress(False)
     payloads = {f"{k:05d}": {"name": name, "instance": inst.to_json(), "kernels": list(kernels)}
                 for k, (name, inst) in enumerate(suite)}
     outcomes = {}
-    for outcome in engine.map("amapf_verify.report.pipeline:check_instance_task", payloads):
+    for outcome in engine.map("amapf_verify.pipeline:check_instance_task", payloads):
         outcomes[outcome.key] = outcome
         progress(f"{suite[int(outcome.key)][0]}: checked on {engine.name}"
                  + ("" if outcome.ok else f" — lost: {outcome.error}"))
@@ -481,32 +409,15 @@ def check_suite_on(engine, suite: list, kernels, progress: "Progress | None" = N
     return records, artifacts
 
 
-def instance_certified(rec: dict) -> bool:
-    """Certified: valid, solved under exact within the 4m bound, plan certified, decisions re-checked, lemmas held.
-
-    The float run is informative (its disagreements are reported), never part of the verdict.
-    """
-    exact_plan = rec.get("plans", {}).get("exact", {})
-    return (rec.get("validation", {}).get("status") == "ok"
-            and exact_plan.get("status") == "ok"
-            and rec.get("certificate", {}).get("status") == "certified"
-            and rec.get("recheck", {}).get("status") == "ok"
-            and rec.get("lemma_checks", {}).get("status") == "ok")
-
-
 # ----- global stages ---------------------------------------------------------------------------------------------
 def prover():
-    """``prove(lemma_name, overrides=None) -> dict``: the agreed ``proofs.prove(lemma, params)`` when the prover
-    exports it, else the prover's engine (``proofs.engine.prove`` over ``proofs.lemmas.LEMMAS``) — the same call
+    """``prove(lemma_name, overrides=None) -> dict``: the prover's engine over its lemmas, the same call
     ``amapf-verify prove`` makes."""
-    try:
-        prove = need("proofs", "prove")
-        return lambda lemma, overrides=None: to_json_value(prove(lemma, overrides))
-    except NotAvailable:
-        engine_prove = need("proofs.engine", "prove")
-        lemmas, resolve = need("proofs.lemmas", "LEMMAS", "resolve_params")
-        return lambda lemma, overrides=None: to_json_value(
-            engine_prove(lemmas[lemma], resolve(lemmas[lemma], dict(overrides or {}))))
+    from proofs.engine import prove
+    from proofs.lemmas import LEMMAS, resolve_params
+
+    return lambda lemma, overrides=None: to_json_value(
+        prove(LEMMAS[lemma], resolve_params(LEMMAS[lemma], dict(overrides or {}))))
 
 
 def _prove_one(lemma: str, sharp: bool = True) -> dict:
@@ -539,22 +450,6 @@ def sharp_constant(lemma: str, prove, at_paper_value: "dict | None" = None) -> d
             "paper_value_sharp": bracketed and candidate == paper}
 
 
-def proof_record(lemma: str, result: dict, sharp=None) -> dict:
-    """The report's view of a prover result: the agreed fields, the parameters, which engines proved each case
-    (cross-checked = every case proved by two engines), and the sharp constant.  Solver statistics and timings
-    inside the cases are left out: they differ from run to run."""
-    rec = {"lemma": result.get("lemma", lemma), "status": str(result.get("status", "unknown")),
-           "method": result.get("method"), "params": result.get("params"),
-           "counterexample": result.get("counterexample")}
-    cases = result.get("cases")
-    if isinstance(cases, list):
-        rec["cases"] = [{"case": c.get("case"), "proved_by": c.get("proved_by"), "sat_by": c.get("sat_by")}
-                        for c in cases if isinstance(c, dict)]
-        rec["cross_checked"] = bool(rec["cases"]) and all(len(c["proved_by"] or []) >= 2 for c in rec["cases"])
-    rec["sharp"] = sharp if sharp is not None else result.get("sharp")
-    return rec
-
-
 def prove_all(progress: Progress, sharp: bool = True) -> list:
     out = []
     for lemma in UNIVERSAL_LEMMAS:
@@ -569,7 +464,8 @@ def prove_all(progress: Progress, sharp: bool = True) -> list:
 def _prove_theorem5(sharp: bool) -> dict:
     """Theorem 5 by its lemma chain at 2√3 and (bnb only, no bisection: a few seconds) its sharp separation:
     certified at 4/√3 and refuted just below by the hexagram in free space, bracketed with obstacles."""
-    prove_theorem5, sharp_theorem5 = need("proofs.theorem5", "prove_theorem5", "sharp_theorem5")
+    from proofs.theorem5 import prove_theorem5, sharp_theorem5
+
     result = prove_theorem5("2*sqrt(3)")
     result.pop("_raw", None)
     rec = proof_record("theorem5", to_json_value(result))
@@ -582,13 +478,11 @@ def _prove_theorem5(sharp: bool) -> dict:
 def _search(seed: int, max_examples: int, target: str = "collision", out: "str | Path | None" = None) -> dict:
     """A seeded search with a fixed number of examples and no example database (a replayed database entry would
     make two runs differ): the same seed gives the same report."""
-    try:
-        run_search = need("amapf_verify.search", "run_search")
-    except NotAvailable:
-        run_search = need("amapf_verify.search.engine", "run_search")
-    result = to_json_value(call_with_supported(run_search, target, max_examples=max_examples, seed=seed,
-                                               separation="2*sqrt(3)", algorithm="relaxed", kernel="exact",
-                                               out=None if out is None else str(out), use_database=False))
+    from .search.engine import run_search
+
+    result = to_json_value(run_search(target, max_examples=max_examples, seed=seed, separation="2*sqrt(3)",
+                                      algorithm="relaxed", kernel="exact", out=None if out is None else str(out),
+                                      use_database=False))
     found = [_relative_files(c, out) for c in (result.get("counterexamples") or [])]
     return {"status": "ok" if not found else "failed", "target": result.get("target", target), "seed": seed,
             "separation": result.get("separation", "2*sqrt(3)"), "max_examples": max_examples,
@@ -660,44 +554,8 @@ def run_pipeline(suite=None, *, kernels=("float", "exact"), prove: bool = True, 
                         else {"status": "skipped"})
     report["versions"] = versions()
     report["certified"] = report_certified(report, require_search=search, require_proofs=prove)
-    from .claims import claims
+    from .report.claims import claims
 
     report["claims"] = claims(report)
     report["seconds"] = round(time.perf_counter() - t0, 3)
     return report, artifacts
-
-
-def report_certified(report: dict, require_search: bool = True, require_proofs: bool = True) -> bool:
-    """Everything certified: a non-empty suite, every instance certified, every universal lemma certified, and
-    the search found nothing."""
-    instances = report.get("instances", [])
-    if report.get("suite", {}).get("status") not in (None, "ok") or not instances:
-        return False
-    if not all(rec.get("certified") for rec in instances):
-        return False
-    if require_proofs:
-        lemmas = {rec.get("lemma"): rec.get("status") for rec in report.get("lemmas", [])}
-        if any(lemmas.get(lemma) != "certified" for lemma in UNIVERSAL_LEMMAS):
-            return False
-    if require_search and report.get("search", {}).get("status") != "ok":
-        return False
-    return True
-
-
-def comparable(report: dict, budget_dependent: bool = True) -> dict:
-    """The part of a report that must be identical on the same inputs: every ``seconds`` key and the library
-    versions removed.  With ``budget_dependent=False`` also what depends on how fast the machine is: which proof
-    engines answered within their time budget (a lemma's ``method``, its ``cases``, ``cross_checked``, the
-    counterexample found below a sharp constant, and the claims' ``how`` for lemmas) — the verdicts stay."""
-    out = strip_seconds(report)
-    out.pop("versions", None)
-    if not budget_dependent:
-        for rec in out.get("lemmas", []):
-            for key in ("method", "cases", "cross_checked"):
-                rec.pop(key, None)
-            if isinstance(rec.get("sharp"), dict):  # which engine found the counterexample first
-                rec["sharp"].pop("counterexample_below", None)
-        for row in out.get("claims", []):
-            if row.get("claim", "").startswith("Lemma") and row.get("claim") != "Lemma 3":
-                row.pop("how", None)
-    return out
