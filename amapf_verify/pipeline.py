@@ -84,7 +84,7 @@ def folder_suite(path: "str | Path") -> list:
             raise MalformedInput("no instance files (*.json) in the suite folder", str(p))
     else:
         raise MalformedInput("suite not found (give a folder of instance JSON files)", str(p))
-    from .commands import read_instance  # every file checked up front, as validate checks it (exit 2 before work)
+    from .model.reading import read_instance  # every file checked up front, as validate checks it (exit 2 before work)
 
     return [(f.stem, read_instance(str(f))) for f in files]
 

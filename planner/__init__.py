@@ -5,8 +5,8 @@
 exactly.  The shipped instances are the model's (:mod:`amapf_verify.model.embedded`).
 """
 
-from .algorithm import (ALGORITHMS, NoStandaloneGoal, PlannerError, PlanResult, RequirementViolation,
-                        check_requirements, plan)
+from .algorithm import ALGORITHMS, PlanResult, check_requirements, plan
+from .errors import NoStandaloneGoal, PlannerError, RequirementViolation
 from .safety import check_moves
 
 __all__ = ["ALGORITHMS", "NoStandaloneGoal", "PlanResult", "PlannerError", "RequirementViolation",

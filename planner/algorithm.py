@@ -34,6 +34,8 @@ from amapf_verify.numbers import get_kernel
 
 from .assignment import IncrementalAssignment, Infeasible
 from .columns import columns, path_clear_of
+from .components import check_balanced
+from .errors import NoStandaloneGoal, PlannerError, RequirementViolation
 from .freespace import FreeSpace
 from .geodesics import EdgeRejected, SegmentCandidates, TangentGraph
 from .paths import GPath, Seg
@@ -69,28 +71,6 @@ def _fl(x) -> str:
     """A float as its shortest round-trip decimal (the certificate's numbers are whatever is written: the
     certifier checks them as the rationals they spell)."""
     return repr(float(x))
-
-
-class PlannerError(Exception):
-    """The planner cannot proceed (exit code 1)."""
-
-
-class RequirementViolation(PlannerError):
-    """The instance violates the algorithm's separation/clearance requirements; ``violations`` says which."""
-
-    def __init__(self, message, violations=()):
-        super().__init__(message)
-        self.violations = list(violations)
-
-
-class NoStandaloneGoal(PlannerError):
-    """No goal is standalone for the optimal assignment — the paper's Theorem 5 fails on this input.
-    ``state`` is the full state (counterexample JSON)."""
-
-    def __init__(self, message, state, planner=None):
-        super().__init__(message)
-        self.state = state
-        self.planner = planner  # the planner at that state (its F, lengths and geodesics), for certification
 
 
 @dataclass
@@ -523,8 +503,6 @@ class _Planner:
 
     # ----- the main loop ---------------------------------------------------------------------------------------
     def run(self):
-        from .components import check_balanced  # (components imports this module's PlannerError)
-
         K, fs = self.K, self.fs
         it = 0
         comps = check_balanced(self._graph())  # every component of F holds as many goals as starts

@@ -17,7 +17,7 @@ from __future__ import annotations
 import numpy as np
 from scipy.sparse.csgraph import connected_components
 
-from .algorithm import PlannerError
+from .errors import PlannerError
 
 
 class UnbalancedComponent(PlannerError):

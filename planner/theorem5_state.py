@@ -75,7 +75,8 @@ def check_instance(instance) -> dict:
         res = check_free_space(instance)
         res["geodesics"] = "segments (free space), exact lengths"
         return res
-    from planner.algorithm import PlannerError, _Planner
+    from planner.algorithm import _Planner
+    from planner.errors import PlannerError
 
     p = _Planner(instance, "relaxed", "exact", False, False)
     try:

@@ -53,7 +53,7 @@ def _lemma3(args) -> dict:
     if args.trace:
         if not args.instance:
             raise MalformedInput("--trace needs --instance", where="--trace")
-        from amapf_verify.commands import read_instance
+        from amapf_verify.model.reading import read_instance
 
         read_instance(args.instance)  # the instance reader every command uses (refuses what validate refuses)
         rep = per_run.check_files(args.trace, args.instance)

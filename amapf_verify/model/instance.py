@@ -29,7 +29,8 @@ from gmpy2 import mpq
 from ..errors import MalformedInput
 from ..jsonio import load_exact, loads_exact
 from ..numbers import exact
-from ..numbers.parse import decimal_to_rational, read_exact_rational
+from ..numbers.parse import decimal_to_rational
+from ..numbers.reading import read_exact_rational
 
 Point = tuple  # (mpq, mpq)
 

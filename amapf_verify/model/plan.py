@@ -23,7 +23,7 @@ from dataclasses import dataclass, field
 from ..errors import MalformedInput
 from ..jsonio import load_exact, loads_exact
 from ..numbers import get_kernel
-from ..numbers.parse import read_exact_number
+from ..numbers.reading import read_exact_number
 
 PLAN_KINDS = ("sequential", "timed")
 

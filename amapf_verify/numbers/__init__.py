@@ -2,8 +2,9 @@
 ``symbolic`` (sympy, the reference).  ``get_kernel(name)`` returns one; see :mod:`.kernel` for the interface."""
 
 from .exact import ExactnessError, Real
-from .kernel import KERNEL_NAMES, Kernel, get_kernel
+from .kernel import Kernel
 from .parse import NumberSyntaxError, decimal_to_rational
+from .registry import KERNEL_NAMES, get_kernel
 
 __all__ = [
     "KERNEL_NAMES",

@@ -1,4 +1,5 @@
-"""The number-kernel interface: one bundle of a number type and its exact-sign operations, chosen by name.
+"""The number-kernel interface: one bundle of a number type and its exact-sign operations.  The concrete kernels
+(:mod:`.float_kernel`, :mod:`.exact_kernel`, :mod:`.symbolic`) implement it; :mod:`.registry` chooses one by name.
 
 Algorithms are written once against this interface (CGAL's kernel idea): numbers combine with Python's
 ``+ - * /`` operators; everything that *decides* goes through :meth:`Kernel.sign` / :meth:`Kernel.cmp`, which are
@@ -12,9 +13,6 @@ from __future__ import annotations
 from abc import ABC, abstractmethod
 
 from .parse import parse_expression
-
-KERNEL_NAMES = ("float", "exact", "symbolic")
-
 
 class Kernel(ABC):
     #: "float" | "exact" | "symbolic"
@@ -97,23 +95,3 @@ class Kernel(ABC):
 
     def __repr__(self):
         return f"<{self.name} kernel>"
-
-
-_KERNELS: dict[str, Kernel] = {}
-
-
-def get_kernel(name: "str | Kernel") -> Kernel:
-    """The kernel called ``name`` (``"float"``, ``"exact"`` or ``"symbolic"``); a Kernel passes through."""
-    if isinstance(name, Kernel):
-        return name
-    if name not in _KERNELS:
-        if name == "float":
-            from .float_kernel import FloatKernel as cls
-        elif name == "exact":
-            from .exact_kernel import ExactKernel as cls
-        elif name == "symbolic":
-            from .symbolic import SymbolicKernel as cls
-        else:
-            raise ValueError(f"unknown kernel {name!r} (choose from {', '.join(KERNEL_NAMES)})")
-        _KERNELS[name] = cls()
-    return _KERNELS[name]
