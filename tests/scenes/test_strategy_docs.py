@@ -23,7 +23,8 @@ def test_every_public_strategy_has_a_running_example(name):
     fn = getattr(S, name)
     doc = inspect.getdoc(fn) or ""
     assert "Example::" in doc and (name in HELPERS or ">>> check()" in doc), f"{name} has no docstring example"
-    test = doctest.DocTestParser().get_doctest(doc, dict(vars(S)), name, S.__file__, 0)
+    module = inspect.getmodule(fn)  # the module that defines it (the package re-exports it)
+    test = doctest.DocTestParser().get_doctest(doc, {**vars(S), **vars(module)}, name, module.__file__, 0)
     runner = doctest.DocTestRunner(optionflags=doctest.ELLIPSIS)
     runner.run(test)
     assert runner.failures == 0 and runner.tries > 0
