@@ -19,8 +19,7 @@ import traceback
 from pathlib import Path
 
 from . import __version__
-from .errors import EXIT_INTERNAL, EXIT_MALFORMED, EXIT_UNKNOWN, MalformedInput, write_error_log
-from .numbers.exact import ExactnessError
+from .errors import EXIT_INTERNAL, EXIT_MALFORMED, EXIT_UNKNOWN, ExactnessError, MalformedInput, write_error_log
 from .extras import missing_extra, require
 from .outputs import check_outputs, declared, output_folder
 
@@ -60,7 +59,21 @@ class _Parser(argparse.ArgumentParser):
         self.exit(EXIT_MALFORMED, f"{self.prog}: error: {message}\n")
 
 
-def build_parser() -> argparse.ArgumentParser:
+def chosen_command(argv: "list[str]") -> "str | None":
+    """The subcommand ``argv`` names: its first word that is not an option (the top-level options take no value),
+    or None (``--version``, ``--help``, nothing)."""
+    for word in argv:
+        if word == "--":
+            return None
+        if not word.startswith("-"):
+            return word if word in COMMANDS else None
+    return None
+
+
+def build_parser(only: "str | None | bool" = True) -> argparse.ArgumentParser:
+    """The parser with every subcommand; with ``only=NAME`` (or None) only that command's module is imported and
+    its arguments added — the others are listed for ``--help`` — so that ``--version`` and each command start
+    without importing the modules of the thirteen others (issue 19.7)."""
     parser = _Parser(prog="amapf-verify", description=DESCRIPTION, epilog=EPILOG,
                      formatter_class=argparse.RawDescriptionHelpFormatter)
     parser.add_argument("--version", action="version", version=f"amapf-verify {__version__}")
@@ -69,6 +82,8 @@ def build_parser() -> argparse.ArgumentParser:
     sub = parser.add_subparsers(dest="command", metavar="COMMAND", parser_class=_Parser)
     for name, help_text in COMMANDS.items():
         p = sub.add_parser(name, help=help_text, description=help_text)
+        if only is not True and name != only:
+            continue
         module = importlib.import_module(f"amapf_verify.commands.{COMMAND_MODULES.get(name, name)}")
         module.add_arguments(p)
         p.add_argument("--debug", action="store_true", default=argparse.SUPPRESS,
@@ -92,7 +107,8 @@ def _where(exc: BaseException) -> str:
 
 
 def main(argv: "list[str] | None" = None) -> int:
-    parser = build_parser()
+    argv = sys.argv[1:] if argv is None else list(argv)
+    parser = build_parser(only=chosen_command(argv))
     args = parser.parse_args(argv)
     if args.command is None:
         parser.print_help()

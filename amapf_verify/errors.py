@@ -22,6 +22,12 @@ class MalformedInput(ValueError):
         return f"{self.where}: {self.message}" if self.where else self.message
 
 
+class ExactnessError(ArithmeticError):
+    """The exact kernel cannot decide a sign within its resources (never a wrong answer): exit 3, undecided.
+    (Raised by :mod:`amapf_verify.numbers.exact`, which re-exports it; defined here so that the CLI can catch it
+    without loading the kernels.)"""
+
+
 class InternalError(RuntimeError):
     """A bug detected by the toolkit itself (e.g. the planner produced a plan the certifier rejects): exit 4."""
 

@@ -30,6 +30,7 @@ import flint
 import gmpy2
 from gmpy2 import mpq, mpz
 
+from ..errors import ExactnessError  # noqa: F401  (raised here, re-exported: the errors module owns it)
 from . import interval as iv
 
 MPQ = type(mpq(0))
@@ -43,8 +44,6 @@ SIGN_STATS = {"rational": 0, "interval": 0, "arb": 0, "separation_bound": 0}
 MAX_PRECISION = 1 << 22
 
 
-class ExactnessError(ArithmeticError):
-    """The exact kernel cannot decide a sign within its resources (never a wrong answer)."""
 
 
 def rational(x) -> MPQ:
