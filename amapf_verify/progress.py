@@ -5,8 +5,9 @@ CI logs are not terminals, and a job silent for minutes looks hung.  So when std
 * :class:`Progress` (named stages: the pipeline of ``demo`` / ``certify``) prints a stage's line when at least
   :data:`INTERVAL` seconds passed since the last line, always prints problems, and a heartbeat thread prints
   ``still running: STAGE`` when a single stage takes longer than that;
-* :func:`counter` (a known number of steps: moves certified, pairs of a batch) prints ``DESC: done/total (p%),
-  ETA …`` at most every :data:`INTERVAL` seconds.
+* :class:`bar` (a counted run: moves certified, pairs of a batch, search examples, sweep runs; :class:`counter`
+  is its ``with … as tick`` form) prints ``DESC: done/total UNITs (p%), rate, elapsed, ETA …`` at most every
+  :data:`INTERVAL` seconds and when the run is complete.
 """
 
 from __future__ import annotations
@@ -27,8 +28,10 @@ def _is_tty(stream) -> bool:
 
 
 def _clock(seconds: float) -> str:
-    seconds = int(seconds + 0.5)
-    return f"{seconds // 60}m{seconds % 60:02d}s" if seconds >= 60 else f"{seconds}s"
+    seconds = int(round(seconds))
+    h, rest = divmod(seconds, 3600)
+    m, s = divmod(rest, 60)
+    return f"{h}:{m:02d}:{s:02d}" if h else f"{m}:{s:02d}"
 
 
 class Progress:
@@ -94,90 +97,61 @@ class Progress:
                     self._print(f"still running: {self._label} ({_clock(now - self._since)} so far)")
 
 
-class counter:
-    """``with counter(total, "certify", unit="move") as tick: ... tick()`` — tqdm on a terminal (when the run is
-    long enough to matter: ``total >= min_total``), else a line every few seconds with an ETA (none for a run
-    shorter than that)."""
-
-    def __init__(self, total: int, desc: str, unit: str = "it", stream=None, min_total: int = 1,
-                 interval: float = INTERVAL, enabled: bool = True):
-        self.total, self.desc, self.unit = total, desc, unit
-        self.stream = stream or sys.stderr
-        self.enabled = enabled
-        self.min_total = min_total
-        self.interval = interval
-        self.done = 0
-        self.bar = None
-        self.t0 = time.perf_counter()
-        self._last = self.t0
-
-    def __enter__(self):
-        if self.enabled and _is_tty(self.stream) and self.total >= self.min_total:
-            from tqdm import tqdm
-
-            self.bar = tqdm(total=self.total, unit=self.unit, desc=self.desc, file=self.stream, leave=False)
-        return self.tick
-
-    def tick(self, n: int = 1) -> None:
-        self.done += n
-        if not self.enabled:
-            return
-        if self.bar is not None:
-            self.bar.update(n)
-            return
-        now = time.perf_counter()
-        if now - self._last >= self.interval:
-            self._last = now
-            elapsed = now - self.t0
-            pct = 100.0 * self.done / self.total if self.total else 100.0
-            eta = elapsed * (self.total - self.done) / self.done if self.done else None
-            print(f"{self.desc}: {self.done}/{self.total} {self.unit}s ({pct:.0f}%), {_clock(elapsed)} elapsed"
-                  + (f", ETA {_clock(eta)}" if eta is not None else ""), file=self.stream, flush=True)
-
-    def __exit__(self, *exc):
-        if self.bar is not None:
-            self.bar.close()
-        return False
-
-
 class bar:
-    """A tqdm-like bar (``update(n)``, ``close()``, a context manager): tqdm on a terminal, otherwise one line every
-    few seconds (with an ETA when ``total`` is known)."""
+    """The one progress bar for a counted run (moves certified, pairs of a batch, search examples, sweep runs):
+    tqdm on a terminal (when the run is long enough to matter: ``total >= min_total``), otherwise a line
+    ``DESC: done/total UNITs (p%), rate UNITs/min, elapsed, ETA …`` at most every ``interval`` seconds and, once it has
+    spoken, when the run is complete.  ``update(n, note="")``, ``close()``; a context manager; ``enabled=False`` silences it."""
 
     def __init__(self, total: "int | None", desc: str, unit: str = "it", stream=None, interval: float = INTERVAL,
-                 **tqdm_options):
+                 enabled: bool = True, terminal: "bool | None" = None, min_total: int = 1, **tqdm_options):
         self.stream = stream or sys.stderr
-        self.total, self.desc, self.unit, self.interval = total, desc, unit, interval
-        self.n = 0
+        self.total, self.desc, self.unit, self.interval, self.enabled = total, desc, unit, interval, enabled
+        self.terminal = _is_tty(self.stream) if terminal is None else terminal
+        self.done = 0
         self.t0 = self._last = time.perf_counter()
+        self._printed = False
         self._tqdm = None
-        if _is_tty(self.stream):
+        if enabled and self.terminal and (total is None or total >= min_total):
             from tqdm import tqdm
 
             self._tqdm = tqdm(total=total, unit=unit, desc=desc, file=self.stream, **tqdm_options)
 
-    def update(self, n: int = 1) -> None:
-        self.n += n
+    def update(self, n: int = 1, note: str = "") -> None:
+        self.done += n
+        if not self.enabled:
+            return
         if self._tqdm is not None:
             self._tqdm.update(n)
+            if note:
+                self._tqdm.set_postfix_str(note, refresh=False)
             return
         now = time.perf_counter()
-        if now - self._last < self.interval:
-            return
-        self._last = now
+        # the line at the end only for a run that has reported before (a short run stays silent in a log)
+        if now - self._last >= self.interval or (self.done == self.total and self._printed):
+            self._last, self._printed = now, True
+            try:
+                print(self.line(now, note), file=self.stream, flush=True)
+            except (OSError, ValueError):  # the log went away (closed pipe or stream): stop talking
+                self.enabled = False
+
+    def line(self, now: "float | None" = None, note: str = "") -> str:
+        now = time.perf_counter() if now is None else now
         elapsed = now - self.t0
-        done = f"{self.n}/{self.total} {self.unit}s" if self.total else f"{self.n} {self.unit}s"
-        eta = ""
-        if self.total and self.n:
-            eta = f", ETA {_clock(elapsed * (self.total - self.n) / self.n)}"
-        try:
-            print(f"{self.desc}: {done}, {_clock(elapsed)} elapsed{eta}", file=self.stream, flush=True)
-        except (OSError, ValueError):
-            self.interval = float("inf")
+        rate = self.done / elapsed if elapsed > 0 else 0.0
+        if self.total:
+            left = self.total - self.done
+            eta = "done" if left <= 0 else f"ETA {_clock(left / rate)}" if rate > 0 else "ETA ?"
+            count = f"{self.done}/{self.total} {self.unit}s ({100.0 * self.done / self.total:.0f}%)"
+        else:
+            eta, count = "", f"{self.done} {self.unit}s"
+        return (f"{self.desc}: {count}, {rate * 60:.1f} {self.unit}s/min, {_clock(elapsed)} elapsed"
+                + (f", {eta}" if eta else "") + (f" — {note}" if note else ""))
 
     def close(self) -> None:
         if self._tqdm is not None:
             self._tqdm.close()
+            self._tqdm = None
 
     def __enter__(self):
         return self
@@ -185,3 +159,18 @@ class bar:
     def __exit__(self, *exc):
         self.close()
         return False
+
+
+class counter(bar):
+    """``with counter(total, "certify", unit="move") as tick: ... tick()`` — :class:`bar` whose context gives its
+    ``update``; a tqdm bar on a terminal does not stay on the screen after the run."""
+
+    def __init__(self, total: int, desc: str, unit: str = "it", stream=None, min_total: int = 1,
+                 interval: float = INTERVAL, enabled: bool = True):
+        super().__init__(total, desc, unit, stream, interval, enabled, min_total=min_total, leave=False)
+
+    def __enter__(self):
+        return self.update
+
+    def tick(self, n: int = 1) -> None:
+        self.update(n)

@@ -131,11 +131,11 @@ def _movingai_tasks(args, common) -> list:
 def run(args) -> int:
     from ..engines import engine_from_args, start
     from ..sweep import run_sweep
-    from ..sweep.progress import RunProgress
+    from ..progress import bar
 
     tasks = build_tasks(args)
     engine = engine_from_args(args)
-    progress = RunProgress(len(tasks), enabled=not args.quiet)
+    progress = bar(len(tasks), "sweep", unit="run", interval=10.0, enabled=not args.quiet)
     meta = {"algorithm": args.algorithm, "kernel": args.kernel, "allow_below_bound": args.allow_below_bound,
             "command": "amapf-verify " + " ".join(sys.argv[1:]) if sys.argv[1:] else None}
     import signal

@@ -14,7 +14,7 @@ from collections import Counter
 from pathlib import Path
 
 from ..jsonio import write_json
-from .progress import RunProgress
+from ..progress import bar
 from .run import STATUSES, empty_row
 from .store import ResultStore
 from .table import write_table
@@ -31,7 +31,7 @@ def lost_row(task: dict, error: str) -> dict:
     return row
 
 
-def run_sweep(tasks: list, out_dir, engine, *, progress: "RunProgress | None" = None, table_format: str = "auto",
+def run_sweep(tasks: list, out_dir, engine, *, progress: "bar | None" = None, table_format: str = "auto",
               meta: "dict | None" = None) -> dict:
     """Run every task not already finished in ``out_dir/results.jsonl`` on ``engine`` (entered by the caller);
     write the table, plots and ``sweep.json``; return the summary (also in ``sweep.json``)."""
@@ -44,7 +44,7 @@ def run_sweep(tasks: list, out_dir, engine, *, progress: "RunProgress | None" = 
     finished = store.finished()
     todo = {t["id"]: t for t in tasks if t["id"] not in finished}
     resumed = len(tasks) - len(todo)
-    progress = progress or RunProgress(len(tasks), enabled=False)
+    progress = progress or bar(len(tasks), "sweep", unit="run", enabled=False)
     if resumed:
         progress.update(resumed, note=f"{resumed} resumed")
     t0 = time.perf_counter()

@@ -16,7 +16,7 @@ from amapf_verify.model.validation import validate
 from amapf_verify.sweep import run_sweep
 from amapf_verify.sweep.generate import MARGIN_DIGITS, generated_instance
 from amapf_verify.sweep.plots import fitted_exponent
-from amapf_verify.sweep.progress import RunProgress
+from amapf_verify.progress import bar
 from amapf_verify.sweep.store import ResultStore
 from amapf_verify.sweep.table import read_table
 from amapf_verify.sweep.tasks import generated_tasks
@@ -155,12 +155,12 @@ def test_fitted_exponent_recovers_a_known_power_law():
 
 def test_progress_lines_with_eta_when_not_a_terminal():
     stream = io.StringIO()
-    progress = RunProgress(4, stream=stream, interval=0.0, terminal=False)
+    progress = bar(4, "sweep", unit="run", stream=stream, interval=0.0, terminal=False)
     progress.update(1)
     progress.update(3, note="verified")
     lines = stream.getvalue().splitlines()
-    assert lines[0].startswith("sweep: 1/4 runs (25 %)") and "ETA" in lines[0]
-    assert lines[-1].startswith("sweep: 4/4 runs (100 %)") and "done — verified" in lines[-1]
+    assert lines[0].startswith("sweep: 1/4 runs (25%)") and "ETA" in lines[0]
+    assert lines[-1].startswith("sweep: 4/4 runs (100%)") and "done — verified" in lines[-1]
 
 
 # ----- the command ------------------------------------------------------------------------------------------------
