@@ -23,14 +23,16 @@ from pathlib import Path
 from .errors import MalformedInput
 from .progress import Progress
 from .model import Instance, Plan, load_instance, snap_to_exact
+from .model.constants import CLEARANCE, LEMMA2_SHARP_SEPARATION, RELAXED_SEPARATION
 from .report.record import (REPORT_FORMAT, UNIVERSAL_LEMMAS, InstanceArtifacts, comparable, instance_certified,
                             proof_record, report_certified)
 from .report.values import get, number, to_json_value, versions
 
 #: the constant whose sharp value is reported for each lemma, and its value in the paper
-PAPER_VALUE = {"lemma1": "sqrt(5)", "lemma2": "2*sqrt(3)", "lemma4": "2*sqrt(3)"}
+PAPER_VALUE = {"lemma1": CLEARANCE, "lemma2": RELAXED_SEPARATION, "lemma4": RELAXED_SEPARATION}
 #: the candidate sharp value of that constant (derived by hand, see :func:`sharp_constant`; checked by the prover)
-SHARP_CANDIDATE = {"lemma1": ("clearance", "sqrt(5)"), "lemma2": ("sep", "2*sqrt(2)"), "lemma4": ("sep", "2*sqrt(3)")}
+SHARP_CANDIDATE = {"lemma1": ("clearance", CLEARANCE), "lemma2": ("sep", LEMMA2_SHARP_SEPARATION),
+                   "lemma4": ("sep", RELAXED_SEPARATION)}
 #: how far below the candidate the prover must find an exact counterexample (bisection: ``prove --sharp``)
 SHARP_MARGIN = "1/10"  # 1/100 works too but, on a loaded machine, the solvers may time out there
 
@@ -93,11 +95,11 @@ def folder_suite(path: "str | Path") -> list:
 def _validate(instance: Instance) -> dict:
     from .model.validation import validate
 
-    result = validate(instance, separation="2sqrt3", kernel="exact")
+    result = validate(instance, separation=RELAXED_SEPARATION, kernel="exact")
     valid = bool(get(result, "valid"))
     violations = to_json_value(get(result, "violations", []) or [])
     return {"status": "ok" if valid else "failed", "valid": valid, "violations": violations,
-            "separation": "2*sqrt(3)", "clearance": "sqrt(5)", "kernel": "exact"}
+            "separation": RELAXED_SEPARATION, "clearance": CLEARANCE, "kernel": "exact"}
 
 
 def _steps(steps) -> dict:
@@ -466,7 +468,7 @@ def _prove_theorem5(sharp: bool) -> dict:
     certified at 4/√3 and refuted just below by the hexagram in free space, bracketed with obstacles."""
     from proofs.theorem5 import prove_theorem5, sharp_theorem5
 
-    result = prove_theorem5("2*sqrt(3)")
+    result = prove_theorem5(RELAXED_SEPARATION)
     result.pop("_raw", None)
     rec = proof_record("theorem5", to_json_value(result))
     rec["scopes"] = result.get("scopes")
@@ -480,12 +482,12 @@ def _search(seed: int, max_examples: int, target: str = "collision", out: "str |
     make two runs differ): the same seed gives the same report."""
     from .search.engine import run_search
 
-    result = to_json_value(run_search(target, max_examples=max_examples, seed=seed, separation="2*sqrt(3)",
+    result = to_json_value(run_search(target, max_examples=max_examples, seed=seed, separation=RELAXED_SEPARATION,
                                       algorithm="relaxed", kernel="exact", out=None if out is None else str(out),
                                       use_database=False))
     found = [_relative_files(c, out) for c in (result.get("counterexamples") or [])]
     return {"status": "ok" if not found else "failed", "target": result.get("target", target), "seed": seed,
-            "separation": result.get("separation", "2*sqrt(3)"), "max_examples": max_examples,
+            "separation": result.get("separation", RELAXED_SEPARATION), "max_examples": max_examples,
             "examined": result.get("examined"), "found": len(found), "verdict": result.get("verdict"),
             "closest_margin": result.get("closest_margin"), "counterexamples": found[:10]}
 

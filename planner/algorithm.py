@@ -30,6 +30,7 @@ import numpy as np
 
 from amapf_verify import geometry as G
 from amapf_verify.model import Move, Plan
+from amapf_verify.model.constants import CLEARANCE, SEPARATION  # noqa: F401  (part of this module's API)
 from amapf_verify.numbers import get_kernel
 
 from .assignment import IncrementalAssignment, Infeasible
@@ -41,9 +42,8 @@ from .geodesics import EdgeRejected, SegmentCandidates, TangentGraph
 from .paths import GPath, Seg
 
 ALGORITHMS = ("relaxed", "original")
-#: separation requirement (in units of r) of each algorithm; clearance is √5 r for both
-SEPARATION = {"original": "4", "relaxed": "2*sqrt(3)"}
-CLEARANCE = "sqrt(5)"
+#: separation requirement (in units of r) of each algorithm (SEPARATION); clearance is √5 r for both (CLEARANCE):
+#: the paper's constants, amapf_verify.model.constants
 TRACE_FORMAT = "amapf-verify-trace/1"
 COUNTEREXAMPLE_FORMAT = "amapf-verify-counterexample/1"
 #: the first computation of a column reaches its FIRST_NEAREST nearest starts (Euclidean) times FIRST_SLACK, + 4r

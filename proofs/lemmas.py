@@ -25,6 +25,7 @@ from typing import Callable
 
 import sympy as sp
 
+from amapf_verify.model.constants import CLEARANCE, RELAXED_SEPARATION
 from amapf_verify.numbers.parse import NumberSyntaxError, parse_expression
 
 Expr = sp.Expr
@@ -245,7 +246,7 @@ def _lemma1_seeds(P):
 LEMMA1 = Lemma(
     "lemma1", "obstacle clearance",
     "|v-o| >= clearance, |x-o| >= radius, |v-x| <= reach  =>  dist(o, [v,x]) >= radius",
-    (Param("clearance", "sqrt(5)", "lower bound on |v - o|"), Param("reach", "2", "upper bound on |v - x|"),
+    (Param("clearance", CLEARANCE, "lower bound on |v - o|"), Param("reach", "2", "upper bound on |v - x|"),
      Param("radius", "1", "agent radius")),
     LEMMA1_REDUCTION, _lemma1_build, ("o", "v", "x"), _lemma1_check, _lemma1_seeds, sharp_param="clearance",
 )
@@ -315,7 +316,7 @@ def _lemma2_seeds(P):
 LEMMA2 = Lemma(
     "lemma2", "step 6(a) triangle",
     "|AB| = ab, |AC| >= ac, |BC| >= sep  =>  dist(C, [A,B]) >= dist",
-    (Param("sep", "2*sqrt(3)", "lower bound on |BC|"), Param("ab", "2", "|AB|"), Param("ac", "2", "lower bound on |AC|"),
+    (Param("sep", RELAXED_SEPARATION, "lower bound on |BC|"), Param("ab", "2", "|AB|"), Param("ac", "2", "lower bound on |AC|"),
      Param("dist", "2", "conclusion's distance")),
     LEMMA2_REDUCTION, _lemma2_build, ("A", "B", "C"), _lemma2_check, _lemma2_seeds,
 )
@@ -420,7 +421,7 @@ def _lemma4_seeds(P):
 LEMMA4 = Lemma(
     "lemma4", "step 6(b) polyline",
     "|AB| = ab, |BC| <= bc, |AC|, |CD|, |AD| >= sep  =>  dist(D,[B,C]) >= dist and dist(D,[A,B]) >= dist",
-    (Param("sep", "2*sqrt(3)", "lower bound on |AC|, |CD|, |AD|"), Param("ab", "2", "|AB|"),
+    (Param("sep", RELAXED_SEPARATION, "lower bound on |AC|, |CD|, |AD|"), Param("ab", "2", "|AB|"),
      Param("bc", "2", "upper bound on |BC|"), Param("dist", "2", "conclusion's distance")),
     LEMMA4_REDUCTION, _lemma4_build, ("A", "B", "C", "D"), _lemma4_check, _lemma4_seeds,
 )

@@ -16,6 +16,7 @@ the kernel) because ``amapf_verify.geometry``'s API was still moving when this w
 from __future__ import annotations
 
 from amapf_verify.numbers import get_kernel
+from amapf_verify.model.constants import CLEARANCE_SQ, RELAXED_SEPARATION_SQ
 
 K = get_kernel("exact")
 
@@ -190,8 +191,8 @@ def lemma3_check(path, tau, r):
 def check_trace(trace: dict, instance: dict) -> dict:
     r = K.num(str(trace.get("radius", instance.get("radius", 1))))
     two_r2 = 4 * r * r
-    sep2 = 12 * r * r
-    clear2 = 5 * r * r
+    sep2 = K.num(RELAXED_SEPARATION_SQ) * r * r
+    clear2 = K.num(CLEARANCE_SQ) * r * r
     from amapf_verify.model.instance import obstacle_pieces
 
     # simple polygons whose union is the obstacle region (a polygon with holes is held as several pieces)

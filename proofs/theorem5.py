@@ -24,13 +24,16 @@ import time
 
 import sympy as sp
 
+from amapf_verify.model.constants import (CLEARANCE, LEMMA2_SHARP_SEPARATION, RELAXED_SEPARATION,
+                                         THEOREM5_FREE_SEPARATION)
+
 from .lemmas import (LEMMAS, Case, Constraint, Lemma, Param, _d2, _kernel, _kpar, _kpts, _S, _ub, parse_value, seg_dist2,
                      value_text)
 
 #: the sharp free-space separation, in units of r
-SIGMA_FREE = 4 * sp.sqrt(3) / 3
+SIGMA_FREE = parse_value(THEOREM5_FREE_SEPARATION)
 #: the separation above which the obstacle chain is certified
-SIGMA_OBSTACLES = 2 * sp.sqrt(2)
+SIGMA_OBSTACLES = parse_value(LEMMA2_SHARP_SEPARATION)
 
 # ================================================================================================================
 # t5_key — the free-space key inequality
@@ -119,7 +122,7 @@ def _key_seeds(P):
 T5_KEY = Lemma(
     "t5_key", "Theorem 5 key inequality (free space)",
     "|st| >= sep, |tt'| >= sep, dist(t', [s,t]) < block  =>  |st'| < |st|",
-    (Param("sep", "2*sqrt(3)", "separation of starts and goals"), Param("block", "2", "blocking distance 2r")),
+    (Param("sep", RELAXED_SEPARATION, "separation of starts and goals"), Param("block", "2", "blocking distance 2r")),
     KEY_REDUCTION, _key_build, ("s", "t", "tp"), _key_check, _key_seeds,
 )
 
@@ -162,7 +165,7 @@ def _tangent_check(params, points):
 T5_TANGENT = Lemma(
     "t5_tangent", "last straight piece of a geodesic to a goal",
     "|t-o| >= clearance, |p-o| = radius, (t-p).(p-o) = 0  =>  |t-p| >= reach",
-    (Param("clearance", "sqrt(5)", "clearance of the goal from the circle's centre"),
+    (Param("clearance", CLEARANCE, "clearance of the goal from the circle's centre"),
      Param("radius", "1", "radius of the boundary circle of F"), Param("reach", "2", "conclusion's length")),
     TANGENT_REDUCTION, _tangent_build, ("o", "p", "t"), _tangent_check,
     lambda P: [[0.0]], sharp_param="clearance",
@@ -210,7 +213,7 @@ def _entry_check(params, points):
 T5_ENTRY = Lemma(
     "t5_entry", "entry into a goal's 2r-disc",
     "|x0 - t'| = block, |t - t'| >= sep, (t - x0).(t' - x0) > 0  =>  |t - x0| > block",
-    (Param("sep", "2*sqrt(3)", "separation of goals"), Param("block", "2", "blocking distance 2r")),
+    (Param("sep", RELAXED_SEPARATION, "separation of goals"), Param("block", "2", "blocking distance 2r")),
     ENTRY_REDUCTION, _entry_build, ("tp", "x0", "t"), _entry_check,
     lambda P: [[float(P["block"]) * 0.999, float(P["block"]) * 0.999]],
 )
@@ -274,7 +277,7 @@ def check_instance(instance_json: dict, sep) -> dict:
     from amapf_verify.model.validation import validate
 
     inst = load_instance(instance_json)
-    val = validate(inst, separation=value_text(sp.sympify(sep)), clearance="sqrt(5)", kernel="exact")
+    val = validate(inst, separation=value_text(sp.sympify(sep)), clearance=CLEARANCE, kernel="exact")
     res = check_free_space(inst)
     ok = val.valid and res["verdict"] == "no-standalone-goal"
     return {"refutes": ok, "valid_at_sep": val.valid, "verdict": res["verdict"], "reason": res["reason"],
@@ -363,7 +366,7 @@ def sharp_theorem5(engines=("bnb", "z3", "cvc5"), timeout: float = 10.0, best_ob
     from .engine import sharpness
 
     t0 = time.perf_counter()
-    key = (sharpness(T5_KEY, {"sep": parse_value("2*sqrt(3)"), "block": sp.Integer(2)}, "sep",
+    key = (sharpness(T5_KEY, {"sep": parse_value(RELAXED_SEPARATION), "block": sp.Integer(2)}, "sep",
                      lo=sp.Rational(9, 4), hi=sp.Rational(5, 2), steps=10, timeout=timeout, engines=("bnb",))
            if bisect else {})
     jb = key.get("just_below")
@@ -402,7 +405,7 @@ def sharp_theorem5(engines=("bnb", "z3", "cvc5"), timeout: float = 10.0, best_ob
                                     + ("found by the cycle search" if best_obstacle_counterexample else
                                        "the free-space hexagram (no better one found)"))}
     status = "certified" if (at["status"] == "certified" and bel["status"] == "refuted") else "unknown"
-    return {"lemma": "theorem5", "param": "sep", "status": status, "paper_value": "2*sqrt(3)",
+    return {"lemma": "theorem5", "param": "sep", "status": status, "paper_value": RELAXED_SEPARATION,
             "paper_value_sharp": False, "sharp": {"free_space": free, "obstacles": obst},
             "seconds": round(time.perf_counter() - t0, 3)}
 

@@ -210,7 +210,9 @@ def _theorem5_sep(sets):
     """Theorem 5's separation: ``--set sep=VALUE`` or the paper's 2√3 (exact, positive)."""
     from proofs.lemmas import parse_set_value
 
-    return parse_set_value("sep", sets.get("sep", "2*sqrt(3)"))
+    from ..model.constants import RELAXED_SEPARATION
+
+    return parse_set_value("sep", sets.get("sep", RELAXED_SEPARATION))
 
 
 def _theorem5(args, sep, engines, pool, known=None) -> dict:

@@ -14,6 +14,7 @@ import sys
 
 from ..errors import EXIT_FAILED, EXIT_OK, MalformedInput
 from ..engines import positive_int as _positive_int
+from ..model.constants import SEPARATION
 from ..outputs import output_argument
 from . import add_json_argument, add_kernel_argument
 
@@ -77,7 +78,7 @@ def run(args) -> int:
         max_examples = DEFAULT_MAX_EXAMPLES
     from ..engines import engine_from_args, start
 
-    separation = args.separation or {"relaxed": "2*sqrt(3)", "original": "4"}[args.algorithm]
+    separation = args.separation or SEPARATION[args.algorithm]
     engine = engine_from_args(args)
     # processes: run_search sizes the pool itself (one process per shard at most, in-process for one worker)
     executor = start(engine) if args.engine == "dask" else None

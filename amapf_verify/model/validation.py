@@ -28,12 +28,13 @@ from .. import geometry as G
 from ..errors import MalformedInput
 from ..geometry import batch
 from ..numbers import get_kernel
+from .constants import CLEARANCE, RELAXED_SEPARATION
 from .instance import Instance, load_instance
 
 #: short names accepted for the bounds (``--separation 2sqrt3``)
-BOUND_ALIASES = {"2sqrt3": "2*sqrt(3)", "sqrt5": "sqrt(5)"}
-DEFAULT_SEPARATION = "2*sqrt(3)"
-DEFAULT_CLEARANCE = "sqrt(5)"
+BOUND_ALIASES = {"2sqrt3": RELAXED_SEPARATION, "sqrt5": CLEARANCE}
+DEFAULT_SEPARATION = RELAXED_SEPARATION
+DEFAULT_CLEARANCE = CLEARANCE
 
 
 def parse_bound(text, what: str = "separation"):

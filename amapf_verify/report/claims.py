@@ -17,6 +17,8 @@ from __future__ import annotations
 
 import re
 
+from ..model.constants import RELAXED_SEPARATION
+
 STATEMENTS = {
     "Theorem 1": "Definition of a standalone goal (eq. 6): no other path of Γ comes within 2r of it.",
     "Lemma 1": "v ≥ √5·r from the obstacles, B_r(v) ∩ B_r(x) ≠ ∅ ⇒ the segment [v, x] lies in F.",
@@ -117,7 +119,7 @@ def theorem5_sharp_text(sharp: dict) -> str:
     text = (f"sep = {f.get('value')} ≈ {float(f.get('value_float') or 0):.6f} in free space (certified at "
             f"{f.get('certified_at') or '—'}, refuted at {f.get('refuted_at') or '—'} by an exact hexagram instance)")
     text += f"; with obstacles in [{o.get('lower')}, {o.get('upper') or '?'}]"
-    return text + f"; paper {sharp.get('paper_value', '2*sqrt(3)')}: not sharp"
+    return text + f"; paper {sharp.get('paper_value', RELAXED_SEPARATION)}: not sharp"
 
 
 def theorem5_tight(report: dict):

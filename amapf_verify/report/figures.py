@@ -23,6 +23,7 @@ from matplotlib.lines import Line2D
 from matplotlib.patches import Circle, Patch, Polygon, Rectangle
 
 from ..model import Arc, Instance, Plan
+from ..model.constants import CLEARANCE_FLOAT, LEMMA2_SHARP_SEPARATION_FLOAT, RELAXED_SEPARATION_FLOAT
 from ..numbers import get_kernel
 from .values import kernel_of
 
@@ -145,7 +146,7 @@ def _draw_world(ax, instance: Instance, margins: bool, labels: bool, faint: bool
             ax.annotate(f"τ{i}", (x, y - 0.45 * r), ha="center", va="center", fontsize=7, color="#4b2a70",
                         zorder=6)
     if margins:
-        half = math.sqrt(3) * r
+        half = RELAXED_SEPARATION_FLOAT / 2 * r
         for i, p in enumerate(list(instance.starts) + list(instance.goals)):
             ax.add_patch(Circle(fpt(p), half, fill=False, edgecolor="#555555", lw=0.6, ls=":", zorder=1,
                                 label="√3·r circles (disjoint ⇔ separation ≥ 2√3·r)" if i == 0 else None))
@@ -157,7 +158,7 @@ def _clearance_band(ax, instance: Instance, r: float) -> None:
     from shapely.ops import unary_union
 
     union = unary_union([ShapelyPolygon([fpt(p) for p in poly]).buffer(0) for poly in instance.obstacles])
-    band = union.buffer(math.sqrt(5) * r, quad_segs=32)
+    band = union.buffer(CLEARANCE_FLOAT * r, quad_segs=32)
     geoms = list(getattr(band, "geoms", [band]))
     for k, g in enumerate(geoms):
         xs, ys = g.exterior.xy
@@ -351,7 +352,7 @@ def lemma_figure() -> Figure:
     _circle(ax, B, 2 * s3, facecolor="#1f77b4", alpha=0.10, edgecolor="#1f77b4", ls="-",
             label="|C − B| < 2√3: no agent")
     _capsule(ax, A, B, 2.0, color="#d62728", ls="--", lw=1.2, label="points within 2 of [A, B]")
-    _circle(ax, B, 2 * math.sqrt(2), fill=False, edgecolor="#555555", ls=":", lw=0.9,
+    _circle(ax, B, LEMMA2_SHARP_SEPARATION_FLOAT, fill=False, edgecolor="#555555", ls=":", lw=0.9,
             label="|C − B| = 2√2: the sharp constant")
     ax.plot([A[0], B[0]], [A[1], B[1]], color=BRANCH_COLORS["6a"], lw=3)
     _label(ax, A, "A = γ_j(t)", dx=-1.1, dy=0.2)

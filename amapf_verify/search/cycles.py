@@ -25,6 +25,8 @@ import random
 
 import numpy as np
 
+from ..model.constants import CLEARANCE, LEMMA2_SHARP_SEPARATION, RELAXED_SEPARATION, THEOREM5_FREE_SEPARATION
+
 #: parameters per cycle agent: goal offset (2), start offset (2)
 PARAMS_PER_AGENT = 4
 
@@ -86,7 +88,7 @@ def exact_instance(starts, goals, sep_text: str, digits: int = 12, obstacles=())
     data = {"radius": 1, "obstacles": [[[q(x / k), q(y / k)] for x, y in poly] for poly in obstacles],
             "starts": [[q(x), q(y)] for x, y in starts], "goals": [[q(x), q(y)] for x, y in goals]}
     inst = load_instance(data)
-    if not validate(inst, separation=sep_text, clearance="sqrt(5)", kernel="exact").valid:
+    if not validate(inst, separation=sep_text, clearance=CLEARANCE, kernel="exact").valid:
         return None
     return data
 
@@ -192,5 +194,6 @@ if __name__ == "__main__":  # python -m amapf_verify.search.cycles SEP ... : sla
     import json
     import sys
 
-    print(json.dumps(slack_statistics(sys.argv[1:] or ["2.2", "2.3", "4*sqrt(3)/3", "2.4", "2*sqrt(2)", "2*sqrt(3)"]),
+    print(json.dumps(slack_statistics(sys.argv[1:] or ["2.2", "2.3", THEOREM5_FREE_SEPARATION, "2.4", LEMMA2_SHARP_SEPARATION,
+                                                      RELAXED_SEPARATION]),
                      indent=1))

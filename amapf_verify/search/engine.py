@@ -23,6 +23,7 @@ import sys
 import time
 
 from ..jsonio import dumps
+from ..model.constants import RELAXED_SEPARATION
 from .targets import TARGETS, TargetUnavailable, examine
 
 class CounterexampleFound(Exception):
@@ -33,7 +34,7 @@ class _BudgetSpent(BaseException):
     """Stops a shard when its time is up (a BaseException, so hypothesis does not treat it as a failure)."""
 
 
-def target_arms(target: str, separation_sq, separation_text: str = "2*sqrt(3)", kernel: str = "exact") -> list:
+def target_arms(target: str, separation_sq, separation_text: str = RELAXED_SEPARATION, kernel: str = "exact") -> list:
     """The instance strategies ("arms") each target searches — where its counterexamples are most likely.  Each
     shard searches one arm (shard k → arm k mod len(arms)), so every family gets its share of the budget rather
     than what hypothesis's mutator happens to favour in one mixed run:
@@ -101,7 +102,7 @@ def search_shard(spec: dict) -> dict:
 
     target = spec["target"]
     options = spec.get("options", {})
-    arms = target_arms(target, mpq(spec["separation_sq"]), spec.get("separation", "2*sqrt(3)"),
+    arms = target_arms(target, mpq(spec["separation_sq"]), spec.get("separation", RELAXED_SEPARATION),
                        options.get("kernel", "exact"))
     strategy = arms[spec.get("arm", 0) % len(arms)]
     deadline = time.time() + spec["budget_seconds"] if spec.get("budget_seconds") else None
@@ -159,7 +160,7 @@ def search_shard(spec: dict) -> dict:
 
 
 def run_search(target: str, *, max_examples: "int | None" = None, budget_seconds: "float | None" = None,
-               seed: int = 0, separation: str = "2*sqrt(3)", algorithm: str = "relaxed", kernel: str = "exact",
+               seed: int = 0, separation: str = RELAXED_SEPARATION, algorithm: str = "relaxed", kernel: str = "exact",
                out: "str | os.PathLike | None" = None, workers: "int | None" = None, shards: "int | None" = None,
                executor=None, progress: "bool | None" = None, use_database: bool = True) -> dict:
     """Hunt counterexamples for ``target`` (one of :data:`TARGETS`) near the bounds.

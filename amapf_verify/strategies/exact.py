@@ -9,14 +9,7 @@ import gmpy2
 from gmpy2 import mpq, mpz
 from hypothesis import strategies as st
 
-#: (2√3)²: the relaxed algorithm's separation bound squared, in units of r² (paper, Theorem 6, condition 1)
-RELAXED_SEPARATION_SQ = mpq(12)
-
-#: 4²: the original algorithm's separation bound squared (paper, eq. 4)
-ORIGINAL_SEPARATION_SQ = mpq(16)
-
-#: (√5)²: the clearance bound squared (paper, eq. 5 and Theorem 6, condition 2)
-CLEARANCE_SQ = mpq(5)
+from ..model.constants import CLEARANCE_SQ, ORIGINAL_SEPARATION_SQ, RELAXED_SEPARATION_SQ  # noqa: F401  (re-exported)
 
 #: the tightest margin the strategies draw: 10⁻¹⁸ (in units of r)
 MAX_MARGIN_DIGITS = 18

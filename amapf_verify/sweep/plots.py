@@ -14,8 +14,9 @@ import math
 from collections import defaultdict
 
 from ..report.figures import png_bytes
+from ..model.constants import RELAXED_SEPARATION_FLOAT
 
-RELAXED_SEPARATION = 2 * math.sqrt(3)
+RELAXED_SEPARATION = RELAXED_SEPARATION_FLOAT
 
 
 def _figure(width=6.4, height=4.2):
