@@ -454,6 +454,3 @@ def parse_set_value(name: str, text: str) -> Expr:
     if not (v.is_real and v.is_positive):
         raise MalformedInput(f"{name}={text}: must be a positive real", where="--set")
     return v
-
-# the lemmas of Theorem 5's argument (proofs/theorem5.py) join the registry, so certificates name them too
-from . import theorem5 as _theorem5  # noqa: E402,F401

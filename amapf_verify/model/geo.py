@@ -54,7 +54,7 @@ def _polygon_parts(geom, where):
 
 def shapes_from_shapely(obstacles, where="obstacles") -> list:
     """:class:`~.instance.Shape` list from shapely Polygons / MultiPolygons (doubles taken exactly)."""
-    from .instance import Shape
+    from .shapes import Shape
 
     shapes = []
     if hasattr(obstacles, "geom_type"):  # one geometry: a Polygon, or a Multi-/collection of them
@@ -131,7 +131,7 @@ def _read_wkt(text, where):
 
 def shapes_from_wkt(text, where="obstacles") -> list:
     """:class:`~.instance.Shape` list from POLYGON / MULTIPOLYGON / GEOMETRYCOLLECTION WKT, exactly."""
-    from .instance import Shape
+    from .shapes import Shape
 
     geom, values = _read_wkt(text, where)
     shapes = []
@@ -162,7 +162,7 @@ def _rings(coords, where):
 
 
 def _geometry_shapes(geom, where):
-    from .instance import Shape
+    from .shapes import Shape
 
     kind = geom.get("type") if isinstance(geom, dict) else None
     coords = geom.get("coordinates") if isinstance(geom, dict) else None
@@ -192,10 +192,9 @@ def _geometry_points(geom, where):
     raise MalformedInput(f"starts/goals must be a Point or MultiPoint, got {kind!r}", where)
 
 
-def instance_from_geojson(obj, where="GeoJSON"):
-    """An :class:`~.instance.Instance` from a GeoJSON FeatureCollection (see the module docstring)."""
-    from .instance import Instance
-
+def instance_from_geojson(cls, obj, where="GeoJSON"):
+    """An instance of ``cls`` (:class:`~.instance.Instance`, whose ``from_geojson`` calls this) from a GeoJSON
+    FeatureCollection (see the module docstring)."""
     if isinstance(obj, str):
         from ..jsonio import loads_exact
 
@@ -236,13 +235,13 @@ def instance_from_geojson(obj, where="GeoJSON"):
         inst_obj["name"] = props["name"]
     if bounds is not None:
         inst_obj["bounds"] = bounds
-    base = Instance.from_json(inst_obj, where)
-    return Instance.from_shapes(_exact_shapes(shapes, where), base.starts, base.goals, where, radius=base.radius,
+    base = cls.from_json(inst_obj, where)
+    return cls.from_shapes(_exact_shapes(shapes, where), base.starts, base.goals, where, radius=base.radius,
                                 bounds=base.bounds, name=base.name)
 
 
 def _exact_shapes(shapes, where):
-    from .instance import Shape, _ring
+    from .shapes import Shape, _ring
 
     out = []
     for k, s in enumerate(shapes):
@@ -252,7 +251,7 @@ def _exact_shapes(shapes, where):
 
 
 def _rectangle(ring, where):
-    from .instance import _ring
+    from .shapes import _ring
 
     pts = _ring(ring, where)
     xs, ys = sorted({p[0] for p in pts}), sorted({p[1] for p in pts})
