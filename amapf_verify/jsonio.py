@@ -14,7 +14,7 @@ from pathlib import Path
 
 from .errors import MalformedInput
 from .outputs import write_atomic  # noqa: F401  (the one atomic writer; re-exported for existing callers)
-from .numbers.parse import NumberSyntaxError, decimal_text, decimal_to_rational, integer_text
+from .numbers.parse import NumberSyntaxError, decimal_to_rational, integer_text
 
 
 #: deepest nesting of arrays/objects any input may have (the formats need 6; Python's reader would recurse)
@@ -46,30 +46,6 @@ def _constant_path(value, path: str = "") -> "tuple[str, str] | None":
         if found is not None:
             return found
     return None
-
-
-def shown(value, limit: int = 60) -> str:
-    """A parsed JSON value as the user wrote it, for messages: exact decimals as decimals (``5.5``, not
-    ``mpq(11,2)``), other rationals as ``p/q``, strings quoted, lists and objects as JSON; cut at ``limit``."""
-    text = _shown(value)
-    return text if len(text) <= limit else text[: limit - 3] + "..."
-
-
-def _shown(value) -> str:
-    if isinstance(value, bool) or value is None:
-        return json.dumps(value)
-    if isinstance(value, str):
-        return json.dumps(value, ensure_ascii=False)
-    if isinstance(value, list):
-        return "[" + ", ".join(_shown(v) for v in value) + "]"
-    if isinstance(value, dict):
-        return "{" + ", ".join(f"{json.dumps(str(k))}: {_shown(v)}" for k, v in value.items()) + "}"
-    if isinstance(value, int):
-        return str(value)
-    if hasattr(value, "numerator") and hasattr(value, "denominator"):  # mpq, Fraction: decimal when it terminates
-
-        return decimal_text(value)
-    return str(value)
 
 
 def _no_duplicate_keys(pairs):

@@ -22,11 +22,11 @@ SLACKS = ["1e-6", "1e-9", "1e-12"]
 
 
 def _instances(quick: bool):
-    import planner
+    from amapf_verify.model import embedded
     from amapf_verify.sweep.generate import generated_instance
 
-    for name in planner.embedded.names():
-        yield "embedded", name, planner.embedded.load(name)
+    for name in embedded.names():
+        yield "embedded", name, embedded.load(name)
     seeds = 3 if quick else 11
     for sep in SEPARATIONS:
         for obs in (0, 1):

@@ -61,7 +61,7 @@ def check_structure(instance, plan, where: str = "plan") -> None:
     of range, a radius different from the instance's, decreasing times.  Everything else is a violation."""
     m = len(instance.starts)
     if plan.radius != instance.radius:
-        from ..jsonio import shown
+        from ..numbers.reading import shown
         from ..numbers import get_kernel
 
         def text(x):

@@ -372,7 +372,7 @@ def _at_planned_radius(instance, text):
     r + 2B): its decisions are re-checked where they were made; the plan itself is certified at r."""
     import dataclasses
 
-    from ..numbers.parse import read_exact_rational
+    from ..numbers.reading import read_exact_rational
 
     wider = read_exact_rational(text, "trace: float_margin.planned_radius")
     r = instance.radius

@@ -28,7 +28,7 @@ TOLERANCE_LIMIT = 1
 def parse_tolerance(text: "str | None", where: str = "--snap"):
     """The exact tolerance (in units of r) of ``--snap[=TOL]``: ``None`` (the bare flag) is the default; ``TOL`` is
     read by the one number reader (``1e-6``, ``1/1000``) and must satisfy 0 ≤ TOL < 1."""
-    from ..numbers.parse import read_exact_rational
+    from ..numbers.reading import read_exact_rational
 
     value = read_exact_rational(DEFAULT_TOLERANCE if text is None else text, where)
     if value < 0 or value >= TOLERANCE_LIMIT:

@@ -151,7 +151,7 @@ def test_the_writers_quotient_then_product_reads_back():
 
 
 def test_reading_errors_are_malformed_input():
-    from amapf_verify.numbers.parse import read_exact_number
+    from amapf_verify.numbers.reading import read_exact_number
 
     with pytest.raises(MalformedInput, match="ambiguous"):
         read_exact_number("4/1/2", "here")

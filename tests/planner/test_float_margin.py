@@ -10,6 +10,7 @@ import json
 import pytest
 
 import planner
+from amapf_verify.model import embedded
 from amapf_verify.certify import certify
 from amapf_verify.cli import main
 from amapf_verify.model import load_plan, plan_output_json
@@ -43,7 +44,7 @@ def _float_plan_certifies(instance) -> tuple:
 
 @pytest.mark.parametrize("name", FAILED_BEFORE)
 def test_embedded_float_plans_certify_exactly(name):
-    instance = planner.embedded.load(name)
+    instance = embedded.load(name)
     ok, res, cert = _float_plan_certifies(instance)
     assert res.float_margin["applied"] is True
     assert ok, [v.message for v in cert.violations[:3]]
@@ -59,9 +60,9 @@ def test_sweep_float_plans_certify_exactly(m, sep, obstacles, seed):
 
 
 @pytest.mark.slow
-@pytest.mark.parametrize("name", planner.embedded.names())
+@pytest.mark.parametrize("name", embedded.names())
 def test_every_embedded_float_plan_certifies_or_is_said_tight(name):
-    instance = planner.embedded.load(name)
+    instance = embedded.load(name)
     ok, res, _cert = _float_plan_certifies(instance)
     if res.float_margin["applied"]:
         assert ok
@@ -70,7 +71,7 @@ def test_every_embedded_float_plan_certifies_or_is_said_tight(name):
 
 
 def test_the_margin_is_exact_and_above_the_rounding_bound():
-    instance = planner.embedded.load("corridor")
+    instance = embedded.load("corridor")
     margin = float_margin(instance, "relaxed")
     bound = FLOAT_ROUNDING * instance_scale(instance)
     assert margin["applied"] and margin["tolerance"] == bound
@@ -80,7 +81,7 @@ def test_the_margin_is_exact_and_above_the_rounding_bound():
 
 
 def test_a_tight_instance_is_planned_without_a_margin_and_said_so():
-    instance = planner.embedded.load("mixed_shapes")  # an obstacle at exactly the clearance √5·r
+    instance = embedded.load("mixed_shapes")  # an obstacle at exactly the clearance √5·r
     assert not _has_slack(instance, "1e-12")
     margin = float_margin(instance, "relaxed")
     assert margin["applied"] is False and "tight" in margin["reason"] and "exact kernel" in margin["reason"]
@@ -105,9 +106,10 @@ def test_plan_writes_the_float_plan_of_an_instance_with_slack(tmp_path):
 
 def test_the_demo_says_a_tight_float_plan_needs_the_exact_kernel():
     """The demo's float-certificate stage: "needs the exact kernel" with the reason, never a bare "failed"."""
-    from amapf_verify.report.pipeline import InstanceArtifacts, _certify_float, _plan
+    from amapf_verify.pipeline import _certify_float, _plan
+    from amapf_verify.report.record import InstanceArtifacts
 
-    instance = planner.embedded.load("mixed_shapes")
+    instance = embedded.load("mixed_shapes")
     art = InstanceArtifacts(instance)
     _plan(instance, "float", art)
     rec = _certify_float(instance, art)
@@ -122,7 +124,7 @@ def test_the_float_trace_is_rechecked_at_the_radius_it_was_planned_at():
     from amapf_verify.certify import recheck_trace
     from amapf_verify.errors import MalformedInput
 
-    instance = planner.embedded.load("corridor")
+    instance = embedded.load("corridor")
     res = planner.plan(instance, algorithm="relaxed", kernel="float", progress=False)
     assert res.trace["float_margin"]["planned_radius"] == res.float_margin["planned_radius"]
     report = recheck_trace(instance, json.loads(json.dumps(res.trace)))
