@@ -38,7 +38,9 @@ import numpy as np
 from scipy.spatial import cKDTree
 
 from .certify import certify
-from .certify.motion import Seg, move_pieces, same_point
+from .certify.motion import move_pieces
+from .geometry.pieces import Segment
+from .geometry.predicates import points_equal
 from .model.plan import Move, Plan
 from .numbers import exact, get_kernel
 
@@ -102,19 +104,19 @@ def _ball(K, x):
 
 def length_ball(K, piece):
     """A rigorous arb enclosure of a piece's length (segments √, arcs ρ·θ with the turn's quadrant exact)."""
-    if isinstance(piece, Seg):
-        dx, dy = _ball(K, piece.b[0] - piece.a[0]), _ball(K, piece.b[1] - piece.a[1])
+    if isinstance(piece, Segment):
+        dx, dy = _ball(K, piece.end[0] - piece.start[0]), _ball(K, piece.end[1] - piece.start[1])
         return (dx * dx + dy * dy).nonnegative_part().sqrt()
     from .certify.timed import turn_ball
 
-    return _ball(K, piece.rho_sq).nonnegative_part().sqrt() * abs(turn_ball(K, piece))
+    return _ball(K, piece.radius_sq).nonnegative_part().sqrt() * abs(turn_ball(K, piece))
 
 
 def duration(K, piece):
     """The least multiple of 1/DURATION_DENOMINATOR at or above every value of a rigorous enclosure of the piece's
     length (so ≥ the length, by < 10⁻⁹ plus the enclosure's width); 0 for a point piece (an arc whose ends
     coincide turns 0: the format cannot express a full turn)."""
-    if same_point(K, piece.a, piece.b):
+    if points_equal(K, piece.start, piece.end):
         return exact.rational(0)
     scaled = length_ball(K, piece) * DURATION_DENOMINATOR
     n = max(1, math.ceil(float(scaled.upper())) - 1)  # a guess from below (the double may round either way)
@@ -127,14 +129,14 @@ def duration(K, piece):
 def _pieces_float(K, pieces):
     out = []
     for p in pieces:
-        a = (K.to_float(p.a[0]), K.to_float(p.a[1]))
-        b = (K.to_float(p.b[0]), K.to_float(p.b[1]))
-        if isinstance(p, Seg):
+        a = (K.to_float(p.start[0]), K.to_float(p.start[1]))
+        b = (K.to_float(p.end[0]), K.to_float(p.end[1]))
+        if isinstance(p, Segment):
             out.append(("line", a, b))
         else:
             from .certify.timed import turn_ball
 
-            c = (K.to_float(p.c[0]), K.to_float(p.c[1]))
+            c = (K.to_float(p.center[0]), K.to_float(p.center[1]))
             out.append(("arc", a, b, c, float(turn_ball(K, p).mid())))
     return out
 

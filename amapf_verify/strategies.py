@@ -53,7 +53,12 @@ import gmpy2
 from gmpy2 import mpq, mpz
 from hypothesis import strategies as st
 
+from .geometry.distances import sq_dist_point_segment
+from .geometry.polygons import sq_dist_point_polygon
 from .model import Instance
+from .numbers import get_kernel
+
+_EXACT = get_kernel("exact")
 
 #: (2√3)²: the relaxed algorithm's separation bound squared, in units of r² (paper, Theorem 6, condition 1)
 RELAXED_SEPARATION_SQ = mpq(12)
@@ -149,41 +154,10 @@ def _sq(p, q) -> mpq:
     return dx * dx + dy * dy
 
 
-def _sq_dist_point_segment(p, a, b) -> mpq:
-    """Squared distance from p to the segment [a, b], exactly (rational input → rational output).
-
-    Hand-written on purpose: the generator must filter its own candidates with plain rational arithmetic,
-    independently of the geometry module it is meant to test."""
-    ab = (b[0] - a[0], b[1] - a[1])
-    ap = (p[0] - a[0], p[1] - a[1])
-    den = ab[0] * ab[0] + ab[1] * ab[1]
-    t = (ap[0] * ab[0] + ap[1] * ab[1]) / den
-    t = max(mpq(0), min(mpq(1), t))
-    foot = (a[0] + t * ab[0], a[1] + t * ab[1])
-    return _sq(p, foot)
-
-
-def _inside_polygon(p, poly) -> bool:
-    """p inside or on the boundary of the simple polygon ``poly`` (any shape, either orientation): the crossing
-    number of the ray towards +x, with the boundary tested first — plain rational arithmetic."""
-    n = len(poly)
-    inside = False
-    for k in range(n):
-        a, b = poly[k], poly[(k + 1) % n]
-        cross = (b[0] - a[0]) * (p[1] - a[1]) - (b[1] - a[1]) * (p[0] - a[0])
-        if cross == 0 and min(a[0], b[0]) <= p[0] <= max(a[0], b[0]) and min(a[1], b[1]) <= p[1] <= max(a[1], b[1]):
-            return True
-        if (a[1] > p[1]) != (b[1] > p[1]) and (cross > 0) == (b[1] > a[1]):
-            inside = not inside
-    return inside
-
-
 def _sq_clearance(p, poly) -> mpq:
-    """Squared distance from p to the polygon (0 inside; any simple polygon)."""
-    if _inside_polygon(p, poly):
-        return mpq(0)
-    n = len(poly)
-    return min(_sq_dist_point_segment(p, poly[k], poly[(k + 1) % n]) for k in range(n))
+    """Squared distance from p to the closed polygon (0 inside; any simple polygon), exactly: the geometry's exact
+    kernel on rationals (rational in, rational out)."""
+    return sq_dist_point_polygon(_EXACT, p, poly)
 
 
 def _separated(p, points, bound_sq) -> bool:
@@ -906,7 +880,7 @@ def fig5_instances(draw, branch: str = "6b", separation_sq=RELAXED_SEPARATION_SQ
     for ahead in range(draw(st.integers(2, 6)), 41):
         lift = y + r / 2
         cand = at(ahead * r, lift)
-        while _sq_dist_point_segment(tau, s1, cand) < (21 * r / 10) ** 2:  # keep τ standalone for agent 1
+        while sq_dist_point_segment(_EXACT, tau, s1, cand) < (21 * r / 10) ** 2:  # keep τ standalone for agent 1
             lift += r / 4
             cand = at(ahead * r, lift)
         if _sq(cand, tau) < bound_sq or _sq(cand, s1) < bound_sq:

@@ -30,7 +30,7 @@ sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
 import numpy as np  # noqa: E402
 
 from amapf_verify import geometry as G  # noqa: E402
-from amapf_verify.geometry import ArcPiece, batch  # noqa: E402
+from amapf_verify.geometry import Arc, batch  # noqa: E402
 from amapf_verify.numbers import exact, get_kernel  # noqa: E402
 
 
@@ -140,7 +140,7 @@ def batch_undecided(seed):
     # point–segment and point–arc against 2², random and near-tight
     rnd = to_kernel(K, [(int(x), int(y)) for x, y in rng.integers(-20000, 20000, size=(5000, 2))])
     a, b = (K.num(-7), K.num(2)), (s3 * 5, K.num(3))
-    arc = ArcPiece((K.num(0), K.num(0)), (K.num(3), K.num(4)), (K.num(-5), K.num(0)), True)
+    arc = Arc((K.num(0), K.num(0)), (K.num(3), K.num(4)), (K.num(-5), K.num(0)), True)
     for label, P in (("random", rnd),
                      ("near_tight", [(K.num(x) / 8, K.num(2) + K.num(int(e)) / 10**17)
                                      for x, e in zip(range(-40, 40), rng.integers(-3, 4, size=80))]

@@ -36,7 +36,7 @@ from .assignment import IncrementalAssignment, Infeasible
 from .columns import columns, path_clear_of
 from .freespace import FreeSpace
 from .geodesics import EdgeRejected, SegmentCandidates, TangentGraph
-from .paths import GPath, Seg
+from .paths import GPath, segment, tail_from
 
 ALGORITHMS = ("relaxed", "original")
 #: separation requirement (in units of r) of each algorithm; clearance is √5 r for both
@@ -462,7 +462,7 @@ class _Planner:
             bad = None
             for k in near:
                 for pc in paths[k].pieces:
-                    if G.compare_sq(K, pc.sq_dist_point(K, fs.goals[g]), fs.four_r_sq) < 0:
+                    if G.compare_sq(K, G.sq_dist_point_piece(K, fs.goals[g], pc), fs.four_r_sq) < 0:
                         bad = agents[k]
                         break
                 if bad is not None:
@@ -480,7 +480,7 @@ class _Planner:
         K, fs = self.K, self.fs
         for k in range(len(path.pieces) - 1, -1, -1):
             pc = path.pieces[k]
-            leaves = [(t, p) for t, p, kind in pc.crossings(K, c, fs.four_r_sq) if kind == "leave" and K.sign(t) > 0]
+            leaves = [(t, p) for t, p, kind in G.piece_circle_crossings(K, pc, c, fs.four_r_sq) if kind == "leave" and K.sign(t) > 0]
             if leaves:
                 t, p = leaves[-1]
                 return k, t, p
@@ -574,7 +574,7 @@ class _Planner:
                     crossings = self._points_at_2r(gamma, tau_pt)
                     junction_piece, junction = crossings[-1]
                     tail = gamma.pieces[junction_piece:]
-                    single = len(tail) == 1 and isinstance(tail[0], Seg)
+                    single = len(tail) == 1 and isinstance(tail[0], G.Segment)
                     lemma3 = {"crossings": len(crossings),
                               "final_segment": [junction, tau_pt] if single else None,
                               "holds": len(crossings) == 1 and single}
@@ -653,7 +653,7 @@ class _Planner:
         K = self.K
         out = []
         for k, pc in enumerate(gamma.pieces):
-            for p in pc.points_at_distance(K, tau_pt, self.fs.four_r_sq):
+            for p in G.piece_points_at_distance(K, pc, tau_pt, self.fs.four_r_sq):
                 if out and G.points_equal(K, out[-1][1], p):
                     continue
                 out.append((k, p))
@@ -665,10 +665,10 @@ class _Planner:
     def _joined(self, s_i, gamma: GPath, k, junction, mover, tau) -> GPath:
         """[s_i, junction] followed by γ_j from the junction (on piece k) to τ."""
         K = self.K
-        pieces = [Seg(K, s_i, junction)]
+        pieces = [segment(K, s_i, junction)]
         pc = gamma.pieces[k]
         if not G.points_equal(K, junction, pc.end):
-            pieces.append(pc.tail_from(K, junction))
+            pieces.append(tail_from(K, pc, junction))
         pieces.extend(gamma.pieces[k + 1:])
         return GPath(s_i, pieces, mover, tau)
 

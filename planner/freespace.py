@@ -20,7 +20,7 @@ from amapf_verify import geometry as G
 from amapf_verify.numbers import get_kernel
 
 from .bulk import BlockerGrid, DeepRaster
-from .paths import Arc
+from .paths import extreme_points
 
 #: accelerator slack, relative to the instance scale: the accelerator admits what is within this of F
 SLACK = 1e-9
@@ -185,10 +185,10 @@ class FreeSpace:
         near = np.nonzero(shapely.distance(line, edge_lines) - sag <= self.rf + self.margin)[0]
         for e in near:
             a, b = edges[e]
-            if isinstance(piece, Arc):
+            if isinstance(piece, G.Arc):
                 c = piece.center
                 for v, w in ((a, b), (b, a)):
-                    if G.points_equal(K, c, v) and K.cmp(piece.rho * piece.rho, self.r_sq) == 0:
+                    if G.points_equal(K, c, v) and K.cmp(piece.radius * piece.radius, self.r_sq) == 0:
                         d = (w[0] - v[0], w[1] - v[1])
                         d_tol = self.tol * float(np.hypot(K.to_float(d[0]), K.to_float(d[1])))
 
@@ -196,14 +196,14 @@ class FreeSpace:
                             x = G.dot((p[0] - v[0], p[1] - v[1]), d)
                             return K.sign(x if K.exact else x - d_tol) <= 0
 
-                        ok = behind(piece.start) and behind(piece.end) and not G.arc_contains_direction(K, piece.arc, d)
+                        ok = behind(piece.start) and behind(piece.end) and not G.arc_contains_direction(K, piece, d)
                         if not ok:
                             return f"closer than r to obstacle {k}"
                         break
                 else:
-                    if G.compare_sq(K, G.sq_dist_segment_arc(K, a, b, piece.arc), self.r_sq_check) < 0:
+                    if G.compare_sq(K, G.sq_dist_segment_arc(K, a, b, piece), self.r_sq_check) < 0:
                         return f"closer than r to obstacle {k}"
-            elif G.compare_sq(K, G.sq_dist_segment_segment(K, piece.a, piece.b, a, b), self.r_sq_check) < 0:
+            elif G.compare_sq(K, G.sq_dist_segment_segment(K, piece.start, piece.end, a, b), self.r_sq_check) < 0:
                 return f"closer than r to obstacle {k}"
         return None
 
@@ -211,7 +211,8 @@ class FreeSpace:
     def piece_in_free_space(self, piece, key=None) -> "str | None":
         """None when the path piece lies in F (decided by the kernel), else what it violates.
 
-        ``piece`` is a :class:`planner.paths.Seg` or :class:`planner.paths.Arc`.  Polygons, walls and filled goals
+        ``piece`` is a :class:`~amapf_verify.geometry.Segment` or :class:`~amapf_verify.geometry.Arc` with its
+        shadow (:mod:`planner.paths`).  Polygons, walls and filled goals
         the float view puts clearly beyond the bound (by :data:`MARGIN`) are skipped; the rest is exact.  With a
         ``key`` (the same geometric piece in every graph rebuild) the verdict is remembered: F only shrinks, so a
         piece found in F is later re-tested against the goals filled since, and nothing else."""
@@ -223,16 +224,16 @@ class FreeSpace:
             why = self._far_from_filled(piece, self.filled[done:])
             self._verdicts[key] = (len(self.filled), why)
             return why
-        line = piece.polyline()
-        sag = piece.sagitta
+        line = piece.shadow.polyline()
+        sag = piece.shadow.sagitta
         why = None
         if self.bounds is not None:
             x0, y0, x1, y1 = self.bounds
             fx0, fy0, fx1, fy1 = self.bounds_f
-            lo, hi = piece.float_bbox()
+            lo, hi = piece.shadow.float_bbox()
             if not (lo[0] > fx0 + self.margin and lo[1] > fy0 + self.margin and hi[0] < fx1 - self.margin
                     and hi[1] < fy1 - self.margin):
-                for p in piece.extreme_points(K):
+                for p in extreme_points(K, piece):
                     if K.cmp(p[0], x0) < 0 or K.cmp(p[1], y0) < 0 or K.cmp(p[0], x1) > 0 or K.cmp(p[1], y1) > 0:
                         why = "leaves the workspace box (closer than r to a wall)"
                         break
@@ -252,9 +253,9 @@ class FreeSpace:
         K = self.K
         for g in goals:
             gf = self.goals_f[g]
-            if piece.float_distance(gf[None, :])[0] > 2 * self.rf + self.margin:
+            if piece.shadow.float_distance(gf[None, :])[0] > 2 * self.rf + self.margin:
                 continue
-            sq = piece.sq_dist_point(K, self.goals[g])
+            sq = G.sq_dist_point_piece(K, self.goals[g], piece)
             if G.compare_sq(K, sq, self.four_r_sq_check) < 0:
                 return f"closer than 2r to filled goal {g}"
         return None

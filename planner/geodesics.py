@@ -27,7 +27,7 @@ from scipy.sparse.csgraph import dijkstra
 
 from amapf_verify import geometry as G
 
-from .paths import ARC_STEP, Arc, GPath, Seg
+from .paths import ARC_STEP, GPath, arc, segment
 
 #: float graph nodes whose bitangent radicand is this close to 0 (relative to scale²) are left out: the exact
 #: kernel could find the tangent degenerate (touching circles), and a zero-length bitangent is never needed
@@ -598,9 +598,9 @@ class TangentGraph:
             if cu >= 0 and cu == cv:
                 c, rho = self.exact_circle(cu)
                 ccw = self.node_s[u] == 0
-                piece = Arc(K, c, pu, pv, ccw, rho, self.C[cu], fu, fv, self.R[cu])
+                piece = arc(K, c, pu, pv, ccw, rho, self.C[cu], fu, fv, self.R[cu])
             else:
-                piece = Seg(K, pu, pv, fu, fv)
+                piece = segment(K, pu, pv, fu, fv)
             key = (self.point_key(u), self.point_key(v), type(piece).__name__, getattr(piece, "ccw", None))
             why = fs.piece_in_free_space(piece, key)
             if why is not None:
@@ -609,10 +609,10 @@ class TangentGraph:
         merged = []
         for pc in pieces:
             last = merged[-1] if merged else None
-            if (isinstance(pc, Arc) and isinstance(last, Arc) and last.ccw == pc.ccw
+            if (isinstance(pc, G.Arc) and isinstance(last, G.Arc) and last.ccw == pc.ccw
                     and G.points_equal(K, last.center, pc.center)):
-                merged[-1] = Arc(K, last.center, last.start, pc.end, pc.ccw, pc.rho, last.cf, last.sf, pc.ef,
-                                 pc.rhof)
+                ls, ps = last.shadow, pc.shadow
+                merged[-1] = arc(K, last.center, last.start, pc.end, pc.ccw, pc.radius, ls.cf, ls.sf, ps.ef, ps.rhof)
             else:
                 merged.append(pc)
         start = self.exact_point(seq[0])

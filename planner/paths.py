@@ -1,5 +1,6 @@
-"""Paths of the planner: sequences of straight pieces and circular arcs with exact kernel coordinates, plus a float
-shadow of each piece for batch filtering (never for decisions that safety depends on)."""
+"""Paths of the planner: sequences of the geometry's pieces (:class:`~amapf_verify.geometry.pieces.Segment`,
+:class:`~amapf_verify.geometry.pieces.Arc`) with exact kernel coordinates, each carrying a float shadow
+(:class:`SegmentShadow`, :class:`ArcShadow`) for batch filtering — never for decisions that safety depends on."""
 
 from __future__ import annotations
 
@@ -9,8 +10,6 @@ import numpy as np
 import shapely
 
 from amapf_verify import geometry as G
-from amapf_verify.model import Arc as PlanArc
-from amapf_verify.model import Line as PlanLine
 from amapf_verify.model import Path as PlanPath
 
 #: angular step of the polylines standing for arcs in float filters (their sagitta is added to the slack)
@@ -21,24 +20,14 @@ def _f(K, p):
     return np.array([K.to_float(p[0]), K.to_float(p[1])])
 
 
-class Seg:
-    """The straight piece [a, b]."""
+class SegmentShadow:
+    """The float picture of a :class:`~amapf_verify.geometry.pieces.Segment` for the planner's batch filters."""
 
-    kind = "line"
+    __slots__ = ("af", "bf", "sagitta")
 
-    def __init__(self, K, a, b, af=None, bf=None):
-        self.a, self.b = a, b
-        self.af = _f(K, a) if af is None else np.asarray(af, dtype=float)
-        self.bf = _f(K, b) if bf is None else np.asarray(bf, dtype=float)
+    def __init__(self, af, bf):
+        self.af, self.bf = af, bf
         self.sagitta = 0.0
-
-    @property
-    def start(self):
-        return self.a
-
-    @property
-    def end(self):
-        return self.b
 
     def length(self) -> float:
         return float(np.hypot(*(self.bf - self.af)))
@@ -49,9 +38,6 @@ class Seg:
     def polyline(self):
         return shapely.linestrings([self.af, self.bf])
 
-    def extreme_points(self, K):
-        return [self.a, self.b]
-
     def float_distance(self, P: np.ndarray) -> np.ndarray:
         d = self.bf - self.af
         L = float(d @ d)
@@ -59,43 +45,15 @@ class Seg:
         t = np.clip((w @ d) / L, 0.0, 1.0) if L > 0 else np.zeros(len(P))
         return np.hypot(*(w - t[:, None] * d).T)
 
-    def sq_dist_point(self, K, p):
-        return G.sq_dist_point_segment(K, p, self.a, self.b)
 
-    def sq_dist_polygon(self, K, poly):
-        return G.sq_dist_segment_polygon(K, self.a, self.b, poly)
+class ArcShadow:
+    """The float picture of an :class:`~amapf_verify.geometry.pieces.Arc`: centre, ends, radius, start angle and
+    sweep, and the polyline (steps of :data:`ARC_STEP`) whose sagitta the filters add to their slack."""
 
-    def crossings(self, K, c, rho_sq):
-        """(position, point, kind) of proper crossings of the circle, ordered along the piece."""
-        return G.segment_circle_crossings(K, self.a, self.b, c, rho_sq)
+    __slots__ = ("cf", "sf", "ef", "rhof", "ccw", "a0", "sweep", "sagitta", "_steps")
 
-    def points_at_distance(self, K, c, d_sq):
-        return G.point_on_segment_at_distance(K, self.a, self.b, c, d_sq)
-
-    def position(self, K, p):
-        """A number increasing along the piece, for ordering points on it."""
-        return (p[0] - self.a[0]) * (self.b[0] - self.a[0]) + (p[1] - self.a[1]) * (self.b[1] - self.a[1])
-
-    def tail_from(self, K, p, pf=None):
-        """The part of the piece from its point p to its end."""
-        return Seg(K, p, self.b, pf, self.bf)
-
-    def to_plan(self):
-        return PlanLine(self.b)
-
-
-class Arc:
-    """The arc round ``center`` (radius ``rho``, a kernel number) from ``start`` to ``end``, ccw when ``ccw``."""
-
-    kind = "arc"
-
-    def __init__(self, K, center, start, end, ccw, rho, cf=None, sf=None, ef=None, rhof=None):
-        self.arc = G.ArcPiece(center, start, end, bool(ccw))
-        self.center, self.ccw, self.rho = center, bool(ccw), rho
-        self.cf = _f(K, center) if cf is None else np.asarray(cf, dtype=float)
-        self.sf = _f(K, start) if sf is None else np.asarray(sf, dtype=float)
-        self.ef = _f(K, end) if ef is None else np.asarray(ef, dtype=float)
-        self.rhof = K.to_float(rho) if rhof is None else float(rhof)
+    def __init__(self, cf, sf, ef, rhof, ccw):
+        self.cf, self.sf, self.ef, self.rhof, self.ccw = cf, sf, ef, rhof, ccw
         a0 = math.atan2(*(self.sf - self.cf)[::-1])
         a1 = math.atan2(*(self.ef - self.cf)[::-1])
         sweep = (a1 - a0) if self.ccw else (a0 - a1)
@@ -104,14 +62,6 @@ class Arc:
         steps = max(1, math.ceil(self.sweep / ARC_STEP))
         self.sagitta = self.rhof * (1 - math.cos(self.sweep / steps / 2))
         self._steps = steps
-
-    @property
-    def start(self):
-        return self.arc.start
-
-    @property
-    def end(self):
-        return self.arc.end
 
     def length(self) -> float:
         return self.rhof * self.sweep
@@ -130,15 +80,6 @@ class Arc:
     def polyline(self):
         return shapely.linestrings(self.sample())
 
-    def extreme_points(self, K):
-        """The end points and the arc's extreme points in ±x, ±y (the walls are axis-parallel)."""
-        out = [self.arc.start, self.arc.end]
-        one, zero = K.one, K.zero
-        for w in ((one, zero), (zero, one), (-one, zero), (zero, -one)):
-            if G.arc_contains_direction(K, self.arc, w):
-                out.append((self.center[0] + self.rho * w[0], self.center[1] + self.rho * w[1]))
-        return out
-
     def float_distance(self, P: np.ndarray) -> np.ndarray:
         w = P - self.cf
         d = np.hypot(w[:, 0], w[:, 1])
@@ -150,37 +91,54 @@ class Arc:
         ends = np.minimum(np.hypot(*(P - self.sf).T), np.hypot(*(P - self.ef).T))
         return np.where(inside, np.abs(d - self.rhof), ends)
 
-    def sq_dist_point(self, K, p):
-        return G.sq_dist_point_arc(K, p, self.arc)
 
-    def sq_dist_polygon(self, K, poly):
-        return G.sq_dist_arc_polygon(K, self.arc, poly)
+def segment(K, a, b, af=None, bf=None) -> G.Segment:
+    """The straight piece [a, b] with its float shadow (float end points given, or converted)."""
+    af = _f(K, a) if af is None else np.asarray(af, dtype=float)
+    bf = _f(K, b) if bf is None else np.asarray(bf, dtype=float)
+    return G.Segment(a, b, SegmentShadow(af, bf))
 
-    def crossings(self, K, c, rho_sq):
-        return G.arc_circle_crossings(K, self.arc, c, rho_sq)
 
-    def points_at_distance(self, K, c, d_sq):
-        return G.arc_points_at_distance(K, self.arc, c, d_sq)
+def arc(K, center, start, end, ccw, rho, cf=None, sf=None, ef=None, rhof=None) -> G.Arc:
+    """The arc round ``center`` (radius ``rho``, a kernel number) from ``start`` to ``end``, ccw when ``ccw``, with
+    its float shadow."""
+    cf = _f(K, center) if cf is None else np.asarray(cf, dtype=float)
+    sf = _f(K, start) if sf is None else np.asarray(sf, dtype=float)
+    ef = _f(K, end) if ef is None else np.asarray(ef, dtype=float)
+    rhof = K.to_float(rho) if rhof is None else float(rhof)
+    return G.Arc(center, start, end, bool(ccw), radius=rho, shadow=ArcShadow(cf, sf, ef, rhof, bool(ccw)))
 
-    def position(self, K, p):
-        return G.arc_parameter(K, self.arc, p)
 
-    def tail_from(self, K, p, pf=None):
-        return Arc(K, self.center, p, self.arc.end, self.ccw, self.rho, self.cf, pf, self.ef, self.rhof)
+def tail_from(K, piece, p, pf=None):
+    """The part of the piece from its point p (float picture ``pf``, or converted) to its end."""
+    pf = _f(K, p) if pf is None else np.asarray(pf, dtype=float)
+    sh = piece.shadow
+    if isinstance(piece, G.Segment):
+        return piece.tail_from(p, SegmentShadow(pf, sh.bf))
+    return piece.tail_from(p, ArcShadow(sh.cf, pf, sh.ef, sh.rhof, piece.ccw))
 
-    def to_plan(self):
-        return PlanArc(self.center, self.arc.end, self.ccw)
+
+def extreme_points(K, piece):
+    """The end points and, for an arc, its extreme points in ±x, ±y in range (the walls are axis-parallel)."""
+    out = [piece.start, piece.end]
+    if isinstance(piece, G.Arc):
+        one, zero = K.one, K.zero
+        for w in ((one, zero), (zero, one), (-one, zero), (zero, -one)):
+            if G.arc_contains_direction(K, piece, w):
+                out.append((piece.center[0] + piece.radius * w[0], piece.center[1] + piece.radius * w[1]))
+    return out
 
 
 class GPath:
-    """A path γ from ``start`` through ``pieces`` (Seg / Arc, each starting where the previous one ends)."""
+    """A path γ from ``start`` through ``pieces`` (Segment / Arc with shadows, each starting where the previous one
+    ends)."""
 
     __slots__ = ("start", "pieces", "length", "agent", "goal", "trace_index", "_dist_cache")
 
     def __init__(self, start, pieces, agent=None, goal=None):
         self.start = start
         self.pieces = list(pieces)
-        self.length = float(sum(p.length() for p in self.pieces))
+        self.length = float(sum(p.shadow.length() for p in self.pieces))
         self.agent, self.goal = agent, goal
         self.trace_index = None
         self._dist_cache = {}
@@ -196,10 +154,10 @@ class GPath:
         if not self.pieces:
             d = np.hypot(*(P - np.array([float(self.start[0]), float(self.start[1])])).T)
         else:
-            d = np.min(np.stack([pc.float_distance(P) for pc in self.pieces]), axis=0)
+            d = np.min(np.stack([pc.shadow.float_distance(P) for pc in self.pieces]), axis=0)
         if key is not None:
             self._dist_cache[key] = d
         return d
 
     def to_plan(self) -> PlanPath:
-        return PlanPath(self.start, [pc.to_plan() for pc in self.pieces])
+        return PlanPath.from_pieces(self.start, self.pieces)

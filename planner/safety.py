@@ -8,24 +8,16 @@ from __future__ import annotations
 import numpy as np
 
 from amapf_verify import geometry as G
-from amapf_verify.model import Arc as PlanArc
 from amapf_verify.numbers import get_kernel
 
 from .freespace import FreeSpace
-from .paths import Arc, Seg
+from .paths import arc, segment
 
 
 def _pieces(K, path):
-    out = []
-    cur = path.start
-    for pc in path.pieces:
-        if isinstance(pc, PlanArc):
-            rho = K.sqrt(G.squared_distance(K, cur, pc.center))
-            out.append(Arc(K, pc.center, cur, pc.to, pc.ccw, rho))
-        else:
-            out.append(Seg(K, cur, pc.to))
-        cur = pc.to
-    return out
+    """The plan path's pieces with their float shadows."""
+    return [arc(K, p.center, p.start, p.end, p.ccw, K.sqrt(p.radius_sq)) if isinstance(p, G.Arc)
+            else segment(K, p.start, p.end) for p in path.pieces_in(K)]
 
 
 def check_moves(instance, plan, kernel="exact", limit: int = 20) -> list[str]:
@@ -58,10 +50,10 @@ def check_moves(instance, plan, kernel="exact", limit: int = 20) -> list[str]:
             if why is not None:
                 out.append(f"{where}, piece {p_idx}: {why}")
             if standing:
-                d = pc.float_distance(sf)
+                d = pc.shadow.float_distance(sf)
                 for s in np.nonzero(d <= two_r + fs.margin)[0]:
                     a = standing[s]
-                    if G.compare_sq(K, pc.sq_dist_point(K, starts[a]), fs.four_r_sq_check) < 0:
+                    if G.compare_sq(K, G.sq_dist_point_piece(K, starts[a], pc), fs.four_r_sq_check) < 0:
                         out.append(f"{where}, piece {p_idx}: closer than 2r to the standing agent {a}")
         moved.add(mv.agent)
         used.add(mv.goal)

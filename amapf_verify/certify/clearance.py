@@ -9,11 +9,14 @@ from __future__ import annotations
 
 import numpy as np
 
+from ..geometry.arcs import arc_contains_direction
+from ..geometry.containment import point_in_polygon
+from ..geometry.distances import sq_dist_piece_segment
+from ..geometry.pieces import Arc, Segment
+from ..geometry.predicates import points_equal
 from .certificate import Violation, measure, shortfall
 from .decide import judge
-from .distance import in_span, point_in_polygon, sq_dist_piece_segment
 from .filter import IA, intervals, points_ia, sq_dist_points_segments
-from .motion import ArcP, Seg, same_point
 
 
 class Obstacles:
@@ -67,11 +70,11 @@ def enclose_pieces_edges(K, obs: Obstacles, pieces) -> IA:
     k, E = len(pieces), len(obs.edges)
     lo, hi = np.zeros((k, E)), np.full((k, E), np.inf)
     (eax, eay), (ebx, eby) = obs.ea, obs.eb
-    seg_idx = [i for i, p in enumerate(pieces) if isinstance(p, Seg)]
-    arc_idx = [i for i, p in enumerate(pieces) if isinstance(p, ArcP)]
+    seg_idx = [i for i, p in enumerate(pieces) if isinstance(p, Segment)]
+    arc_idx = [i for i, p in enumerate(pieces) if isinstance(p, Arc)]
     if seg_idx:
-        sax, say = points_ia(K, [pieces[i].a for i in seg_idx])
-        sbx, sby = points_ia(K, [pieces[i].b for i in seg_idx])
+        sax, say = points_ia(K, [pieces[i].start for i in seg_idx])
+        sbx, sby = points_ia(K, [pieces[i].end for i in seg_idx])
         d1 = _t(sq_dist_points_segments(eax, eay, ebx, eby, sax, say))
         d2 = _t(sq_dist_points_segments(eax, eay, ebx, eby, sbx, sby))
         d3 = sq_dist_points_segments(sax, say, sbx, sby, eax, eay)
@@ -79,7 +82,7 @@ def enclose_pieces_edges(K, obs: Obstacles, pieces) -> IA:
         m4 = d1.minimum(d2).minimum(d3).minimum(d4)
         # a point piece (an idle agent, a zero-length segment) is just its point: the edge ends measured against a
         # zero-length segment would only widen the enclosure (its direction is undefined in intervals)
-        point = np.array([same_point(K, pieces[i].a, pieces[i].b) for i in seg_idx])[:, None]
+        point = np.array([points_equal(K, pieces[i].start, pieces[i].end) for i in seg_idx])[:, None]
         m4 = IA(np.where(point, d1.lo, m4.lo), np.where(point, d1.hi, m4.hi), m4.rigorous)
         A, B, C, D = (_row(sax), _row(say)), (_row(sbx), _row(sby)), (_col(eax), _col(eay)), (_col(ebx), _col(eby))
         apart = (_same_side(_orient(*A, *B, *C), _orient(*A, *B, *D))
@@ -87,10 +90,10 @@ def enclose_pieces_edges(K, obs: Obstacles, pieces) -> IA:
         lo[seg_idx] = np.where(apart, m4.lo, 0.0)
         hi[seg_idx] = m4.hi
     if arc_idx:
-        cx, cy = points_ia(K, [pieces[i].c for i in arc_idx])
-        aax, aay = points_ia(K, [pieces[i].a for i in arc_idx])
-        abx, aby = points_ia(K, [pieces[i].b for i in arc_idx])
-        rho = _row(intervals(K, [pieces[i].rho_sq for i in arc_idx]).sqrt())
+        cx, cy = points_ia(K, [pieces[i].center for i in arc_idx])
+        aax, aay = points_ia(K, [pieces[i].start for i in arc_idx])
+        abx, aby = points_ia(K, [pieces[i].end for i in arc_idx])
+        rho = _row(intervals(K, [pieces[i].radius_sq for i in arc_idx]).sqrt())
         centre = _t(sq_dist_points_segments(eax, eay, ebx, eby, cx, cy)).sqrt()
         lower = (centre - rho).nonneg().square()
         ends = _t(sq_dist_points_segments(eax, eay, ebx, eby, aax, aay)).minimum(
@@ -129,7 +132,7 @@ def check_clearance(K, obs: Obstacles, items, r_sq, radius, minimum, out):
         exact_count += judge(K, enclosure, r_sq, exact_sq, violated, minimum,
                              lambda i, j: where_of(i, obs.edges[j][0]))
         # a piece far from every edge of a polygon may still lie inside it
-        ax, ay = points_ia(K, [p.a for p in ps])
+        ax, ay = points_ia(K, [p.start for p in ps])
         for poly_index, (x0, y0, x1, y1) in enumerate(obs.boxes):
             maybe = ~((ax.hi < x0) | (ax.lo > x1) | (ay.hi < y0) | (ay.lo > y1))
             for i in np.nonzero(maybe)[0]:
@@ -137,7 +140,7 @@ def check_clearance(K, obs: Obstacles, items, r_sq, radius, minimum, out):
                 if (i, poly_index) in worst:
                     continue
                 exact_count += 1
-                if point_in_polygon(K, ps[i].a, obs.polys[poly_index]) < 0:
+                if point_in_polygon(K, ps[i].start, obs.polys[poly_index]) < 0:
                     worst[(i, poly_index)] = K.zero
                     minimum.offer(K.zero, where_of(i, poly_index))
     for (i, poly_index), sq in sorted(worst.items(), key=lambda kv: kv[0]):
@@ -168,12 +171,12 @@ def _violation(K, check, where, sq, required, template):
 
 def piece_extremes(K, p) -> list:
     """Points of the piece where x or y is extreme: the ends, and for an arc its axis points in range."""
-    pts = [p.a, p.b]
-    if isinstance(p, ArcP) and K.sign(p.rho_sq) > 0:
-        rho = K.sqrt(p.rho_sq)
+    pts = [p.start, p.end]
+    if isinstance(p, Arc) and K.sign(p.radius_sq) > 0:
+        rho = K.sqrt(p.radius_sq)
         for ux, uy in ((1, 0), (-1, 0), (0, 1), (0, -1)):
-            if in_span(K, p, (K.num(ux), K.num(uy))):
-                pts.append((p.c[0] + ux * rho, p.c[1] + uy * rho))
+            if arc_contains_direction(K, p, (K.num(ux), K.num(uy))):
+                pts.append((p.center[0] + ux * rho, p.center[1] + uy * rho))
     return pts
 
 

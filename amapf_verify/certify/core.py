@@ -15,7 +15,8 @@ from .clearance import Obstacles, check_clearance
 from .decide import judge
 from .filter import points_ia
 from .goals import check_goals
-from .motion import Seg, check_continuity, check_structure, kpoint, move_pieces
+from ..geometry.pieces import Segment
+from .motion import check_continuity, check_structure, kpoint, move_pieces
 from .sequential import check_move_against_standing
 
 
@@ -73,14 +74,14 @@ def certify(instance, plan, kernel="exact", progress=None) -> Certificate:
         if progress is not None:
             progress(i + 1, len(plan.moves))
         if pieces:
-            positions[mv.agent] = pieces[-1].b
-            ex, ey = points_ia(K, [pieces[-1].b])
+            positions[mv.agent] = pieces[-1].end
+            ex, ey = points_ia(K, [pieces[-1].end])
             pos_x.lo[mv.agent], pos_x.hi[mv.agent] = ex.lo[0], ex.hi[0]
             pos_y.lo[mv.agent], pos_y.hi[mv.agent] = ey.lo[0], ey.hi[0]
 
     idle = [a for a in range(len(starts)) if not moved[a]]
     # an agent that never moves must itself stand clear of the obstacles (a point piece)
-    clear_items += [(None, a, None, Seg(starts[a], starts[a])) for a in idle]
+    clear_items += [(None, a, None, Segment(starts[a], starts[a])) for a in idle]
     counts["exact_evaluations"] += check_clearance(K, obs, clear_items, obstacle_bound, r, clear_min, violations)
     if plan.kind == "sequential":
         counts["exact_evaluations"] += _idle_pairs(K, idle, starts, agent_bound, two_r, agent_min, violations)

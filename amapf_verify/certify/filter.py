@@ -15,7 +15,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from .motion import ArcP, Seg
+from ..geometry.pieces import Arc, Segment
 
 INF = np.inf
 _ULP = 2.0 ** -52
@@ -168,18 +168,18 @@ class PieceBatch:
 
     def __init__(self, K, pieces):
         self.pieces = pieces
-        self.seg_idx = [k for k, p in enumerate(pieces) if isinstance(p, Seg)]
-        self.arc_idx = [k for k, p in enumerate(pieces) if isinstance(p, ArcP)]
+        self.seg_idx = [k for k, p in enumerate(pieces) if isinstance(p, Segment)]
+        self.arc_idx = [k for k, p in enumerate(pieces) if isinstance(p, Arc)]
         segs = [pieces[k] for k in self.seg_idx]
         arcs = [pieces[k] for k in self.arc_idx]
         if segs:
-            self.sa = points_ia(K, [s.a for s in segs])
-            self.sb = points_ia(K, [s.b for s in segs])
+            self.sa = points_ia(K, [s.start for s in segs])
+            self.sb = points_ia(K, [s.end for s in segs])
         if arcs:
-            self.ac = points_ia(K, [a.c for a in arcs])
-            self.aa = points_ia(K, [a.a for a in arcs])
-            self.ab = points_ia(K, [a.b for a in arcs])
-            self.ar = intervals(K, [a.rho_sq for a in arcs])
+            self.ac = points_ia(K, [a.center for a in arcs])
+            self.aa = points_ia(K, [a.start for a in arcs])
+            self.ab = points_ia(K, [a.end for a in arcs])
+            self.ar = intervals(K, [a.radius_sq for a in arcs])
 
 
 def sq_dist_to_points(batch: PieceBatch, px: IA, py: IA) -> IA:

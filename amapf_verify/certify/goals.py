@@ -7,7 +7,7 @@ import numpy as np
 
 from .certificate import Violation
 from .filter import points_ia
-from .motion import same_point
+from ..geometry.predicates import points_equal
 
 
 def check_goals(K, goals, final_positions, out) -> None:
@@ -20,7 +20,7 @@ def check_goals(K, goals, final_positions, out) -> None:
         overlap = ((px.lo[:, None] <= gx.hi[None, :]) & (px.hi[:, None] >= gx.lo[None, :])
                    & (py.lo[:, None] <= gy.hi[None, :]) & (py.hi[:, None] >= gy.lo[None, :]))
         for agent, g in zip(*np.nonzero(overlap)):
-            if same_point(K, final_positions[agent], goals[g]):
+            if points_equal(K, final_positions[agent], goals[g]):
                 holders[int(g)].append(int(agent))
     for g, agents in enumerate(holders):
         if len(agents) != 1:

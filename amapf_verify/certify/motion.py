@@ -1,41 +1,16 @@
 """The motion being certified: a plan's moves as kernel-number pieces, and their continuity (issue 4, first bullet).
 
-A piece is a :class:`Seg` (straight, from ``a`` to ``b``) or an :class:`ArcP` (round ``c`` from ``a`` to ``b``,
-counter-clockwise when ``ccw``, radius² ``rho_sq = |a − c|²``).  Only the instance and the geometry of the plan
-are read; a move's ``info`` annotations are never looked at.
+A piece is the geometry's :class:`~amapf_verify.geometry.pieces.Segment` or
+:class:`~amapf_verify.geometry.pieces.Arc` (radius² ``radius_sq = |start − center|²``), converted from the plan's
+JSON record by :meth:`amapf_verify.model.plan.Path.pieces_in`.  Only the instance and the geometry of the plan are
+read; a move's ``info`` annotations are never looked at.
 """
 
 from __future__ import annotations
 
-from dataclasses import dataclass
-
 from ..errors import MalformedInput
-from ..model.plan import Arc
-
-
-@dataclass(frozen=True)
-class Seg:
-    a: tuple
-    b: tuple
-
-
-@dataclass(frozen=True)
-class ArcP:
-    c: tuple
-    a: tuple
-    b: tuple
-    ccw: bool
-    rho_sq: object
-
-
-def sq(K, p, q):
-    """|p − q|²."""
-    dx, dy = p[0] - q[0], p[1] - q[1]
-    return dx * dx + dy * dy
-
-
-def same_point(K, p, q) -> bool:
-    return K.sign(p[0] - q[0]) == 0 and K.sign(p[1] - q[1]) == 0
+from ..geometry.pieces import Arc
+from ..geometry.predicates import points_equal, squared_distance
 
 
 def kpoint(K, p) -> tuple:
@@ -44,16 +19,7 @@ def kpoint(K, p) -> tuple:
 
 def move_pieces(K, move) -> list:
     """The pieces of one move in kernel K (start of piece k+1 = end of piece k by construction of the format)."""
-    pieces, cur = [], kpoint(K, move.path.start)
-    for pc in move.path.pieces:
-        to = kpoint(K, pc.to)
-        if isinstance(pc, Arc):
-            c = kpoint(K, pc.center)
-            pieces.append(ArcP(c, cur, to, bool(pc.ccw), sq(K, cur, c)))
-        else:
-            pieces.append(Seg(cur, to))
-        cur = to
-    return pieces
+    return move.path.pieces_in(K)
 
 
 def check_structure(instance, plan, where: str = "plan") -> None:
@@ -85,18 +51,18 @@ def check_continuity(K, move_index, move, pieces, current, goal_point, out) -> l
     from .certificate import Violation
 
     agent = move.agent
-    if not same_point(K, pieces[0].a if pieces else kpoint(K, move.path.start), current):
+    if not points_equal(K, pieces[0].start if pieces else kpoint(K, move.path.start), current):
         out.append(Violation("continuity", f"move {move_index} starts away from where agent {agent} stands",
                              move=move_index, agent=agent, piece=0))
     usable = []
     for k, p in enumerate(pieces):
-        ok = not isinstance(p, ArcP) or K.cmp(sq(K, p.b, p.c), p.rho_sq) == 0
+        ok = not isinstance(p, Arc) or K.cmp(squared_distance(K, p.end, p.center), p.radius_sq) == 0
         if not ok:
             out.append(Violation("arc_off_circle", f"arc {k} of move {move_index} ends off its circle "
                                  "(|to − center| ≠ |from − center|)", move=move_index, agent=agent, piece=k))
         usable.append(ok)
-    end = pieces[-1].b if pieces else kpoint(K, move.path.start)
-    if not same_point(K, end, goal_point):
+    end = pieces[-1].end if pieces else kpoint(K, move.path.start)
+    if not points_equal(K, end, goal_point):
         out.append(Violation("wrong_goal", f"move {move_index} ends away from its goal {move.goal}",
                              move=move_index, agent=agent))
     return usable

@@ -23,12 +23,13 @@ from __future__ import annotations
 from dataclasses import dataclass, field
 
 from ..errors import MalformedInput
-from ..geometry import (ArcPiece, arc_circle_crossings, arc_points_at_distance, point_on_arc, point_on_segment,
-                        point_on_segment_at_distance, segment_circle_crossings)
-from ..model.plan import Arc, exact_pair, read_path
+from ..geometry.arcs import piece_parameter, point_on_piece
+from ..geometry.circles import piece_circle_crossings, piece_points_at_distance
+from ..geometry.distances import sq_dist_point_piece
+from ..geometry.pieces import Arc, Segment
+from ..geometry.predicates import points_equal, squared_distance
+from ..model.plan import Path, exact_pair, read_path
 from ..numbers import get_kernel
-from .distance import sq_dist_point_piece
-from .motion import ArcP, Seg, same_point, sq
 
 TRACE_FORMAT = "amapf-verify-trace/1"
 FLOAT_POINT_ULPS = 8
@@ -58,16 +59,7 @@ class DecisionReport:
 
 # ----- reading the trace -----------------------------------------------------------------------------------
 def _kpieces(K, start, pieces):
-    out, cur = [], (K.num(start[0]), K.num(start[1]))
-    for pc in pieces:
-        to = (K.num(pc.to[0]), K.num(pc.to[1]))
-        if isinstance(pc, Arc):
-            c = (K.num(pc.center[0]), K.num(pc.center[1]))
-            out.append(ArcP(c, cur, to, pc.ccw, sq(K, cur, c)))
-        else:
-            out.append(Seg(cur, to))
-        cur = to
-    return out
+    return Path(start, pieces).pieces_in(K)
 
 
 def _index(value, n, where):
@@ -77,10 +69,6 @@ def _index(value, n, where):
 
 
 # ----- exact constructions along a path ----------------------------------------------------------------------
-def _geo_arc(p: ArcP) -> ArcPiece:
-    return ArcPiece(p.c, p.a, p.b, p.ccw)
-
-
 def last_leave(K, pieces, centre, rho_sq):
     """The last point where the path leaves the open disc |x − centre|² < rho_sq: (piece index, point), or None
     when it never is inside.  A path ending inside the disc "leaves" at its end."""
@@ -88,12 +76,9 @@ def last_leave(K, pieces, centre, rho_sq):
         p = pieces[k]
         if K.cmp(sq_dist_point_piece(K, centre, p), rho_sq) >= 0:
             continue  # this piece never enters the open disc
-        if K.cmp(sq(K, p.b, centre), rho_sq) < 0:
-            return k, p.b
-        if isinstance(p, Seg):
-            crossings = segment_circle_crossings(K, p.a, p.b, centre, rho_sq)
-        else:
-            crossings = arc_circle_crossings(K, _geo_arc(p), centre, rho_sq)
+        if K.cmp(squared_distance(K, p.end, centre), rho_sq) < 0:
+            return k, p.end
+        crossings = piece_circle_crossings(K, p, centre, rho_sq)
         leaves = [pt for _, pt, kind in crossings if kind == "leave"]
         if not leaves:
             raise AssertionError("a piece entering the disc and ending outside has a leave crossing")
@@ -105,51 +90,32 @@ def points_at_distance(K, pieces, centre, d_sq):
     """Every point of the path at distance exactly √d_sq from centre, in path order (piece joints once)."""
     out = []
     for k, p in enumerate(pieces):
-        if isinstance(p, Seg):
-            pts = point_on_segment_at_distance(K, p.a, p.b, centre, d_sq)
-        else:
-            pts = arc_points_at_distance(K, _geo_arc(p), centre, d_sq)
-        for q in pts:
-            if not out or not same_point(K, out[-1][1], q):
+        for q in piece_points_at_distance(K, p, centre, d_sq):
+            if not out or not points_equal(K, out[-1][1], q):
                 out.append((k, q))
     return out
-
-
-def _on_piece(K, q, p) -> bool:
-    if isinstance(p, Seg):
-        return point_on_segment(K, q, p.a, p.b)
-    return point_on_arc(K, q, _geo_arc(p))
 
 
 def _compare_order(K, pieces, first, second) -> int:
     """Order of two (piece, point) positions along the path (the point of a joint counts once)."""
     (k1, q1), (k2, q2) = first, second
-    if same_point(K, q1, q2):
+    if points_equal(K, q1, q2):
         return 0
     if k1 != k2:
         return -1 if k1 < k2 else 1
     p = pieces[k1]
-    if isinstance(p, Seg):
-        d = (p.b[0] - p.a[0], p.b[1] - p.a[1])
-        t1 = (q1[0] - p.a[0]) * d[0] + (q1[1] - p.a[1]) * d[1]
-        t2 = (q2[0] - p.a[0]) * d[0] + (q2[1] - p.a[1]) * d[1]
-        return K.cmp(t1, t2)
-    from ..geometry import arc_parameter
-
-    arc = _geo_arc(p)
-    return K.cmp(arc_parameter(K, arc, q1), arc_parameter(K, arc, q2))
+    return K.cmp(piece_parameter(K, p, q1), piece_parameter(K, p, q2))
 
 
 def tail_after(K, pieces, k, q):
     """γ after the point q of piece k (pieces of zero length dropped)."""
     p = pieces[k]
-    first = Seg(q, p.b) if isinstance(p, Seg) else ArcP(p.c, q, p.b, p.ccw, sq(K, q, p.c))
-    return [first] + list(pieces[k + 1:])
+    return [p.tail_from(q)] + list(pieces[k + 1:])
 
 
 def normalise(K, pieces):
     """Drop pieces of zero length (point arcs and point segments), which do not change the motion."""
-    return [p for p in pieces if not same_point(K, p.a, p.b)]
+    return [p for p in pieces if not points_equal(K, p.start, p.end)]
 
 
 def same_path(K, P, Q, close) -> bool:
@@ -157,9 +123,9 @@ def same_path(K, P, Q, close) -> bool:
     if len(P) != len(Q):
         return False
     for p, q in zip(P, Q):
-        if type(p) is not type(q) or not close(p.a, q.a) or not close(p.b, q.b):
+        if type(p) is not type(q) or not close(p.start, q.start) or not close(p.end, q.end):
             return False
-        if isinstance(p, ArcP) and (p.ccw != q.ccw or not close(p.c, q.c)):
+        if isinstance(p, Arc) and (p.ccw != q.ccw or not close(p.center, q.center)):
             return False
     return True
 
@@ -187,7 +153,7 @@ def recheck_trace(instance, trace, kernel="exact") -> DecisionReport:
         raise MalformedInput("missing list field 'iterations'", "trace")
 
     def close(p, q):
-        if same_point(K, p, q):
+        if points_equal(K, p, q):
             return True
         if not float_trace:
             return False
@@ -232,7 +198,7 @@ def recheck_trace(instance, trace, kernel="exact") -> DecisionReport:
         gamma = paths[assigned[j][1]]
         for a, (ga, pk) in assigned.items():  # the assigned paths must join their start and goal
             P = paths[pk]
-            if not P or not close(P[0].a, starts[a]) or not close(P[-1].b, goals[ga]):
+            if not P or not close(P[0].start, starts[a]) or not close(P[-1].end, goals[ga]):
                 disagree(it_index, "assignment", f"path {pk} of agent {a} does not run from s_{a} to goal {ga}")
 
         # eq. 6: the standalone test of τ against every other assigned path
@@ -288,7 +254,7 @@ def recheck_trace(instance, trace, kernel="exact") -> DecisionReport:
         if best is None:
             branch = "5"
         else:
-            branch = "6a" if K.cmp(sq(K, blocking_point, tau), bound) >= 0 else "6b"
+            branch = "6a" if K.cmp(squared_distance(K, blocking_point, tau), bound) >= 0 else "6b"
         if it.get("branch") != branch:
             disagree(it_index, "branch", f"recorded branch {it.get('branch')}, exact branch {branch}",
                      recorded=it.get("branch"), exact=branch)
@@ -318,10 +284,10 @@ def recheck_trace(instance, trace, kernel="exact") -> DecisionReport:
                          recorded=show(rj), exact=show(junction))
             jp = it.get("junction_piece")
             if jp is not None and not (isinstance(jp, int) and 0 <= jp < len(gamma)
-                                       and _on_piece(K, junction, gamma[jp])):
+                                       and point_on_piece(K, junction, gamma[jp])):
                 disagree(it_index, "junction_piece", f"the junction is not on piece {jp} of γ_{j}", recorded=jp,
                          exact=jpiece)
-            expected = [Seg(starts[mover], junction)] + tail_after(K, gamma, jpiece, junction)
+            expected = [Segment(starts[mover], junction)] + tail_after(K, gamma, jpiece, junction)
             if branch == "6a" and it.get("lemma2"):
                 A, B = pt(it["lemma2"].get("A"), f"{w}.lemma2.A"), pt(it["lemma2"].get("B"), f"{w}.lemma2.B")
                 if not (close(A, junction) and close(B, starts[mover])):

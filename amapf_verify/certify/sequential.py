@@ -5,7 +5,7 @@ from __future__ import annotations
 
 from .certificate import gap_violation
 from .decide import judge
-from .distance import sq_dist_point_piece
+from ..geometry.distances import sq_dist_point_piece
 from .filter import PieceBatch, points_ia, sq_dist_to_points
 
 

@@ -64,7 +64,7 @@ def _arf(a) -> mpq:
 
 
 def _pieces(K, path: dict):
-    """Path JSON -> [("seg", a, b) | ("arc", ArcPiece)] with exact-kernel numbers."""
+    """Path JSON -> [Segment | Arc] (the geometry's pieces) with kernel numbers."""
     from ..model.plan import exact_pair
 
     cur = tuple(K.num(v) for v in exact_pair(path["start"], "path.start"))
@@ -72,12 +72,12 @@ def _pieces(K, path: dict):
     for pc in path["pieces"]:
         if "line" in pc:
             nxt = tuple(K.num(v) for v in exact_pair(pc["line"], "line"))
-            out.append(("seg", cur, nxt))
+            out.append(G.Segment(cur, nxt))
         else:
             a = pc["arc"]
             nxt = tuple(K.num(v) for v in exact_pair(a["to"], "arc.to"))
             centre = tuple(K.num(v) for v in exact_pair(a["center"], "arc.center"))
-            out.append(("arc", G.ArcPiece(centre, cur, nxt, bool(a["ccw"]))))
+            out.append(G.Arc(centre, cur, nxt, bool(a["ccw"])))
         cur = nxt
     return out
 
@@ -85,7 +85,7 @@ def _pieces(K, path: dict):
 def _sq_dist(K, p, pieces):
     best = None
     for pc in pieces:
-        d = G.sq_dist_point_segment(K, p, pc[1], pc[2]) if pc[0] == "seg" else G.sq_dist_point_arc(K, p, pc[1])
+        d = G.sq_dist_point_piece(K, p, pc)
         if best is None or K.cmp(d, best) < 0:
             best = d
     return best

@@ -25,8 +25,9 @@ import flint
 import numpy as np
 
 from .certificate import Violation, gap_violation, measure
-from .distance import cross, dot, sq_dist_arc_arc, sq_dist_point_arc, sq_dist_segment_arc, vec
-from .motion import ArcP, Seg, same_point, sq
+from ..geometry.distances import sq_dist_arc_arc, sq_dist_point_arc, sq_dist_segment_arc
+from ..geometry.pieces import Segment
+from ..geometry.predicates import cross, dot, points_equal, squared_distance, vsub
 
 #: branch-and-bound budget per pair of phases (boxes examined) and the working precision of the balls
 BNB_BOXES = 4000
@@ -54,21 +55,21 @@ def _phases(K, start, timed_move, out):
         return [Phase(None, None, "stand", start, K=K)]
     i, mv, pieces, usable = timed_move
     times = [K.num(t) for t in mv.times]
-    phases = [Phase(None, times[0], "stand", pieces[0].a if pieces else start, move=i, K=K)]
+    phases = [Phase(None, times[0], "stand", pieces[0].start if pieces else start, move=i, K=K)]
     for k, p in enumerate(pieces):
         t0, t1 = times[k], times[k + 1]
         if not usable[k]:
             continue
         if K.cmp(t0, t1) == 0:
-            if not same_point(K, p.a, p.b):
+            if not points_equal(K, p.start, p.end):
                 out.append(Violation("timing", f"piece {k} of move {i} has positive length but takes no time",
                                      move=i, agent=mv.agent, piece=k))
             continue
-        if isinstance(p, Seg):
-            phases.append(Phase(t0, t1, "line", p.a, p.b, p, k, i, K=K))
+        if isinstance(p, Segment):
+            phases.append(Phase(t0, t1, "line", p.start, p.end, p, k, i, K=K))
         else:
-            phases.append(Phase(t0, t1, "arc", p.a, p.b, p, k, i, K=K))
-    end = pieces[-1].b if pieces else start
+            phases.append(Phase(t0, t1, "arc", p.start, p.end, p, k, i, K=K))
+    end = pieces[-1].end if pieces else start
     phases.append(Phase(times[-1], None, "stand", end, move=i, K=K))
     return phases
 
@@ -112,11 +113,11 @@ def _sq_at(K, pa, pb, t, P, memo):
     xa = position_at(K, pa, t) if t is not None else pa.a
     xb = position_at(K, pb, t) if t is not None else pb.a
     if memo is None or not (xa is pa.a or xa is pa.b) or not (xb is pb.a or xb is pb.b):
-        return sq(K, xa, xb)
+        return squared_distance(K, xa, xb)
     key = (id(xa), id(xb))
     hit = memo.get(key)
     if hit is None:
-        hit = memo[key] = (sq(K, xa, xb), xa, xb)  # the points kept alive: their ids stay theirs
+        hit = memo[key] = (squared_distance(K, xa, xb), xa, xb)  # the points kept alive: their ids stay theirs
     return hit[0]
 
 
@@ -140,7 +141,7 @@ def _static_sq(K, pa, pb, u, v):
     sub-segment, an arc's whole piece — a lower bound of their distance at every common instant."""
     def point_set(ph):
         if ph.kind == "line":
-            return Seg(position_at(K, ph, u), position_at(K, ph, v))
+            return Segment(position_at(K, ph, u), position_at(K, ph, v))
         return ph.piece if ph.kind == "arc" else ph.a
 
     if pa.kind != "arc":
@@ -150,7 +151,7 @@ def _static_sq(K, pa, pb, u, v):
         return sq_dist_arc_arc(K, A, B)
     if pb.kind == "stand":
         return sq_dist_point_arc(K, B, A)
-    return sq_dist_segment_arc(K, B.a, B.b, A)
+    return sq_dist_segment_arc(K, B.start, B.end, A)
 
 
 def rigid_rotation_sq(K, pa, pb):
@@ -160,17 +161,18 @@ def rigid_rotation_sq(K, pa, pb):
     if pa.kind != "arc" or pb.kind != "arc":
         return None
     A, B = pa.piece, pb.piece
-    if not same_point(K, A.c, B.c) or A.ccw != B.ccw or K.cmp(pa.t1 - pa.t0, pb.t1 - pb.t0) != 0:
+    if not points_equal(K, A.center, B.center) or A.ccw != B.ccw or K.cmp(pa.t1 - pa.t0, pb.t1 - pb.t0) != 0:
         return None
-    ua, wa, ub, wb = vec(A.c, A.a), vec(A.c, A.b), vec(B.c, B.a), vec(B.c, B.b)
-    same_turn = (K.cmp(cross(ua, wa) * B.rho_sq, cross(ub, wb) * A.rho_sq) == 0
-                 and K.cmp(dot(ua, wa) * B.rho_sq, dot(ub, wb) * A.rho_sq) == 0)
+    ua, wa = vsub(A.start, A.center), vsub(A.end, A.center)
+    ub, wb = vsub(B.start, B.center), vsub(B.end, B.center)
+    same_turn = (K.cmp(cross(ua, wa) * B.radius_sq, cross(ub, wb) * A.radius_sq) == 0
+                 and K.cmp(dot(ua, wa) * B.radius_sq, dot(ub, wb) * A.radius_sq) == 0)
     if not same_turn:
         return None
     if K.cmp(pa.t0, pb.t0) == 0:
-        return sq(K, A.a, B.a)
+        return squared_distance(K, A.start, B.start)
     if K.cmp(pa.t1, pb.t1) == 0:
-        return sq(K, A.b, B.b)
+        return squared_distance(K, A.end, B.end)
     return None
 
 
@@ -202,8 +204,8 @@ class _BallPhase:
             self.rate = ((_ball(K, ph.b[0]) - self.a[0]) / span, (_ball(K, ph.b[1]) - self.a[1]) / span)
             return
         arc = ph.piece
-        self.c = (_ball(K, arc.c[0]), _ball(K, arc.c[1]))
-        u, w = vec(arc.c, arc.a), vec(arc.c, arc.b)
+        self.c = (_ball(K, arc.center[0]), _ball(K, arc.center[1]))
+        u, w = vsub(arc.start, arc.center), vsub(arc.end, arc.center)
         self.rel = (_ball(K, u[0]), _ball(K, u[1]))
         self.omega = _sweep(K, arc, u, w) / span
 
@@ -232,7 +234,7 @@ class _BallPhase:
 
 def turn_ball(K, arc):
     """The signed angle an arc piece turns (counter-clockwise positive), as an arb ball."""
-    return _sweep(K, arc, vec(arc.c, arc.a), vec(arc.c, arc.b))
+    return _sweep(K, arc, vsub(arc.start, arc.center), vsub(arc.end, arc.center))
 
 
 def ball_phase(K, ph) -> "_BallPhase":
@@ -333,7 +335,7 @@ def branch_and_bound(K, pa, pb, u, v, bound_sq):
             if not d >= bound:  # straddles: decide exactly where the positions are exact
                 pa_t, pb_t = position_at(K, pa, exact_t), position_at(K, pb, exact_t)
                 if pa_t is not None and pb_t is not None:
-                    c = K.cmp(sq(K, pa_t, pb_t), bound_sq)
+                    c = K.cmp(squared_distance(K, pa_t, pb_t), bound_sq)
                     if c < 0:
                         return ("violated", t, float(d.upper()))
                     if c == 0:
@@ -385,8 +387,8 @@ def _boxes(K, phases_per_agent):
             if ph.kind != "stand":
                 vals += [ph.b[0], ph.b[1]]
             if ph.kind == "arc":
-                vals += [ph.piece.c[0], ph.piece.c[1]]
-                radii.append(ph.piece.rho_sq)
+                vals += [ph.piece.center[0], ph.piece.center[1]]
+                radii.append(ph.piece.radius_sq)
         ia = intervals(K, vals)
         rho = float(intervals(K, radii).sqrt().hi.max()) if radii else 0.0
         xs_lo, xs_hi, ys_lo, ys_hi = ia.lo[0::2], ia.hi[0::2], ia.lo[1::2], ia.hi[1::2]
@@ -426,8 +428,8 @@ def _phase_box(K, ph):
         vals = [ph.a[0], ph.a[1]] + ([ph.b[0], ph.b[1]] if ph.kind != "stand" else [])
         rho = 0.0
         if ph.kind == "arc":
-            vals += [ph.piece.c[0], ph.piece.c[1]]
-            rho = float(intervals(K, [ph.piece.rho_sq]).sqrt().hi.max())
+            vals += [ph.piece.center[0], ph.piece.center[1]]
+            rho = float(intervals(K, [ph.piece.radius_sq]).sqrt().hi.max())
         ia = intervals(K, vals)
         box = tuple(float(x) for x in (
             np.nextafter(ia.lo[0::2].min() - rho, -np.inf), np.nextafter(ia.lo[1::2].min() - rho, -np.inf),

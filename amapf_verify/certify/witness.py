@@ -10,7 +10,9 @@ verdict never depends on this: it only says where to look.
 
 from __future__ import annotations
 
-from .motion import ArcP, Seg, kpoint, move_pieces, sq
+from ..geometry.pieces import Arc, Segment
+from ..geometry.predicates import squared_distance
+from .motion import kpoint, move_pieces
 
 
 def _proj_segment(K, a, b, p):
@@ -27,13 +29,13 @@ def _proj_segment(K, a, b, p):
     return (a[0] + t * dx, a[1] + t * dy), t
 
 
-def _in_arc(K, arc: ArcP, q) -> bool:
+def _in_arc(K, arc: Arc, q) -> bool:
     """q (on the circle) lies on the arc from a to b in its direction."""
     def cross(u, v):
         return u[0] * v[1] - u[1] * v[0]
 
-    c = arc.c
-    ua, ub, uq = ((arc.a[0] - c[0], arc.a[1] - c[1]), (arc.b[0] - c[0], arc.b[1] - c[1]), (q[0] - c[0], q[1] - c[1]))
+    c = arc.center
+    ua, ub, uq = ((arc.start[0] - c[0], arc.start[1] - c[1]), (arc.end[0] - c[0], arc.end[1] - c[1]), (q[0] - c[0], q[1] - c[1]))
     s = 1 if arc.ccw else -1
     ab, aq, qb = s * K.sign(cross(ua, ub)), s * K.sign(cross(ua, uq)), s * K.sign(cross(uq, ub))
     if ab >= 0:  # the arc turns at most half a circle
@@ -41,21 +43,21 @@ def _in_arc(K, arc: ArcP, q) -> bool:
     return aq >= 0 or qb >= 0
 
 
-def _arc_toward(K, arc: ArcP, p):
+def _arc_toward(K, arc: Arc, p):
     """The circle point of ``arc`` in the direction of p from the centre, if it lies on the arc."""
-    vx, vy = p[0] - arc.c[0], p[1] - arc.c[1]
+    vx, vy = p[0] - arc.center[0], p[1] - arc.center[1]
     d2 = vx * vx + vy * vy
     if K.sign(d2) == 0:
         return None
-    f = K.sqrt(arc.rho_sq / d2)
-    q = (arc.c[0] + vx * f, arc.c[1] + vy * f)
+    f = K.sqrt(arc.radius_sq / d2)
+    q = (arc.center[0] + vx * f, arc.center[1] + vy * f)
     return q if _in_arc(K, arc, q) else None
 
 
 def _candidates_to_point(K, piece, p):
-    if isinstance(piece, Seg):
-        return [_proj_segment(K, piece.a, piece.b, p)[0]]
-    out = [piece.a, piece.b]
+    if isinstance(piece, Segment):
+        return [_proj_segment(K, piece.start, piece.end, p)[0]]
+    out = [piece.start, piece.end]
     q = _arc_toward(K, piece, p)
     if q is not None:
         out.append(q)
@@ -64,10 +66,10 @@ def _candidates_to_point(K, piece, p):
 
 def _candidates_to_segment(K, piece, u, v):
     """Points of the piece among which its closest approach to [u, v] lies."""
-    out = [piece.a, piece.b]
+    out = [piece.start, piece.end]
     out += _candidates_to_point(K, piece, u) + _candidates_to_point(K, piece, v)
-    if isinstance(piece, ArcP):  # interior–interior: the circle point along the edge's normal toward it
-        foot, t = _proj_segment(K, u, v, piece.c)
+    if isinstance(piece, Arc):  # interior–interior: the circle point along the edge's normal toward it
+        foot, t = _proj_segment(K, u, v, piece.center)
         if K.sign(t) > 0 and K.cmp(t, K.one) < 0:
             q = _arc_toward(K, piece, foot)
             if q is not None:
@@ -76,16 +78,16 @@ def _candidates_to_segment(K, piece, u, v):
 
 
 def _dist_sq_to_segment(K, q, u, v):
-    return sq(K, q, _proj_segment(K, u, v, q)[0])
+    return squared_distance(K, q, _proj_segment(K, u, v, q)[0])
 
 
 def _parameter(K, piece, q) -> float:
-    if isinstance(piece, Seg):
-        return K.to_float(_proj_segment(K, piece.a, piece.b, q)[1])
+    if isinstance(piece, Segment):
+        return K.to_float(_proj_segment(K, piece.start, piece.end, q)[1])
     import math
 
-    c = piece.c
-    ang = [math.atan2(K.to_float(p[1] - c[1]), K.to_float(p[0] - c[0])) for p in (piece.a, q, piece.b)]
+    c = piece.center
+    ang = [math.atan2(K.to_float(p[1] - c[1]), K.to_float(p[0] - c[0])) for p in (piece.start, q, piece.end)]
     s = 1 if piece.ccw else -1
     total = (s * (ang[2] - ang[0])) % (2 * math.pi) or 2 * math.pi
     return ((s * (ang[1] - ang[0])) % (2 * math.pi)) / total
@@ -103,7 +105,7 @@ def locate(K, instance, plan, v, obstacles=None) -> "dict | None":
     cands = []
     if v.check == "agent_gap" and v.other_agent is not None:
         other = _standing_position(K, instance, plan, v.move, v.other_agent)
-        cands = [(q, sq(K, q, other)) for q in _candidates_to_point(K, piece, other)]
+        cands = [(q, squared_distance(K, q, other)) for q in _candidates_to_point(K, piece, other)]
     elif v.check == "clearance" and isinstance(v.obstacle, int) and v.obstacle < len(instance.obstacles):
         poly = [kpoint(K, p) for p in instance.obstacles[v.obstacle]]
         for k in range(len(poly)):

@@ -1,10 +1,5 @@
-"""Circular arcs of plans and geodesics: :class:`ArcPiece` and exact angular-range membership without angles.
-
-An arc turns round ``center`` from ``start`` to ``end``, counter-clockwise when ``ccw`` (the plan format's
-``{"arc": {"center", "to", "ccw"}}`` piece, with ``start`` its current point).  Its squared radius is
-|start − center|²; ``end`` is taken to lie on the same circle (the producer's duty; :func:`arc_is_consistent`
-checks it exactly).  ``start == end`` is an arc of zero length (a single point), never a full turn (the formats
-exclude full turns).  A zero radius (``start == center``) is also a single point.
+"""Exact angular-range membership of :class:`~amapf_verify.geometry.pieces.Arc` pieces, without angles, and the
+monotone parameter of a point along a piece.
 
 Membership in the angular range is decided by orientation tests against the arc's end directions
 (:func:`~amapf_verify.geometry.predicates.in_ccw_sweep`), never with angles.
@@ -12,45 +7,21 @@ Membership in the angular range is decided by orientation tests against the arc'
 
 from __future__ import annotations
 
-from dataclasses import dataclass
-
-from .predicates import cross, dot, in_ccw_sweep, is_zero_vector, points_equal, squared_distance, vsub
-
-
-@dataclass(frozen=True)
-class ArcPiece:
-    """An arc round ``center`` from ``start`` to ``end``; counter-clockwise when ``ccw`` is true."""
-
-    center: tuple
-    start: tuple
-    end: tuple
-    ccw: bool = True
-
-    def radius_sq(self, K):
-        """|start − center|²."""
-        return squared_distance(K, self.start, self.center)
-
-    def reversed(self) -> "ArcPiece":
-        """The same point set traversed from ``end`` to ``start``."""
-        return ArcPiece(self.center, self.end, self.start, not self.ccw)
-
-    @classmethod
-    def from_plan_arc(cls, start, arc) -> "ArcPiece":
-        """From a plan piece (``amapf_verify.model.Arc``: ``center``, ``to``, ``ccw``) and its first point."""
-        return cls(tuple(arc.center), tuple(start), tuple(arc.to), bool(arc.ccw))
+from .pieces import Arc, Segment
+from .predicates import cross, dot, in_ccw_sweep, is_zero_vector, point_on_segment, points_equal, squared_distance, vsub
 
 
-def is_point_arc(K, arc: ArcPiece) -> bool:
+def is_point_arc(K, arc: Arc) -> bool:
     """True when the arc is a single point: zero length (start = end) or zero radius (start = center)."""
     return points_equal(K, arc.start, arc.end) or points_equal(K, arc.start, arc.center)
 
 
-def arc_is_consistent(K, arc: ArcPiece) -> bool:
+def arc_is_consistent(K, arc: Arc) -> bool:
     """|end − center|² = |start − center|² exactly."""
-    return K.cmp(squared_distance(K, arc.end, arc.center), arc.radius_sq(K)) == 0
+    return K.cmp(squared_distance(K, arc.end, arc.center), arc.radius_sq) == 0
 
 
-def arc_contains_direction(K, arc: ArcPiece, w, closed: bool = True) -> bool:
+def arc_contains_direction(K, arc: Arc, w, closed: bool = True) -> bool:
     """Is the direction w (a vector from the centre) within the arc's angular range?
 
     ccw arcs sweep counter-clockwise from start to end, cw arcs clockwise (= the ccw sweep from end to start).
@@ -61,7 +32,7 @@ def arc_contains_direction(K, arc: ArcPiece, w, closed: bool = True) -> bool:
     return in_ccw_sweep(K, v, u, w, closed)
 
 
-def arc_contains_point_direction(K, arc: ArcPiece, p, closed: bool = True) -> bool:
+def arc_contains_point_direction(K, arc: Arc, p, closed: bool = True) -> bool:
     """Is the ray from the centre through p within the arc's angular range?  False for p at the centre."""
     w = vsub(p, arc.center)
     if is_zero_vector(K, w):
@@ -69,16 +40,16 @@ def arc_contains_point_direction(K, arc: ArcPiece, p, closed: bool = True) -> bo
     return arc_contains_direction(K, arc, w, closed)
 
 
-def point_on_arc(K, p, arc: ArcPiece) -> bool:
+def point_on_arc(K, p, arc: Arc) -> bool:
     """p lies on the arc: on its circle (exactly) and within its angular range."""
     if is_point_arc(K, arc):
         return points_equal(K, p, arc.start)
-    if K.cmp(squared_distance(K, p, arc.center), arc.radius_sq(K)) != 0:
+    if K.cmp(squared_distance(K, p, arc.center), arc.radius_sq) != 0:
         return False
     return arc_contains_point_direction(K, arc, p)
 
 
-def _pseudo_angle(K, arc: ArcPiece, w, w_norm_sq):
+def _pseudo_angle(K, arc: Arc, w, w_norm_sq):
     """A strictly increasing function of the swept angle φ ∈ [0, 2π) from the start direction to w, turning the
     arc's way: 1 − cos φ on [0, π], 3 + cos φ on (π, 2π) (values in [0, 4)).  cos φ = u·w / (|u||w|); the root
     is skipped when |w| = |u| (points on the arc's circle), so the value is rational for rational input."""
@@ -96,14 +67,30 @@ def _pseudo_angle(K, arc: ArcPiece, w, w_norm_sq):
     return 1 - cos if s >= 0 else 3 + cos
 
 
-def arc_parameter(K, arc: ArcPiece, p):
+def arc_parameter(K, arc: Arc, p):
     """A monotone parameter of the point p along the arc: 0 at ``start``, 1 at ``end``, increasing the way the
     arc turns.  It is the pseudo-angle of :func:`_pseudo_angle` divided by that of ``end`` — monotone in the swept
     angle but **not** proportional to arc length (arc length is transcendental; ordering is what callers need).
     For a zero-length arc every point gets 0.  p must not be the centre."""
     if is_point_arc(K, arc):
         return K.zero
-    r_sq = arc.radius_sq(K)
+    r_sq = arc.radius_sq
     end_value = _pseudo_angle(K, arc, vsub(arc.end, arc.center), r_sq)
     w = vsub(p, arc.center)
     return _pseudo_angle(K, arc, w, dot(w, w)) / end_value
+
+
+def piece_parameter(K, piece, p):
+    """A kernel number increasing along the piece, for ordering its points exactly: (p − start)·(end − start) on a
+    segment (not normalised), :func:`arc_parameter` on an arc."""
+    if isinstance(piece, Segment):
+        a, b = piece.start, piece.end
+        return (p[0] - a[0]) * (b[0] - a[0]) + (p[1] - a[1]) * (b[1] - a[1])
+    return arc_parameter(K, piece, p)
+
+
+def point_on_piece(K, p, piece) -> bool:
+    """p lies on the closed piece (exactly)."""
+    if isinstance(piece, Segment):
+        return point_on_segment(K, p, piece.start, piece.end)
+    return point_on_arc(K, p, piece)

@@ -23,7 +23,8 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from .arcs import ArcPiece, is_point_arc
+from .arcs import is_point_arc
+from .pieces import Arc
 from .predicates import cross, dot, squared_distance, vsub
 
 INF = np.inf
@@ -294,7 +295,7 @@ def _in_ccw_sweep_iv(K, u, v, wx: Iv, wy: Iv) -> _Tri:
     return _Tri(np.zeros(n, dtype=bool), np.zeros(n, dtype=bool))  # zero sweep: leave to the exact predicate
 
 
-def iv_sq_dist_point_arc(K, P: PointsIv, arc: ArcPiece) -> Iv:
+def iv_sq_dist_point_arc(K, P: PointsIv, arc: Arc) -> Iv:
     """Enclosures of |p − arc|²: (|p − c| − ρ)² where the ray c → p is surely in the arc's range, the nearer
     endpoint where surely not, and between the two (circle distance ≤ arc distance ≤ nearer endpoint) where the
     range test is undecided — which includes p at the centre (then both bounds equal ρ²)."""
@@ -306,7 +307,7 @@ def iv_sq_dist_point_arc(K, P: PointsIv, arc: ArcPiece) -> Iv:
     ends = iv_min(ends, iv_sq_dist_point_point(P, ex, ey))
     cx, cy = point_iv(K, arc.center)
     wx, wy = iv_sub(P.x, cx), iv_sub(P.y, cy)
-    r = iv_sqrt(scalar(K, arc.radius_sq(K)))
+    r = iv_sqrt(scalar(K, arc.radius_sq))
     d = iv_sqrt(_sq_norm(wx, wy))
     circle = iv_sqr(iv_sub(d, Iv(np.full_like(d.lo, r.lo), np.full_like(d.lo, r.hi))))
     u, v = vsub(arc.start, arc.center), vsub(arc.end, arc.center)
@@ -330,7 +331,7 @@ def compare_sq_dist_points_segment(K, points, a, b, bound_sq):
     return decide(iv_sq_dist_point_segment(K, points_iv(K, points), a, b), scalar(K, bound_sq))
 
 
-def compare_sq_dist_points_arc(K, points, arc: ArcPiece, bound_sq):
+def compare_sq_dist_points_arc(K, points, arc: Arc, bound_sq):
     """sign(|p − arc|² − bound_sq) for many points p: ``(signs, undecided)``."""
     return decide(iv_sq_dist_point_arc(K, points_iv(K, points), arc), scalar(K, bound_sq))
 

@@ -13,7 +13,8 @@ Conventions used throughout (paper notation: a start s *blocks* x when |x − s|
 
 from __future__ import annotations
 
-from .arcs import ArcPiece, arc_contains_point_direction, arc_parameter, is_point_arc
+from .arcs import arc_contains_point_direction, arc_parameter, is_point_arc
+from .pieces import Arc, Segment
 from .predicates import dot, perp, points_equal, squared_distance, vadd, vscale, vsub
 
 
@@ -111,7 +112,7 @@ def _order_along_arc(K, arc, items, key_point):
     return keyed
 
 
-def arc_points_at_distance(K, arc: ArcPiece, c, d_sq):
+def arc_points_at_distance(K, arc: Arc, c, d_sq):
     """The points of the arc at distance √d_sq from c, ordered from the arc's start (tangent points once).
 
     Circle–circle intersection (:func:`circle_circle_points`) filtered by the arc's closed angular range.  An arc
@@ -119,7 +120,7 @@ def arc_points_at_distance(K, arc: ArcPiece, c, d_sq):
     gives its point when it is at that distance."""
     if is_point_arc(K, arc):
         return [arc.start] if K.cmp(squared_distance(K, arc.start, c), d_sq) == 0 else []
-    r_sq = arc.radius_sq(K)
+    r_sq = arc.radius_sq
     if points_equal(K, arc.center, c):
         if K.cmp(r_sq, d_sq) == 0:
             raise ValueError("the arc lies on the circle: every point is at that distance")
@@ -128,7 +129,7 @@ def arc_points_at_distance(K, arc: ArcPiece, c, d_sq):
     return [p for _, p in _order_along_arc(K, arc, pts, lambda p: p)]
 
 
-def arc_circle_crossings(K, arc: ArcPiece, c, rho_sq):
+def arc_circle_crossings(K, arc: Arc, c, rho_sq):
     """Where the arc crosses the circle |x − c|² = rho_sq: ``(t, point, "enter" | "leave")`` ordered from the
     arc's start; t is :func:`~amapf_verify.geometry.arcs.arc_parameter` (0 at start, 1 at end, monotone, not
     proportional to length).
@@ -139,7 +140,7 @@ def arc_circle_crossings(K, arc: ArcPiece, c, rho_sq):
     ``enter``."""
     if is_point_arc(K, arc):
         return []
-    r_sq = arc.radius_sq(K)
+    r_sq = arc.radius_sq
     pts = circle_circle_points(K, arc.center, r_sq, c, rho_sq)
     if len(pts) < 2:
         return []
@@ -153,6 +154,20 @@ def arc_circle_crossings(K, arc: ArcPiece, c, rho_sq):
         s = K.sign(dot(vsub(arc.center, c), tangent))
         out.append((p, "enter" if s < 0 else "leave"))
     return [(t, p, kind) for t, (p, kind) in _order_along_arc(K, arc, out, lambda it: it[0])]
+
+
+def piece_circle_crossings(K, piece, c, rho_sq):
+    """:func:`segment_circle_crossings` or :func:`arc_circle_crossings`, by the piece's type."""
+    if isinstance(piece, Segment):
+        return segment_circle_crossings(K, piece.start, piece.end, c, rho_sq)
+    return arc_circle_crossings(K, piece, c, rho_sq)
+
+
+def piece_points_at_distance(K, piece, c, d_sq):
+    """:func:`point_on_segment_at_distance` or :func:`arc_points_at_distance`, by the piece's type."""
+    if isinstance(piece, Segment):
+        return point_on_segment_at_distance(K, piece.start, piece.end, c, d_sq)
+    return arc_points_at_distance(K, piece, c, d_sq)
 
 
 # ----- tangents ----------------------------------------------------------------------------------------------

@@ -17,8 +17,10 @@ from functools import cmp_to_key
 
 import numpy as np
 
-from .arcs import ArcPiece, is_point_arc
+from .arcs import is_point_arc
+from .containment import point_in_polygon
 from .distances import sq_dist_point_segment, sq_dist_segment_arc, sq_dist_segment_segment
+from .pieces import Arc
 from .predicates import (cross, dot, in_ccw_sweep, kmin, on_segment_if_collinear, orientation, point_on_segment,
                          points_equal, segments_intersect, vsub)
 
@@ -44,31 +46,6 @@ def edges(poly):
     return [(poly[i], poly[(i + 1) % n]) for i in range(n)]
 
 
-def point_in_polygon(K, p, poly) -> int:
-    """−1 inside, 0 on the boundary, 1 outside (closed polygon; simple, either orientation).
-
-    Crossing number of the ray from p towards +x, with the half-open rule on vertices (an edge counts when exactly
-    one endpoint is strictly above p) and the side decided by an orientation sign — exact, no intersection point is
-    constructed.  The boundary is tested first (exactly), so points on edges or vertices give 0."""
-    inside = False
-    py = p[1]
-    n = len(poly)
-    side = [K.cmp(v[1], py) for v in poly]  # each vertex above (+1), level with (0) or below (−1) p
-    for i in range(n):
-        sa, sb = side[i], side[(i + 1) % n]
-        if sa == sb != 0:
-            continue  # wholly above or below: p is not on it and the ray does not cross it
-        a, b = poly[i], poly[(i + 1) % n]
-        o = orientation(K, a, b, p)
-        if o == 0 and on_segment_if_collinear(K, p, a, b):
-            return 0
-        if (sa > 0) != (sb > 0):
-            # upward edge (b above): crossing right of p iff p is left of a→b; downward: iff p is right
-            if (o > 0) == (sb > 0):
-                inside = not inside
-    return -1 if inside else 1
-
-
 def sq_dist_point_polygon(K, p, poly):
     """|p − P|² for the closed polygon P: 0 inside or on the boundary, else the least edge distance."""
     if point_in_polygon(K, p, poly) <= 0:
@@ -90,7 +67,7 @@ def sq_dist_segment_polygon(K, a, b, poly):
     return best
 
 
-def sq_dist_arc_polygon(K, arc: ArcPiece, poly):
+def sq_dist_arc_polygon(K, arc: Arc, poly):
     """|arc − P|²: 0 when the arc meets the boundary or lies inside (its start inside), else the least edge
     distance (:func:`~amapf_verify.geometry.distances.sq_dist_segment_arc`)."""
     if point_in_polygon(K, arc.start, poly) <= 0:
@@ -388,7 +365,7 @@ class ObstacleRegion:
     def sq_dist_arc(self, arc):
         """|arc − O|² (the arc lies in the box of its circle)."""
         K = self.K
-        rho = np.float64(K.interval(arc.radius_sq(K))[1]) ** 0.5 * (1 + 2.0 ** -50)
+        rho = np.float64(K.interval(arc.radius_sq)[1]) ** 0.5 * (1 + 2.0 ** -50)
         cx, cy = K.interval(arc.center[0]), K.interval(arc.center[1])
         down, up = (lambda v: np.nextafter(v, -np.inf)), (lambda v: np.nextafter(v, np.inf))
         lower = self._box_lower_bounds(down(cx[0] - rho), up(cx[1] + rho), down(cy[0] - rho), up(cy[1] + rho))

@@ -21,6 +21,7 @@ import os
 from dataclasses import dataclass, field
 
 from ..errors import MalformedInput
+from ..geometry import pieces as geometry_pieces
 from ..jsonio import load_exact, loads_exact
 from ..numbers import get_kernel
 from ..numbers.parse import read_exact_number
@@ -56,6 +57,27 @@ class Path:
     @property
     def end(self):
         return self.pieces[-1].to if self.pieces else self.start
+
+    def pieces_in(self, K) -> list:
+        """The path as the geometry's pieces (:class:`~amapf_verify.geometry.pieces.Segment` /
+        :class:`~amapf_verify.geometry.pieces.Arc`) with coordinates in kernel K; piece k+1 starts where piece k
+        ends (by construction of the format).  The one conversion from the JSON record to the geometry."""
+        out, cur = [], (K.num(self.start[0]), K.num(self.start[1]))
+        for pc in self.pieces:
+            to = (K.num(pc.to[0]), K.num(pc.to[1]))
+            if isinstance(pc, Arc):
+                centre = (K.num(pc.center[0]), K.num(pc.center[1]))
+                out.append(geometry_pieces.Arc(centre, cur, to, bool(pc.ccw)))
+            else:
+                out.append(geometry_pieces.Segment(cur, to))
+            cur = to
+        return out
+
+    @classmethod
+    def from_pieces(cls, start, pieces) -> "Path":
+        """The JSON record of a path from ``start`` along geometry pieces (the inverse of :meth:`pieces_in`)."""
+        return cls(start, [Arc(p.center, p.end, p.ccw) if isinstance(p, geometry_pieces.Arc) else Line(p.end)
+                           for p in pieces])
 
 
 @dataclass(frozen=True)

@@ -70,7 +70,7 @@ def _float_point(K, p):
 
 
 def _pieces_float(K, path: dict):
-    """A trace/plan path as float geometry pieces: ("seg", a, b) or ("arc", ArcPiece)."""
+    """A trace/plan path as the geometry's pieces (Segment / Arc) in the float kernel."""
     from .. import geometry as G
 
     cur = _float_point(K, path["start"])
@@ -78,11 +78,11 @@ def _pieces_float(K, path: dict):
     for pc in path["pieces"]:
         if "line" in pc:
             nxt = _float_point(K, pc["line"])
-            out.append(("seg", cur, nxt))
+            out.append(G.Segment(cur, nxt))
         else:
             a = pc["arc"]
             nxt = _float_point(K, a["to"])
-            out.append(("arc", G.ArcPiece(_float_point(K, a["center"]), cur, nxt, bool(a["ccw"]))))
+            out.append(G.Arc(_float_point(K, a["center"]), cur, nxt, bool(a["ccw"])))
         cur = nxt
     return out
 
@@ -92,7 +92,7 @@ def _sq_dist_to_path(K, p, pieces) -> float:
 
     best = math.inf
     for pc in pieces:
-        d = (G.sq_dist_point_segment(K, p, pc[1], pc[2]) if pc[0] == "seg" else G.sq_dist_point_arc(K, p, pc[1]))
+        d = G.sq_dist_point_piece(K, p, pc)
         best = min(best, float(d))
     return best
 

@@ -227,21 +227,21 @@ def test_two_arcs_meet_exactly_at_the_end_of_their_motion(exact_kernel):
 # ----- the exact distance between two arcs (the static test of two turning agents) ------------------------------
 def _arc(K, c, t1, t2, rho, ccw):
     """An arc round c of radius rho between two rational points of its circle (rational parametrisation)."""
-    from amapf_verify.certify.motion import ArcP, sq
+    from amapf_verify.geometry.pieces import Arc
 
     def on(t):
         den = 1 + t * t
         return (K.num(c[0] + rho * (1 - t * t) / den), K.num(c[1] + rho * 2 * t / den))
 
     cc = (K.num(c[0]), K.num(c[1]))
-    return ArcP(cc, on(t1), on(t2), ccw, sq(K, on(t1), cc))
+    return Arc(cc, on(t1), on(t2), ccw)
 
 
 def _sampled_min_distance(K, A, B, n=200):
     """min over n × n points of the two arcs of their distance (numpy doubles; the arcs have rational data) —
     the ground truth the exact value must lie below (soundness) and within the sampling step of (tightness)."""
     def pts(arc):
-        c, a, b = (np.array([float(v) for v in p]) for p in (arc.c, arc.a, arc.b))
+        c, a, b = (np.array([float(v) for v in p]) for p in (arc.center, arc.start, arc.end))
         rho = float(np.hypot(*(a - c)))
         a0, a1 = np.arctan2(*(a - c)[::-1]), np.arctan2(*(b - c)[::-1])
         turn = (a1 - a0) % (2 * np.pi) if arc.ccw else -((a0 - a1) % (2 * np.pi))
@@ -256,7 +256,7 @@ def _sampled_min_distance(K, A, B, n=200):
 
 def test_arc_arc_distance_closed_forms(exact_kernel):
     K = exact_kernel
-    from amapf_verify.certify.distance import sq_dist_arc_arc
+    from amapf_verify.geometry.distances import sq_dist_arc_arc
 
     def value(x):
         return sympy.nsimplify(sympy.sympify(K.to_str(x))) if K.name == "exact" else sympy.simplify(x)
@@ -284,7 +284,7 @@ def test_arc_arc_distance_closed_forms(exact_kernel):
 def test_arc_arc_distance_is_sound_and_tight(c1, c2, t, rho, ccw):
     # ground truth by dense sampling: the exact distance is never above a sampled pair's (sound)
     # and at most the sampling step below the best one (tight)
-    from amapf_verify.certify.distance import sq_dist_arc_arc
+    from amapf_verify.geometry.distances import sq_dist_arc_arc
     from amapf_verify.numbers import get_kernel
 
     K = get_kernel("exact")

@@ -10,7 +10,7 @@ from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 
 from amapf_verify import geometry as G
-from amapf_verify.geometry import ArcPiece, batch
+from amapf_verify.geometry import Arc, batch
 from amapf_verify.numbers import get_kernel
 
 E = get_kernel("exact")
@@ -122,7 +122,7 @@ def test_point_segment_filter_never_wrong(pairs, tiny):
 @given(st.lists(near_tight_pairs(), min_size=1, max_size=8), st.sampled_from(TINY), st.booleans())
 def test_point_arc_filter_never_wrong(pairs, tiny, ccw):
     c = (E.num(1), E.num(1) + E.num(tiny))
-    arc = ArcPiece(c, (E.num(6), c[1]), (E.num(4), c[1] + 4), ccw)  # radius 5
+    arc = Arc(c, (E.num(6), c[1]), (E.num(4), c[1] + 4), ccw)  # radius 5
     pts = [p for p, _, _ in pairs] + [c, (E.num(1), E.num(8)), (E.num(11), E.num(1)), (E.num(1), E.num(-6))]
     for bound in (E.num(4), E.num(25), E.num(0)):
         signs, und = batch.compare_sq_dist_points_arc(E, pts, arc, bound)
@@ -153,7 +153,7 @@ def test_random_inputs_are_decided():
     assert und.sum() <= 0.001 * n * (n - 1) / 2
     s, u = batch.compare_sq_dist_points_segment(E, pts, (E.num(-3), E.num(1)), (E.sqrt(E.num(7)), E.num(9)), 5)
     assert u.mean() < 0.01
-    arc = ArcPiece((E.num(0), E.num(0)), (E.num(3), E.num(4)), (E.num(-5), E.num(0)), True)
+    arc = Arc((E.num(0), E.num(0)), (E.num(3), E.num(4)), (E.num(-5), E.num(0)), True)
     s, u = batch.compare_sq_dist_points_arc(E, pts, arc, E.num(4))
     assert u.mean() < 0.01
 

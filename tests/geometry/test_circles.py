@@ -15,7 +15,7 @@ from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 
 from amapf_verify import geometry as G
-from amapf_verify.geometry import ArcPiece
+from amapf_verify.geometry import Arc
 
 coord = st.builds(Fr, st.integers(-12, 12), st.sampled_from([1, 2, 3]))
 point = st.tuples(coord, coord)
@@ -134,7 +134,7 @@ def _angle_from(u, w, ccw):
 @given(st.sampled_from(RIM5), st.sampled_from(RIM5), st.booleans(), point, radius_sq)
 def test_arc_circle_crossings(kernel, reference, s, e, ccw, c, rho_sq):
     K, R = kernel, reference
-    arc = ArcPiece(kp(K, (0, 0)), kp(K, s), kp(K, e), ccw)
+    arc = Arc(kp(K, (0, 0)), kp(K, s), kp(K, e), ccw)
     out = G.arc_circle_crossings(K, arc, kp(K, c), K.num(rho_sq))
     angles = []
     for t, p, kind in out:
@@ -164,10 +164,10 @@ def test_circle_circle_points(kernel):
 
 def test_arc_points_at_distance(kernel):
     K = kernel
-    arc = ArcPiece(kp(K, (0, 0)), kp(K, (5, 0)), kp(K, (-5, 0)), True)  # upper half of radius 5
+    arc = Arc(kp(K, (0, 0)), kp(K, (5, 0)), kp(K, (-5, 0)), True)  # upper half of radius 5
     pts = G.arc_points_at_distance(K, arc, kp(K, (8, 0)), K.num(25))
     assert len(pts) == 1 and G.points_equal(K, pts[0], kp(K, (4, 3)))
-    cw = ArcPiece(kp(K, (0, 0)), kp(K, (-5, 0)), kp(K, (5, 0)), True)  # lower half
+    cw = Arc(kp(K, (0, 0)), kp(K, (-5, 0)), kp(K, (5, 0)), True)  # lower half
     pts = G.arc_points_at_distance(K, cw, kp(K, (8, 0)), K.num(25))
     assert len(pts) == 1 and G.points_equal(K, pts[0], kp(K, (4, -3)))
     with pytest.raises(ValueError):

@@ -18,7 +18,7 @@ from hypothesis import HealthCheck, assume, given, settings
 from hypothesis import strategies as st
 
 from amapf_verify import geometry as G
-from amapf_verify.geometry import ArcPiece
+from amapf_verify.geometry import Arc
 
 coord = st.builds(Fr, st.integers(-30, 30), st.sampled_from([1, 2, 3, 5]))
 point = st.tuples(coord, coord)
@@ -47,7 +47,7 @@ def kp(K, p):
 
 
 def karc(K, a):
-    return ArcPiece(kp(K, a[0]), kp(K, a[1]), kp(K, a[2]), a[3])
+    return Arc(kp(K, a[0]), kp(K, a[1]), kp(K, a[2]), a[3])
 
 
 def to_ref(K, R, x):
@@ -145,14 +145,14 @@ def test_point_arc_independent(kernel, reference, arc, p):
 
 def test_point_arc_degenerate(kernel):
     K = kernel
-    quarter = ArcPiece(kp(K, (0, 0)), kp(K, (2, 0)), kp(K, (0, 2)), True)
+    quarter = Arc(kp(K, (0, 0)), kp(K, (2, 0)), kp(K, (0, 2)), True)
     assert K.cmp(G.sq_dist_point_arc(K, kp(K, (0, 0)), quarter), K.num(4)) == 0  # at the centre: ρ²
     assert K.sign(G.sq_dist_point_arc(K, kp(K, (0, 2)), quarter)) == 0  # on the end point
     assert K.cmp(G.sq_dist_point_arc(K, kp(K, (4, 0)), quarter), K.num(4)) == 0  # on the start ray
     assert K.cmp(G.sq_dist_point_arc(K, kp(K, (0, -2)), quarter), K.num(8)) == 0  # outside the range: end
-    cw = ArcPiece(kp(K, (0, 0)), kp(K, (2, 0)), kp(K, (0, 2)), False)  # the long way round, 270°
+    cw = Arc(kp(K, (0, 0)), kp(K, (2, 0)), kp(K, (0, 2)), False)  # the long way round, 270°
     assert K.cmp(G.sq_dist_point_arc(K, kp(K, (0, -5)), cw), K.num(9)) == 0
-    point_arc = ArcPiece(kp(K, (0, 0)), kp(K, (2, 0)), kp(K, (2, 0)), True)  # zero length
+    point_arc = Arc(kp(K, (0, 0)), kp(K, (2, 0)), kp(K, (2, 0)), True)  # zero length
     assert K.cmp(G.sq_dist_point_arc(K, kp(K, (-2, 0)), point_arc), K.num(16)) == 0
 
 
@@ -199,7 +199,7 @@ def test_arc_arc_against_sampling(kernel, arc1, arc2):
 
 def test_segment_arc_tangent_and_touching(kernel):
     K = kernel
-    arc = ArcPiece(kp(K, (0, 0)), kp(K, (2, 0)), kp(K, (-2, 0)), True)  # upper half circle
+    arc = Arc(kp(K, (0, 0)), kp(K, (2, 0)), kp(K, (-2, 0)), True)  # upper half circle
     # tangent at the top: exactly 0
     assert K.sign(G.sq_dist_segment_arc(K, kp(K, (-3, 2)), kp(K, (3, 2)), arc)) == 0
     assert G.segment_meets_arc(K, kp(K, (-3, 2)), kp(K, (3, 2)), arc)
@@ -220,15 +220,15 @@ def test_segment_arc_tangent_and_touching(kernel):
 
 def test_arc_arc_tangent_and_concentric(kernel):
     K = kernel
-    a1 = ArcPiece(kp(K, (0, 0)), kp(K, (0, -2)), kp(K, (0, 2)), True)   # right half of radius 2
-    a2 = ArcPiece(kp(K, (5, 0)), kp(K, (5, 3)), kp(K, (5, -3)), True)   # left half of radius 3 round (5, 0)
+    a1 = Arc(kp(K, (0, 0)), kp(K, (0, -2)), kp(K, (0, 2)), True)   # right half of radius 2
+    a2 = Arc(kp(K, (5, 0)), kp(K, (5, 3)), kp(K, (5, -3)), True)   # left half of radius 3 round (5, 0)
     assert K.sign(G.sq_dist_arc_arc(K, a1, a2)) == 0                    # externally tangent at (2, 0)
-    a3 = ArcPiece(kp(K, (6, 0)), kp(K, (6, 3)), kp(K, (6, -3)), True)
+    a3 = Arc(kp(K, (6, 0)), kp(K, (6, 3)), kp(K, (6, -3)), True)
     assert K.cmp(G.sq_dist_arc_arc(K, a1, a3), K.num(1)) == 0            # gap 1 along the centre line
-    inner = ArcPiece(kp(K, (0, 0)), kp(K, (1, 0)), kp(K, (0, 1)), True)
-    outer = ArcPiece(kp(K, (0, 0)), kp(K, (0, 3)), kp(K, (-3, 0)), True)
+    inner = Arc(kp(K, (0, 0)), kp(K, (1, 0)), kp(K, (0, 1)), True)
+    outer = Arc(kp(K, (0, 0)), kp(K, (0, 3)), kp(K, (-3, 0)), True)
     assert K.cmp(G.sq_dist_arc_arc(K, inner, outer), K.num(4)) == 0      # concentric, ranges touch at 90°
-    far = ArcPiece(kp(K, (0, 0)), kp(K, (0, -3)), kp(K, (3, 0)), True)
+    far = Arc(kp(K, (0, 0)), kp(K, (0, -3)), kp(K, (3, 0)), True)
     assert K.cmp(G.sq_dist_arc_arc(K, far, inner), K.num(4)) == 0        # concentric, touch at 0°
 
 
@@ -237,9 +237,9 @@ def test_arc_arc_tangent_radical_exact(exact_kernel):
     apart by 10⁻¹⁸ they are not."""
     K = exact_kernel
     s2 = K.sqrt(K.num(2))
-    a1 = ArcPiece((K.num(0), K.num(0)), (s2, K.num(0)), (K.num(0), s2), True)
-    a2 = ArcPiece((K.num(2), K.num(2)), (K.num(2) - s2, K.num(2)), (K.num(2), K.num(2) - s2), True)
+    a1 = Arc((K.num(0), K.num(0)), (s2, K.num(0)), (K.num(0), s2), True)
+    a2 = Arc((K.num(2), K.num(2)), (K.num(2) - s2, K.num(2)), (K.num(2), K.num(2) - s2), True)
     assert K.sign(G.sq_dist_arc_arc(K, a1, a2)) == 0
     d = K.num("1e-18")
-    a3 = ArcPiece((K.num(2) + d, K.num(2)), (K.num(2) + d - s2, K.num(2)), (K.num(2) + d, K.num(2) - s2), True)
+    a3 = Arc((K.num(2) + d, K.num(2)), (K.num(2) + d - s2, K.num(2)), (K.num(2) + d, K.num(2) - s2), True)
     assert K.sign(G.sq_dist_arc_arc(K, a1, a3)) > 0

@@ -17,7 +17,7 @@ from shapely.geometry import Polygon, box
 from shapely.geometry.polygon import orient
 
 from amapf_verify import geometry as G
-from amapf_verify.geometry import ArcPiece
+from amapf_verify.geometry import Arc
 
 
 def examples(n):
@@ -106,9 +106,9 @@ def test_segment_and_arc_polygon_distances(kernel):
     assert K.cmp(G.sq_dist_segment_polygon(K, kp(K, (4, -5)), kp(K, (4, 5)), sq), K.num(4)) == 0
     assert K.sign(G.sq_dist_segment_polygon(K, kp(K, (1, 1)), kp(K, (1, 1)), sq)) == 0          # inside
     assert K.sign(G.sq_dist_segment_polygon(K, kp(K, (2, 5)), kp(K, (2, 2)), sq)) == 0          # touching
-    arc = ArcPiece(kp(K, (5, 1)), kp(K, (5, -2)), kp(K, (5, 4)), False)  # left half round (5, 1), radius 3
+    arc = Arc(kp(K, (5, 1)), kp(K, (5, -2)), kp(K, (5, 4)), False)  # left half round (5, 1), radius 3
     assert K.sign(G.sq_dist_arc_polygon(K, arc, sq)) == 0                # tangent to the right side at (2, 1)
-    arc2 = ArcPiece(kp(K, (6, 1)), kp(K, (6, -2)), kp(K, (6, 4)), False)
+    arc2 = Arc(kp(K, (6, 1)), kp(K, (6, -2)), kp(K, (6, 4)), False)
     assert K.cmp(G.sq_dist_arc_polygon(K, arc2, sq), K.num(1)) == 0
     region = [sq, kpoly(K, [(10, 0), (12, 0), (12, 2), (10, 2)])]
     assert K.cmp(G.sq_dist_point_region(K, kp(K, (7, 1)), region), K.num(9)) == 0
@@ -246,5 +246,5 @@ def test_region_distances_are_minima_over_polygons(kernel, cells, p, q):
     assert K.cmp(region.sq_dist_point(P), G.kmin(K, [G.sq_dist_point_polygon(K, P, g) for g in polys])) == 0
     assert K.cmp(region.sq_dist_segment(P, Q),
                  G.kmin(K, [G.sq_dist_segment_polygon(K, P, Q, g) for g in polys])) == 0
-    arc = ArcPiece(P, (P[0] + 3, P[1] + 4), (P[0] - 5, P[1]), True)
+    arc = Arc(P, (P[0] + 3, P[1] + 4), (P[0] - 5, P[1]), True)
     assert K.cmp(region.sq_dist_arc(arc), G.kmin(K, [G.sq_dist_arc_polygon(K, arc, g) for g in polys])) == 0

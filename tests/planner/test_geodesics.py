@@ -10,7 +10,7 @@ from amapf_verify import geometry as G
 from amapf_verify.model import Instance
 from planner.freespace import FreeSpace
 from planner.geodesics import TangentGraph
-from planner.paths import Arc, Seg
+from amapf_verify.geometry import Arc, Segment
 
 
 def geodesic(kernel, inst, start=0, goal=0, fill=()):
@@ -27,7 +27,7 @@ def geodesic(kernel, inst, start=0, goal=0, fill=()):
 def test_obstacle_free_geodesic_is_the_segment(kernel):
     inst = Instance.from_json({"starts": [[0, 0]], "goals": [[3, 4]]})
     path, length = geodesic(kernel, inst)
-    assert len(path.pieces) == 1 and isinstance(path.pieces[0], Seg)
+    assert len(path.pieces) == 1 and isinstance(path.pieces[0], Segment)
     assert length == pytest.approx(5.0, abs=1e-12)
 
 
@@ -41,8 +41,8 @@ def test_square_obstacle_wraps_two_vertex_circles(kernel):
     assert length == pytest.approx(truth, rel=1e-12)
     assert path.length == pytest.approx(truth, rel=1e-12)
     kinds = [type(p).__name__ for p in path.pieces]
-    assert kinds == ["Seg", "Arc", "Seg", "Arc", "Seg"]
-    first = path.pieces[0].b  # the tangent point (−25/17, ±32/17)
+    assert kinds == ["Segment", "Arc", "Segment", "Arc", "Segment"]
+    first = path.pieces[0].end  # the tangent point (−25/17, ±32/17)
     K = kernel
     assert K.cmp(first[0], K.num("-25/17")) == 0
     assert K.cmp(first[1] * first[1], K.num("1024/289")) == 0
@@ -57,11 +57,11 @@ def test_joints_are_tangent_exactly(exact_kernel):
     arcs = [p for p in path.pieces if isinstance(p, Arc)]
     assert arcs
     for a, b in zip(path.pieces, path.pieces[1:]):
-        if isinstance(a, Seg) and isinstance(b, Arc):
-            d = (a.b[0] - a.a[0], a.b[1] - a.a[1])
+        if isinstance(a, Segment) and isinstance(b, Arc):
+            d = (a.end[0] - a.start[0], a.end[1] - a.start[1])
             assert K.sign(G.dot(d, (b.start[0] - b.center[0], b.start[1] - b.center[1]))) == 0
-        if isinstance(a, Arc) and isinstance(b, Seg):
-            d = (b.b[0] - b.a[0], b.b[1] - b.a[1])
+        if isinstance(a, Arc) and isinstance(b, Segment):
+            d = (b.end[0] - b.start[0], b.end[1] - b.start[1])
             assert K.sign(G.dot(d, (a.end[0] - a.center[0], a.end[1] - a.center[1]))) == 0
 
 
@@ -73,8 +73,8 @@ def test_filled_goal_is_wrapped_at_radius_2r(kernel):
     assert length == pytest.approx(truth, rel=1e-12)
     arcs = [p for p in path.pieces if isinstance(p, Arc)]
     assert len(arcs) == 1
-    assert kernel.cmp(arcs[0].rho, kernel.num(2)) == 0
-    assert arcs[0].length() == pytest.approx(4 * math.acos(math.sqrt(32) / 6), rel=1e-12)
+    assert kernel.cmp(arcs[0].radius, kernel.num(2)) == 0
+    assert arcs[0].shadow.length() == pytest.approx(4 * math.acos(math.sqrt(32) / 6), rel=1e-12)
 
 
 def test_radius_scales_everything():
