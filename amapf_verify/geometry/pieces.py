@@ -39,21 +39,37 @@ class Segment:
         return Segment(self.end, self.start)
 
 
-@dataclass(frozen=True, slots=True)
 class Arc:
-    """The arc round ``center`` from ``start`` to ``end``; counter-clockwise when ``ccw``."""
+    """The arc round ``center`` from ``start`` to ``end``; counter-clockwise when ``ccw``.
 
-    center: tuple
-    start: tuple
-    end: tuple
-    ccw: bool = True
-    radius_sq: object = field(default=None, compare=False)
-    radius: object = field(default=None, compare=False, repr=False)
-    shadow: object = field(default=None, compare=False, repr=False)
+    A plain slotted class rather than a dataclass so that ``radius_sq`` is computed on first use: the planner makes
+    many arcs whose squared radius no decision ever asks for (an eager |start − center|² cost it 4 % more exact
+    arithmetic).  Treat it as immutable; equality compares centre, ends and sense."""
 
-    def __post_init__(self):
-        if self.radius_sq is None:
-            object.__setattr__(self, "radius_sq", squared_distance(None, self.start, self.center))
+    __slots__ = ("center", "start", "end", "ccw", "radius", "shadow", "_radius_sq")
+
+    def __init__(self, center, start, end, ccw=True, radius_sq=None, radius=None, shadow=None):
+        self.center, self.start, self.end, self.ccw = center, start, end, ccw
+        self._radius_sq, self.radius, self.shadow = radius_sq, radius, shadow
+
+    @property
+    def radius_sq(self):
+        """|start − center|² (a kernel number; no root)."""
+        if self._radius_sq is None:
+            self._radius_sq = squared_distance(None, self.start, self.center)
+        return self._radius_sq
+
+    def _key(self):
+        return (self.center, self.start, self.end, self.ccw)
+
+    def __eq__(self, other):
+        return type(other) is Arc and self._key() == other._key()
+
+    def __hash__(self):
+        return hash(self._key())
+
+    def __repr__(self):
+        return f"Arc(center={self.center!r}, start={self.start!r}, end={self.end!r}, ccw={self.ccw!r})"
 
     def tail_from(self, p, shadow=None) -> "Arc":
         """The part of the arc from its point p (on its circle) to its end: radius² taken from p."""
