@@ -25,6 +25,7 @@ from typing import Callable
 
 import sympy as sp
 
+from amapf_verify.geometry.distances import sq_dist_point_segment
 from amapf_verify.numbers.parse import NumberSyntaxError, parse_expression
 
 Expr = sp.Expr
@@ -140,22 +141,6 @@ def _kernel():
     return get_kernel("exact")
 
 
-def seg_dist2(K, P, X, Y):
-    """Exact squared distance from point P to segment [X, Y] (kernel numbers)."""
-    d = (Y[0] - X[0], Y[1] - X[1])
-    w = (P[0] - X[0], P[1] - X[1])
-    L = d[0] * d[0] + d[1] * d[1]
-    if K.sign(L) == 0:
-        return w[0] * w[0] + w[1] * w[1]
-    t = (w[0] * d[0] + w[1] * d[1]) / L
-    if K.sign(t) <= 0:
-        return w[0] * w[0] + w[1] * w[1]
-    if K.cmp(t, K.one) >= 0:
-        e = (P[0] - Y[0], P[1] - Y[1])
-        return e[0] * e[0] + e[1] * e[1]
-    q = (X[0] + t * d[0] - P[0], X[1] + t * d[1] - P[1])
-    return q[0] * q[0] + q[1] * q[1]
-
 
 def _kpts(K, points, names):
     out = {}
@@ -228,7 +213,7 @@ def _lemma1_check(params, points):
         return False, "hypothesis |x-o| >= radius fails"
     if K.cmp(_d2(v, x), q["reach"] * q["reach"]) > 0:
         return False, "hypothesis |v-x| <= reach fails"
-    if K.cmp(seg_dist2(K, o, v, x), q["radius"] * q["radius"]) >= 0:
+    if K.cmp(sq_dist_point_segment(K, o, v, x), q["radius"] * q["radius"]) >= 0:
         return False, "conclusion holds: dist(o, [v,x]) >= radius"
     return True, "hypotheses hold and dist(o, [v,x]) < radius"
 
@@ -301,7 +286,7 @@ def _lemma2_check(params, points):
         return False, "hypothesis |AC| >= ac fails"
     if K.cmp(_d2(B, C), q["sep"] * q["sep"]) < 0:
         return False, "hypothesis |BC| >= sep fails"
-    if K.cmp(seg_dist2(K, C, A, B), q["dist"] * q["dist"]) >= 0:
+    if K.cmp(sq_dist_point_segment(K, C, A, B), q["dist"] * q["dist"]) >= 0:
         return False, "conclusion holds"
     return True, "hypotheses hold and dist(C, [A,B]) < dist"
 
@@ -400,7 +385,7 @@ def _lemma4_check(params, points):
         if K.cmp(_d2(a, b), s2) < 0:
             return False, f"hypothesis |{n}| >= sep fails"
     d2 = q["dist"] * q["dist"]
-    bad = [n for n, (X, Y) in (("BC", (B, C)), ("AB", (A, B))) if K.cmp(seg_dist2(K, D, X, Y), d2) < 0]
+    bad = [n for n, (X, Y) in (("BC", (B, C)), ("AB", (A, B))) if K.cmp(sq_dist_point_segment(K, D, X, Y), d2) < 0]
     if not bad:
         return False, "conclusion holds"
     return True, "hypotheses hold and dist(D, [" + "], [".join(bad) + "]) < dist"

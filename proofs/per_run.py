@@ -9,12 +9,16 @@ For every iteration (exact kernel; the trace's numbers are re-read exactly):
     |s_i − junction| ≤ 2r) and its conclusion (segment at distance ≥ r from every obstacle; filled goal discs are
     obstacles of radius r).
 A violated hypothesis is reported with the iteration, the move and the points; a violated conclusion with
-hypotheses holding would refute the lemma (never expected).  The small exact predicates are local (written with
-the kernel) because ``amapf_verify.geometry``'s API was still moving when this was written.
+hypotheses holding would refute the lemma (never expected).  Distances and containment are the geometry's exact
+ones (:mod:`amapf_verify.geometry.distances`, :mod:`~amapf_verify.geometry.polygons`); the circle constructions
+along a path are still local (their degenerate arcs differ: a closed arc here is a full circle).
 """
 
 from __future__ import annotations
 
+from amapf_verify.geometry.distances import sq_dist_point_segment
+from amapf_verify.geometry.polygons import sq_dist_point_polygon, sq_dist_segment_polygon
+from amapf_verify.geometry.predicates import point_on_segment
 from amapf_verify.numbers import get_kernel
 
 K = get_kernel("exact")
@@ -27,67 +31,6 @@ def _pt(p):
 
 def _d2(p, q):
     return (p[0] - q[0]) * (p[0] - q[0]) + (p[1] - q[1]) * (p[1] - q[1])
-
-
-def _cross(o, a, b):
-    return (a[0] - o[0]) * (b[1] - o[1]) - (a[1] - o[1]) * (b[0] - o[0])
-
-
-def seg_dist2(P, X, Y):
-    from .lemmas import seg_dist2 as sd
-
-    return sd(K, P, X, Y)
-
-
-def _segments_cross(a, b, c, d) -> bool:
-    d1, d2, d3, d4 = (K.sign(_cross(c, d, a)), K.sign(_cross(c, d, b)), K.sign(_cross(a, b, c)),
-                      K.sign(_cross(a, b, d)))
-    if d1 * d2 < 0 and d3 * d4 < 0:
-        return True
-    return any(s == 0 and K.sign(seg_dist2(p, x, y)) == 0
-               for s, p, x, y in ((d1, a, c, d), (d2, b, c, d), (d3, c, a, b), (d4, d, a, b)))
-
-
-def seg_seg_dist2(a, b, c, d):
-    if _segments_cross(a, b, c, d):
-        return K.zero
-    vals = [seg_dist2(a, c, d), seg_dist2(b, c, d), seg_dist2(c, a, b), seg_dist2(d, a, b)]
-    m = vals[0]
-    for v in vals[1:]:
-        if K.cmp(v, m) < 0:
-            m = v
-    return m
-
-
-def _inside(p, poly) -> bool:
-    n, inside = len(poly), False
-    for k in range(n):
-        a, b = poly[k], poly[(k + 1) % n]
-        if (K.sign(a[1] - p[1]) > 0) != (K.sign(b[1] - p[1]) > 0):
-            s = K.sign(_cross(a, b, p))
-            if (s > 0) == (K.sign(b[1] - a[1]) > 0):
-                inside = not inside
-    return inside
-
-
-def point_poly_d2(p, poly):
-    if _inside(p, poly):
-        return K.zero
-    return _min([seg_dist2(p, poly[k], poly[(k + 1) % len(poly)]) for k in range(len(poly))])
-
-
-def seg_poly_d2(a, b, poly):
-    if _inside(a, poly) or _inside(b, poly):
-        return K.zero
-    return _min([seg_seg_dist2(a, b, poly[k], poly[(k + 1) % len(poly)]) for k in range(len(poly))])
-
-
-def _min(vals):
-    m = vals[0]
-    for v in vals[1:]:
-        if K.cmp(v, m) < 0:
-            m = v
-    return m
 
 
 def _path_pieces(path):
@@ -179,7 +122,7 @@ def lemma3_check(path, tau, r):
     if ok:
         kind, s, e, _, _ = pieces[-1]
         p = pts[0]
-        on_last = kind == "line" and K.sign(_cross(s, e, p)) == 0 and K.sign(seg_dist2(p, s, e)) == 0
+        on_last = kind == "line" and point_on_segment(K, p, s, e)
         at_end = K.sign(_d2(e, tau)) == 0
         if not (on_last and at_end):
             ok = False
@@ -210,7 +153,7 @@ def check_trace(trace: dict, instance: dict) -> dict:
                 counts["lemma2"] += 1
                 hyp = [("|AB| = 2r", K.cmp(_d2(A, B), two_r2) == 0), ("|AC| >= 2r", K.cmp(_d2(A, C), two_r2) >= 0),
                        ("|BC| >= 2sqrt(3)r", K.cmp(_d2(B, C), sep2) >= 0)]
-                concl = K.cmp(seg_dist2(C, A, B), two_r2) >= 0
+                concl = K.cmp(sq_dist_point_segment(K, C, A, B), two_r2) >= 0
                 bad = [h for h, ok in hyp if not ok]
                 if bad:
                     viol.append(f"{tag}: lemma2 hypothesis {', '.join(bad)} fails for A={K.to_str(A[0])},{K.to_str(A[1])}"
@@ -236,7 +179,8 @@ def check_trace(trace: dict, instance: dict) -> dict:
                            ("|CD| >= 2sqrt(3)r", K.cmp(_d2(C, D), sep2) >= 0),
                            ("|AD| >= 2sqrt(3)r", K.cmp(_d2(A, D), sep2) >= 0)]
                     bad = [h for h, ok in hyp if not ok]
-                    concl = K.cmp(seg_dist2(D, B, C), two_r2) >= 0 and K.cmp(seg_dist2(D, A, B), two_r2) >= 0
+                    concl = (K.cmp(sq_dist_point_segment(K, D, B, C), two_r2) >= 0
+                             and K.cmp(sq_dist_point_segment(K, D, A, B), two_r2) >= 0)
                     if bad:
                         viol.append(f"{tag}: lemma4 hypothesis {', '.join(bad)} fails for D={K.to_str(D[0])},"
                                     f"{K.to_str(D[1])}")
@@ -247,14 +191,14 @@ def check_trace(trace: dict, instance: dict) -> dict:
             v, x = starts[it["blocker"]], _pt(it["junction"])
             counts["lemma1"] += 1
             filled = [goals[g] for g in it.get("filled_goals", [])]
-            hyp_ok = all(K.cmp(point_poly_d2(v, poly), clear2) >= 0 for poly in obstacles) and all(
+            hyp_ok = all(K.cmp(sq_dist_point_polygon(K, v, poly), clear2) >= 0 for poly in obstacles) and all(
                 K.cmp(_d2(v, g), (K.sqrt(clear2) + r) * (K.sqrt(clear2) + r)) >= 0 for g in filled)
             if K.cmp(_d2(v, x), two_r2) > 0:
                 viol.append(f"{tag}: lemma1 hypothesis |v - x| <= 2r fails")
             if not hyp_ok:
                 viol.append(f"{tag}: lemma1 hypothesis clearance >= sqrt(5) r fails at v={K.to_str(v[0])},{K.to_str(v[1])}")
-            concl = all(K.cmp(seg_poly_d2(v, x, poly), r * r) >= 0 for poly in obstacles) and all(
-                K.cmp(seg_dist2(g, v, x), two_r2) >= 0 for g in filled)
+            concl = all(K.cmp(sq_dist_segment_polygon(K, v, x, poly), r * r) >= 0 for poly in obstacles) and all(
+                K.cmp(sq_dist_point_segment(K, g, v, x), two_r2) >= 0 for g in filled)
             if not concl:
                 (false_lemma if hyp_ok else viol).append(f"{tag}: lemma1 conclusion fails: segment [s_i, junction] "
                                                          f"within r of an obstacle")

@@ -24,7 +24,9 @@ import time
 
 import sympy as sp
 
-from .lemmas import (LEMMAS, Case, Constraint, Lemma, Param, _d2, _kernel, _kpar, _kpts, _S, _ub, parse_value, seg_dist2,
+from amapf_verify.geometry.distances import sq_dist_point_segment
+
+from .lemmas import (LEMMAS, Case, Constraint, Lemma, Param, _d2, _kernel, _kpar, _kpts, _S, _ub, parse_value,
                      value_text)
 
 #: the sharp free-space separation, in units of r
@@ -102,7 +104,7 @@ def _key_check(params, points):
         return False, "hypothesis |st| >= sep fails"
     if K.cmp(_d2(t, tp), s2) < 0:
         return False, "hypothesis |tt'| >= sep fails"
-    if K.cmp(seg_dist2(K, tp, s, t), q["block"] * q["block"]) >= 0:
+    if K.cmp(sq_dist_point_segment(K, tp, s, t), q["block"] * q["block"]) >= 0:
         return False, "hypothesis dist(t', [s,t]) < block fails"
     if K.cmp(_d2(s, tp), _d2(s, t)) < 0:
         return False, "conclusion holds: |st'| < |st|"
