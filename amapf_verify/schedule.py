@@ -41,6 +41,7 @@ from .certify import certify
 from .certify.motion import move_pieces
 from .geometry.pieces import Segment
 from .geometry.predicates import points_equal
+from .geometry.lengths import piece_length_ball, turn_ball
 from .model.plan import Move, Plan
 from .numbers import exact, get_kernel
 
@@ -97,28 +98,13 @@ class Schedule:
 
 
 # ----- exact durations ---------------------------------------------------------------------------------------
-def _ball(K, x):
-    lo, hi = K.interval(x)
-    return flint.arb(lo).union(flint.arb(hi))
-
-
-def length_ball(K, piece):
-    """A rigorous arb enclosure of a piece's length (segments √, arcs ρ·θ with the turn's quadrant exact)."""
-    if isinstance(piece, Segment):
-        dx, dy = _ball(K, piece.end[0] - piece.start[0]), _ball(K, piece.end[1] - piece.start[1])
-        return (dx * dx + dy * dy).nonnegative_part().sqrt()
-    from .certify.timed import turn_ball
-
-    return _ball(K, piece.radius_sq).nonnegative_part().sqrt() * abs(turn_ball(K, piece))
-
-
 def duration(K, piece):
     """The least multiple of 1/DURATION_DENOMINATOR at or above every value of a rigorous enclosure of the piece's
     length (so ≥ the length, by < 10⁻⁹ plus the enclosure's width); 0 for a point piece (an arc whose ends
     coincide turns 0: the format cannot express a full turn)."""
     if points_equal(K, piece.start, piece.end):
         return exact.rational(0)
-    scaled = length_ball(K, piece) * DURATION_DENOMINATOR
+    scaled = piece_length_ball(K, piece) * DURATION_DENOMINATOR
     n = max(1, math.ceil(float(scaled.upper())) - 1)  # a guess from below (the double may round either way)
     while not flint.arb(n) >= scaled:  # rigorous: n is at or above every value of the ball
         n += 1
@@ -134,8 +120,6 @@ def _pieces_float(K, pieces):
         if isinstance(p, Segment):
             out.append(("line", a, b))
         else:
-            from .certify.timed import turn_ball
-
             c = (K.to_float(p.center[0]), K.to_float(p.center[1]))
             out.append(("arc", a, b, c, float(turn_ball(K, p).mid())))
     return out
@@ -224,7 +208,7 @@ def schedule(instance, plan, step: "float | None" = None, margin: "float | None"
     for ps in pieces:
         total = flint.arb(0)
         for p in ps:
-            total += length_ball(K, p)
+            total += piece_length_ball(K, p)
         lengths.append((float(total.lower()), float(total.upper())))
     totals = [float(sum(d, exact.rational(0))) for d in durations]
 
