@@ -20,6 +20,7 @@ from amapf_verify.geometry.distances import sq_dist_point_segment
 from amapf_verify.geometry.polygons import sq_dist_point_polygon, sq_dist_segment_polygon
 from amapf_verify.geometry.predicates import point_on_segment
 from amapf_verify.numbers import get_kernel
+from amapf_verify.model.constants import CLEARANCE_SQ, RELAXED_SEPARATION_SQ
 
 K = get_kernel("exact")
 
@@ -133,8 +134,8 @@ def lemma3_check(path, tau, r):
 def check_trace(trace: dict, instance: dict) -> dict:
     r = K.num(str(trace.get("radius", instance.get("radius", 1))))
     two_r2 = 4 * r * r
-    sep2 = 12 * r * r
-    clear2 = 5 * r * r
+    sep2 = K.num(RELAXED_SEPARATION_SQ) * r * r
+    clear2 = K.num(CLEARANCE_SQ) * r * r
     from amapf_verify.model.instance import obstacle_pieces
 
     # simple polygons whose union is the obstacle region (a polygon with holes is held as several pieces)

@@ -24,7 +24,7 @@ from ..errors import MalformedInput
 from ..geometry import pieces as geometry_pieces
 from ..jsonio import load_exact, loads_exact
 from ..numbers import get_kernel
-from ..numbers.parse import read_exact_number
+from ..numbers.reading import read_exact_number
 
 PLAN_KINDS = ("sequential", "timed")
 

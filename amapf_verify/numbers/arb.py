@@ -29,6 +29,16 @@ from gmpy2 import mpq
 
 _MPQ = type(mpq(0))
 
+#: the exact kernel's number type(s) whose expression DAG :func:`to_arb` evaluates; :mod:`.exact` registers
+#: :class:`~amapf_verify.numbers.exact.Real` (it uses this adaptor to decide signs, so this module must not import it)
+DAG_TYPES: tuple = ()
+
+
+def register_dag_type(cls) -> None:
+    global DAG_TYPES
+    if cls not in DAG_TYPES:
+        DAG_TYPES = DAG_TYPES + (cls,)
+
 
 def to_arb(x, prec: int | None = None, memo: dict | None = None) -> flint.arb:
     """An arb ball containing the kernel number x at working precision ``prec`` (see the module docstring).
@@ -44,9 +54,7 @@ def to_arb(x, prec: int | None = None, memo: dict | None = None) -> flint.arb:
             return flint.arb(x)
         if isinstance(x, float):
             return flint.arb(x)
-        from .exact import Real
-
-        if isinstance(x, Real):
+        if isinstance(x, DAG_TYPES):
             return _eval_dag(x, {} if memo is None else memo)
         import sympy
 
