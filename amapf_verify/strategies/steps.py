@@ -6,8 +6,9 @@ from __future__ import annotations
 from gmpy2 import mpq, mpz
 from hypothesis import strategies as st
 
+from ..geometry.distances import sq_dist_point_segment
 from ..model import Instance
-from .exact import (directions, _margins, MAX_MARGIN_DIGITS, radii, RELAXED_SEPARATION_SQ, _sq, _sq_dist_point_segment,
+from .exact import (directions, _margins, MAX_MARGIN_DIGITS, radii, RELAXED_SEPARATION_SQ, _sq,
                     sqrt_upper)
 
 
@@ -83,7 +84,7 @@ def fig5_instances(draw, branch: str = "6b", separation_sq=RELAXED_SEPARATION_SQ
     for ahead in range(draw(st.integers(2, 6)), 41):
         lift = y + r / 2
         cand = at(ahead * r, lift)
-        while _sq_dist_point_segment(tau, s1, cand) < (21 * r / 10) ** 2:  # keep τ standalone for agent 1
+        while sq_dist_point_segment(EX, tau, s1, cand) < (21 * r / 10) ** 2:  # keep τ standalone for agent 1
             lift += r / 4
             cand = at(ahead * r, lift)
         if _sq(cand, tau) < bound_sq or _sq(cand, s1) < bound_sq:
