@@ -140,8 +140,8 @@ def _cost_bound_enclosed(plan, trace, m: int, radius) -> "dict | None":
     """
     from flint import arb
 
-    from .geometry.lengths import bounds, path_length
-    from .model.plan import read_path
+    from .geometry.lengths import bounds
+    from .model.plan import path_length_ball
     from .numbers.arb import to_arb
 
     try:
@@ -151,12 +151,11 @@ def _cost_bound_enclosed(plan, trace, m: int, radius) -> "dict | None":
         return None
     cost = arb(0)
     for mv in plan.moves:
-        cost += path_length(mv.path.start, mv.path.pieces)
+        cost += mv.path.length_ball()
     lb = arb(0)
     for entry in first:
         p = entry["path"]
-        start, pieces = read_path(paths[p] if isinstance(p, int) else p, "trace")
-        lb += path_length(start, pieces)
+        lb += path_length_ball(paths[p] if isinstance(p, int) else p, "trace")
     excess = cost - lb
     bound = arb(4 * m) * to_arb(radius)
     lo, hi = bounds(excess)

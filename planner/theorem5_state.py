@@ -13,13 +13,13 @@ from __future__ import annotations
 def planner_state_costs(p):
     """(goals, paths, costs) for every remaining start × remaining goal of a planner state (``planner._Planner``
     after any number of iterations: filled goals are obstacles of its F).  Paths are the planner's exact
-    geodesics; lengths exact for straight paths, else arb balls (:func:`amapf_verify.geometry.lengths.path_length_ball`)."""
+    geodesics; lengths exact for straight paths, else arb balls (:func:`amapf_verify.model.plan.path_length_ball`)."""
     from planner.algorithm import _path_json
     from planner.geodesics import EdgeRejected
 
     from amapf_verify.certify.theorem5 import PairCost
     from amapf_verify.numbers import get_kernel
-    from amapf_verify.geometry.lengths import path_length_ball
+    from amapf_verify.model.plan import path_length_ball
 
     K = get_kernel("exact")
     for _ in range(50):  # an edge the exact F check rejects is banned and the graph rebuilt (as the planner does)

@@ -72,11 +72,7 @@ def module_arrows() -> "dict[str, set[str]]":
 SAME_ROOM = {"importers": "model"}
 
 #: arrows known to point up, each with who removes it; the test fails when one goes (remove it here) or one comes
-KNOWN_UPWARD = {
-    # geometry.lengths measures model.plan's Line/Arc pieces: issue 21.2 (house-pieces) gives geometry its own
-    # Segment/Arc and makes model/plan convert to them
-    ("geometry", "model"),
-}
+KNOWN_UPWARD: set = set()  # none: every arrow points down the floors
 
 
 def room(module: str) -> str:

@@ -28,7 +28,7 @@ from fractions import Fraction
 import numpy as np
 
 from ..errors import MalformedInput
-from ..geometry.lengths import path_length_ball
+from ..model.plan import path_length_ball
 from ..numbers.arb import to_arb
 
 #: float filter: a comparison is decided in doubles only when it is farther from its bound than this, relative to

@@ -50,46 +50,35 @@ def piece_length_ball(K, piece) -> arb:
     return enclosed(piece.radius_sq).nonnegative_part().sqrt() * abs(turn_ball(K, piece))
 
 
-def path_length(start, pieces, kernel="exact") -> arb:
-    """Length of a path (``model.plan`` Line / Arc pieces with exact numbers) as a ball containing it.  An arc
-    whose turn the ball cannot sign is a zero arc when its ends coincide exactly, else covered both ways."""
-    from ..model.plan import Arc
-
+def path_length(pieces, kernel="exact") -> arb:
+    """Length of a path given as the geometry's pieces (:class:`~.pieces.Segment` / :class:`~.pieces.Arc`, numbers
+    of kernel ``kernel``, e.g. ``model.plan.Path.pieces_in(K)``) as a ball containing it.  An arc whose turn the
+    ball cannot sign is a zero arc when its ends coincide exactly, else covered both ways."""
     K = get_kernel(kernel)
 
     def enclosed(x):  # rationals exactly, other numbers from their double enclosure (midpoint form)
         return to_arb(x) if isinstance(x, (int, mpq)) else interval_to_arb(*K.interval(x), rounded_midpoint=True)
 
     total = arb(0)
-    cur = (K.num(start[0]), K.num(start[1]))
     for pc in pieces:
-        to = (K.num(pc.to[0]), K.num(pc.to[1]))
-        if isinstance(pc, Arc):
-            c = (K.num(pc.center[0]), K.num(pc.center[1]))
-            ax, ay = enclosed(cur[0] - c[0]), enclosed(cur[1] - c[1])
-            bx, by = enclosed(to[0] - c[0]), enclosed(to[1] - c[1])
-            rho = (ax * ax + ay * ay).nonnegative_part().sqrt()
-            cross, dot = ax * by - ay * bx, ax * bx + ay * by
-            theta = arb.atan2(cross if pc.ccw else -cross, dot)  # turn in the arc's sense, in (−π, π]
-            if theta < 0:  # certainly negative: the arc turns more than π
-                theta = theta + 2 * arb.pi()
-            elif not theta > 0:  # the ball holds 0: a zero arc if the ends coincide exactly, else either way
-                same = K.sign(to[0] - cur[0]) == 0 and K.sign(to[1] - cur[1]) == 0
-                theta = arb(0) if same else theta.union(theta + 2 * arb.pi())
-            total += rho * theta
-        else:
+        cur, to = pc.start, pc.end
+        if isinstance(pc, Segment):
             dx, dy = enclosed(to[0] - cur[0]), enclosed(to[1] - cur[1])
             total += (dx * dx + dy * dy).nonnegative_part().sqrt()
-        cur = to
+            continue
+        c = pc.center
+        ax, ay = enclosed(cur[0] - c[0]), enclosed(cur[1] - c[1])
+        bx, by = enclosed(to[0] - c[0]), enclosed(to[1] - c[1])
+        rho = (ax * ax + ay * ay).nonnegative_part().sqrt()
+        cross_, dot_ = ax * by - ay * bx, ax * bx + ay * by
+        theta = arb.atan2(cross_ if pc.ccw else -cross_, dot_)  # turn in the arc's sense, in (−π, π]
+        if theta < 0:  # certainly negative: the arc turns more than π
+            theta = theta + 2 * arb.pi()
+        elif not theta > 0:  # the ball holds 0: a zero arc if the ends coincide exactly, else either way
+            same = K.sign(to[0] - cur[0]) == 0 and K.sign(to[1] - cur[1]) == 0
+            theta = arb(0) if same else theta.union(theta + 2 * arb.pi())
+        total += rho * theta
     return total
-
-
-def path_length_ball(path: dict) -> arb:
-    """:func:`path_length` of a path JSON object (plan or trace), read exactly by ``model.read_path``."""
-    from ..model.plan import read_path
-
-    start, pieces = read_path(path, "path")
-    return path_length(start, pieces)
 
 
 def bounds(b: arb) -> tuple:

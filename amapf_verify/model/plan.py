@@ -73,6 +73,12 @@ class Path:
             cur = to
         return out
 
+    def length_ball(self):
+        """A rigorous arb ball containing the path's length (:func:`amapf_verify.geometry.lengths.path_length`)."""
+        from ..geometry.lengths import path_length
+
+        return path_length(self.pieces_in(get_kernel("exact")))
+
     @classmethod
     def from_pieces(cls, start, pieces) -> "Path":
         """The JSON record of a path from ``start`` along geometry pieces (the inverse of :meth:`pieces_in`)."""
@@ -221,6 +227,12 @@ def plan_output_json(plan: Plan, instance=None) -> dict:
     if plan.kernel == "float":
         return snap_to_exact(plan, instance).to_json("exact")
     return plan.to_json(plan.kernel or "exact")
+
+
+def path_length_ball(path: dict, where: str = "path"):
+    """:meth:`Path.length_ball` of a path JSON object (plan or trace), read exactly by :func:`read_path`."""
+    start, pieces = read_path(path, where)
+    return Path(start, pieces).length_ball()
 
 
 def read_path(raw, where: str) -> tuple:

@@ -30,7 +30,7 @@ import math
 import time
 import traceback
 
-from ..geometry.lengths import path_length_ball  # the cost-bound target's rigorous lengths
+from ..model.plan import path_length_ball  # the cost-bound target's rigorous lengths
 from ..model import Instance
 from ..numbers.arb import to_arb
 

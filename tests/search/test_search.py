@@ -17,7 +17,7 @@ from amapf_verify.model import load_instance
 from amapf_verify.numbers import exact as exact_numbers
 from amapf_verify.search import TARGETS, examine
 from amapf_verify.search.engine import result_json, run_search, search_shard
-from amapf_verify.geometry.lengths import path_length_ball
+from amapf_verify.model.plan import path_length_ball
 
 
 class OffByAHair:
