@@ -8,6 +8,7 @@ from dataclasses import dataclass, field
 from gmpy2 import mpq
 
 from ..errors import MalformedInput
+from ..numbers.reading import shown
 from ..numbers.reading import read_exact_rational
 
 Point = tuple  # (mpq, mpq)
@@ -26,8 +27,7 @@ def exact_point(value, where: str) -> Point:
 
 
 def _short(value) -> str:
-    text = repr(value)
-    return text if len(text) <= 60 else text[:57] + "..."
+    return shown(value)  # as the user wrote it: 5.5, not mpq(11,2)
 
 
 def _points(value, where: str) -> list[Point]:
