@@ -17,6 +17,9 @@ from .bnb import run_bnb
 from .lemmas import LEMMAS, Lemma, value_text
 from .smt import solve_case
 
+#: per solver call on a whole-statement formula, in seconds (docs/proofs.md has the times measured)
+WHOLE_TIMEOUT = 10.0
+
 
 def _rational(text):
     try:
@@ -91,11 +94,24 @@ def numeric_search(lemma, params, case, seeds=(), tries: int = 40, rng_seed: int
 
 
 def prove(lemma: Lemma, params: dict, engines=("bnb", "z3", "cvc5"), timeout: float = 30.0,
-          search: bool = True, pool: ThreadPoolExecutor | None = None, bnb_time: float = 5.0) -> dict:
+          search: bool = True, pool: ThreadPoolExecutor | None = None, bnb_time: float = 5.0,
+          whole: bool = True, whole_timeout: float = WHOLE_TIMEOUT, whole_forced: bool = False) -> dict:
+    """The lemma at ``params``: the case split (B&B, z3, cvc5 per case) and, when the lemma has a whole-statement
+    formula (:mod:`proofs.whole`) and ``whole``, that formula through the z3 and cvc5 executables
+    (``whole_timeout`` per solver call; a formula registered ``run_by_default=False`` only with ``whole_forced``).
+    Either proof suffices; ``trusted_base`` says what each one rests on."""
+    from .whole import WHOLE, decide
+
     t0 = time.perf_counter()
     cases = lemma.build(params)
     own_pool = pool is None
     pool = pool or ThreadPoolExecutor(max_workers=2)
+    solvers = tuple(e for e in engines if e in ("z3", "cvc5"))
+    whole_fut = whole_exec = None
+    if whole and solvers and lemma.name in WHOLE and (WHOLE[lemma.name].run_by_default or whole_forced):
+        formulas = WHOLE[lemma.name].build(params)
+        whole_exec = ThreadPoolExecutor(max_workers=1)  # decide() waits on its solver jobs in `pool`
+        whole_fut = whole_exec.submit(decide, formulas, lemma, params, solvers, min(whole_timeout, timeout), pool)
     futs = {}
     for i, c in enumerate(cases):
         for e in engines:
@@ -115,6 +131,9 @@ def prove(lemma: Lemma, params: dict, engines=("bnb", "z3", "cvc5"), timeout: fl
         if "bnb" in engines and not refuted_here:  # no point bisecting a case with a verified counterexample
             per["bnb"] = run_bnb(c, time_limit=min(timeout, bnb_time))
         results.append(per)
+    whole_res = whole_fut.result() if whole_fut is not None else None
+    if whole_exec is not None:
+        whole_exec.shutdown()
     if own_pool:
         pool.shutdown()
     case_reports = []
@@ -138,22 +157,70 @@ def prove(lemma: Lemma, params: dict, engines=("bnb", "z3", "cvc5"), timeout: fl
                 counterexample = numeric_search(lemma, params, c, seeds)
                 if counterexample is not None:
                     break
-    if all_cert and counterexample is not None:  # both can't be right: a bug somewhere; never report either
+    whole_unsat = whole_res is not None and whole_res["status"] == "unsat"
+    if counterexample is None and whole_res is not None and whole_res["counterexample"] is not None:
+        counterexample = whole_res["counterexample"]
+    if (all_cert or whole_unsat) and counterexample is not None:  # both can't be right: a bug; report neither
         status = "unknown"
         method = "INCONSISTENT engines (bug): certified and refuted"
-    elif all_cert:
+    elif all_cert or whole_unsat:
         status = "certified"
-        used = sorted({e for cr in case_reports for e in cr["proved_by"]})
-        method = "+".join(used)
+        parts = []
+        if whole_unsat:
+            parts.append("whole-statement SMT (" + ", ".join(
+                s for s in solvers if all(r["answers"].get(s, {}).get("answer") == "unsat"
+                                          for r in whole_res["formulas"])) + ")")
+        if all_cert:
+            parts.append("case split " + "+".join(sorted({e for cr in case_reports for e in cr["proved_by"]})))
+        method = "; ".join(parts)
     elif counterexample is not None:
         status = "refuted"
         method = "exact counterexample"
     else:
         status = "unknown"
         method = "budget exhausted"
-    return {"lemma": lemma.name, "status": status, "method": method,
-            "params": {k: value_text(v) for k, v in params.items()},
-            "seconds": round(time.perf_counter() - t0, 3), "counterexample": counterexample, "cases": case_reports}
+    out = {"lemma": lemma.name, "status": status, "method": method,
+           "params": {k: value_text(v) for k, v in params.items()},
+           "seconds": round(time.perf_counter() - t0, 3), "counterexample": counterexample, "cases": case_reports}
+    if whole_res is not None:
+        out["whole"] = whole_res
+    out["trusted_base"] = trusted_base(out)
+    return out
+
+
+def trusted_base(result: dict) -> list:
+    """Each independent proof of a certified lemma result: which engine, and what a reader must trust for it.
+
+    ``[{"engine": ..., "trusts": [...]}]``, strongest (smallest trusted base) first; empty unless certified.  A
+    refutation rests on the exact check of the original statement only (``proofs/lemmas.py`` ``check_counterexample``
+    and the exact kernel)."""
+    if result.get("status") == "refuted":
+        return [{"engine": "exact counterexample",
+                 "trusts": ["the exact check of the original statement (proofs/lemmas.py, exact kernel)"]}]
+    if result.get("status") != "certified":
+        return []
+    out = []
+    whole = result.get("whole") or {}
+    if whole.get("status") == "unsat":
+        for s in ("z3", "cvc5"):
+            if all(r["answers"].get(s, {}).get("answer") == "unsat" for r in whole["formulas"]):
+                out.append({"engine": f"whole-statement SMT ({s})",
+                            "trusts": [f"{s}", "the formula's encoding of the statement (proofs/whole.py; "
+                                              "each .smt2 file states it and its symmetries)"]})
+    cases = result.get("cases") or []
+    if cases and all(c.get("proved_by") for c in cases):
+        reduction = "our reduction to cases (proofs/lemmas.py, proofs/theorem5.py)"
+        for s in ("z3", "cvc5"):
+            if all(s in c["proved_by"] for c in cases):
+                out.append({"engine": f"case split, SMT ({s})", "trusts": [s, reduction]})
+        if all("bnb" in c["proved_by"] for c in cases):
+            out.append({"engine": "case split, B&B with a replayable certificate",
+                        "trusts": [reduction, "our certificate checker (proofs/certificate.py, proofs/interval.py; "
+                                              "sympy for a symbolic concave certificate)",
+                                   "z3 for the outer boxes (proofs/smt.py box_justified)"]})
+        if not out or all(not o["engine"].startswith("case split") for o in out):
+            out.append({"engine": "case split, engines per case", "trusts": [reduction, "every engine named per case"]})
+    return out
 
 
 def cross_checked(res: dict) -> bool:
@@ -169,7 +236,7 @@ def sharpness(lemma: Lemma, params: dict, name: str, lo=None, hi=None, steps: in
 
     def verdict(v):
         P[name] = v
-        return prove(lemma, P, engines=engines, timeout=timeout, bnb_time=1.0)
+        return prove(lemma, P, engines=engines, timeout=timeout, bnb_time=1.0, whole=False)  # a bracket search
 
     hi = params[name] if hi is None else hi
     lo = sp.Integer(1) if lo is None else lo

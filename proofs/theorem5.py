@@ -286,7 +286,8 @@ def check_instance(instance_json: dict, sep) -> dict:
 # the theorem: run the chain; the sharp separation
 # ================================================================================================================
 def prove_theorem5(sep, engines=("bnb", "z3", "cvc5"), timeout: float = 30.0, pool=None, search: bool = True,
-                   scopes=("free_space", "obstacles"), known: "dict | None" = None, bnb_time: float = 5.0) -> dict:
+                   scopes=("free_space", "obstacles"), known: "dict | None" = None, bnb_time: float = 5.0,
+                   whole_timeout: "float | None" = None) -> dict:
     """Theorem 5 at separation ``sep``: each scope is certified when every lemma it uses is, refuted (free space)
     by an exactly checked hexagram instance when ``sep`` < 4/√3, unknown otherwise.  ``known`` maps
     (lemma name, params text) to results already computed in this run (``prove all`` proves lemma 1 at
@@ -310,10 +311,11 @@ def prove_theorem5(sep, engines=("bnb", "z3", "cvc5"), timeout: float = 30.0, po
                  "counterexample": explicit, "cases": []}
         else:
             r = (known or {}).get(key) or prove(lem, P, engines=engines, timeout=timeout, pool=pool, search=search,
-                                                 bnb_time=bnb_time)
+                                                 bnb_time=bnb_time, **({"whole_timeout": whole_timeout}
+                                                                       if whole_timeout else {}))
         raw.append((lem, P, r))
         parts.append({"scope": scope, "role": role, "lemma": lem.name, "params": r["params"], "status": r["status"],
-                      "method": r["method"], "seconds": r["seconds"], "counterexample": r["counterexample"],
+                      "method": r["method"], "trusted_base": r.get("trusted_base", []), "seconds": r["seconds"], "counterexample": r["counterexample"],
                       "cases": [{"case": c["case"], "proved_by": c["proved_by"]} for c in r["cases"]]})
         per_scope[scope].append(r["status"])
     scope_status = {}
@@ -333,9 +335,25 @@ def prove_theorem5(sep, engines=("bnb", "z3", "cvc5"), timeout: float = 30.0, po
     method = {"certified": "lemma chain " + "+".join(sorted({p["lemma"] for p in parts})),
               "refuted": "exact counterexample instance (hexagram)",
               "unknown": "a lemma of the argument fails at this separation; no counterexample known"}[status]
+    if status == "certified":
+        strongest = {}
+        for lem, P, r in raw:
+            tb = r.get("trusted_base") or []
+            strongest[f"{lem.name} ({', '.join(f'{k}={v}' for k, v in r['params'].items())})"] = (
+                tb[0]["engine"] if tb else r["method"])
+        trusted = [{"engine": "lemma chain",
+                    "trusts": ["the hand argument from the key inequality to the theorem (docs/proofs.md, "
+                               "'Theorem 5 - The argument'; proofs/theorem5.py)",
+                               "each lemma of the chain, by its strongest proof: "
+                               + "; ".join(f"{k}: {v}" for k, v in strongest.items())]}]
+    elif status == "refuted":
+        trusted = [{"engine": "exact counterexample instance",
+                    "trusts": ["the exact free-space Theorem 5 check (amapf_verify/certify/theorem5.py)"]}]
+    else:
+        trusted = []
     return {"lemma": "theorem5", "status": status, "method": method, "params": {"sep": value_text(sep)},
             "seconds": round(time.perf_counter() - t0, 3), "counterexample": counterexample,
-            "scopes": scope_status, "chain": parts, "_raw": raw,
+            "scopes": scope_status, "chain": parts, "_raw": raw, "trusted_base": trusted,
             "cases": [{"case": f"{p['scope']}: {p['lemma']} ({', '.join(f'{k}={v}' for k, v in p['params'].items())})",
                        "proved_by": sorted({e for c in p["cases"] for e in c["proved_by"]})
                        if p["status"] == "certified" else []} for p in parts]}

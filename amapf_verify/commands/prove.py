@@ -28,6 +28,15 @@ def add_arguments(parser) -> None:
     parser.add_argument("--no-search", action="store_true", help="no numeric counterexample search (SMT models only)")
     output_argument(parser, "--certificate", kind="dir", metavar="DIR", help="write one certificate JSON per lemma into DIR")
     input_argument(parser, "--check-certificate", metavar="FILE", help="re-check a certificate file and exit")
+    parser.add_argument("--whole-timeout", type=float, default=None, metavar="S",
+                        help="per-solver budget on a whole-statement formula (default 10 s); given, also the formulas "
+                             "known to be too slow for the solvers (Lemma 4) are run")
+    output_argument(parser, "--export-smt2", kind="dir", metavar="DIR",
+                    help="write every formula of the run as a standalone SMT-LIB2 file into DIR")
+    input_argument(parser, "--replay", metavar="DIR",
+                   help="run the solver executables on every .smt2 file of DIR, compare the answers, and exit")
+    parser.add_argument("--all-solvers", action="store_true",
+                        help="--replay: run every solver on every file (default: those named by its replay-with)")
     parser.add_argument("--free-space", action="store_true",
                         help="theorem5: only the obstacle-free statement (geodesics are segments)")
     input_argument(parser, "--trace", metavar="FILE", help="lemma3: check a planner trace (needs --instance)")
@@ -81,7 +90,7 @@ def _lemma3(args) -> dict:
 
 def required_extras(args) -> list:
     # even --engines bnb needs z3: it machine-checks that each case's box is implied by its constraints
-    if args.check_certificate or args.lemma == "lemma3":
+    if args.check_certificate or args.replay or args.lemma == "lemma3":
         return []
     return [("proofs", "prove (the SMT solvers; lemma3 and --check-certificate run without them)")]
 
@@ -103,6 +112,8 @@ def run(args) -> int:
             print(m)
         print("certificate OK" if ok else "certificate REJECTED")
         return EXIT_OK if ok else EXIT_FAILED
+    if args.replay:
+        return _replay(args)
     if args.lemma not in CHOICES:
         raise MalformedInput(f"unknown lemma {args.lemma!r} (choose from {', '.join(CHOICES)})", where="prove")
     engines = tuple(e.strip() for e in args.engines.split(",") if e.strip())
@@ -131,11 +142,18 @@ def run(args) -> int:
         targets = [(lem, P) for lem, P in plans if args.sharp in P]
         if not targets and not (want5 and args.sharp == "sep"):
             raise MalformedInput(f"no requested lemma has parameter {args.sharp!r}", where="--sharp")
-    results, sharp = [], []
+    if args.whole_timeout is not None and args.whole_timeout <= 0:
+        raise MalformedInput("must be positive", where="--whole-timeout")
+    from proofs.engine import WHOLE_TIMEOUT
+
+    whole_timeout = args.whole_timeout or WHOLE_TIMEOUT
+    results, sharp, runs = [], [], []
     with ThreadPoolExecutor(max_workers=2) as pool:
         for lem, P in plans:
-            r = prove(lem, P, engines=engines, timeout=args.timeout, pool=pool, search=not args.no_search)
+            r = prove(lem, P, engines=engines, timeout=args.timeout, pool=pool, search=not args.no_search,
+                      whole_timeout=whole_timeout, whole_forced=args.whole_timeout is not None)
             results.append(r)
+            runs.append((lem, P, r, None))
             if args.certificate:
                 from amapf_verify.outputs import make_output_dir, write_atomic
 
@@ -143,7 +161,7 @@ def run(args) -> int:
                              dump(make_certificate(lem, P, r)) + "\n")
         if want5:
             proved = {(r["lemma"], tuple(sorted(r["params"].items()))): r for r in results if "params" in r}
-            results.append(_theorem5(args, sep5, engines, pool, proved))
+            results.append(_theorem5(args, sep5, engines, pool, proved, runs, whole_timeout))
     if want3:
         results.append(_lemma3(args))
     if args.sharp:
@@ -155,10 +173,16 @@ def run(args) -> int:
             s = sharpness(lem, P, args.sharp, timeout=min(args.timeout, 10.0))
             s["lemma"] = lem.name
             sharp.append(s)
+    if args.export_smt2:
+        from proofs.whole import export
+
+        export(args.export_smt2, runs)
     statuses = [r["status"] for r in results]
     code = EXIT_FAILED if "refuted" in statuses else EXIT_UNKNOWN if "unknown" in statuses else EXIT_OK
     if args.json:
-        out = {"results": [{k: r.get(k) for k in ("lemma", "status", "method", "seconds", "counterexample")}
+        out = {"results": [{k: r.get(k) for k in ("lemma", "status", "method", "seconds", "counterexample",
+                                                  "trusted_base")}
+                           | ({"whole": _whole_summary(r["whole"])} if r.get("whole") else {})
                            | ({"scopes": r["scopes"]} if "scopes" in r else {})
                            | ({"params": r["params"], "cases": [{"case": c["case"], "proved_by": c["proved_by"]}
                                                                for c in r["cases"]]} if "cases" in r else {})
@@ -174,8 +198,15 @@ def run(args) -> int:
             if r["lemma"] == "lemma3" and status == "certified":  # per-run checks: the report's word for them
                 status = "holds on every run checked (not a universal proof)"
             print(f"{r['lemma']}: {status}{how} in {r['seconds']:.2f}s" + (f" ({par})" if par else ""))
+            if r.get("whole"):
+                for f in r["whole"]["formulas"]:
+                    print(f"  whole statement {f['formula']}: " + ", ".join(
+                        f"{s} {a['answer']} ({a['seconds']:.2f}s)" if "seconds" in a else f"{s} {a['answer']}"
+                        for s, a in f["answers"].items()))
             for c in r.get("cases", []):
                 print(f"  case {c['case']}: proved by {', '.join(c['proved_by']) or '-'}")
+            for tb in r.get("trusted_base") or []:
+                print(f"  trusted base [{tb['engine']}]: " + "; ".join(tb["trusts"]))
             if r.get("scopes"):
                 print("  scopes: " + ", ".join(f"{k} {v}" for k, v in r["scopes"].items()))
             if r.get("lemma") == "theorem5" and r.get("counterexample"):
@@ -215,16 +246,20 @@ def _theorem5_sep(sets):
     return parse_set_value("sep", sets.get("sep", "2*sqrt(3)"))
 
 
-def _theorem5(args, sep, engines, pool, known=None) -> dict:
+def _theorem5(args, sep, engines, pool, known=None, runs=None, whole_timeout=None) -> dict:
     """Theorem 5 by its lemma chain (proofs/theorem5.py); certificates of every lemma of the chain with
-    ``--certificate``."""
+    ``--certificate``; the chain's lemma runs appended to ``runs`` (for ``--export-smt2``)."""
     from proofs.certificate import dump, make_certificate
     from proofs.theorem5 import prove_theorem5
+    from proofs.whole import claim_text
 
     scopes = ("free_space",) if args.free_space else ("free_space", "obstacles")
     r = prove_theorem5(sep, engines=engines, timeout=args.timeout, pool=pool, search=not args.no_search,
-                       scopes=scopes, known=known)
+                       scopes=scopes, known=known, whole_timeout=whole_timeout)
     raw = r.pop("_raw")
+    if runs is not None:
+        part = claim_text("theorem5", {"sep": sep}) if r["status"] == "certified" else None
+        runs.extend((lem, P, res, part) for lem, P, res in raw if res.get("cases"))
     if args.certificate:
         from amapf_verify.outputs import make_output_dir, write_atomic
 
@@ -232,6 +267,42 @@ def _theorem5(args, sep, engines, pool, known=None) -> dict:
         for k, (lem, P, res) in enumerate(raw):
             write_atomic(folder / f"theorem5.{k}.{lem.name}.json", dump(make_certificate(lem, P, res)) + "\n")
     return r
+
+
+def _whole_summary(whole: dict) -> dict:
+    """The whole-statement answers for --json: per formula and solver, the answer and the seconds."""
+    return {"status": whole["status"], "timeout": whole["timeout"],
+            "formulas": [{"formula": f["formula"], "answers": f["answers"]} for f in whole["formulas"]]}
+
+
+def _replay(args) -> int:
+    """``prove --replay DIR``: every .smt2 file through the solver executables (proofs/replay.py)."""
+    from pathlib import Path
+
+    from proofs.replay import SolverMissing, replay
+
+    folder = Path(args.replay)
+    if not folder.is_dir():
+        raise MalformedInput("not a folder", where=str(folder))
+    if not list(folder.glob("*.smt2")):
+        raise MalformedInput("no .smt2 files in the folder", where=str(folder))
+    engines = tuple(e.strip() for e in args.engines.split(",") if e.strip() in ("z3", "cvc5"))
+    try:
+        rep = replay(folder, solvers=engines or ("z3", "cvc5"), timeout=args.timeout, all_solvers=args.all_solvers)
+    except SolverMissing as exc:
+        raise MalformedInput(str(exc), where="--replay") from None
+    if args.json:
+        print(json.dumps(rep, sort_keys=True))
+    else:
+        for s, how in rep["solvers"].items():
+            print(f"{s}: {how}")
+        for f in rep["files"]:
+            ans = ", ".join(f"{s} {a['answer']} ({a['seconds']:.2f}s)" for s, a in f["answers"].items()) or "not run"
+            print(f"{f['file']}: expected {f['expected']}; {ans}: {f['status']}")
+        for c, v in rep["claims"].items():
+            print(f"claim {c}: {v['status']}" + (f" by {'; '.join(v['by'])}" if v["by"] else ""))
+        print(f"replay: {rep['status']}")
+    return {"reproduced": EXIT_OK, "contradicted": EXIT_FAILED}.get(rep["status"], EXIT_UNKNOWN)
 
 
 def _print_theorem5_sharp(s) -> None:
