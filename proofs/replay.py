@@ -26,6 +26,10 @@ import sys
 import time
 from pathlib import Path
 
+#: the committed files of ``prove all`` (regenerate: ``amapf-verify prove all --export-smt2 proofs/smt2``), replayed
+#: by ``certify``
+COMMITTED = Path(__file__).resolve().parent / "smt2"
+
 #: cvc5's options for these files: cylindrical algebraic coverings (complete for QF_NRA)
 CVC5_OPTIONS = ("--nl-cov",)
 
@@ -60,7 +64,8 @@ while True:
     sys.stdout.write(out)
     if dump and out.strip() == "unsat":
         for proof in solver.getProof():
-            sys.stdout.write(solver.proofToString(proof) + "\\n")
+            text = solver.proofToString(proof)
+            sys.stdout.write((text.decode() if isinstance(text, bytes) else text) + "\\n")
     sys.stdout.flush()
 '''
 

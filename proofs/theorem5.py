@@ -419,7 +419,13 @@ def sharp_theorem5(engines=("bnb", "z3", "cvc5"), timeout: float = 10.0, best_ob
             "counterexample_note": ("best counterexample known with obstacles: "
                                     + ("found by the cycle search" if best_obstacle_counterexample else
                                        "the free-space hexagram (no better one found)"))}
+    from .families import prove_family
+
+    free["below_all"] = prove_family("theorem5")  # the hexagram for every σ in [2, 4/√3), proven
+    free["key_below_all"] = prove_family("t5_key")
     status = "certified" if (at["status"] == "certified" and bel["status"] == "refuted") else "unknown"
+    free["sharp_status"] = ("proven for all below" if status == "certified" and free["below_all"]["status"] == "proven"
+                            else "bracketed" if status == "certified" else "not settled")
     return {"lemma": "theorem5", "param": "sep", "status": status, "paper_value": "2*sqrt(3)",
             "paper_value_sharp": False, "sharp": {"free_space": free, "obstacles": obst},
             "seconds": round(time.perf_counter() - t0, 3)}

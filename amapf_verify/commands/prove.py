@@ -172,11 +172,16 @@ def run(args) -> int:
         for lem, P in targets:
             s = sharpness(lem, P, args.sharp, timeout=min(args.timeout, 10.0))
             s["lemma"] = lem.name
+            _below_all(s, lem.name)
             sharp.append(s)
     if args.export_smt2:
+        from proofs.families import FAMILIES
+        from proofs.families import export as export_families
         from proofs.whole import export
 
         export(args.export_smt2, runs)
+        ran = {lem.name for lem, _, _, _ in runs} | ({"theorem5"} if want5 else set())
+        export_families(args.export_smt2, [n for n in FAMILIES if n in ran])
     statuses = [r["status"] for r in results]
     code = EXIT_FAILED if "refuted" in statuses else EXIT_UNKNOWN if "unknown" in statuses else EXIT_OK
     if args.json:
@@ -229,6 +234,8 @@ def run(args) -> int:
             if "closed_form" in s:
                 print(f"  closed form {s['closed_form']}: {s['closed_form_status']}; paper value {s['paper_value']} "
                       f"{'is' if s['paper_value_sharp'] else 'is not'} sharp")
+            if s.get("below_all"):
+                print(f"  {s['below_all']['text']} [{s['sharp_status']}]")
                 jb = s.get("just_below")
                 if jb:
                     line = f"  just below, {s['param']}={jb['value']}: {jb['status']}"
@@ -267,6 +274,19 @@ def _theorem5(args, sep, engines, pool, known=None, runs=None, whole_timeout=Non
         for k, (lem, P, res) in enumerate(raw):
             write_atomic(folder / f"theorem5.{k}.{lem.name}.json", dump(make_certificate(lem, P, res)) + "\n")
     return r
+
+
+def _below_all(s: dict, name: str) -> None:
+    """Sharpness for every value below (proofs/families.py) beside the bracket, when the lemma has a family for
+    the parameter bisected: ``s["below_all"]`` and ``s["sharp_status"]`` ("proven for all below" / "bracketed")."""
+    from proofs.families import FAMILIES, prove_family
+
+    if name in FAMILIES and FAMILIES[name]().param == s.get("param"):
+        fam = prove_family(name)
+        s["below_all"] = fam
+        at = s.get("closed_form") if s.get("closed_form_status") == "certified" else None
+        s["sharp_status"] = ("proven for all below" if fam["status"] == "proven" and at == fam["constant"]
+                             else "bracketed" if s.get("status") == "bracketed" else "not settled")
 
 
 def _whole_summary(whole: dict) -> dict:
@@ -315,4 +335,7 @@ def _print_theorem5_sharp(s) -> None:
               f"{kb.get('closed_form')} ({kb.get('closed_form_status')})")
     print(f"sharp theorem5.sep (obstacles, clearance sqrt(5)): in [{o['lower']}, {o['upper']}] "
           f"(upper: {o['upper_status']}; just below it: {', '.join(o['below_upper']['failing_lemmas']) or '-'} fail)")
+    for key in ("below_all", "key_below_all"):
+        if f.get(key):
+            print(f"  {'theorem' if key == 'below_all' else 't5_key'}: {f[key]['text']}")
     print(f"  paper value 2*sqrt(3) is not sharp ({s['seconds']:.1f}s)")

@@ -93,9 +93,15 @@ def sharp_text(sharp) -> str:
     name = sharp.get("param", "constant")
     paper = sharp.get("paper_value")
     if sharp.get("below") is not None:  # the report's own two-sided check (pipeline.sharp_constant)
+        family = sharp.get("below_all") or {}
+        if sharp.get("sharp_status") == "proven for all below":
+            text = (f"{name} = {sharp['closed_form']} is sharp: certified at {sharp['closed_form']}, refuted for "
+                    f"every {name} in {family.get('interval')} by a counterexample family proven symbolically "
+                    f"({', '.join(family.get('proven_by') or [])}; proofs/families.py)")
+            return text + f"; the paper's {paper} is {'sharp' if sharp.get('paper_value_sharp') else 'not sharp'}"
         if sharp.get("bracketed"):
             text = (f"{name} in ({sharp['below']}, {sharp['closed_form']}]: certified at {sharp['closed_form']}, "
-                    f"refuted at {sharp['below']}")
+                    f"refuted at {sharp['below']} (bracketed)")
             return text + f"; the paper's {paper} is {'sharp' if sharp.get('paper_value_sharp') else 'not sharp'}"
         return (f"{name}: {sharp['closed_form']} {sharp.get('closed_form_status')}, {sharp['below']} "
                 f"{sharp.get('below_status')} (not bracketed)")
@@ -116,7 +122,11 @@ def theorem5_sharp_text(sharp: dict) -> str:
     f, o = sharp["sharp"].get("free_space", {}), sharp["sharp"].get("obstacles", {})
     text = (f"sep = {f.get('value')} ≈ {float(f.get('value_float') or 0):.6f} in free space (certified at "
             f"{f.get('certified_at') or '—'}, refuted at {f.get('refuted_at') or '—'} by an exact hexagram instance)")
-    text += f"; with obstacles in [{o.get('lower')}, {o.get('upper') or '?'}]"
+    family = f.get("below_all") or {}
+    if f.get("sharp_status") == "proven for all below":
+        text += (f"; sharp: proven for every sep in {family.get('interval')} (the hexagram family, "
+                 f"{', '.join(family.get('proven_by') or [])})")
+    text += f"; with obstacles in [{o.get('lower')}, {o.get('upper') or '?'}] (bracketed)"
     return text + f"; paper {sharp.get('paper_value', '2*sqrt(3)')}: not sharp"
 
 
@@ -182,8 +192,26 @@ def _universal(report: dict, agg: dict, lemma: str, n: int, claim: str) -> dict:
             "evidence": "; ".join(evidence) or "—"}
 
 
+#: what a reader trusts for a claim checked on runs (not by a prover)
+RUN_TRUST = {
+    "Theorem 1": "the exact decision re-check (amapf_verify/certify) and the exact kernel (amapf_verify/numbers)",
+    "Theorem 2": "the planner's standalone search, re-checked exactly (amapf_verify/certify, amapf_verify/numbers)",
+    "Theorem 3": "the independent exact certifier (amapf_verify/certify) and the exact kernel",
+    "Lemma 3": "the per-run exact checks (proofs/per_run.py) and the exact kernel",
+    "Theorem 4": "the independent exact certifier (amapf_verify/certify) and the exact kernel",
+    "Theorem 6": "the independent exact certifier (amapf_verify/certify), the exact kernel and the lower bound's "
+                 "assignment (LP duals made feasible exactly)",
+}
+
+
+def trusted_text(base) -> str:
+    """A prover's trusted base (``[{"engine", "trusts"}]``, strongest first) as one phrase per proof."""
+    return " | ".join(f"{b.get('engine')}: {'; '.join(b.get('trusts') or [])}" for b in base or []
+                      if isinstance(b, dict)) or "—"
+
+
 def claims(report: dict) -> list:
-    """One row per claim of the paper, in the paper's order."""
+    """One row per claim of the paper, in the paper's order; ``trusted`` says what a reader must trust for it."""
     agg = _aggregate(report)
     n, it, steps = agg["instances"], agg["iterations"], agg["steps"]
     all_solved = agg["solved"] == n
@@ -235,6 +263,13 @@ def claims(report: dict) -> list:
                "(lower bound: the first optimal assignment, ≤ OPT)",
         "evidence": f"{agg['solved']}/{n} solved, {agg['certified']}/{n} certified, "
                     f"{agg['within_bound']}/{n} within the 4mr bound" + search_text}
+    for key, row in rows.items():
+        if key in RUN_TRUST:
+            row["trusted"] = RUN_TRUST[key]
+        else:
+            lemma = {"Lemma 1": "lemma1", "Lemma 2": "lemma2", "Lemma 4": "lemma4", "Theorem 5": "theorem5"}[key]
+            base = _proof(report, lemma).get("trusted_base")
+            row["trusted"] = trusted_text(base) if base else (RUN_TRUST["Theorem 2"] if key == "Theorem 5" else "—")
     for row in rows.values():  # an "error" verdict says what crashed, not what failed
         if row["verdict"] == "error" and agg["crashed"]:
             row["evidence"] = "; ".join(agg["crashed"][:3]) + (f" (and {len(agg['crashed']) - 3} more)"

@@ -533,10 +533,31 @@ def sharp_constant(lemma: str, prove, at_paper_value: "dict | None" = None) -> d
     at_result = at_paper_value if at_paper_value is not None and candidate == paper else prove(lemma, {name: candidate})
     below_result = prove(lemma, {name: below})
     bracketed = at_result.get("status") == "certified" and below_result.get("status") == "refuted"
-    return {"param": name, "paper_value": paper, "closed_form": candidate,
-            "closed_form_status": at_result.get("status"), "below": below, "below_status": below_result.get("status"),
-            "counterexample_below": below_result.get("counterexample"), "bracketed": bracketed,
-            "paper_value_sharp": bracketed and candidate == paper}
+    out = {"param": name, "paper_value": paper, "closed_form": candidate,
+           "closed_form_status": at_result.get("status"), "below": below, "below_status": below_result.get("status"),
+           "counterexample_below": below_result.get("counterexample"), "bracketed": bracketed,
+           "paper_value_sharp": bracketed and candidate == paper}
+    family = _family(lemma)
+    if family is not None:
+        out["below_all"] = family
+    proven = family is not None and family.get("status") == "proven" and at_result.get("status") == "certified"
+    out["sharp_status"] = "proven for all below" if proven else "bracketed" if bracketed else "not settled"
+    return out
+
+
+def _family(lemma: str) -> "dict | None":
+    """The counterexample family below the lemma's sharp constant, proven for every value of an interval
+    (``proofs.families``): what lifts "sharp" from a bracket to every value below."""
+    try:
+        families, prove_family = need("proofs.families", "FAMILIES", "prove_family")
+    except NotAvailable:
+        return None
+    if lemma not in families:
+        return None
+    fam = to_json_value(prove_family(lemma))
+    fam.pop("sympy", None)  # per-engine detail (and its timing) stays in `prove --sharp --json`
+    fam.pop("smt", None)
+    return fam
 
 
 def proof_record(lemma: str, result: dict, sharp=None) -> dict:
@@ -552,6 +573,12 @@ def proof_record(lemma: str, result: dict, sharp=None) -> dict:
                         for c in cases if isinstance(c, dict)]
         rec["cross_checked"] = bool(rec["cases"]) and all(len(c["proved_by"] or []) >= 2 for c in rec["cases"])
     rec["sharp"] = sharp if sharp is not None else result.get("sharp")
+    rec["trusted_base"] = result.get("trusted_base") or []
+    whole = result.get("whole")
+    if isinstance(whole, dict):  # the whole-statement formulas and each solver's answer (timings left out)
+        rec["whole"] = {"status": whole.get("status"),
+                        "formulas": {f.get("formula"): {s: a.get("answer") for s, a in (f.get("answers") or {}).items()}
+                                     for f in whole.get("formulas") or []}}
     return rec
 
 
@@ -576,7 +603,33 @@ def _prove_theorem5(sharp: bool) -> dict:
     rec["scopes"] = result.get("scopes")
     if sharp:
         rec["sharp"] = to_json_value(sharp_theorem5(engines=("bnb",), bisect=False))
+        for key in ("below_all", "key_below_all"):  # per-engine detail (and timing) stays in `prove --sharp`
+            for detail in ("sympy", "smt"):
+                ((rec["sharp"].get("sharp") or {}).get("free_space") or {}).get(key, {}).pop(detail, None)
     return rec
+
+
+def _replay_smt2() -> dict:
+    """Every committed .smt2 file of ``prove all`` (``proofs.replay.COMMITTED``) through z3 and cvc5 as child
+    processes, as ``prove --replay`` does."""
+    replay, SolverMissing, folder = need("proofs.replay", "replay", "SolverMissing", "COMMITTED")
+    if not folder.is_dir():
+        return {"status": "not available", "message": f"no folder {folder.name}"}
+    try:
+        rep = replay(folder, timeout=60.0)
+    except SolverMissing as exc:
+        return {"status": "not available", "message": str(exc)}
+    return {"status": rep["status"], "folder": "proofs/smt2",
+            "solvers": {s: ("executable" if how.startswith("executable") else "cvc5 wheel (SMT-LIB2 front end)")
+                        for s, how in rep["solvers"].items()},
+            "claims": {c: v["status"] for c, v in rep["claims"].items()},
+            "files": [{"file": f["file"], "status": f["status"], "seconds": sum(a.get("seconds", 0.0)
+                                                                                for a in f["answers"].values())}
+                      for f in rep["files"]]}
+
+
+def replay_stage(progress: Progress) -> dict:
+    return run_stage(_replay_smt2, progress, "replay the SMT-LIB2 files (proofs/smt2) with the solver executables")
 
 
 def _search(seed: int, max_examples: int, target: str = "collision", out: "str | Path | None" = None) -> dict:
@@ -654,6 +707,8 @@ def run_pipeline(suite=None, *, kernels=("float", "exact"), prove: bool = True, 
         artifacts[name] = art
     report["instances"] = instances
     report["lemmas"] = prove_all(progress, sharp=sharp) if prove else []
+    if prove:
+        report["smt2_replay"] = replay_stage(progress)
     if not prove:  # asked not to prove: the lemma claims read "skipped", not "not available"
         report["proofs"] = {"status": "skipped"}
     report["search"] = (search_stage(seed, search_examples, progress, out=search_out) if search
@@ -679,6 +734,8 @@ def report_certified(report: dict, require_search: bool = True, require_proofs: 
         lemmas = {rec.get("lemma"): rec.get("status") for rec in report.get("lemmas", [])}
         if any(lemmas.get(lemma) != "certified" for lemma in UNIVERSAL_LEMMAS):
             return False
+        if report.get("smt2_replay", {}).get("status") == "contradicted":  # a solver now disagrees with a file
+            return False
     if require_search and report.get("search", {}).get("status") != "ok":
         return False
     return True
@@ -693,11 +750,18 @@ def comparable(report: dict, budget_dependent: bool = True) -> dict:
     out.pop("versions", None)
     if not budget_dependent:
         for rec in out.get("lemmas", []):
-            for key in ("method", "cases", "cross_checked"):
+            for key in ("method", "cases", "cross_checked", "trusted_base", "whole"):
                 rec.pop(key, None)
             if isinstance(rec.get("sharp"), dict):  # which engine found the counterexample first
                 rec["sharp"].pop("counterexample_below", None)
         for row in out.get("claims", []):
             if row.get("claim", "").startswith("Lemma") and row.get("claim") != "Lemma 3":
                 row.pop("how", None)
+            row.pop("trusted", None)  # which proofs answered in time
+        replay = out.get("smt2_replay")
+        if isinstance(replay, dict):  # a replay answer may time out on a slow machine; contradictions still show
+            replay.pop("files", None)
+            replay["claims"] = {c: v for c, v in (replay.get("claims") or {}).items() if v == "contradicted"}
+            if replay.get("status") == "not reproduced":
+                replay["status"] = "reproduced"
     return out

@@ -305,9 +305,9 @@ def lemma_rows(report: dict) -> list:
 
 
 def claim_rows(report: dict) -> list:
-    rows = [["claim", "statement", "verdict", "how", "evidence"]]
+    rows = [["claim", "statement", "verdict", "how", "evidence", "trusted base"]]
     for c in report.get("claims", []):
-        rows.append([c["claim"], c["statement"], c["verdict"], c["how"], c["evidence"]])
+        rows.append([c["claim"], c["statement"], c["verdict"], c["how"], c["evidence"], c.get("trusted", "—")])
     return rows
 
 
