@@ -215,7 +215,7 @@ def trusted_base(result: dict) -> list:
                 out.append({"engine": f"case split, SMT ({s})", "trusts": [s, reduction]})
         if all("bnb" in c["proved_by"] for c in cases):
             out.append({"engine": "case split, B&B with a replayable certificate",
-                        "trusts": [reduction, "our certificate checker (proofs/certificate.py, proofs/interval.py; "
+                        "trusts": [reduction, "our certificate checker (proofs/certificate.py, proofs/rational_interval.py; "
                                               "sympy for a symbolic concave certificate)",
                                    "z3 for the outer boxes (proofs/smt.py box_justified)"]})
         if not out or all(not o["engine"].startswith("case split") for o in out):

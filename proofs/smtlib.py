@@ -73,7 +73,7 @@ def irrational_constants(f) -> list:
 def pin_constants(f):
     """``(f', pins)``: f with every irrational constant replaced by a fresh symbol ``_k<i>``, and the pins — for each
     symbol its minimal polynomial (= 0) and a rational isolating interval — as SMT-LIB assertions."""
-    from .interval import enclose
+    from .rational_interval import enclose
 
     pins, subs = [], {}
     for i, c in enumerate(irrational_constants(f)):
