@@ -95,10 +95,12 @@ def numeric_search(lemma, params, case, seeds=(), tries: int = 40, rng_seed: int
 
 def prove(lemma: Lemma, params: dict, engines=("bnb", "z3", "cvc5"), timeout: float = 30.0,
           search: bool = True, pool: ThreadPoolExecutor | None = None, bnb_time: float = 5.0,
-          whole: bool = True, whole_timeout: float = WHOLE_TIMEOUT, whole_forced: bool = False) -> dict:
+          whole: bool = True, whole_timeout: float = WHOLE_TIMEOUT, whole_forced: bool = False,
+          race: bool = True) -> dict:
     """The lemma at ``params``: the case split (B&B, z3, cvc5 per case) and, when the lemma has a whole-statement
     formula (:mod:`proofs.whole`) and ``whole``, that formula through the z3 and cvc5 executables
-    (``whole_timeout`` per solver call; a formula registered ``run_by_default=False`` only with ``whole_forced``).
+    (``whole_timeout`` per solver call; a formula registered ``run_by_default=False`` only with ``whole_forced``;
+    ``race``: the first solver to decide a formula stops the other).
     Either proof suffices; ``trusted_base`` says what each one rests on."""
     from .whole import WHOLE, decide
 
@@ -111,7 +113,8 @@ def prove(lemma: Lemma, params: dict, engines=("bnb", "z3", "cvc5"), timeout: fl
     if whole and solvers and lemma.name in WHOLE and (WHOLE[lemma.name].run_by_default or whole_forced):
         formulas = WHOLE[lemma.name].build(params)
         whole_exec = ThreadPoolExecutor(max_workers=1)  # decide() waits on its solver jobs in `pool`
-        whole_fut = whole_exec.submit(decide, formulas, lemma, params, solvers, min(whole_timeout, timeout), pool)
+        whole_fut = whole_exec.submit(decide, formulas, lemma, params, solvers, min(whole_timeout, timeout), pool,
+                                      race)
     futs = {}
     for i, c in enumerate(cases):
         for e in engines:

@@ -135,9 +135,12 @@ def solver_command(solver: str, frontend_dir=None) -> tuple[list, str]:
     raise SolverMissing(f"unknown solver {solver!r} (z3, cvc5)")
 
 
-def run_file(path, solver: str, timeout: float, prefix: "list | None" = None, extra: tuple = ()) -> dict:
+def run_file(path, solver: str, timeout: float, prefix: "list | None" = None, extra: tuple = (),
+             cancel=None) -> dict:
     """One solver on one file in a child process: ``{"solver", "answer", "seconds", "output"}``; ``answer`` is
-    sat / unsat / unknown (a timeout, a crash or any other output is ``unknown`` with the reason)."""
+    sat / unsat / unknown (a timeout, a crash or any other output is ``unknown`` with the reason).  ``cancel``
+    (a ``threading.Event``): once set, the child is stopped and the answer is ``unknown`` ("cancelled") — the other
+    solver already decided the file."""
     if prefix is None:
         prefix, _ = solver_command(solver, Path(path).parent)
     cmd = list(prefix)
@@ -147,19 +150,31 @@ def run_file(path, solver: str, timeout: float, prefix: "list | None" = None, ex
         cmd.append(f"--tlimit={int(timeout * 1000)}")
     cmd += [*extra, str(path)]
     t0 = time.perf_counter()
-    try:
-        p = subprocess.run(cmd, capture_output=True, text=True, timeout=timeout + 2)
-    except subprocess.TimeoutExpired:
-        return {"solver": solver, "answer": "unknown", "reason": f"no answer within {timeout:g} s",
-                "seconds": round(time.perf_counter() - t0, 3), "output": ""}
+    with subprocess.Popen(cmd, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True) as p:
+        reason = None
+        while True:
+            try:
+                stdout, stderr = p.communicate(timeout=0.25)
+                break
+            except subprocess.TimeoutExpired:
+                if cancel is not None and cancel.is_set():
+                    reason = "cancelled: the other solver decided the file"
+                elif time.perf_counter() - t0 > timeout + 2:  # a solver that ignores its own time limit
+                    reason = f"no answer within {timeout:g} s"
+                else:
+                    continue
+                p.kill()  # only this child: the solver process this call started
+                p.communicate()
+                return {"solver": solver, "answer": "unknown", "reason": reason,
+                        "seconds": round(time.perf_counter() - t0, 3), "output": ""}
     seconds = round(time.perf_counter() - t0, 3)
-    lines = p.stdout.strip().splitlines()
+    lines = stdout.strip().splitlines()
     first = lines[0].strip() if lines else ""
     out = {"solver": solver, "answer": first if first in ANSWERS else "unknown", "seconds": seconds,
-           "output": p.stdout}
+           "output": stdout}
     if first not in ANSWERS or first == "unknown":
-        reason = (p.stdout.strip() or p.stderr.strip() or f"exit {p.returncode}").splitlines()
-        out["reason"] = "timeout" if first == "timeout" or "timeout" in " ".join(reason[:2]).lower() else reason[0][:200]
+        why = (stdout.strip() or stderr.strip() or f"exit {p.returncode}").splitlines()
+        out["reason"] = "timeout" if first == "timeout" or "timeout" in " ".join(why[:2]).lower() else why[0][:200]
     return out
 
 

@@ -287,7 +287,7 @@ def check_instance(instance_json: dict, sep) -> dict:
 # ================================================================================================================
 def prove_theorem5(sep, engines=("bnb", "z3", "cvc5"), timeout: float = 30.0, pool=None, search: bool = True,
                    scopes=("free_space", "obstacles"), known: "dict | None" = None, bnb_time: float = 5.0,
-                   whole_timeout: "float | None" = None) -> dict:
+                   whole_timeout: "float | None" = None, race: bool = True) -> dict:
     """Theorem 5 at separation ``sep``: each scope is certified when every lemma it uses is, refuted (free space)
     by an exactly checked hexagram instance when ``sep`` < 4/√3, unknown otherwise.  ``known`` maps
     (lemma name, params text) to results already computed in this run (``prove all`` proves lemma 1 at
@@ -311,8 +311,8 @@ def prove_theorem5(sep, engines=("bnb", "z3", "cvc5"), timeout: float = 30.0, po
                  "counterexample": explicit, "cases": []}
         else:
             r = (known or {}).get(key) or prove(lem, P, engines=engines, timeout=timeout, pool=pool, search=search,
-                                                 bnb_time=bnb_time, **({"whole_timeout": whole_timeout}
-                                                                       if whole_timeout else {}))
+                                                 bnb_time=bnb_time, race=race, **({"whole_timeout": whole_timeout}
+                                                                                  if whole_timeout else {}))
         raw.append((lem, P, r))
         parts.append({"scope": scope, "role": role, "lemma": lem.name, "params": r["params"], "status": r["status"],
                       "method": r["method"], "trusted_base": r.get("trusted_base", []), "seconds": r["seconds"], "counterexample": r["counterexample"],

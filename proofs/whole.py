@@ -300,13 +300,17 @@ def parse_model(output: str, variables) -> dict:
     return out
 
 
-def decide(formulas, lemma, params, solvers=("z3", "cvc5"), timeout: float = 20.0, pool=None) -> dict:
+def decide(formulas, lemma, params, solvers=("z3", "cvc5"), timeout: float = 20.0, pool=None,
+           race: bool = True) -> dict:
     """Run every formula through the solver executables (:func:`proofs.replay.run_file`, one child process each).
 
     ``{"status": "unsat" | "sat" | "unknown", "formulas": [...], "counterexample": points | None}``: ``unsat`` when
     every formula is unsat for some solver and sat for none; ``sat`` when a model lifts to an exact counterexample
-    of the original statement (checked by ``lemma.check_counterexample``); otherwise ``unknown``."""
+    of the original statement (checked by ``lemma.check_counterexample``); otherwise ``unknown``.  ``race``: the
+    first definite answer on a formula stops the other solver (``race=False`` lets both finish, for an export
+    whose files say which solvers decide them)."""
     import tempfile
+    import threading
     from concurrent.futures import ThreadPoolExecutor
     from pathlib import Path
 
@@ -326,7 +330,15 @@ def decide(formulas, lemma, params, solvers=("z3", "cvc5"), timeout: float = 20.
         for f in formulas:
             path = Path(tmp) / f"{f.name}.smt2"
             path.write_text(smt2_text(f, lemma=lemma, params=params, expected="?", claim="-", solvers={}))
-            futs.append((f, path, {s: pool.submit(run_file, path, s, timeout, commands[s]) for s in commands}))
+            done = threading.Event()  # the first definite answer stops the other solver on this formula
+
+            def one(s, path=path, done=done):
+                r = run_file(path, s, timeout, commands[s], cancel=done)
+                if race and r["answer"] in ("sat", "unsat"):
+                    done.set()
+                return r
+
+            futs.append((f, path, {s: pool.submit(one, s) for s in commands}))
         for f, path, fs in futs:
             answers = {s: fu.result() for s, fu in fs.items()}
             row = {"formula": f.name, "answers": {s: {k: r[k] for k in ("answer", "seconds", "reason") if k in r}

@@ -97,6 +97,13 @@ def junit_cases(report: dict) -> list:
         evidence = c.get("evidence") if c.get("evidence") not in (None, "", "—") else c.get("how", "")
         cases.append(Case("certify.claims", str(c.get("claim")), outcome,
                           "" if outcome == "passed" else f"{c.get('verdict')}: {evidence}"))
+    replay = report.get("smt2_replay")
+    if replay:
+        outcome = {"reproduced": "passed", "contradicted": "failure", "error": "error"}.get(replay.get("status"),
+                                                                                        "skipped")
+        cases.append(Case("certify.smt2", "replay", outcome,
+                          "" if outcome == "passed" else f"{replay.get('status')}: {replay.get('message', '')}",
+                          sum(float(f.get("seconds") or 0) for f in replay.get("files") or [])))
     for lem in report.get("lemmas", []):
         status = lem.get("status")
         outcome = {"certified": "passed", "refuted": "failure", "error": "error"}.get(status, "skipped")
@@ -159,6 +166,13 @@ def summary_table(report: dict) -> str:
         lrows += [[r.get("lemma"), r.get("status"), r.get("method") or r.get("message") or "—",
                    f"{r.get('seconds', 0):.2f}"] for r in report["lemmas"]]
         out += ["", _table(lrows)]
+    replay = report.get("smt2_replay")
+    if replay:
+        files = replay.get("files") or []
+        out += ["", f"SMT-LIB2 replay of {replay.get('folder', 'proofs/smt2')} with the solver executables: "
+                    f"{replay.get('status')}" + (f" ({sum(f['status'] == 'reproduced' for f in files)}/{len(files)} "
+                                                 "files reproduced)" if files else "")
+                + (f" — {replay['message']}" if replay.get("message") else "")]
     crows = [["claim", "verdict"]] + [[c["claim"], c["verdict"]] for c in report.get("claims", [])]
     out += ["", _table(crows), "", ("CERTIFIED" if report["certified"] else "NOT CERTIFIED") +
             f" ({report.get('seconds', 0):.1f} s)"]

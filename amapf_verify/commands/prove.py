@@ -151,7 +151,8 @@ def run(args) -> int:
     with ThreadPoolExecutor(max_workers=2) as pool:
         for lem, P in plans:
             r = prove(lem, P, engines=engines, timeout=args.timeout, pool=pool, search=not args.no_search,
-                      whole_timeout=whole_timeout, whole_forced=args.whole_timeout is not None)
+                      whole_timeout=whole_timeout, whole_forced=args.whole_timeout is not None,
+                      race=not args.export_smt2)  # an export records every solver that decides a file
             results.append(r)
             runs.append((lem, P, r, None))
             if args.certificate:
@@ -206,7 +207,8 @@ def run(args) -> int:
             if r.get("whole"):
                 for f in r["whole"]["formulas"]:
                     print(f"  whole statement {f['formula']}: " + ", ".join(
-                        f"{s} {a['answer']} ({a['seconds']:.2f}s)" if "seconds" in a else f"{s} {a['answer']}"
+                        f"{s} stopped (decided by the other solver)" if str(a.get("reason", "")).startswith("cancel")
+                        else f"{s} {a['answer']} ({a['seconds']:.2f}s)" if "seconds" in a else f"{s} {a['answer']}"
                         for s, a in f["answers"].items()))
             for c in r.get("cases", []):
                 print(f"  case {c['case']}: proved by {', '.join(c['proved_by']) or '-'}")
@@ -262,7 +264,7 @@ def _theorem5(args, sep, engines, pool, known=None, runs=None, whole_timeout=Non
 
     scopes = ("free_space",) if args.free_space else ("free_space", "obstacles")
     r = prove_theorem5(sep, engines=engines, timeout=args.timeout, pool=pool, search=not args.no_search,
-                       scopes=scopes, known=known, whole_timeout=whole_timeout)
+                       scopes=scopes, known=known, whole_timeout=whole_timeout, race=not args.export_smt2)
     raw = r.pop("_raw")
     if runs is not None:
         part = claim_text("theorem5", {"sep": sep}) if r["status"] == "certified" else None
