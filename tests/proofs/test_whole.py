@@ -103,25 +103,50 @@ def test_sharp_family_is_proven_and_the_proof_can_fail(name):
     assert families.prove_sympy(beyond)["status"] == "failed"  # past the sharp constant the family breaks
 
 
-def test_sharp_family_members_are_exact_counterexamples():
-    """Ground truth independent of the families' own conditions: the lemma's exact check at a few members."""
-    for name in ("lemma1", "lemma2", "lemma4", "t5_key"):
-        fam = families.FAMILIES[name]()
-        lemma = LEMMAS[name]
-        for frac in (sp.Rational(1, 2), sp.Rational(99, 100)):
-            sigma = sp.nsimplify(sp.Rational(sp.floor(fam.constant * frac * 10**6), 10**6))
-            params = dict(lemma.defaults())
-            params[fam.param] = sigma
-            if name == "t5_key":
-                params["block"] = sp.Integer(2)
-            pts = {k: tuple(sp.nsimplify(sp.sympify(c).subs(families.SIGMA, sigma)) for c in p)
-                   for k, p in fam.points.items()}
-            exact = {k: tuple(str(sp.Rational(sp.floor(c * 10**30), 10**30)) if not c.is_Rational else str(c)
-                              for c in p) for k, p in pts.items()}
-            if any(not c.is_Rational for p in pts.values() for c in p):
-                continue  # an irrational member (√3): covered by the symbolic proof; the rational ones here
-            ok, why = lemma.check_counterexample(params, exact)
-            assert ok, (name, sigma, why)
+@pytest.mark.parametrize("name", ["lemma1", "lemma2", "lemma4", "t5_key"])
+@pytest.mark.parametrize("frac", [sp.Rational(1, 2), sp.Rational(99, 100)])
+def test_sharp_family_members_are_exact_counterexamples(name, frac):
+    """Ground truth independent of the families' own conditions: the lemma's exact check of its original statement
+    (exact kernel, √3 exact) at members of the family."""
+    fam = families.FAMILIES[name]()
+    lemma = LEMMAS[name]
+    sigma = sp.Rational(sp.floor(fam.constant * frac * 10**6), 10**6)
+    params = dict(lemma.defaults())
+    params[fam.param] = sigma
+    pts = {k: tuple(str(sp.nsimplify(sp.expand(sp.sympify(c).subs(families.SIGMA, sigma)))) for c in p)
+           for k, p in fam.points.items()}
+    ok, why = lemma.check_counterexample(params, pts)
+    assert ok, why
+
+
+def test_sharp_status_separates_proven_below_from_bracketed():
+    from amapf_verify.commands.prove import _below_all
+    from amapf_verify.report.claims import sharp_text
+
+    s = {"param": "sep", "closed_form": "2*sqrt(2)", "closed_form_status": "certified", "status": "bracketed"}
+    _below_all(s, "lemma2")
+    assert s["sharp_status"] == "proven for all below" and s["below_all"]["interval"] == "(0, 2*sqrt(2))"
+    s = {"param": "sep", "closed_form": "2*sqrt(3)", "closed_form_status": "certified", "status": "bracketed"}
+    _below_all(s, "lemma2")  # the family is below 2√2, not below 2√3: only a bracket
+    assert s["sharp_status"] == "bracketed"
+    report_sharp = {"param": "sep", "paper_value": "2*sqrt(3)", "closed_form": "2*sqrt(3)", "below": "x",
+                    "bracketed": True, "sharp_status": "proven for all below",
+                    "below_all": {"interval": "(0, 2*sqrt(3))", "proven_by": ["sympy"]}}
+    assert "refuted for every sep in (0, 2*sqrt(3))" in sharp_text(report_sharp)
+    report_sharp["sharp_status"] = "bracketed"
+    assert "(bracketed)" in sharp_text(report_sharp)
+
+
+def test_trusted_base_names_each_proof():
+    from proofs.engine import trusted_base
+
+    whole = {"status": "unsat", "formulas": [{"formula": "f", "answers": {"z3": {"answer": "unsat"},
+                                                                            "cvc5": {"answer": "unknown"}}}]}
+    res = {"status": "certified", "whole": whole, "cases": [{"proved_by": ["bnb", "z3"]}]}
+    engines = [b["engine"] for b in trusted_base(res)]
+    assert engines == ["whole-statement SMT (z3)", "case split, SMT (z3)",
+                       "case split, B&B with a replayable certificate"]
+    assert trusted_base({"status": "unknown"}) == []
 
 
 def test_sharp_family_smt_negation_is_unsat():
