@@ -17,6 +17,8 @@ from __future__ import annotations
 
 import re
 
+from ..model.constants import RELAXED_SEPARATION
+
 STATEMENTS = {
     "Theorem 1": "Definition of a standalone goal (eq. 6): no other path of Γ comes within 2r of it.",
     "Lemma 1": "v ≥ √5·r from the obstacles, B_r(v) ∩ B_r(x) ≠ ∅ ⇒ the segment [v, x] lies in F.",
@@ -127,7 +129,7 @@ def theorem5_sharp_text(sharp: dict) -> str:
         text += (f"; sharp: proven for every sep in {family.get('interval')} (the hexagram family, "
                  f"{', '.join(family.get('proven_by') or [])})")
     text += f"; with obstacles in [{o.get('lower')}, {o.get('upper') or '?'}] (bracketed)"
-    return text + f"; paper {sharp.get('paper_value', '2*sqrt(3)')}: not sharp"
+    return text + f"; paper {sharp.get('paper_value', RELAXED_SEPARATION)}: not sharp"
 
 
 def theorem5_tight(report: dict):
