@@ -8,6 +8,7 @@ import sys
 import pytest
 import sympy as sp
 
+import proofs.theorem5  # noqa: F401  registers t5_*: under pytest, `proofs` is tests/proofs (its __init__ is not run)
 from proofs import families, smtlib
 from proofs.lemmas import LEMMAS, resolve_params
 from proofs.replay import COMMITTED, header, replay
