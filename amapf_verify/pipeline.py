@@ -462,10 +462,8 @@ def sharp_constant(lemma: str, prove, at_paper_value: "dict | None" = None) -> d
 def _family(lemma: str) -> "dict | None":
     """The counterexample family below the lemma's sharp constant, proven for every value of an interval
     (``proofs.families``): what lifts "sharp" from a bracket to every value below."""
-    try:
-        families, prove_family = need("proofs.families", "FAMILIES", "prove_family")
-    except NotAvailable:
-        return None
+    from proofs.families import FAMILIES as families, prove_family
+
     if lemma not in families:
         return None
     fam = to_json_value(prove_family(lemma))
@@ -505,7 +503,8 @@ def _prove_theorem5(sharp: bool) -> dict:
 def _replay_smt2() -> dict:
     """Every committed .smt2 file of ``prove all`` (``proofs.replay.COMMITTED``) through z3 and cvc5 as child
     processes, as ``prove --replay`` does."""
-    replay, SolverMissing, folder = need("proofs.replay", "replay", "SolverMissing", "COMMITTED")
+    from proofs.replay import COMMITTED as folder, SolverMissing, replay
+
     if not folder.is_dir():
         return {"status": "not available", "message": f"no folder {folder.name}"}
     try:

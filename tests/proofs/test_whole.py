@@ -165,3 +165,11 @@ def test_committed_files_match_a_fresh_export(tmp_path):
     committed = (COMMITTED / "01-lemma2.smt2").read_text()
     assert fresh.split("(set-logic")[1] == committed.split("(set-logic")[1]
     assert (tmp_path / "d" / "sharp-lemma2.smt2").read_text() == (COMMITTED / "sharp-lemma2.smt2").read_text()
+
+
+def test_the_report_reads_the_families():
+    from amapf_verify.pipeline import _family
+
+    fam = _family("lemma4")
+    assert fam["status"] == "proven" and fam["interval"] == "(0, 2*sqrt(3))" and "sympy" in fam["proven_by"]
+    assert _family("lemma3") is None
