@@ -3,9 +3,9 @@ at distance ≥ 2r from every standing centre (eq. 2 of the paper for one moving
 
 from __future__ import annotations
 
-from .certificate import gap_violation
+from ..geometry.distances import sq_dist_point_piece
 from ..numbers.filtered import judge
-from .distance import sq_dist_point_piece
+from .certificate import gap_violation
 from .filter import PieceBatch, points_ia, sq_dist_to_points
 
 
