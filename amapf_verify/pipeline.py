@@ -462,10 +462,29 @@ def sharp_constant(lemma: str, prove, at_paper_value: "dict | None" = None) -> d
     at_result = at_paper_value if at_paper_value is not None and candidate == paper else prove(lemma, {name: candidate})
     below_result = prove(lemma, {name: below})
     bracketed = at_result.get("status") == "certified" and below_result.get("status") == "refuted"
-    return {"param": name, "paper_value": paper, "closed_form": candidate,
-            "closed_form_status": at_result.get("status"), "below": below, "below_status": below_result.get("status"),
-            "counterexample_below": below_result.get("counterexample"), "bracketed": bracketed,
-            "paper_value_sharp": bracketed and candidate == paper}
+    out = {"param": name, "paper_value": paper, "closed_form": candidate,
+           "closed_form_status": at_result.get("status"), "below": below, "below_status": below_result.get("status"),
+           "counterexample_below": below_result.get("counterexample"), "bracketed": bracketed,
+           "paper_value_sharp": bracketed and candidate == paper}
+    family = _family(lemma)
+    if family is not None:
+        out["below_all"] = family
+    proven = family is not None and family.get("status") == "proven" and at_result.get("status") == "certified"
+    out["sharp_status"] = "proven for all below" if proven else "bracketed" if bracketed else "not settled"
+    return out
+
+
+def _family(lemma: str) -> "dict | None":
+    """The counterexample family below the lemma's sharp constant, proven for every value of an interval
+    (``proofs.families``): what lifts "sharp" from a bracket to every value below."""
+    from proofs.families import FAMILIES as families, prove_family
+
+    if lemma not in families:
+        return None
+    fam = to_json_value(prove_family(lemma))
+    fam.pop("sympy", None)  # per-engine detail (and its timing) stays in `prove --sharp --json`
+    fam.pop("smt", None)
+    return fam
 
 
 def prove_all(progress: Progress, sharp: bool = True) -> list:
@@ -490,7 +509,34 @@ def _prove_theorem5(sharp: bool) -> dict:
     rec["scopes"] = result.get("scopes")
     if sharp:
         rec["sharp"] = to_json_value(sharp_theorem5(engines=("bnb",), bisect=False))
+        for key in ("below_all", "key_below_all"):  # per-engine detail (and timing) stays in `prove --sharp`
+            for detail in ("sympy", "smt"):
+                ((rec["sharp"].get("sharp") or {}).get("free_space") or {}).get(key, {}).pop(detail, None)
     return rec
+
+
+def _replay_smt2() -> dict:
+    """Every committed .smt2 file of ``prove all`` (``proofs.replay.COMMITTED``) through z3 and cvc5 as child
+    processes, as ``prove --replay`` does."""
+    from proofs.replay import COMMITTED as folder, SolverMissing, replay
+
+    if not folder.is_dir():
+        return {"status": "not available", "message": f"no folder {folder.name}"}
+    try:
+        rep = replay(folder, timeout=60.0)
+    except SolverMissing as exc:
+        return {"status": "not available", "message": str(exc)}
+    return {"status": rep["status"], "folder": "proofs/smt2",
+            "solvers": {s: ("executable" if how.startswith("executable") else "cvc5 wheel (SMT-LIB2 front end)")
+                        for s, how in rep["solvers"].items()},
+            "claims": {c: v["status"] for c, v in rep["claims"].items()},
+            "files": [{"file": f["file"], "status": f["status"], "seconds": sum(a.get("seconds", 0.0)
+                                                                                for a in f["answers"].values())}
+                      for f in rep["files"]]}
+
+
+def replay_stage(progress: Progress) -> dict:
+    return run_stage(_replay_smt2, progress, "replay the SMT-LIB2 files (proofs/smt2) with the solver executables")
 
 
 def _search(seed: int, max_examples: int, target: str = "collision", out: "str | Path | None" = None) -> dict:
@@ -566,6 +612,8 @@ def run_pipeline(suite=None, *, kernels=("float", "exact"), prove: bool = True, 
         artifacts[name] = art
     report["instances"] = instances
     report["lemmas"] = prove_all(progress, sharp=sharp) if prove else []
+    if prove:
+        report["smt2_replay"] = replay_stage(progress)
     if not prove:  # asked not to prove: the lemma claims read "skipped", not "not available"
         report["proofs"] = {"status": "skipped"}
     report["search"] = (search_stage(seed, search_examples, progress, out=search_out) if search
