@@ -28,6 +28,7 @@ from pathlib import Path
 
 import numpy as np
 import shapely
+import shapely.geometry
 from scipy.optimize import linear_sum_assignment
 from scipy.spatial import cKDTree
 
@@ -57,10 +58,98 @@ def obstacle_map(side: float, rng) -> list:
     return shelves
 
 
-def random_instance(m: int, seed: int) -> Instance:
+#: dense warehouse: racks per agent (400 racks at m = 1000), the share of L-shaped racks, rack pitch (x, y)
+DENSE_RACKS_PER_AGENT = 0.4
+DENSE_L_SHARE = 1 / 3
+DENSE_PITCH = (12.0, 16.0)
+#: dense warehouse: agents on a 4r lattice, each site jittered by at most this in x and in y (2·√2·0.15 < 4 − 2√3·…:
+#: two sites stay ≥ 4 − 0.43 > 3.46 apart, above the relaxed algorithm's separation 2√3)
+LATTICE = 4.0
+LATTICE_JITTER = 0.15
+
+
+def dense_obstacles(m: int, rng) -> "tuple[list, float]":
+    """The obstacle-dense warehouse of issue 22: 0.4·m racks on a square grid of pitch 12 × 16, a third of them
+    L-shaped (a 2–3 × 7–9 upright with a 4 × 2 foot at its bottom or top, left or right), the rest rectangles:
+    about 1,870 vertices at m = 1000."""
+    n = max(1, int(round(DENSE_RACKS_PER_AGENT * m)))
+    nx = int(np.ceil(np.sqrt(n * DENSE_PITCH[1] / DENSE_PITCH[0])))
+    racks = []
+    for k in range(n):
+        x0 = 8.0 + (k % nx) * DENSE_PITCH[0] + 5.0
+        y0 = 8.0 + (k // nx) * DENSE_PITCH[1] + 3.0
+        w, h = 2 + int(rng.integers(0, 2)), 7 + int(rng.integers(0, 3))
+        if rng.random() < DENSE_L_SHARE:
+            foot_right, foot_bottom = bool(rng.integers(0, 2)), bool(rng.integers(0, 2))
+            # an L: upright [x0, x0 + w] × [y0, y0 + h] and a foot of 4 × 2 on one side of its bottom or top
+            fy0, fy1 = (y0, y0 + 2) if foot_bottom else (y0 + h - 2, y0 + h)
+            fx0 = x0 + w if foot_right else x0 - 4
+            shape = shapely.union(shapely.box(x0, y0, x0 + w, y0 + h), shapely.box(fx0, fy0, fx0 + 4, fy1))
+            ring = shapely.geometry.polygon.orient(shapely.simplify(shape, 0)).exterior.coords[:-1]
+            racks.append([(float(x), float(y)) for x, y in ring])  # 6 corners, counter-clockwise
+        else:
+            racks.append([(x0, y0), (x0 + w, y0), (x0 + w, y0 + h), (x0, y0 + h)])
+    ny = (n + nx - 1) // nx
+    side = float(np.ceil(16.0 + max(nx * DENSE_PITCH[0], ny * DENSE_PITCH[1])))
+    return racks, side
+
+
+def dense_instance(m: int, seed: int) -> Instance:
+    """Issue 22's obstacle-dense warehouse: :func:`dense_obstacles`, and the 2m starts and goals drawn (seeded)
+    from the sites of a jittered 4r lattice in the aisles (≥ CLEARANCE from every rack and the walls)."""
+    rng = np.random.default_rng(seed)
+    racks, side = dense_obstacles(m, rng)
+    xs = np.arange(LATTICE / 2, side - CLEARANCE, LATTICE)
+    X, Y = np.meshgrid(xs, xs, indexing="ij")
+    sites = np.stack([X.ravel(), Y.ravel()], axis=1)
+    sites = np.round(sites + rng.uniform(-LATTICE_JITTER, LATTICE_JITTER, size=sites.shape), 2)
+    inside = np.all((sites >= CLEARANCE) & (sites <= side - CLEARANCE), axis=1)
+    tree = shapely.STRtree([shapely.Polygon(p) for p in racks])
+    pts = shapely.points(sites)
+    near = tree.query(pts, predicate="dwithin", distance=CLEARANCE)
+    clear = inside.copy()
+    clear[near[0]] = False
+    free = sites[clear]
+    if len(free) < 2 * m:
+        raise ValueError(f"dense warehouse: only {len(free)} lattice sites for {2 * m} starts and goals")
+    pick = free[rng.permutation(len(free))[:2 * m]]
+    return _instance(f"dense_m{m}_s{seed}", racks, pick[:m], pick[m:], side)
+
+
+def _instance(name, obstacles, starts, goals, side) -> Instance:
+    def txt(v):
+        return f"{int(round(v * 100))}/100"
+
+    obj = {"name": name, "radius": 1,
+           "obstacles": [[[txt(x), txt(y)] for x, y in p] for p in obstacles],
+           "starts": [[txt(x), txt(y)] for x, y in starts], "goals": [[txt(x), txt(y)] for x, y in goals],
+           "bounds": [[0, 0], [int(side), int(side)]]}
+    return Instance.from_json(obj)
+
+
+def slanted_walls(side: float, rng) -> list:
+    """Long slanted walls: parallel strips of width 1 across the map at a slope of about 1/2 (jittered), with a
+    gap of 12 somewhere in each — edges whose bounding boxes cover a large part of the map."""
+    walls = []
+    for y0 in np.arange(10.0, side - 10.0, 22.0):
+        slope = 0.5 + 0.01 * int(rng.integers(-5, 6))
+        gap = float(rng.integers(10, int(side) - 22))
+        for xa, xb in ((4.0, gap), (gap + 12.0, side - 4.0)):
+            if xb - xa < 4:
+                continue
+            ya, yb = y0 + slope * (xa - 4.0), y0 + slope * (xb - 4.0)
+            ya, yb = min(ya, side - 6.0), min(yb, side - 6.0)
+            if yb - ya < 2:
+                continue
+            walls.append([(xa, ya), (xb, yb), (xb, yb + 1.0), (xa, ya + 1.0)])
+    return walls
+
+
+def random_instance(m: int, seed: int, obstacles_of=obstacle_map) -> Instance:
+    """Random starts and goals (≥ SEPARATION apart, ≥ CLEARANCE from the obstacles) on a map ``obstacles_of``."""
     rng = np.random.default_rng(seed)
     side = float(np.ceil(np.sqrt(2 * m * 40.0)))
-    obstacles = obstacle_map(side, rng)
+    obstacles = obstacles_of(side, rng)
     shapes = shapely.polygons([np.array(p, dtype=float) for p in obstacles]) if obstacles else []
     pts = []
     tree_pts = np.zeros((0, 2))
@@ -84,16 +173,13 @@ def random_instance(m: int, seed: int) -> Instance:
                 tree = cKDTree(np.array(pts))
                 tree_pts = np.array(pts)
     pts = np.array(pts)
-    starts, goals = pts[:m], pts[m:]
+    name = "bench" if obstacles_of is obstacle_map else obstacles_of.__name__
+    return _instance(f"{name}_m{m}_s{seed}", obstacles, pts[:m], pts[m:], side)
 
-    def txt(v):
-        return f"{int(round(v * 100))}/100"
 
-    obj = {"name": f"bench_m{m}_s{seed}", "radius": 1,
-           "obstacles": [[[txt(x), txt(y)] for x, y in p] for p in obstacles],
-           "starts": [[txt(x), txt(y)] for x, y in starts], "goals": [[txt(x), txt(y)] for x, y in goals],
-           "bounds": [[0, 0], [int(side), int(side)]]}
-    return Instance.from_json(obj)
+#: the scenes of ``--scene``: m, seed → instance
+SCENES = {"warehouse": random_instance, "dense": dense_instance,
+          "slanted": lambda m, seed: random_instance(m, seed, slanted_walls)}
 
 
 def first_iteration_seconds(inst, kernel) -> float:
@@ -109,16 +195,16 @@ def first_iteration_seconds(inst, kernel) -> float:
     return time.perf_counter() - t0
 
 
-def one_run(m, kernel, seed, algorithm, check, full_first) -> dict:
+def one_run(m, kernel, seed, algorithm, check, full_first, scene="warehouse") -> dict:
     """Plan (and check) one instance in this process; the row of the table."""
     from amapf_verify.certify import certify
     from amapf_verify.certify.optimality import check_trace_certificates
     from amapf_verify.model import load_plan
 
     planner.check_requirements(planner.embedded.load("open_field"), "relaxed")  # imports outside the timings
-    inst = random_instance(m, seed)
+    inst = SCENES[scene](m, seed)
     res = planner.plan(inst, algorithm, kernel, trace=check, progress=False)
-    row = {"m": m, "kernel": kernel, "solved": res.solved, "error": res.error, "plan": round(res.seconds, 2),
+    row = {"scene": scene, "m": m, "kernel": kernel, "solved": res.solved, "error": res.error, "plan": round(res.seconds, 2),
            "first_iteration": round(res.phases.get("first_iteration", float("nan")), 2),
            "phases": {k: round(v, 2) for k, v in res.phases.items()}, "counters": res.counters, "steps": res.steps,
            "cost_bound_ok": res.cost_bound_ok}
@@ -138,7 +224,8 @@ def one_run(m, kernel, seed, algorithm, check, full_first) -> dict:
 
 
 def _child(m, kernel, args) -> dict:
-    cmd = [sys.executable, __file__, "--one", str(m), kernel, "--seed", str(args.seed), "--algorithm", args.algorithm]
+    cmd = [sys.executable, __file__, "--one", str(m), kernel, "--seed", str(args.seed), "--algorithm", args.algorithm,
+           "--scene", args.scene]
     cmd += [] if args.check and kernel == "exact" else ["--no-check"]  # float plans: timed for the ratio only
     cmd += ["--full-first"] if args.full_first else []
     out = subprocess.run(cmd, capture_output=True, text=True)
@@ -176,6 +263,9 @@ def main(argv=None) -> int:
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("--sizes", type=int, nargs="+", default=[125, 250, 500, 1000])
     ap.add_argument("--seed", type=int, default=1)
+    ap.add_argument("--scene", choices=sorted(SCENES), default="warehouse",
+                    help="warehouse (rows of shelves, random agents), dense (issue 22: 400 racks per 1000 agents, a "
+                         "third L-shaped, agents on a jittered 4r lattice) or slanted (long diagonal walls)")
     ap.add_argument("--algorithm", default="relaxed")
     ap.add_argument("--no-float", dest="float", action="store_false", help="skip the float runs (no ratio)")
     ap.add_argument("--no-check", dest="check", action="store_false", help="skip the certifier and certificates")
@@ -184,7 +274,8 @@ def main(argv=None) -> int:
     ap.add_argument("--json", action="store_true")
     args = ap.parse_args(argv)
     if args.one:
-        row = one_run(int(args.one[0]), args.one[1], args.seed, args.algorithm, args.check, args.full_first)
+        row = one_run(int(args.one[0]), args.one[1], args.seed, args.algorithm, args.check, args.full_first,
+                      args.scene)
         print(json.dumps(row))
         return 0
     rows = []
