@@ -52,15 +52,40 @@ def _perp(D):
     return np.stack([-D[..., 1], D[..., 0]], axis=-1)
 
 
+class EdgeIndex:
+    """An R-tree (shapely's STRtree) over the bounding boxes of a batch of straight edges with persistent ids.  It
+    only finds candidates: a box query widened by the distance (and a slack) misses no edge within it."""
+
+    def __init__(self, ids, A, B, id_hi):
+        import shapely
+
+        self.ids, self.id_hi = np.asarray(ids, np.int64), id_hi
+        lo, hi = np.minimum(A, B), np.maximum(A, B)
+        self.tree = shapely.STRtree(shapely.box(lo[:, 0], lo[:, 1], hi[:, 0], hi[:, 1]))
+
+    def near(self, centres, dist):
+        import shapely
+
+        c = np.asarray(centres, float).reshape(-1, 2)
+        hits = self.tree.query(shapely.box(c[:, 0] - dist, c[:, 1] - dist, c[:, 0] + dist, c[:, 1] + dist))
+        return self.ids[np.unique(hits[1])]
+
+
 class SegmentCandidates:
     """The admitted straight edges of the tangent graph, kept across the run and updated incrementally.
 
     F only shrinks (filled goals are added; terminals leave), so an edge admitted before stays admitted unless a
-    newly filled disc rejects it: :meth:`update` re-tests the kept edges against the new discs only, drops the
+    newly filled disc rejects it: :meth:`update` re-tests against the new discs only the kept edges an R-tree
+    over edges (:class:`EdgeIndex`, shapely's STRtree, one per batch of added edges) finds near them, drops the
     edges of departed terminals, and generates (and fully admits) only the edges touching the new circles.  The
-    result is the same edge set a build from scratch would admit.  Edges are stored in *codes* that survive
-    rebuilds: terminals as start i → i, goal g → m + g; circles by position (wrap vertices, then filled goals in
-    the order they were filled).
+    result is the same edge set a build from scratch would admit (tests/planner/test_incremental_graph.py).
+    Edges are stored in *codes* that survive rebuilds: terminals as start i → i, goal g → m + g; circles by
+    position (wrap vertices, then filled goals in the order they were filled); each edge has a persistent ``id``
+    (increasing in the order edges are made), a tangent point the id ``2·id + end`` (:meth:`point_ids`).
+
+    The verdicts of the elementary arcs between consecutive tangent points round a circle (:class:`TangentGraph`)
+    are kept here too (:attr:`arc_keys`, :attr:`arc_ok`): an arc between the same two points keeps its verdict
+    unless a new disc comes near its circle.
     """
 
     def __init__(self, fs):
@@ -72,8 +97,28 @@ class SegmentCandidates:
                         "P": np.zeros((0, 2))}
         self.bitangent = {"c1": np.zeros(0, np.int64), "c2": np.zeros(0, np.int64),
                           "which": np.zeros(0, np.int64), "P1": np.zeros((0, 2)), "P2": np.zeros((0, 2))}
-        self.direct = {"s": np.zeros(0, np.int64), "g": np.zeros(0, np.int64)}
+        self.direct = {"s": np.zeros(0, np.int64), "g": np.zeros(0, np.int64), "id": np.zeros(0, np.int64)}
+        self.tangent["id"] = np.zeros(0, np.int64)
+        self.bitangent["id"] = np.zeros(0, np.int64)
         self.terminals = None
+        self.next_id = 0
+        self.index = []  # EdgeIndex of each batch of added edges
+        # elementary arc verdicts: sorted keys (point id a) · 2^32 + (point id b), verdict, circle position
+        self.arc_keys = np.zeros(0, np.int64)
+        self.arc_ok = np.zeros(0, bool)
+        self.arc_circle = np.zeros(0, np.int64)
+        #: how many kept edges the last update measured against the new discs (the rest the index ruled out)
+        self.last_retested = 0
+
+    def _ids(self, n):
+        ids = np.arange(self.next_id, self.next_id + n, dtype=np.int64)
+        self.next_id += n
+        return ids
+
+    def point_ids(self):
+        """Persistent ids of the tangent points in TangentGraph order (tangents, bitangent starts, bitangent
+        ends)."""
+        return np.concatenate([2 * self.tangent["id"], 2 * self.bitangent["id"], 2 * self.bitangent["id"] + 1])
 
     def _circles(self):
         fs = self.fs
@@ -105,23 +150,34 @@ class SegmentCandidates:
         if self.version is not None:
             new_goals = fs.filled[self.version:]
             centres = fs.goals_f[new_goals].reshape(-1, 2)
-            tt = self.tangent
-            keep = present[tt["t"]]
-            if len(centres) and keep.any():
-                idx = np.nonzero(keep)[0]
-                keep[idx] = self._far_from(self._term_points(tt["t"][idx]), tt["P"][idx], centres, 2 * fs.rf)
-            self.tangent = {k: v[keep] for k, v in tt.items()}
-            bt = self.bitangent
-            if len(centres) and len(bt["c1"]):
-                keep = self._far_from(bt["P1"], bt["P2"], centres, 2 * fs.rf)
-                self.bitangent = {k: v[keep] for k, v in bt.items()}
-            dd = self.direct
-            keep = present[dd["s"]] & present[m + dd["g"]]
-            if len(centres) and keep.any():
-                idx = np.nonzero(keep)[0]
-                keep[idx] = self._far_from(self._term_points(dd["s"][idx]), self._term_points(m + dd["g"][idx]),
-                                           centres, 2 * fs.rf)
-            self.direct = {k: v[keep] for k, v in dd.items()}
+            bound = 2 * fs.rf
+            near = self._near_ids(centres, bound + 2 * fs.slack)
+            self.last_retested = 0
+            for name, ends in (("tangent", lambda e: (self._term_points(e["t"]), e["P"])),
+                               ("bitangent", lambda e: (e["P1"], e["P2"])),
+                               ("direct", lambda e: (self._term_points(e["s"]), self._term_points(m + e["g"])))):
+                e = getattr(self, name)
+                keep = np.ones(len(e["id"]), dtype=bool)
+                if name == "tangent":
+                    keep &= present[e["t"]]
+                elif name == "direct":
+                    keep &= present[e["s"]] & present[m + e["g"]]
+                if len(centres) and len(near):
+                    # only the kept edges the index found near a new disc are measured (ids are sorted)
+                    pos = np.nonzero(keep & np.isin(e["id"], near, assume_unique=True))[0]
+                    if len(pos):
+                        A, B = ends({k: v[pos] for k, v in e.items()})
+                        keep[pos] = self._far_from(A, B, centres, bound)
+                        self.last_retested += len(pos)
+                setattr(self, name, {k: v[keep] for k, v in e.items()})
+            # arc verdicts on circles a new disc comes near are re-tested by the next graph (dropped here)
+            if len(centres) and len(self.arc_keys):
+                cc = self.arc_circle
+                d = np.min(np.hypot(self.C[cc][:, None, 0] - centres[None, :, 0],
+                                    self.C[cc][:, None, 1] - centres[None, :, 1]), axis=1)
+                stay = d > self.R[cc] + bound + fs.margin
+                self.arc_keys, self.arc_ok, self.arc_circle = (
+                    self.arc_keys[stay], self.arc_ok[stay], self.arc_circle[stay])
         else:
             s_codes = np.asarray(starts, dtype=np.int64)
             g_codes = np.asarray(goals, dtype=np.int64)
@@ -130,12 +186,36 @@ class SegmentCandidates:
                 si, gi = si.ravel(), gi.ravel()
                 A, B = self._term_points(si), self._term_points(m + gi)
                 ok = fs.admit_segments(A, B)
-                self.direct = {"s": si[ok], "g": gi[ok]}
+                self.direct = {"s": si[ok], "g": gi[ok], "id": self._ids(int(ok.sum()))}
         new_c = np.arange(old_nC, nC)
         if len(new_c):
             self._add_tangents(codes, new_c)
             self._add_bitangents(new_c)
+        self._index_new_edges()
         self.version = len(fs.filled)
+
+    def _index_new_edges(self):
+        """An R-tree over the edges made since the last one (their ids), for :meth:`_near_ids`."""
+        lo = self.index[-1].id_hi if self.index else 0
+        parts = []
+        for e, ends in ((self.tangent, lambda x: (self._term_points(x["t"]), x["P"])),
+                        (self.bitangent, lambda x: (x["P1"], x["P2"])),
+                        (self.direct, lambda x: (self._term_points(x["s"]), self._term_points(self.m + x["g"])))):
+            sel = e["id"] >= lo
+            if sel.any():
+                A, B = ends({k: v[sel] for k, v in e.items()})
+                parts.append((e["id"][sel], A, B))
+        if parts:
+            self.index.append(EdgeIndex(np.concatenate([p[0] for p in parts]), np.concatenate([p[1] for p in parts]),
+                                        np.concatenate([p[2] for p in parts]), self.next_id))
+
+    def _near_ids(self, centres, dist):
+        """Sorted ids of the kept edges whose bounding box comes within ``dist`` of one of the centres."""
+        if not len(centres):
+            return np.zeros(0, np.int64)
+        found = [ix.near(centres, dist) for ix in self.index]
+        return np.unique(np.concatenate(found)) if found else np.zeros(0, np.int64)
+
 
     def _term_points(self, codes):
         fs, m = self.fs, self.m
@@ -174,8 +254,7 @@ class SegmentCandidates:
         fs = self.fs
         T = self._term_points(codes)
         C, R = self.C[circles], self.R[circles]
-        parts = {"t": [self.tangent["t"]], "c": [self.tangent["c"]], "which": [self.tangent["which"]],
-                 "P": [self.tangent["P"]]}
+        parts = {k: [v] for k, v in self.tangent.items()}
         step = max(1, BATCH // max(1, len(circles)))
         for lo in range(0, len(T), step):
             D = T[lo:lo + step, None, :] - C[None, :, :]
@@ -196,6 +275,7 @@ class SegmentCandidates:
                 parts["c"].append(cc[idx])
                 parts["which"].append(np.full(len(idx), which, np.int64))
                 parts["P"].append(P[idx])
+                parts["id"].append(self._ids(len(idx)))
         self.tangent = {k: np.concatenate(v) for k, v in parts.items()}
 
     def _add_bitangents(self, new_c):
@@ -235,6 +315,7 @@ class SegmentCandidates:
                     parts["which"].append(np.full(len(idx), which, np.int64))
                     parts["P1"].append(t1[idx])
                     parts["P2"].append(t2[idx])
+                    parts["id"].append(self._ids(len(idx)))
         self.bitangent = {k: np.concatenate(v) for k, v in parts.items()}
 
 
@@ -329,6 +410,7 @@ class TangentGraph:
             add(node_of[p1, o1], node_of[p2, o2], length, 0)
             add(node_of[p2, 1 - o2], node_of[p1, 1 - o1], length, 0)  # the way back, senses flipped
         # ----- arcs between consecutive nodes of a sense on a circle -----------------------------------------
+        self.arcs_tested = 0  # elementary arcs measured (not known from an earlier graph)
         if nP:
             ang = np.arctan2(*(self.P - self.C[self.Pc]).T[::-1])
             order = np.lexsort((ang, self.Pc))
@@ -342,8 +424,17 @@ class TangentGraph:
             elem_ok = np.zeros(nP, dtype=bool)
             multi = ~(first & last)  # circles holding at least two points
             pos = np.nonzero(multi)[0]
-            if len(pos):
-                pa, pb = order[pos], order[nxt_pos[pos]]
+            pid = cand.point_ids()
+            keys = pid[order[pos]] * (1 << 32) + pid[order[nxt_pos[pos]]]
+            # an elementary arc between the same two points as in an earlier graph keeps its verdict (the
+            # candidates dropped the verdicts of circles a new disc came near)
+            at = np.minimum(np.searchsorted(cand.arc_keys, keys), max(len(cand.arc_keys) - 1, 0))
+            cached = (cand.arc_keys[at] == keys) if len(cand.arc_keys) else np.zeros(len(keys), bool)
+            elem_ok[pos[cached]] = cand.arc_ok[at[cached]]
+            self.arcs_tested = int((~cached).sum())
+            todo = pos[~cached]
+            if len(todo):
+                pa, pb = order[todo], order[nxt_pos[todo]]
                 sw = np.mod(ang[pb] - ang[pa], 2 * math.pi)
                 c = self.Pc[pa]
                 steps = np.maximum(1, np.ceil(sw / ARC_STEP)).astype(np.int64)
@@ -359,7 +450,9 @@ class TangentGraph:
                 chord_ok = fs.admit_segments(Q0, Q1, extra_slack=sag, own_goal=self.own_goal[c][which])
                 ok = np.ones(len(pa), dtype=bool)
                 np.logical_and.at(ok, which, chord_ok)
-                elem_ok[pos] = ok
+                elem_ok[todo] = ok
+            srt = np.argsort(keys)
+            cand.arc_keys, cand.arc_ok, cand.arc_circle = keys[srt], elem_ok[pos][srt], self.Pc[order[pos]][srt]
             blocked_before = np.r_[0, np.cumsum(~elem_ok)]  # blocked elementary arcs at sorted positions < k
 
             def clear(i, j):  # every elementary arc from sorted position i ccw to position j is admitted
