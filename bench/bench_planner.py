@@ -129,7 +129,8 @@ def _instance(name, obstacles, starts, goals, side) -> Instance:
 
 def slanted_walls(side: float, rng) -> list:
     """Long slanted walls: parallel strips of width 1 across the map at a slope of about 1/2 (jittered), with a
-    gap of 12 somewhere in each — edges whose bounding boxes cover a large part of the map."""
+    gap of 12 somewhere in each — edges whose bounding boxes cover a large part of the map — and unit pillars
+    every 9 units between them (≥ 4 from the walls), whose many short edges make the blocker grid fine."""
     walls = []
     for y0 in np.arange(10.0, side - 10.0, 22.0):
         slope = 0.5 + 0.01 * int(rng.integers(-5, 6))
@@ -142,7 +143,13 @@ def slanted_walls(side: float, rng) -> list:
             if yb - ya < 2:
                 continue
             walls.append([(xa, ya), (xb, yb), (xb, yb + 1.0), (xa, ya + 1.0)])
-    return walls
+    wall_shapes = shapely.union_all([shapely.Polygon(w) for w in walls])
+    pillars = []
+    for x in np.arange(8.0, side - 8.0, 9.0):
+        for y in np.arange(8.0, side - 8.0, 9.0):
+            if shapely.distance(wall_shapes, shapely.box(x, y, x + 1, y + 1)) >= 4.0:
+                pillars.append([(x, y), (x + 1, y), (x + 1, y + 1), (x, y + 1)])
+    return walls + pillars
 
 
 def random_instance(m: int, seed: int, obstacles_of=obstacle_map) -> Instance:

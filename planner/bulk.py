@@ -1,7 +1,9 @@
 """Bulk float tests of candidate edges against the obstacles and the filled goals: a uniform grid of *blockers*.
 
 A blocker is a segment (an obstacle edge) or a point (a filled goal) with a bound b: a candidate piece closer than b
-to it is out of F.  The grid registers each blocker in every cell its bounding box, widened by b, meets; a candidate
+to it is out of F.  The grid registers each blocker in every cell its bounding box, widened by b, meets — or, for a
+long slanted edge whose box would cover many cells, only in the cells along a grid walk of it
+(:meth:`BlockerGrid._registrations`); a candidate
 segment is cut into pieces no longer than a cell, each piece meets at most 2 × 2 cells, and the distances of the
 (piece, blocker) pairs found there are computed with numpy — millions of pairs per second, where shapely's STRtree
 ``dwithin`` pays one GEOS distance per envelope hit of a long segment (measured 3–5× slower on the warehouse
@@ -88,18 +90,56 @@ class BlockerGrid:
                        CELL_FACTOR * float(np.sqrt(max(extent[0] * extent[1], 1e-300) / self.n)), 1e-9 * self.scale)
         self.cell = float(cell)
         self.shape = (np.floor(extent / self.cell).astype(np.int64) + 1)
-        c_lo = self._cells(lo)
-        c_hi = self._cells(hi)
-        span = c_hi - c_lo + 1
-        counts = span[:, 0] * span[:, 1]
-        item = np.repeat(np.arange(self.n), counts)
-        local = np.arange(counts.sum()) - np.repeat(np.cumsum(counts) - counts, counts)
-        ix = c_lo[item, 0] + local % span[item, 0]
-        iy = c_lo[item, 1] + local // span[item, 0]
-        cid = iy * self.shape[0] + ix
+        item, cid = self._registrations(A, B, lo, hi)
         order = np.argsort(cid, kind="stable")
         self.cell_items = item[order]
         self.cell_start = np.searchsorted(cid[order], np.arange(self.shape[0] * self.shape[1] + 1))
+
+    def _registrations(self, A, B, lo, hi):
+        """(blocker, cell id) pairs: every cell a point within the blocker's bound of it can lie in.
+
+        A blocker whose widened bounding box covers few cells is registered in all of them.  A long slanted one
+        (whose box would fill the grid) is registered along a grid walk instead: it is cut into pieces no longer
+        than a cell, and each piece is registered in the cells its bounding box meets and a ring of k =
+        ⌊b / cell⌋ + 1 cells round them (k = 1 with the default cell ≥ 2b).  Conservative: a point within b of
+        the blocker is within b of a piece, so less than k cells (by k·cell − b ≥ cell / 2, far more than the
+        rounding of the pieces' ends) outside that piece's box — in the ring."""
+        c_lo, c_hi = self._cells(lo), self._cells(hi)
+        span = c_hi - c_lo + 1
+        counts = span[:, 0] * span[:, 1]
+        n_pieces = np.maximum(1, np.ceil(np.hypot(*(B - A).T) / self.cell)).astype(np.int64)
+        ring = int(math.floor(float(self.bound.max()) / self.cell)) + 1
+        width = 2 + 2 * ring  # a piece's box meets ≤ 2 × 2 cells; with the ring ≤ width × width
+        # the walk registers a band about `width` cells wide along a staircase of span_x + span_y cells
+        walk = counts > width * (span[:, 0] + span[:, 1])
+        box = np.nonzero(~walk)[0]
+        item = np.repeat(box, counts[box])
+        local = np.arange(counts[box].sum()) - np.repeat(np.cumsum(counts[box]) - counts[box], counts[box])
+        ix = c_lo[item, 0] + local % span[item, 0]
+        iy = c_lo[item, 1] + local // span[item, 0]
+        items, cids = [item], [iy * self.shape[0] + ix]
+        self.walked = int(walk.sum())
+        if self.walked:
+            w = np.nonzero(walk)[0]
+            seg = np.repeat(w, n_pieces[w])
+            j = np.arange(n_pieces[w].sum()) - np.repeat(np.cumsum(n_pieces[w]) - n_pieces[w], n_pieces[w])
+            D = B[seg] - A[seg]
+            P0 = A[seg] + (j / n_pieces[seg])[:, None] * D
+            P1 = A[seg] + ((j + 1) / n_pieces[seg])[:, None] * D
+            p_lo = self._cells(np.minimum(P0, P1)) - ring
+            p_hi = self._cells(np.maximum(P0, P1)) + ring
+            for dx in range(width):
+                for dy in range(width):
+                    ix, iy = p_lo[:, 0] + dx, p_lo[:, 1] + dy
+                    ok = (ix <= p_hi[:, 0]) & (iy <= p_hi[:, 1]) & (ix >= 0) & (iy >= 0)
+                    ok &= (ix < self.shape[0]) & (iy < self.shape[1])
+                    items.append(seg[ok])
+                    cids.append(iy[ok] * self.shape[0] + ix[ok])
+        item, cid = np.concatenate(items), np.concatenate(cids)
+        if self.walked:  # the pieces' rings overlap: one registration per (blocker, cell)
+            key = np.unique(cid * self.n + item)
+            item, cid = key % self.n, key // self.n
+        return item, cid
 
     def _cells(self, P):
         return np.clip(np.floor((P - self.origin) / self.cell).astype(np.int64), 0, self.shape - 1)

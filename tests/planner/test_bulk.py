@@ -89,3 +89,25 @@ def test_deep_raster_hit_means_a_point_exactly_within_the_bound(polys, queries, 
         x = A[i] + (where[i] / L if L > 0 else 0.0) * (B[i] - A[i])
         close = EXACT.cmp(_region_sq_distance(x, polys), EXACT.num(Fraction(bound)) ** 2) < 0
         assert close, f"segment {i} dropped but no sample is within {bound} of the obstacles"
+
+
+@settings(max_examples=40)
+@given(st.lists(st.tuples(point, point), min_size=1, max_size=8), st.sampled_from([0.5, 1.0]),
+       st.sampled_from([0.75, 2.0, 3.0]))
+def test_a_long_slanted_wall_is_registered_along_its_walk_and_still_blocks(queries, bound, cell_per_bound):
+    """A wall across the grid at a slope: registered in a band of cells, not its whole bounding box, and every
+    query clearly closer than the bound to it is still found (ground truth: exact squared distances)."""
+    wall = ((-25.0, -24.0), (24.5, 25.0))
+    cell = bound * cell_per_bound
+    grid = BlockerGrid([wall[0]], [wall[1]], bound, scale=30.0, cell=cell)
+    box_cells = np.prod(np.floor((np.array(wall[1]) - wall[0] + 2 * bound) / cell) + 1)
+    assert grid.walked == 1 and len(grid.cell_items) < box_cells / 2
+    P0 = np.array([q[0] for q in queries])
+    P1 = np.array([q[1] for q in queries])
+    got = grid.blocked(P0, P1, 1e-9 * 30.0)
+    for i, (p0, p1) in enumerate(queries):
+        d2 = exact_sq_distance(p0, p1, *wall)
+        if got[i]:
+            assert EXACT.cmp(d2, EXACT.num(Fraction(bound)) ** 2) < 0
+        else:
+            assert EXACT.to_float(d2) >= (bound - 1e-6) ** 2, f"query {i} missed"
