@@ -30,8 +30,9 @@ import flint
 import gmpy2
 from gmpy2 import mpq, mpz
 
+from ..errors import ExactnessError  # noqa: F401  (raised here, re-exported: the errors module owns it)
 from . import interval as iv
-from .arb import to_arb
+from .arb import register_dag_type, to_arb
 
 MPQ = type(mpq(0))
 MPZ = type(mpz(0))
@@ -44,8 +45,6 @@ SIGN_STATS = {"rational": 0, "interval": 0, "arb": 0, "separation_bound": 0}
 MAX_PRECISION = 1 << 22
 
 
-class ExactnessError(ArithmeticError):
-    """The exact kernel cannot decide a sign within its resources (never a wrong answer)."""
 
 
 def rational(x) -> MPQ:
@@ -173,6 +172,9 @@ class Real:
         return f"Real({to_str(self)!r})"
 
     __str__ = lambda self: to_str(self)  # noqa: E731
+
+
+register_dag_type(Real)  # to_arb evaluates a Real's DAG (numbers.arb cannot import this module: it is used here)
 
 
 def _coerce(x):
