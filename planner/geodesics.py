@@ -172,10 +172,13 @@ class SegmentCandidates:
                 setattr(self, name, {k: v[keep] for k, v in e.items()})
             # arc verdicts on circles a new disc comes near are re-tested by the next graph (dropped here)
             if len(centres) and len(self.arc_keys):
-                cc = self.arc_circle
-                d = np.min(np.hypot(self.C[cc][:, None, 0] - centres[None, :, 0],
-                                    self.C[cc][:, None, 1] - centres[None, :, 1]), axis=1)
-                stay = d > self.R[cc] + bound + fs.margin
+                # per circle first (circles × new centres), then per arc: no arcs × centres temporaries
+                near_c = np.zeros(nC, dtype=bool)
+                for lo in range(0, len(centres), 64):
+                    c = centres[lo:lo + 64]
+                    d = np.hypot(self.C[:, None, 0] - c[None, :, 0], self.C[:, None, 1] - c[None, :, 1])
+                    near_c |= np.any(d <= (self.R + bound + fs.margin)[:, None], axis=1)
+                stay = ~near_c[self.arc_circle]
                 self.arc_keys, self.arc_ok, self.arc_circle = (
                     self.arc_keys[stay], self.arc_ok[stay], self.arc_circle[stay])
         else:
