@@ -11,6 +11,13 @@ trace's assignment certificates.  One row per m:
 
     .venv/bin/python bench/bench_planner.py [--sizes 125 250 500 1000] [--no-float] [--seed 1] [--json]
     .venv/bin/python bench/bench_planner.py --sizes 4000 --no-float --no-check      # the stretch size
+    .venv/bin/python bench/bench_planner.py --sizes 10000 --no-float --no-check     # the m = 10,000 row
+    .venv/bin/python bench/bench_planner.py --scene dense --sizes 1000 --no-float   # issue 22's dense warehouse
+    .venv/bin/python bench/bench_planner.py --scene slanted --sizes 1000            # long slanted walls
+
+Scenes (``--scene``, seeded): ``warehouse`` (rows of shelves, random agents ≥ 3.6 apart), ``dense`` (issue 22:
+0.4·m racks, a third L-shaped — 400 racks and 1,882 vertices at m = 1000 — agents on a jittered 4r lattice in the
+aisles), ``slanted`` (long diagonal walls with gaps, unit pillars between them).
 
 ``--full-first`` also times today's "first iteration" (the full m × m geodesic matrix and one scipy assignment)
 for comparison; it is slow from m = 1000 up.
