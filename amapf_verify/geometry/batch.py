@@ -21,7 +21,8 @@ import numpy as np
 from ..numbers.filtered import decide
 from ..numbers.interval import SAFE_SMALL as _SAFE_SMALL
 from ..numbers.interval import IntervalArray, enclose_scalar
-from .arcs import ArcPiece, is_point_arc
+from .arcs import is_point_arc
+from .pieces import Arc
 from .predicates import cross, dot, squared_distance, vsub
 
 INF = np.inf
@@ -136,7 +137,7 @@ def _in_ccw_sweep_iv(K, u, v, wx: IntervalArray, wy: IntervalArray) -> _Tri:
     return _Tri(np.zeros(n, dtype=bool), np.zeros(n, dtype=bool))  # zero sweep: leave to the exact predicate
 
 
-def iv_sq_dist_point_arc(K, P: PointsIv, arc: ArcPiece) -> IntervalArray:
+def iv_sq_dist_point_arc(K, P: PointsIv, arc: Arc) -> IntervalArray:
     """Enclosures of |p − arc|²: (|p − c| − ρ)² where the ray c → p is surely in the arc's range, the nearer
     endpoint where surely not, and between the two (circle distance ≤ arc distance ≤ nearer endpoint) where the
     range test is undecided — which includes p at the centre (then both bounds equal ρ²)."""
@@ -148,7 +149,7 @@ def iv_sq_dist_point_arc(K, P: PointsIv, arc: ArcPiece) -> IntervalArray:
     ends = ends.minimum(iv_sq_dist_point_point(P, ex, ey))
     cx, cy = point_iv(K, arc.center)
     wx, wy = (P.x - cx), (P.y - cy)
-    r = enclose_scalar(K, arc.radius_sq(K)).sqrt()
+    r = enclose_scalar(K, arc.radius_sq).sqrt()
     d = _sq_norm(wx, wy).sqrt()
     circle = (d - r.broadcast(d.lo)).square()
     u, v = vsub(arc.start, arc.center), vsub(arc.end, arc.center)
@@ -172,7 +173,7 @@ def compare_sq_dist_points_segment(K, points, a, b, bound_sq):
     return decide(iv_sq_dist_point_segment(K, points_iv(K, points), a, b), enclose_scalar(K, bound_sq))
 
 
-def compare_sq_dist_points_arc(K, points, arc: ArcPiece, bound_sq):
+def compare_sq_dist_points_arc(K, points, arc: Arc, bound_sq):
     """sign(|p − arc|² − bound_sq) for many points p: ``(signs, undecided)``."""
     return decide(iv_sq_dist_point_arc(K, points_iv(K, points), arc), enclose_scalar(K, bound_sq))
 
