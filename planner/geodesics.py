@@ -416,7 +416,10 @@ class TangentGraph:
         self.arcs_tested = 0  # elementary arcs measured (not known from an earlier graph)
         if nP:
             ang = np.arctan2(*(self.P - self.C[self.Pc]).T[::-1])
-            order = np.lexsort((ang, self.Pc))
+            # coincident points (two tangents touching a circle at one point) in the order of their recipes, so
+            # that an updated graph and one built from scratch link them alike
+            rec = self.Prec
+            order = np.lexsort((rec[:, 4], rec[:, 3], rec[:, 2], rec[:, 1], rec[:, 0], ang, self.Pc))
             c_sorted = self.Pc[order]
             first = np.r_[True, c_sorted[1:] != c_sorted[:-1]]
             last = np.r_[c_sorted[1:] != c_sorted[:-1], True]
