@@ -1,12 +1,13 @@
 """One module per ``amapf-verify`` subcommand: ``add_arguments(parser)`` and ``run(args) -> int``.
 
-:func:`read_instance` (the one way a command reads an instance argument) is the model's, re-exported here."""
+:func:`read_instance` (the one way a command reads an instance argument) and :func:`read_instance_and_plan` are
+the model's, re-exported here."""
 
 from __future__ import annotations
 
 import argparse
 
-from ..model.reading import read_instance  # noqa: F401  (re-exported)
+from ..model.reading import read_instance, read_instance_and_plan  # noqa: F401  (re-exported)
 from ..numbers import KERNEL_NAMES
 
 

@@ -24,7 +24,7 @@ from ..errors import MalformedInput
 from ..geometry import pieces as geometry_pieces
 from ..jsonio import load_exact, loads_exact
 from ..numbers import get_kernel
-from ..numbers.reading import read_exact_number
+from ..numbers.reading import read_exact_number, shown
 
 PLAN_KINDS = ("sequential", "timed")
 
@@ -72,6 +72,12 @@ class Path:
                 out.append(geometry_pieces.Segment(cur, to))
             cur = to
         return out
+
+    def length_ball(self):
+        """A rigorous arb ball containing the path's length (:func:`amapf_verify.geometry.lengths.path_length`)."""
+        from ..geometry.lengths import path_length
+
+        return path_length(self.pieces_in(get_kernel("exact")))
 
     @classmethod
     def from_pieces(cls, start, pieces) -> "Path":
@@ -133,6 +139,8 @@ class Plan:
         """Read a plan exactly (numbers into the exact kernel)."""
         if not isinstance(obj, dict):
             raise MalformedInput("a plan is a JSON object", where)
+        if "moves" not in obj and "starts" in obj:
+            raise MalformedInput("this is an instance (it has 'starts'), not a plan (which has 'moves')", where)
         if "moves" not in obj or not isinstance(obj["moves"], list):
             raise MalformedInput("missing list field 'moves'", where)
         kind = obj.get("kind", "sequential")
@@ -161,46 +169,60 @@ class Plan:
         return cls(moves=moves, radius=radius, kind=kind, algorithm=obj.get("algorithm"), kernel=obj.get("kernel"))
 
 
-def snap_to_exact(plan: Plan, instance=None) -> Plan:
+def snap_to_exact(plan: Plan, instance=None, tolerance=None, moved: "list | None" = None) -> Plan:
     """The plan with every number made exact and every arc ending exactly on its circle.
 
     With ``instance``, a move's first point and last point are also replaced by its agent's exact start and its
-    goal's exact position when they are the doubles nearest to them (a float planner cannot write 1/3 or 2√3-ish
-    input coordinates exactly): the first and last pieces are then straight or arc pieces to the exact points.  The
-    radius likewise becomes the instance's exact radius when it is the double nearest to it (1/5, say).
+    goal's exact position when they are close to them: with ``tolerance`` None, when they are the doubles nearest
+    to them (a float planner cannot write 1/3 or 2√3-ish input coordinates exactly); with a ``tolerance`` (an
+    exact number, in units of r: ``check --snap=TOL``), when they lie within ``tolerance · r`` of them.  The
+    first and last pieces are then straight or arc pieces to the exact points.  The radius likewise becomes the
+    instance's exact radius when it is the double nearest to it (1/5, say), or within ``tolerance · r``.
 
     A float planner's arc end is off its circle by rounding (~10⁻¹⁶), which makes the path discontinuous in exact
     terms.  Here each number becomes the exact rational of its double, and each arc's ``to`` is moved radially onto
     the circle through the arc's start: ``c + (to − c)·√(ρ² / |to − c|²)``, ρ² = |start − c|² — a single square root
-    of a rational when the arc starts at a rational point.  The next piece starts where the snapped arc ends, so the
-    result is a continuous path; the certifier then decides its safety exactly like any other plan.
+    of a rational when the arc starts at a rational point (with a ``tolerance``: only when that moves it at most
+    ``tolerance · r``).  The next piece starts where the snapped arc ends, so the result is a continuous path; the
+    certifier then decides its safety exactly like any other plan.  Every number moved is appended to ``moved``
+    (:class:`~amapf_verify.model.snap.Moved`), when given.
     """
+    from .snap import Moved, snap_point, snap_value
+
     K = get_kernel("exact")
+    r = K.num(instance.radius if instance is not None else plan.radius)
+    limit = None if tolerance is None else K.num(tolerance) * r
+    record = moved if moved is not None else []
 
     def pt(p):
         return (K.num(p[0]), K.num(p[1]))
 
-    def snapped(p, exact_point):
-        if exact_point is not None and all(float(v) == float(e) for v, e in zip(p, exact_point)):
-            return (K.num(exact_point[0]), K.num(exact_point[1]))
-        return pt(p)
+    def snapped(p, exact_point, what, m, piece):
+        q, d = snap_point(p, exact_point, limit)
+        if d is not None:
+            record.append(Moved(what, m, piece, d, K.to_float(d)))
+        return q
 
     moves = []
-    for mv in plan.moves:
+    for m, mv in enumerate(plan.moves):
         s_exact = g_exact = None
         if instance is not None and mv.agent < len(instance.starts) and mv.goal < len(instance.goals):
             s_exact, g_exact = instance.starts[mv.agent], instance.goals[mv.goal]
-        cur = snapped(mv.path.start, s_exact)
+        cur = snapped(mv.path.start, s_exact, "start", m, None)
         start, pieces = cur, []
         for k, pc in enumerate(mv.path.pieces):
-            to = snapped(pc.to, g_exact) if k == len(mv.path.pieces) - 1 else pt(pc.to)
+            to = snapped(pc.to, g_exact, "end", m, k) if k == len(mv.path.pieces) - 1 else pt(pc.to)
             if isinstance(pc, Arc):
                 c = pt(pc.center)
                 rho_sq = (cur[0] - c[0]) ** 2 + (cur[1] - c[1]) ** 2
                 d_sq = (to[0] - c[0]) ** 2 + (to[1] - c[1]) ** 2
                 if K.sign(d_sq) > 0 and K.cmp(d_sq, rho_sq) != 0:
-                    f = K.sqrt(rho_sq / d_sq)
-                    to = (c[0] + (to[0] - c[0]) * f, c[1] + (to[1] - c[1]) * f)
+                    shift = K.sqrt(d_sq) - K.sqrt(rho_sq)  # the radial move onto the circle
+                    shift = shift if K.sign(shift) > 0 else -shift
+                    if limit is None or K.cmp(shift, limit) <= 0:
+                        f = K.sqrt(rho_sq / d_sq)
+                        to = (c[0] + (to[0] - c[0]) * f, c[1] + (to[1] - c[1]) * f)
+                        record.append(Moved("arc end", m, k, shift, K.to_float(shift)))
                 pieces.append(Arc(c, to, pc.ccw))
             else:
                 pieces.append(Line(to))
@@ -208,8 +230,10 @@ def snap_to_exact(plan: Plan, instance=None) -> Plan:
         times = None if mv.times is None else [K.num(t) for t in mv.times]
         moves.append(Move(mv.agent, mv.goal, Path(start, pieces), times, dict(mv.info)))
     radius = K.num(plan.radius)
-    if instance is not None and float(plan.radius) == float(instance.radius):  # a float planner's 1/5 is a double
-        radius = K.num(instance.radius)
+    if instance is not None:  # a float planner's 1/5 is a double; a 6-digit printer's 1/3 is 0.333333
+        radius, d = snap_value(plan.radius, instance.radius, limit)
+        if d is not None:
+            record.append(Moved("radius", None, None, d, K.to_float(d)))
     return Plan(moves=moves, radius=radius, kind=plan.kind, algorithm=plan.algorithm, kernel=plan.kernel)
 
 
@@ -223,6 +247,12 @@ def plan_output_json(plan: Plan, instance=None) -> dict:
     return plan.to_json(plan.kernel or "exact")
 
 
+def path_length_ball(path: dict, where: str = "path"):
+    """:meth:`Path.length_ball` of a path JSON object (plan or trace), read exactly by :func:`read_path`."""
+    start, pieces = read_path(path, where)
+    return Path(start, pieces).length_ball()
+
+
 def read_path(raw, where: str) -> tuple:
     """A path JSON object ``{"start": [x, y], "pieces": [...]}`` as (start, pieces), numbers exact."""
     if not isinstance(raw, dict) or "start" not in raw or not isinstance(raw.get("pieces"), list):
@@ -231,6 +261,7 @@ def read_path(raw, where: str) -> tuple:
     pieces = []
     for k, pc in enumerate(raw["pieces"]):
         pw = f"{where}.pieces[{k}]"
+        _check_piece_keys(pc, pw)
         if isinstance(pc, dict) and set(pc) == {"line"}:
             pieces.append(Line(exact_pair(pc["line"], f"{pw}.line")))
         elif isinstance(pc, dict) and set(pc) == {"arc"} and isinstance(pc["arc"], dict):
@@ -244,6 +275,39 @@ def read_path(raw, where: str) -> tuple:
     return start, pieces
 
 
+#: the keys of each piece kind (the one key naming the kind, and the keys of its object when it has one)
+PIECE_KEYS = {"line": None, "arc": ("center", "to", "ccw")}
+
+
+def _check_piece_keys(pc, where: str) -> None:
+    """Name an unknown or missing key of a piece, rather than repeating the whole piece grammar."""
+    kinds = " or ".join(f'"{k}"' for k in PIECE_KEYS)
+    if not isinstance(pc, dict):
+        raise MalformedInput(f"a piece is a JSON object with one key, {kinds}; got {shown(pc)}", where)
+    named = [k for k in pc if k in PIECE_KEYS]
+    unknown = [k for k in pc if k not in PIECE_KEYS]
+    if unknown:
+        extra = f" beside {named[0]!r}" if named else ""
+        raise MalformedInput(f"unknown key {unknown[0]!r}{extra} in a piece (a piece has one key, {kinds})", where)
+    if len(named) != 1:
+        raise MalformedInput(f"a piece has exactly one key, {kinds}; got {len(named)}", where)
+    kind = named[0]
+    fields = PIECE_KEYS[kind]
+    if fields is not None:
+        inner = pc[kind]
+        if not isinstance(inner, dict):
+            raise MalformedInput(f"{kind} must be an object with keys {', '.join(fields)}; got {shown(inner)}",
+                                 f"{where}.{kind}")
+        for key in inner:
+            if key not in fields:
+                raise MalformedInput(f"unknown key {key!r} in an {kind} (its keys: {', '.join(fields)})",
+                                     f"{where}.{kind}")
+        for key in fields:
+            if key not in inner:
+                raise MalformedInput(f"missing key {key!r} in an {kind} (its keys: {', '.join(fields)})",
+                                     f"{where}.{kind}")
+
+
 def exact_number(value, where: str):
     """A plan number as an exact-kernel number: the one number reader every input uses."""
     return read_exact_number(value, where)
@@ -251,7 +315,7 @@ def exact_number(value, where: str):
 
 def exact_pair(value, where: str) -> tuple:
     if not isinstance(value, (list, tuple)) or len(value) != 2:
-        raise MalformedInput(f"expected a point [x, y], got {value!r}"[:120], where)
+        raise MalformedInput(f"expected a point [x, y], got {shown(value)}", where)
     return (exact_number(value[0], f"{where}[0]"), exact_number(value[1], f"{where}[1]"))
 
 

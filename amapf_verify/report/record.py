@@ -27,6 +27,7 @@ class InstanceArtifacts:
     counterexample: "Instance | None" = None
     counterexample_state: "dict | None" = None
     timed_plan: "Plan | None" = None  # the certified concurrent schedule of the exact plan (issue 13)
+    float_margin: "dict | None" = None  # the float planner's margin (planner.algorithm.float_margin), when it ran
 
 
 def instance_certified(rec: dict) -> bool:

@@ -63,13 +63,15 @@ VALUE_COMMANDS = {
     "validate --separation": ["validate", "{inst}", "--separation", "{value}"],
     "validate --clearance": ["validate", "{inst}", "--clearance", "{value}"],
     "prove --set": ["prove", "lemma2", "--set", "s={value}", "--engines", "bnb", "--no-search"],
+    "check --snap=": ["check", "{inst}", "{plan}", "--snap={value}"],
     "search --separation": ["search", "--target", "collision", "--max-examples", "1", "--separation", "{value}",
                             "--out", "{outdir}"],
 }
 
 
 #: (kind, case, command) pairs where the case is not malformed: the file is only wrong relative to an instance
-NOT_MALFORMED_FOR = {("plans", "agent_out_of_range", "report"): "report reads a lone plan without an instance"}
+NOT_MALFORMED_FOR = {("plans", "agent_out_of_range", "report"): "report reads a lone plan without an instance",
+                     ("plans", "an_instance", "report"): "report reads instances as well as plans"}
 
 
 def _cases():
@@ -149,6 +151,9 @@ def test_bad_command_line_value(label, value, tmp_path, capsys):
     ["export", "discopygal", "{inst}", "-o", "{inst}"], ["import", "discopygal", "{inst}", "-o", "{inst}"],
     ["import", "movingai", "{inst}", "--agents", "1", "-o", "{link}"],
     ["check-theorem5", "{inst}", "-o", "{inst}"], ["check-theorem5", "{inst}", "-o", "{link}"],
+    # unwritable outputs (issue 19, item 1): refused before any work, not after it
+    ["check", "{inst}", "{plan}", "-o", "/proc/no/such/dir/cert.json"], ["demo", "--out", "/proc/no/such/dir"],
+    ["plan", "{inst}", "-o", "{inst}/plan.json"], ["sweep", "--instances", "{inst}", "--out", "/proc/sweep"],
 ], ids=lambda a: " ".join(a))
 def test_inputs_are_never_destroyed(argv, tmp_path, capsys):
     values = _good_inputs(tmp_path)
