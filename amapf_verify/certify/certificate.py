@@ -2,7 +2,9 @@
 
 Distances are reported as the centre distance ``distance`` (agents: between two centres; clearance: from a centre
 to the obstacle region or the outside of ``bounds``), the bound it must reach (``required``: 2r for agents, r for
-obstacles) and ``gap = distance − required`` (negative exactly when violated; touching, gap 0, is safe).
+obstacles) and ``gap = distance − required`` (negative exactly when violated; touching, gap 0, is safe).  Every
+violation with a size also carries ``depth_r``: how far it is short, in units of r (so that a 0.29 r overlap and a
+10⁻¹⁷ r one never look alike).
 """
 
 from __future__ import annotations
@@ -16,7 +18,7 @@ CERTIFICATE_FORMAT = "amapf-verify-certificate/1"
 
 @dataclass
 class Violation:
-    check: str  # continuity | arc_off_circle | wrong_goal | moved_twice | agent_gap | clearance | bounds | goals | timing | undecided
+    check: str  # continuity | arc_off_circle | wrong_goal | label | moved_twice | agent_gap | clearance | bounds | goals | timing | speed | undecided
     message: str
     move: int | None = None
     agent: int | None = None
@@ -32,6 +34,9 @@ class Violation:
     also_pieces: list | None = None  # other pieces that reported the same contact (merged, see merge_duplicates)
     point: dict | None = None  # the moving centre at the closest approach: {"exact": [x, y], "float": [x, y]}
     parameter: float | None = None  # where on the piece: t in [0, 1] (segment), fraction of the turn (arc)
+    other_point: dict | None = None  # timed agent gaps: the other agent's centre at that instant
+    depth_r: float | None = None  # the shortfall in units of r (a lower bound when only enclosed: depth_r_bounds)
+    depth_r_bounds: list | None = None  # [lo, hi] enclosing the depth in r when it is not exact (branch and bound)
 
     def to_json(self) -> dict:
         return {k: v for k, v in self.__dict__.items() if v is not None}
@@ -47,18 +52,25 @@ def gap_violation(K, kind, describe, where: dict, sq, required) -> "Violation":
     """A violation at squared distance ``sq`` where ``required`` is needed; ``describe(distance_text)`` says what
     came too close, e.g. ``lambda d: f"agent 3 comes within {d} of standing agent 5"``."""
     d, gap = measure(K, sq, required)
-    return Violation(kind, f"{describe(f'{K.to_float(d):.17g}')} (needs {K.to_str(required)}; {shortfall(K, gap)})",
-                     **where,
+    r = required / 2 if kind == "agent_gap" else required
+    return Violation(kind, f"{describe(f'{K.to_float(d):.17g}')} (needs {K.to_str(required)}; "
+                     f"{shortfall(K, gap, r)})", **where,
                      distance=K.to_str(d), distance_float=K.to_float(d), required=K.to_str(required),
-                     gap=K.to_str(gap), gap_float=K.to_float(gap))
+                     gap=K.to_str(gap), gap_float=K.to_float(gap), depth_r=depth_in_r(K, gap, r))
 
 
-def shortfall(K, gap) -> str:
-    """'short by 6.8e-30' for a negative gap: the size of the violation, so that a rounding-sized one reads as such
-    (the distance itself may print as the bound: 1 − 10⁻³⁰ is 1 in a double)."""
+def depth_in_r(K, gap, r) -> float:
+    """How far a (negative) gap is short, in units of r, as a float for display (0 when touching)."""
+    return K.to_float(-gap / r) if K.sign(gap) < 0 else 0.0
+
+
+def shortfall(K, gap, r=None) -> str:
+    """'short by 6.8e-30 (6.8e-30 r)' for a negative gap: the size of the violation, so that a rounding-sized one
+    reads as such (the distance itself may print as the bound: 1 − 10⁻³⁰ is 1 in a double)."""
     size = K.to_float(-gap)
+    in_r = "" if r is None or K.cmp(r, K.num(1)) == 0 else f" = {depth_in_r(K, gap, r):.2g} r"
     if size > 0:
-        return f"short by {size:.2g}"
+        return f"short by {size:.2g}{in_r}"
     return f"short by {K.to_str(-gap)[:60]} (below the double range)" if K.sign(gap) < 0 else "touching"
 
 

@@ -9,7 +9,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from .certificate import Violation, measure, shortfall
+from .certificate import Violation, depth_in_r, measure, shortfall
 from .decide import judge
 from .distance import in_span, point_in_polygon, sq_dist_piece_segment
 from .filter import IA, intervals, points_ia, sq_dist_points_segments
@@ -161,9 +161,10 @@ def _violation(K, check, where, sq, required, template):
     d, gap = measure(K, sq, required)
     message = template.format(d=f"{K.to_float(d):.17g}")
     if message.endswith(")"):  # "(needs r)" → "(needs r; short by …)": the size of the violation
-        message = message[:-1] + f"; {shortfall(K, gap)})"
+        message = message[:-1] + f"; {shortfall(K, gap, required)})"
     return Violation(check, message, **where, distance=K.to_str(d), distance_float=K.to_float(d),
-                     required=K.to_str(required), gap=K.to_str(gap), gap_float=K.to_float(gap))
+                     required=K.to_str(required), gap=K.to_str(gap), gap_float=K.to_float(gap),
+                     depth_r=depth_in_r(K, gap, required))
 
 
 def piece_extremes(K, p) -> list:

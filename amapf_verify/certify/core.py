@@ -61,7 +61,8 @@ def certify(instance, plan, kernel="exact", progress=None) -> Certificate:
         if moved[mv.agent]:
             violations.append(Violation("moved_twice", f"agent {mv.agent} moves a second time in move {i}",
                                         move=i, agent=mv.agent))
-        usable = check_continuity(K, i, mv, pieces, positions[mv.agent], goals[mv.goal], violations)
+        usable = check_continuity(K, i, mv, pieces, positions[mv.agent], goals[mv.goal], violations,
+                                  labeled=plan.agents == "labeled")
         if plan.kind == "sequential":
             others = np.arange(len(starts)) != mv.agent
             counts["exact_evaluations"] += check_move_against_standing(
@@ -85,11 +86,13 @@ def certify(instance, plan, kernel="exact", progress=None) -> Certificate:
     if plan.kind == "sequential":
         counts["exact_evaluations"] += _idle_pairs(K, idle, starts, agent_bound, two_r, agent_min, violations)
     else:
+        from .speed import check_speed
         from .timed import check_timed
 
         counts["exact_evaluations"] += check_timed(K, plan, starts, all_pieces, agent_bound, two_r, agent_min,
                                                    violations)
-    check_goals(K, goals, positions, violations)
+        counts["exact_evaluations"] += check_speed(K, plan, all_pieces, r, violations)
+    check_goals(K, goals, positions, violations, labeled=plan.agents == "labeled")
     violations = merge_duplicates(violations)
     _locate(K, instance, plan, violations)
     return Certificate(kernel=K.name, kind=plan.kind, radius_text=K.to_str(r), violations=violations,

@@ -10,9 +10,9 @@ from .filter import points_ia
 from .motion import same_point
 
 
-def check_goals(K, goals, final_positions, out) -> None:
+def check_goals(K, goals, final_positions, out, labeled: bool = False) -> None:
     """``goals``: kernel points; ``final_positions``: kernel point per agent.  Only pairs whose coordinate
-    enclosures overlap are compared exactly."""
+    enclosures overlap are compared exactly.  ``labeled``: goal g must hold agent g."""
     holders = [[] for _ in goals]
     if goals and final_positions:
         gx, gy = points_ia(K, goals)
@@ -23,7 +23,10 @@ def check_goals(K, goals, final_positions, out) -> None:
             if same_point(K, final_positions[agent], goals[g]):
                 holders[int(g)].append(int(agent))
     for g, agents in enumerate(holders):
-        if len(agents) != 1:
+        if labeled and len(agents) == 1 and agents[0] != g:
+            out.append(Violation("goals", f"goal {g} is occupied by agent {agents[0]} at the end (a labeled plan "
+                                 f"needs agent {g} there)", agent=agents[0]))
+        elif len(agents) != 1:
             what = "no agent" if not agents else f"{len(agents)} agents ({', '.join(map(str, agents))})"
             out.append(Violation("goals", f"goal {g} is occupied by {what} at the end (needs exactly one)",
                                  agent=agents[0] if agents else None))

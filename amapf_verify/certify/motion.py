@@ -10,7 +10,7 @@ from __future__ import annotations
 from dataclasses import dataclass
 
 from ..errors import MalformedInput
-from ..model.plan import Arc
+from ..model.plan import Arc, Wait
 
 
 @dataclass(frozen=True)
@@ -43,7 +43,9 @@ def kpoint(K, p) -> tuple:
 
 
 def move_pieces(K, move) -> list:
-    """The pieces of one move in kernel K (start of piece k+1 = end of piece k by construction of the format)."""
+    """The pieces of one move in kernel K (start of piece k+1 = end of piece k by construction of the format).  A
+    wait is the segment from the current point to its own point: of length zero when it is where it should be
+    (:func:`check_continuity` reports it when it is not)."""
     pieces, cur = [], kpoint(K, move.path.start)
     for pc in move.path.pieces:
         to = kpoint(K, pc.to)
@@ -78,9 +80,10 @@ def check_structure(instance, plan, where: str = "plan") -> None:
                                          f"{where}: moves[{i}].times")
 
 
-def check_continuity(K, move_index, move, pieces, current, goal_point, out) -> list:
+def check_continuity(K, move_index, move, pieces, current, goal_point, out, labeled: bool = False) -> list:
     """Continuity of one move (violations, not malformations): it starts where its agent stands, every arc ends on
-    its own circle (|to − c|² = |from − c|² exactly), and it ends on the goal it names.  Pieces join by the
+    its own circle (|to − c|² = |from − c|² exactly), every wait is where the agent is, and it ends on the goal it
+    names (in a labeled plan agent i's goal is goal i).  Pieces join by the
     format's construction.  Returns ``usable[k]``: False for an off-circle arc, whose motion is undefined."""
     from .certificate import Violation
 
@@ -89,12 +92,20 @@ def check_continuity(K, move_index, move, pieces, current, goal_point, out) -> l
         out.append(Violation("continuity", f"move {move_index} starts away from where agent {agent} stands",
                              move=move_index, agent=agent, piece=0))
     usable = []
-    for k, p in enumerate(pieces):
+    for k, (p, raw) in enumerate(zip(pieces, move.path.pieces)):
         ok = not isinstance(p, ArcP) or K.cmp(sq(K, p.b, p.c), p.rho_sq) == 0
         if not ok:
             out.append(Violation("arc_off_circle", f"arc {k} of move {move_index} ends off its circle "
                                  "(|to − center| ≠ |from − center|)", move=move_index, agent=agent, piece=k))
+        if isinstance(raw, Wait) and not same_point(K, p.a, p.b):
+            ok = False
+            out.append(Violation("continuity", f"wait {k} of move {move_index} is at ({K.to_float(p.b[0]):.17g}, "
+                                 f"{K.to_float(p.b[1]):.17g}), not where agent {agent} is", move=move_index,
+                                 agent=agent, piece=k))
         usable.append(ok)
+    if labeled and move.goal != agent:
+        out.append(Violation("label", f"move {move_index} takes agent {agent} to goal {move.goal}; in a labeled "
+                             f"plan agent {agent} must end at goal {agent}", move=move_index, agent=agent))
     end = pieces[-1].b if pieces else kpoint(K, move.path.start)
     if not same_point(K, end, goal_point):
         out.append(Violation("wrong_goal", f"move {move_index} ends away from its goal {move.goal}",

@@ -24,7 +24,7 @@ import math
 import flint
 import numpy as np
 
-from .certificate import Violation, gap_violation, measure
+from .certificate import Violation, depth_in_r, gap_violation, measure, shortfall
 from .distance import cross, dot, sq_dist_arc_arc, sq_dist_point_arc, sq_dist_segment_arc, vec
 from .motion import ArcP, Seg, same_point, sq
 
@@ -48,8 +48,9 @@ class Phase:
         self.span = (lo, hi)
 
 
-def _phases(K, start, timed_move, out):
-    """Phases of one agent (None = ±∞ time ends)."""
+def _phases(K, start, timed_move, out, vanish=False):
+    """Phases of one agent (None = ±∞ time ends).  A wait (a piece of length zero) is a standing phase; with
+    ``vanish`` an agent that has moved is gone after its last time (``"at_goal": "vanish"``)."""
     if timed_move is None:
         return [Phase(None, None, "stand", start, K=K)]
     i, mv, pieces, usable = timed_move
@@ -64,12 +65,15 @@ def _phases(K, start, timed_move, out):
                 out.append(Violation("timing", f"piece {k} of move {i} has positive length but takes no time",
                                      move=i, agent=mv.agent, piece=k))
             continue
-        if isinstance(p, Seg):
+        if isinstance(p, Seg) and same_point(K, p.a, p.b):
+            phases.append(Phase(t0, t1, "stand", p.a, piece_index=k, move=i, K=K))
+        elif isinstance(p, Seg):
             phases.append(Phase(t0, t1, "line", p.a, p.b, p, k, i, K=K))
         else:
             phases.append(Phase(t0, t1, "arc", p.a, p.b, p, k, i, K=K))
-    end = pieces[-1].b if pieces else start
-    phases.append(Phase(times[-1], None, "stand", end, move=i, K=K))
+    if not vanish:
+        end = pieces[-1].b if pieces else start
+        phases.append(Phase(times[-1], None, "stand", end, move=i, K=K))
     return phases
 
 
@@ -481,17 +485,32 @@ def check_pair(K, i, j, phases_i, phases_j, bound, required, minimum, out, memo=
                 c = c[0]
                 minimum.offer(bound if c == 0 else sq_min, where)  # a contact: the same number, cheaply compared
                 if c < 0:
-                    d, gap = measure(K, sq_min, required)
-                    out.append(Violation("agent_gap", f"agents {i} and {j} are {K.to_float(d):.17g} apart at "
-                                         f"t = {K.to_float(t):.17g} (need {K.to_str(required)})", **where,
-                                         distance=K.to_str(d), distance_float=K.to_float(d),
-                                         required=K.to_str(required), gap=K.to_str(gap),
-                                         gap_float=K.to_float(gap), time=[K.to_float(t), K.to_float(t)]))
+                    out.append(_affine_violation(K, i, j, pa, pb, sq_min, t, u, required, where))
                 continue
             if u is None or v is None:  # cannot happen: an arc phase is bounded in time
                 raise AssertionError("unbounded arc phase")
             exact_count += _check_arc_pair(K, i, j, pa, pb, u, v, bound, required, minimum, out, where)
     return exact_count
+
+
+def _point_json(K, p) -> dict:
+    return {"exact": [K.to_str(p[0]), K.to_str(p[1])], "float": [K.to_float(p[0]), K.to_float(p[1])]}
+
+
+def _affine_violation(K, i, j, pa, pb, sq_min, t, u, required, where) -> Violation:
+    """Two straight or standing agents closest at the exact instant t: distance, gap, depth and both centres."""
+    d, gap = measure(K, sq_min, required)
+    r = required / 2
+    at = t if t is not None else u
+    extra = {}
+    if at is not None:
+        extra = {"point": _point_json(K, position_at(K, pa, at)), "other_point": _point_json(K, position_at(K, pb, at))}
+    when = "at every instant" if t is None else f"at t = {K.to_float(t):.17g}"
+    return Violation("agent_gap", f"agents {i} and {j} are {K.to_float(d):.17g} apart {when} (need "
+                     f"{K.to_str(required)}; {shortfall(K, gap, r)})", **where, distance=K.to_str(d),
+                     distance_float=K.to_float(d), required=K.to_str(required), gap=K.to_str(gap),
+                     gap_float=K.to_float(gap), depth_r=depth_in_r(K, gap, r),
+                     time=None if t is None else [K.to_float(t), K.to_float(t)], **extra)
 
 
 def _check_arc_pair(K, i, j, pa, pb, u, v, bound, required, minimum, out, where) -> int:
@@ -558,7 +577,8 @@ def check_timed(K, plan, starts, all_pieces, bound, required, minimum, out) -> i
     for entry in all_pieces:
         i, pieces, usable = entry
         by_agent.setdefault(plan.moves[i].agent, (i, plan.moves[i], pieces, usable))  # a 2nd move is a violation
-    phases = [_phases(K, starts[a], by_agent.get(a), out) for a in range(len(starts))]
+    vanish = plan.at_goal == "vanish"
+    phases = [_phases(K, starts[a], by_agent.get(a), out, vanish) for a in range(len(starts))]
     n = len(starts)
     if n < 2:
         return 0

@@ -13,6 +13,11 @@ current point to ``to``; its radius is the distance from its first point to the 
 give each move ``"times": [t0, t1, …]`` at its piece boundaries (one more than the pieces), constant speed on a
 piece.  Numbers are JSON numbers (exact decimals) or exact strings of the number grammar (``"3/2 + sqrt(3)/4"``);
 they are read into the exact kernel, so a plan read back is exactly the plan written.
+
+Timed plans may also hold ``{"wait": [x, y]}`` pieces (stand at the current point, which must be [x, y]) and declare
+``"agents": "anonymous" | "labeled"`` (labeled: agent i must end at goal i), ``"at_goal": "stay" | "vanish"`` (what an
+agent does after its last piece) and ``"max_speed": V`` (default 1); docs/formats.md, "Timed plans", and the JSON
+schema docs/schema/plan.schema.json.
 """
 
 from __future__ import annotations
@@ -26,6 +31,8 @@ from ..numbers import get_kernel
 from ..numbers.parse import read_exact_number
 
 PLAN_KINDS = ("sequential", "timed")
+AGENT_KINDS = ("anonymous", "labeled")
+AT_GOAL = ("stay", "vanish")
 
 
 @dataclass(frozen=True)
@@ -33,6 +40,12 @@ class Line:
     """Straight piece from the current point to ``to``."""
 
     to: tuple
+
+
+@dataclass(frozen=True)
+class Wait(Line):
+    """Standing still at ``to`` (timed plans): a line of length zero, so every consumer that draws or measures
+    lines handles it; the certifier checks that ``to`` is exactly the current point."""
 
 
 @dataclass(frozen=True)
@@ -75,6 +88,9 @@ class Plan:
     kind: str = "sequential"
     algorithm: str | None = None
     kernel: str | None = None
+    agents: str = "anonymous"  # "labeled": agent i must end at goal i
+    at_goal: str = "stay"  # timed plans: after its last piece an agent stays at its goal, or "vanish"es
+    max_speed: object = 1  # timed plans: no piece may be faster (exact number)
 
     # ----- JSON -----------------------------------------------------------------------------------------------
     def to_json(self, kernel="exact") -> dict:
@@ -88,7 +104,9 @@ class Plan:
         for mv in self.moves:
             pieces = []
             for pc in mv.path.pieces:
-                if isinstance(pc, Line):
+                if isinstance(pc, Wait):
+                    pieces.append({"wait": pt(pc.to)})
+                elif isinstance(pc, Line):
                     pieces.append({"line": pt(pc.to)})
                 else:
                     pieces.append({"arc": {"center": pt(pc.center), "to": pt(pc.to), "ccw": bool(pc.ccw)}})
@@ -99,6 +117,12 @@ class Plan:
                 m["info"] = mv.info
             moves.append(m)
         out = {"radius": K.to_json(self.radius), "kind": self.kind}
+        if self.agents != "anonymous":  # the defaults are not written: older plans read and write back unchanged
+            out["agents"] = self.agents
+        if self.at_goal != "stay":
+            out["at_goal"] = self.at_goal
+        if self.max_speed != 1:
+            out["max_speed"] = K.to_json(self.max_speed)
         if self.algorithm is not None:
             out["algorithm"] = self.algorithm
         if self.kernel is not None:
@@ -117,6 +141,19 @@ class Plan:
         if kind not in PLAN_KINDS:
             raise MalformedInput(f"kind must be one of {PLAN_KINDS}, got {kind!r}", f"{where}: kind")
         radius = exact_number(obj.get("radius", 1), f"{where}: radius")
+        agents = obj.get("agents", "anonymous")
+        if agents not in AGENT_KINDS:
+            raise MalformedInput(f"agents must be one of {AGENT_KINDS}, got {agents!r}"[:160], f"{where}: agents")
+        at_goal = obj.get("at_goal", "stay")
+        if at_goal not in AT_GOAL:
+            raise MalformedInput(f"at_goal must be one of {AT_GOAL}, got {at_goal!r}"[:160], f"{where}: at_goal")
+        if kind != "timed":
+            for key in ("at_goal", "max_speed"):
+                if key in obj:
+                    raise MalformedInput(f"{key} is for timed plans (\"kind\": \"timed\")", f"{where}: {key}")
+        max_speed = exact_number(obj.get("max_speed", 1), f"{where}: max_speed")
+        if not max_speed > 0:
+            raise MalformedInput(f"max_speed must be positive, got {obj.get('max_speed')!r}", f"{where}: max_speed")
         moves = []
         for i, raw in enumerate(obj["moves"]):
             w = f"{where}: moves[{i}]"
@@ -126,7 +163,7 @@ class Plan:
             for key, val in (("agent", agent), ("goal", goal)):
                 if not isinstance(val, int) or isinstance(val, bool) or val < 0:
                     raise MalformedInput(f"{key} must be a non-negative integer index, got {val!r}", f"{w}.{key}")
-            start, pieces = read_path(raw.get("path"), f"{w}.path")
+            start, pieces = read_path(raw.get("path"), f"{w}.path", waits=kind == "timed")
             times = None
             if kind == "timed":
                 raw_times = raw.get("times")
@@ -136,7 +173,8 @@ class Plan:
                 times = [exact_number(t, f"{w}.times[{k}]") for k, t in enumerate(raw_times)]
             info = raw.get("info") or {}
             moves.append(Move(agent, goal, Path(start, pieces), times, info if isinstance(info, dict) else {}))
-        return cls(moves=moves, radius=radius, kind=kind, algorithm=obj.get("algorithm"), kernel=obj.get("kernel"))
+        return cls(moves=moves, radius=radius, kind=kind, algorithm=obj.get("algorithm"), kernel=obj.get("kernel"),
+                   agents=agents, at_goal=at_goal, max_speed=max_speed)
 
 
 def snap_to_exact(plan: Plan, instance=None) -> Plan:
@@ -172,7 +210,9 @@ def snap_to_exact(plan: Plan, instance=None) -> Plan:
         start, pieces = cur, []
         for k, pc in enumerate(mv.path.pieces):
             to = snapped(pc.to, g_exact) if k == len(mv.path.pieces) - 1 else pt(pc.to)
-            if isinstance(pc, Arc):
+            if isinstance(pc, Wait):
+                pieces.append(Wait(to))
+            elif isinstance(pc, Arc):
                 c = pt(pc.center)
                 rho_sq = (cur[0] - c[0]) ** 2 + (cur[1] - c[1]) ** 2
                 d_sq = (to[0] - c[0]) ** 2 + (to[1] - c[1]) ** 2
@@ -188,7 +228,8 @@ def snap_to_exact(plan: Plan, instance=None) -> Plan:
     radius = K.num(plan.radius)
     if instance is not None and float(plan.radius) == float(instance.radius):  # a float planner's 1/5 is a double
         radius = K.num(instance.radius)
-    return Plan(moves=moves, radius=radius, kind=plan.kind, algorithm=plan.algorithm, kernel=plan.kernel)
+    return Plan(moves=moves, radius=radius, kind=plan.kind, algorithm=plan.algorithm, kernel=plan.kernel,
+                agents=plan.agents, at_goal=plan.at_goal, max_speed=plan.max_speed)
 
 
 def plan_output_json(plan: Plan, instance=None) -> dict:
@@ -201,8 +242,9 @@ def plan_output_json(plan: Plan, instance=None) -> dict:
     return plan.to_json(plan.kernel or "exact")
 
 
-def read_path(raw, where: str) -> tuple:
-    """A path JSON object ``{"start": [x, y], "pieces": [...]}`` as (start, pieces), numbers exact."""
+def read_path(raw, where: str, waits: bool = False) -> tuple:
+    """A path JSON object ``{"start": [x, y], "pieces": [...]}`` as (start, pieces), numbers exact; ``waits``:
+    ``{"wait": [x, y]}`` pieces are allowed (timed plans)."""
     if not isinstance(raw, dict) or "start" not in raw or not isinstance(raw.get("pieces"), list):
         raise MalformedInput("path must be {\"start\": [x, y], \"pieces\": [...]}", where)
     start = exact_pair(raw["start"], f"{where}.start")
@@ -211,6 +253,10 @@ def read_path(raw, where: str) -> tuple:
         pw = f"{where}.pieces[{k}]"
         if isinstance(pc, dict) and set(pc) == {"line"}:
             pieces.append(Line(exact_pair(pc["line"], f"{pw}.line")))
+        elif isinstance(pc, dict) and set(pc) == {"wait"}:
+            if not waits:
+                raise MalformedInput("a wait piece needs a timed plan (\"kind\": \"timed\")", f"{pw}.wait")
+            pieces.append(Wait(exact_pair(pc["wait"], f"{pw}.wait")))
         elif isinstance(pc, dict) and set(pc) == {"arc"} and isinstance(pc["arc"], dict):
             a = pc["arc"]
             if not isinstance(a.get("ccw"), bool):
@@ -218,7 +264,8 @@ def read_path(raw, where: str) -> tuple:
             pieces.append(Arc(exact_pair(a.get("center"), f"{pw}.arc.center"),
                               exact_pair(a.get("to"), f"{pw}.arc.to"), a["ccw"]))
         else:
-            raise MalformedInput("a piece is {\"line\": [x, y]} or {\"arc\": {\"center\", \"to\", \"ccw\"}}", pw)
+            raise MalformedInput("a piece is {\"line\": [x, y]}, {\"arc\": {\"center\", \"to\", \"ccw\"}} or, in "
+                                 "timed plans, {\"wait\": [x, y]}", pw)
     return start, pieces
 
 

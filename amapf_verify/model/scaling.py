@@ -83,8 +83,9 @@ def scale_instance(instance, k: int):
 
 def scale_plan(plan, k: int):
     """The plan with every point multiplied by 2^k (exactly in the exact kernel; doubles by a power of two are
-    exact too unless they underflow, and a float plan is certified exactly anyway).  Times are unchanged."""
-    from .plan import Arc, Line, Move, Path, Plan
+    exact too unless they underflow, and a float plan is certified exactly anyway).  Times are unchanged, so a timed
+plan's speed bound scales too."""
+    from .plan import Arc, Move, Path, Plan
 
     f = mpq(2) ** k
     if plan.kernel == "float":
@@ -95,7 +96,9 @@ def scale_plan(plan, k: int):
 
     moves = []
     for mv in plan.moves:
-        pieces = [Arc(pt(pc.center), pt(pc.to), pc.ccw) if isinstance(pc, Arc) else Line(pt(pc.to))
+        pieces = [Arc(pt(pc.center), pt(pc.to), pc.ccw) if isinstance(pc, Arc) else type(pc)(pt(pc.to))
                   for pc in mv.path.pieces]
         moves.append(Move(mv.agent, mv.goal, Path(pt(mv.path.start), pieces), mv.times, dict(mv.info)))
-    return Plan(moves=moves, radius=plan.radius * f, kind=plan.kind, algorithm=plan.algorithm, kernel=plan.kernel)
+    return Plan(moves=moves, radius=plan.radius * f, kind=plan.kind, algorithm=plan.algorithm, kernel=plan.kernel,
+                agents=plan.agents, at_goal=plan.at_goal,
+                max_speed=plan.max_speed * f if plan.kind == "timed" else plan.max_speed)

@@ -22,8 +22,9 @@ def move(agent, goal, start, pieces, times=None):
     return m
 
 
-def plan(moves, kind="sequential", radius=1):
-    return load_plan({"radius": radius, "kind": kind, "moves": moves})
+def plan(moves, kind="sequential", radius=1, **fields):
+    """A plan from moves; ``fields``: further top-level fields (``agents``, ``at_goal``, ``max_speed``)."""
+    return load_plan({"radius": radius, "kind": kind, "moves": moves, **fields})
 
 
 def instance(starts, goals, obstacles=(), bounds=None, radius=1):

@@ -10,7 +10,14 @@ from hypothesis import strategies as st
 
 from amapf_verify.certify import certify
 
-from .helpers import arc, instance, line, move, plan
+from .helpers import arc, instance, line, move
+from .helpers import plan as make_plan
+
+
+def plan(moves, kind="timed", **fields):
+    """The timed plans of the tests below move up to 10 units per time unit: their speed bound is 100 (the speed
+    check itself is tested in test_timed_model.py)."""
+    return make_plan(moves, kind, **{"max_speed": 100, **fields})
 
 EPS30 = Fraction(1, 10 ** 30)
 
