@@ -156,11 +156,18 @@ class Certificate:
     def certified(self) -> bool:
         return not self.violations
 
+    @property
+    def undecided(self) -> bool:
+        """Not certified only because some question stayed undecided: nothing was found violated (exit 3)."""
+        return bool(self.violations) and all(v.check == "undecided" for v in self.violations)
+
     def to_json(self) -> dict:
         out = {"format": CERTIFICATE_FORMAT, "certified": self.certified, "kernel": self.kernel,
                "kind": self.kind, "radius": self.radius_text,
                "violations": [v.to_json() for v in self.violations],
                "min_agent_gap": self.min_agent_gap, "min_clearance": self.min_clearance, "counts": self.counts}
+        if self.undecided:
+            out["verdict"] = "undecided"
         if self.recheck is not None:
             out["recheck"] = self.recheck.to_json()
         return out

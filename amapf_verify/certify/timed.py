@@ -265,7 +265,7 @@ def _sq_enclosure(K, pa, pb, u, v, memo):
             balls.append(hit[0])
         T = balls[0].union(balls[1])
         (ax, ay), (bx, by) = A.at(T), B.at(T)
-        return (ax - bx) ** 2 + (ay - by) ** 2
+        return _square(ax - bx) + _square(ay - by)
     finally:
         flint.ctx.prec = old
 
@@ -285,13 +285,26 @@ def _sweep(K, arc, u, w):
     return -phi if sc <= 0 else phi - two_pi  # clockwise: turn in (−2π, 0]
 
 
+def _square(x):
+    """x² as a ball.  Not ``x ** 2``: python-flint computes that as a real power, which is nan for a ball holding 0
+    (two mirrored agents' y difference, say) — every box was then undecided.  x·x does not know its factors are one
+    number, so the negative part it may hold is cut off."""
+    return (x * x).nonnegative_part()
+
+
 def branch_and_bound(K, pa, pb, u, v, bound_sq):
     """Decide min over t ∈ [u, v] of |a(t) − b(t)|² ≥ bound (u, v finite kernel numbers).
 
     Returns ("safe", lo, hi, touch) — lo a double lower bound of the minimum (every box decided ≥ bound), hi the
     smallest squared distance enclosure's upper end seen at a sampled instant, touch True when an end of [u, v] is
-    an exact contact —, ("violated", t, hi) with t an instant of [u, v] where the squared distance is decided
-    < bound (≤ hi), or ("undecided", t_lo, t_hi).
+    an exact contact —, ("violated", t, d, lo, where) with t an instant of [u, v] where the squared distance is
+    decided < bound (d its ball; lo an arb lower bound of the minimum over [u, v], ``where`` the two centres at t
+    as float pairs), or ("undecided", t_lo, t_hi).
+
+    Best first: the box of smallest lower bound is split next, so the search goes where the agents are closest and
+    never bisects towards a well-separated end (depth first, it once split [0, 2] down to [0, 5·10⁻³²⁴] next to an
+    end 2.8 apart).  No box is split below 2⁻⁶⁰ of the interval; an unsafe box that small, or the budget spent, is
+    undecided.  After a violation the search goes on a little, only to bound the minimum for the reported depth.
 
     An end whose distance ball straddles the bound is decided exactly when both positions there are exact (piece
     ends, lines): below the bound is a violation; exactly at it — a contact, safe for open discs — the boxes next
@@ -300,6 +313,8 @@ def branch_and_bound(K, pa, pb, u, v, bound_sq):
     a line or a standing point it cannot vanish unless its coefficient does (a non-zero algebraic angle has a
     transcendental cosine, Lindemann–Weierstrass), so bisection reaches a box that proves it.  Safe boxes are
     refined a little further only to tighten the reported minimum; the safety decision never depends on it."""
+    import heapq
+
     old = flint.ctx.prec
     flint.ctx.prec = BNB_PREC
     try:
@@ -310,7 +325,7 @@ def branch_and_bound(K, pa, pb, u, v, bound_sq):
 
         def dist_sq(T):
             (ax, ay), (bx, by) = A.at(T), B.at(T)
-            return (ax - bx) ** 2 + (ay - by) ** 2
+            return _square(ax - bx) + _square(ay - by)
 
         def slope_box(T):
             (ax, ay), (bx, by) = A.at(T), B.at(T)
@@ -328,50 +343,90 @@ def branch_and_bound(K, pa, pb, u, v, bound_sq):
                 return natural.intersection(mean_value)
             return natural
 
+        def lower(d) -> float:
+            """The largest double ≤ every value of the ball (a 4 stays 4: contacts must not look closer)."""
+            low = d.lower()
+            x = float(low)
+            if not math.isfinite(x):
+                return -math.inf
+            return x if flint.arb(x) <= low else math.nextafter(x, -math.inf)
+
+        b_mid = bound.mid()
+
+        def key(d) -> float:
+            """Heap order: the lower end relative to the bound, so that 10⁻¹⁵ below 4 still orders boxes."""
+            x = float((d.lower() - b_mid).lower())
+            return x if math.isfinite(x) else -math.inf
+
         best_up = np.inf
+        worst = None  # (squared distance ball, instant, time ball) of the closest sampled instant below the bound
         touch = {}  # "u" / "v": the end is an exact contact (distance exactly the bound)
         for name, t, ball, exact_t in (("u", u_lo, _ball(K, u), u), ("v", v_lo, _ball(K, v), v)):
             d = dist_sq(ball)
             if d < bound:
-                return ("violated", t, float(d.upper()))
-            if not d >= bound:  # straddles: decide exactly where the positions are exact
+                worst = (d, t, ball)
+            elif not d >= bound:  # straddles: decide exactly where the positions are exact
                 pa_t, pb_t = position_at(K, pa, exact_t), position_at(K, pb, exact_t)
                 if pa_t is not None and pb_t is not None:
                     c = K.cmp(sq(K, pa_t, pb_t), bound_sq)
                     if c < 0:
-                        return ("violated", t, float(d.upper()))
+                        worst = (d, t, ball)
                     if c == 0:
                         touch[name] = True
             best_up = min(best_up, float(d.upper()))
-        stack = [(u_lo, v_hi)]
-        boxes, lowest = 0, np.inf
-        while stack:
-            lo, hi = stack.pop()
+        min_width = (v_hi - u_lo) * 2.0 ** -60
+        heap, boxes, unsafe, settled = [], 0, 0, []  # settled: lower ends (arb) of boxes no longer split
+
+        def push(lo, hi):
+            nonlocal boxes, unsafe
             boxes += 1
             dsq = dist_sq_box(lo, hi)
-            mid = lo + (hi - lo) / 2
             safe = dsq >= bound
             if not safe and (("u" in touch and lo == u_lo) or ("v" in touch and hi == v_hi)):
                 g = slope_box(flint.arb(lo).union(flint.arb(hi)))
                 # growing away from the contact end over the whole box: every value ≥ the end's, = the bound
                 if (lo == u_lo and "u" in touch and g >= 0) or (hi == v_hi and "v" in touch and g <= 0):
-                    lowest = min(lowest, float(bound.lower()))
-                    continue
-            splittable = lo < mid < hi
-            if safe and (boxes >= BNB_BOXES // 2 or not splittable
-                         or float(dsq.lower()) >= best_up * (1 - 1e-6)):  # display only: tight enough
-                lowest = min(lowest, float(dsq.lower()))
+                    return  # its minimum is the contact's, exactly the bound: the caller offers that (touch)
+            unsafe += not safe
+            heapq.heappush(heap, (key(dsq), boxes, lo, hi, safe, dsq.lower()))
+
+        push(u_lo, v_hi)
+        depth_budget = boxes + BNB_BOXES // 4  # after a violation: boxes spent on the reported depth only
+        while heap:
+            _, _, lo, hi, safe, low = heap[0]
+            if worst is not None:  # the minimum is in [low, worst]: stop once that pins the depth to 0.1 %
+                if boxes >= depth_budget or worst[0].upper() - low <= (bound - worst[0].upper()) * 1e-3:
+                    break
+            elif unsafe == 0 and (boxes >= BNB_BOXES // 2 or float(low) >= best_up * (1 - 1e-6)):
+                break  # every box safe, and the reported minimum tight enough (display only)
+            heapq.heappop(heap)
+            unsafe -= not safe
+            mid = lo + (hi - lo) / 2
+            if not (lo < mid < hi and hi - lo > min_width) or boxes >= BNB_BOXES:
+                if not safe and worst is None:
+                    return ("undecided", lo, hi)
+                settled.append(low)
                 continue
             if u_hi < mid < v_lo:  # an instant truly inside the common interval
                 dm = dist_sq(flint.arb(mid))
-                if dm < bound:
-                    return ("violated", mid, float(dm.upper()))
+                if dm < bound and (worst is None or dm.upper() < worst[0].upper()):
+                    if worst is None:
+                        depth_budget = boxes + BNB_BOXES // 4
+                    worst = (dm, mid, flint.arb(mid))
                 best_up = min(best_up, float(dm.upper()))
-            if not safe and (boxes >= BNB_BOXES or not splittable):
-                return ("undecided", lo, hi)
-            stack.append((mid, hi))
-            stack.append((lo, mid))
-        return ("safe", lowest, best_up, bool(touch))
+            push(lo, mid)
+            push(mid, hi)
+        lows = settled + [h[5] for h in heap]
+        if worst is not None:
+            d, t, ball = worst
+            lowest = d.lower()
+            for x in lows:  # exact ends (radius 0): compared exactly, not as doubles that may tie
+                if x < lowest:
+                    lowest = x
+            (ax, ay), (bx, by) = A.at(ball), B.at(ball)
+            where = ([float(ax.mid()), float(ay.mid())], [float(bx.mid()), float(by.mid())])
+            return ("violated", t, d, lowest, where)
+        return ("safe", min([math.inf] + [lower(x) for x in lows]), best_up, bool(touch))
     finally:
         flint.ctx.prec = old
 
@@ -526,6 +581,8 @@ def _check_arc_pair(K, i, j, pa, pb, u, v, bound, required, minimum, out, where)
             result = branch_and_bound(K, pa, pb, u, v, bound)
             if result[0] == "safe":
                 minimum.offer_enclosure(result[1], result[2], where)
+                if result[3]:
+                    minimum.offer(bound, where)  # an exact contact at an end of the common interval
                 return exact_count
             arc = pa if pa.kind == "arc" else pb
             if K.cmp(u, arc.t0) == 0 and K.cmp(v, arc.t1) == 0:  # the whole arc: its distance is the minimum
@@ -540,10 +597,7 @@ def _check_arc_pair(K, i, j, pa, pb, u, v, bound, required, minimum, out, where)
             minimum.offer(bound, where)  # an exact contact at an end of the common interval
         return exact_count
     if result[0] == "violated":
-        hi = result[2]
-        out.append(Violation("agent_gap", f"agents {i} and {j} are closer than {K.to_str(required)} at "
-                             f"t ≈ {result[1]:.17g} (squared distance ≤ {hi:.17g})", **where,
-                             required=K.to_str(required), time=[result[1], result[1]]))
+        out.append(_enclosed_violation(K, i, j, result, required, minimum, where))
         return exact_count
     exact_count += 1
     if pa.kind != "stand" and pb.kind != "stand":
@@ -563,6 +617,31 @@ def _check_arc_pair(K, i, j, pa, pb, u, v, bound, required, minimum, out, where)
                          f"{result[2]:.17g}] undecided within the branch-and-bound budget", **where,
                          required=K.to_str(required), time=[result[1], result[2]]))
     return exact_count
+
+
+def _enclosed_violation(K, i, j, result, required, minimum, where) -> Violation:
+    """A violation branch and bound found: decided below 2r at one instant; the distance and the depth (in r) are
+    reported as enclosures — the sampled instant's upper end and the search's lower bound of the minimum."""
+    _, t, d, lowest, (p_i, p_j) = result
+    old = flint.ctx.prec
+    flint.ctx.prec = BNB_PREC
+    try:
+        two_r = _ball(K, required)
+        r = two_r / 2
+        dist_hi, dist_lo = d.upper().sqrt(), lowest.nonnegative_part().sqrt()
+        depth_lo, depth_hi = ((two_r - dist_hi) / r).lower(), ((two_r - dist_lo) / r).upper()
+        short_lo, short_hi = float((two_r - dist_hi).lower()), float((two_r - dist_lo).upper())
+        minimum.offer_enclosure(float(lowest.lower()), math.nextafter(float(d.upper()), math.inf), where)
+    finally:
+        flint.ctx.prec = old
+    size = f"{short_lo:.2g}" if f"{short_lo:.2g}" == f"{short_hi:.2g}" else f"{short_lo:.2g} to {short_hi:.2g}"
+    in_r = "" if K.cmp(K.num(required), K.num(2)) == 0 else f" = {float(depth_lo):.2g} r"
+    return Violation("agent_gap", f"agents {i} and {j} are closer than {K.to_str(required)} at t ≈ {t:.17g}: "
+                     f"distance in [{float(dist_lo):.17g}, {float(dist_hi):.17g}] (need {K.to_str(required)}; "
+                     f"short by {size}{in_r})", **where, required=K.to_str(required), time=[t, t],
+                     distance_float=float(dist_hi), gap_float=-short_lo, depth_r=float(depth_lo),
+                     depth_r_bounds=[float(depth_lo), float(depth_hi)], point={"float": p_i},
+                     other_point={"float": p_j})
 
 
 def _offer_lower(K, minimum, sq_lower, where) -> None:

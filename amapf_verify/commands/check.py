@@ -14,7 +14,7 @@ import sys
 import time
 from pathlib import Path
 
-from ..errors import EXIT_FAILED, EXIT_OK, MalformedInput
+from ..errors import EXIT_FAILED, EXIT_OK, EXIT_UNKNOWN, MalformedInput
 from ..jsonio import dumps, load_exact, write_json
 from ..junit import Case, write_junit
 from ..model import load_plan
@@ -144,7 +144,16 @@ def run(args) -> int:
         sys.stdout.write(dumps(out))
     else:  # with -o - the certificate is standard output: the summary goes to stderr
         _summary(cert, out, sys.stderr if args.output == STDOUT else sys.stdout)
-    return EXIT_OK if ok else EXIT_FAILED
+    return _exit_code(cert, ok)
+
+
+def _exit_code(cert, ok: bool) -> int:
+    """0 certified; 3 when nothing was found violated but something stayed undecided; 1 otherwise."""
+    if ok:
+        return EXIT_OK
+    if cert.undecided and (cert.recheck is None or cert.recheck.agrees):
+        return EXIT_UNKNOWN
+    return EXIT_FAILED
 
 
 def _figure(args, cert) -> None:
@@ -212,7 +221,8 @@ def batch_pairs(spec: str) -> list:
 
 def _run_batch(args) -> int:
     """Certify every pair; one line per pair; malformed pairs and crashes are recorded and the rest still run.
-    Exit: 4 if a pair crashed, else 2 if one was malformed, else 1 if one is not certified, else 0."""
+    Exit: 4 if a pair crashed, else 2 if one was malformed, else 1 if one is not certified, else 3 if one is
+    undecided, else 0."""
     import traceback
 
     from ..errors import EXIT_INTERNAL, EXIT_MALFORMED, write_error_log
@@ -226,10 +236,12 @@ def _run_batch(args) -> int:
             try:
                 cert, ok = _certify_pair(inst, plan, None, args.kernel, progress=False, snap=args.snap)
                 case = _case(name, cert, ok, time.perf_counter() - t0)
-                status = "CERTIFIED" if ok else "NOT CERTIFIED"
+                code = _exit_code(cert, ok)
+                status = {EXIT_OK: "CERTIFIED", EXIT_UNKNOWN: "UNDECIDED"}.get(code, "NOT CERTIFIED")
                 detail = case.message
                 results.append({"name": name, "instance": inst, "plan": plan, "certified": ok,
-                                "violations": len(cert.violations)})
+                                "violations": len(cert.violations), **({"undecided": True} if code == EXIT_UNKNOWN
+                                                                       else {})})
             except MalformedInput as exc:
                 case = Case("check", name, "error", f"malformed input: {exc}", time.perf_counter() - t0)
                 status, detail = "MALFORMED", str(exc)
@@ -262,7 +274,10 @@ def _run_batch(args) -> int:
         return EXIT_INTERNAL
     if any(r.get("malformed") for r in results):
         return EXIT_MALFORMED
-    return EXIT_OK if counts["passed"] == len(cases) else EXIT_FAILED
+    if counts["passed"] == len(cases):
+        return EXIT_OK
+    undecided = sum(1 for r in results if r.get("undecided"))
+    return EXIT_UNKNOWN if undecided == len(cases) - counts["passed"] else EXIT_FAILED
 
 
 def _location(v) -> str:
@@ -290,7 +305,7 @@ def _short(text: str) -> str:
 def _summary(cert, out, stream=None) -> None:
     print = functools.partial(builtins.print, file=stream or sys.stdout)  # noqa: A001 — every line to one stream
 
-    word = "CERTIFIED" if cert.certified else "NOT CERTIFIED"
+    word = "CERTIFIED" if cert.certified else "UNDECIDED" if cert.undecided else "NOT CERTIFIED"
     print(f"{word} ({out['kind']} plan, {out['counts']['moves']} moves, kernel {out['kernel']})")
     if getattr(cert, "snap", None):
         print(f"  {cert.snap}")

@@ -301,3 +301,96 @@ def test_arc_arc_distance_is_sound_and_tight(c1, c2, t, rho, ccw):
     best, slack = _sampled_min_distance(K, A, B)
     assert got <= best + 1e-9
     assert got >= best - slack - 1e-9
+
+
+# ----- issue 19.2: mirrored unit arcs, a real overlap of 10⁻¹⁵ at t = 1 (it used to stall at t ∈ [0, 5e-324]) -----
+def mirrored(c, kernel):
+    """Agent 0 turns ccw round (0, 0) from (3/5, −4/5) to (3/5, 4/5); agent 1 mirrors it clockwise round (c, 0);
+    both on t ∈ [0, 2]."""
+    x1 = f"{c} - 3/5"
+    inst = instance([("3/5", "-4/5"), (x1, "-4/5")], [("3/5", "4/5"), (x1, "4/5")])
+    p = plan([move(0, 0, ("3/5", "-4/5"), [arc(0, 0, "3/5", "4/5")], times=[0, 2]),
+              move(1, 1, (x1, "-4/5"), [arc(c, 0, x1, "4/5", ccw=False)], times=[0, 2])], kind="timed",
+             max_speed=1)
+    return certify(inst, p, kernel=kernel)
+
+
+def test_mirrored_arcs_overlap_is_found_with_its_depth(exact_kernel):
+    # ground truth (sympy): with φ = acos(3/5)·(t − 1) the centres are (cos φ, sin φ) and (c − cos φ, sin φ), so the
+    # distance is c − 2 cos φ, smallest at t = 1: c − 2 = 2 − 10⁻¹⁵
+    t = sympy.symbols("t", real=True)
+    c = 4 - sympy.Rational(1, 10 ** 15)
+    phi = sympy.acos(sympy.Rational(3, 5)) * (t - 1)
+    d = sympy.sqrt((2 * sympy.cos(phi) - c) ** 2)
+    assert sympy.simplify(d.subs(t, 1) - (2 - sympy.Rational(1, 10 ** 15))) == 0
+    assert _above_on_samples(d, t, 2 - sympy.Rational(1, 10 ** 15), [sympy.Rational(k, 50) for k in range(101)
+                                                                     if k != 50])
+    cert = mirrored("4 - 1/1000000000000000", exact_kernel)
+    if exact_kernel.name == "symbolic":  # its balls are doubles: 10⁻¹⁵ at distance 2 is below their resolution
+        assert checks(cert) in (["agent_gap"], ["undecided"])
+        return
+    assert checks(cert) == ["agent_gap"], cert.violations
+    (v,) = cert.violations
+    assert {v.agent, v.other_agent} == {0, 1}
+    assert abs(v.time[0] - 1) < 1e-6
+    lo, hi = v.depth_r_bounds  # the depth (2r − distance)/r, r = 1, enclosed to 0.1 %
+    assert lo <= 1e-15 <= hi and hi - lo <= 1e-3 * 1e-15
+    assert "short by 1e-15" in v.message
+
+
+def test_mirrored_arcs_touching_certify(exact_kernel):
+    cert = mirrored(4, exact_kernel)
+    assert cert.certified, cert.violations
+
+
+def test_mirrored_arcs_exit_codes(tmp_path):
+    import json
+
+    from amapf_verify.cli import main
+
+    for c, code in (("4 - 1/1000000000000000", 1), ("4", 0)):
+        x1 = f"{c} - 3/5"
+        (tmp_path / "i.json").write_text(json.dumps({"radius": 1, "starts": [["3/5", "-4/5"], [x1, "-4/5"]],
+                                                     "goals": [["3/5", "4/5"], [x1, "4/5"]]}))
+        (tmp_path / "p.json").write_text(json.dumps({"radius": 1, "kind": "timed", "moves": [
+            {"agent": 0, "goal": 0, "times": [0, 2], "path": {"start": ["3/5", "-4/5"], "pieces": [
+                {"arc": {"center": [0, 0], "to": ["3/5", "4/5"], "ccw": True}}]}},
+            {"agent": 1, "goal": 1, "times": [0, 2], "path": {"start": [x1, "-4/5"], "pieces": [
+                {"arc": {"center": [c, 0], "to": [x1, "4/5"], "ccw": False}}]}}]}))
+        assert main(["check", str(tmp_path / "i.json"), str(tmp_path / "p.json")]) == code
+
+
+def test_interior_tangential_contact_is_undecided_exit_3(tmp_path, exact_kernel):
+    # agent 0 as above; agent 1 turns ccw round (1, 0), radius 2, from (1 + 4/√5, −2/√5) to (1 + 4/√5, 2/√5) in the
+    # same time: half the angular speed, the same vertical speed at t = 1, when they are at (1, 0) and (3, 0).
+    # Ground truth: with a = acos(3/5)(t − 1)/2 and c = cos a, the squared distance is 4(1 + c(1 − c))² +
+    # 4 sin²a (1 − c)² ≥ 4, equal only at t = 1 — an exact touch at an interior instant of two turning agents
+    # whose swept arcs come closer than 2: branch and bound cannot prove it, and must say undecided, not unsafe.
+    a = sympy.symbols("a", real=True)  # a = acos(3/5)(t − 1)/2 ∈ [−acos(3/5)/2, acos(3/5)/2]
+    A = (sympy.cos(2 * a), sympy.sin(2 * a))
+    B = (1 + 2 * sympy.cos(a), 2 * sympy.sin(a))
+    f = (A[0] - B[0]) ** 2 + (A[1] - B[1]) ** 2
+    cs = sympy.cos(a)
+    diff = sympy.expand(sympy.expand_trig(f - 4 * (1 + cs * (1 - cs)) ** 2 - 4 * sympy.sin(a) ** 2 * (1 - cs) ** 2))
+    assert sympy.simplify(diff.subs(sympy.sin(a) ** 2, 1 - cs ** 2)) == 0
+    assert f.subs(a, 0) == 4
+    # the arcs' ends below are exact: the half angle of acos(3/5) (in (0, π/2)) has cos 2/√5, sin 1/√5
+    c_half, s_half = 2 / sympy.sqrt(5), 1 / sympy.sqrt(5)
+    assert 2 * c_half ** 2 - 1 == sympy.Rational(3, 5) and 2 * s_half * c_half == sympy.Rational(4, 5)
+    # (instance points are rational: agent 1 comes from (3, −1) on t ∈ [−1, 0] and leaves for (3, 1) on [2, 3], all
+    # the while ≥ 2.19 from agent 0, which stands then)
+    ends = [("1 + 4/sqrt(5)", "-2/sqrt(5)"), ("1 + 4/sqrt(5)", "2/sqrt(5)")]
+    inst = instance([("3/5", "-4/5"), (3, -1)], [("3/5", "4/5"), (3, 1)])
+    p = plan([move(0, 0, ("3/5", "-4/5"), [arc(0, 0, "3/5", "4/5")], times=[0, 2]),
+              move(1, 1, (3, -1), [line(*ends[0]), arc(1, 0, *ends[1]), line(3, 1)], times=[-1, 0, 2, 3])],
+             kind="timed")
+    cert = certify(inst, p, kernel=exact_kernel)
+    assert checks(cert) == ["undecided"], cert.violations
+    assert abs(cert.violations[0].time[0] - 1) < 1e-3
+    import json
+
+    from amapf_verify.cli import main
+
+    (tmp_path / "i.json").write_text(json.dumps(inst.to_json()))
+    (tmp_path / "p.json").write_text(json.dumps(p.to_json()))
+    assert main(["check", str(tmp_path / "i.json"), str(tmp_path / "p.json"), "--kernel", exact_kernel.name]) == 3
