@@ -38,6 +38,8 @@ def to_xml(suite: str, cases: "list[Case]", seconds: float = 0.0) -> str:
         if c.outcome != "passed":
             child = ET.SubElement(tc, c.outcome, message=c.message[:1000])
             child.text = c.details or c.message
+        elif c.message:  # a passed case with a label (check --tolerance: "certified within TOL·r, not exactly")
+            ET.SubElement(tc, "system-out").text = c.message
     ET.indent(root)
     return ET.tostring(root, encoding="unicode", xml_declaration=True) + "\n"
 

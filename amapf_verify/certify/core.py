@@ -35,14 +35,20 @@ def _locate(K, instance, plan, violations) -> None:
             v.point, v.parameter = where["point"], where["parameter"]
 
 
-def certify(instance, plan, kernel="exact", progress=None) -> Certificate:
+def certify(instance, plan, kernel="exact", progress=None, tolerance=None) -> Certificate:
     """Certify ``plan`` for ``instance``; raises MalformedInput when the plan does not fit the instance.
-    ``progress(done, total)``, if given, is called after every move (the CLI shows it on a terminal)."""
+    ``progress(done, total)``, if given, is called after every move (the CLI shows it on a terminal).
+
+    ``tolerance`` (a number 0 < TOL < 1, units of r): certify the weaker claim "within TOL·r" instead — agents
+    ≥ (2 − TOL)·r apart, ≥ (1 − TOL)·r from obstacles and bounds, no piece more than TOL·r ahead of the speed
+    bound — exactly as strictly as the plain claim.  ``check --tolerance`` reports it as its own verdict."""
     K = get_kernel(kernel)
     check_structure(instance, plan)
     r = K.num(instance.radius)
-    two_r = 2 * r
-    agent_bound, obstacle_bound = two_r * two_r, r * r
+    slack = None if tolerance is None else K.num(tolerance) * r
+    two_r = 2 * r if slack is None else 2 * r - slack
+    clear_r = r if slack is None else r - slack
+    agent_bound, obstacle_bound = two_r * two_r, clear_r * clear_r
     starts = [kpoint(K, p) for p in instance.starts]
     goals = [kpoint(K, p) for p in instance.goals]
     obs = Obstacles(K, instance)
@@ -82,7 +88,8 @@ def certify(instance, plan, kernel="exact", progress=None) -> Certificate:
     idle = [a for a in range(len(starts)) if not moved[a]]
     # an agent that never moves must itself stand clear of the obstacles (a point piece)
     clear_items += [(None, a, None, Seg(starts[a], starts[a])) for a in idle]
-    counts["exact_evaluations"] += check_clearance(K, obs, clear_items, obstacle_bound, r, clear_min, violations)
+    counts["exact_evaluations"] += check_clearance(K, obs, clear_items, obstacle_bound, clear_r, clear_min,
+                                                   violations)
     if plan.kind == "sequential":
         counts["exact_evaluations"] += _idle_pairs(K, idle, starts, agent_bound, two_r, agent_min, violations)
     else:
@@ -91,12 +98,12 @@ def certify(instance, plan, kernel="exact", progress=None) -> Certificate:
 
         counts["exact_evaluations"] += check_timed(K, plan, starts, all_pieces, agent_bound, two_r, agent_min,
                                                    violations)
-        counts["exact_evaluations"] += check_speed(K, plan, all_pieces, r, violations)
+        counts["exact_evaluations"] += check_speed(K, plan, all_pieces, r, violations, slack)
     check_goals(K, goals, positions, violations, labeled=plan.agents == "labeled")
     violations = merge_duplicates(violations)
     _locate(K, instance, plan, violations)
     return Certificate(kernel=K.name, kind=plan.kind, radius_text=K.to_str(r), violations=violations,
-                       min_agent_gap=agent_min.to_json(two_r), min_clearance=clear_min.to_json(r), counts=counts)
+                       min_agent_gap=agent_min.to_json(two_r), min_clearance=clear_min.to_json(clear_r), counts=counts)
 
 
 def _idle_pairs(K, idle, starts, bound, required, minimum, out) -> int:

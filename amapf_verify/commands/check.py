@@ -39,9 +39,39 @@ def add_arguments(parser) -> None:
                     help="write JUnit XML: one test case per pair (with --batch) or for the one pair")
     output_argument(parser, "--figure", metavar="OUT.png",
                     help="draw the instance, the plan and a marked closest approach for each violation (PNG)")
-    parser.add_argument("--snap", action="store_true",
+    parser.add_argument("--snap", nargs="?", const=DEFAULT_SNAP_TOLERANCE, default=None, metavar="TOL",
+                        type=_tolerance_argument("--snap", zero_ok=True),
                         help="float plans from other planners: snap path ends onto the exact starts/goals and arc "
-                             "ends onto their circles (exactly), report how far each point moved, certify the result")
+                             "ends onto their circles (exactly), and in timed plans make each straight moving "
+                             "section's duration exactly length / max_speed when within TOL·r of it (default "
+                             f"{DEFAULT_SNAP_TOLERANCE}); report what moved, certify the result")
+    parser.add_argument("--tolerance", metavar="TOL", default=None, type=_tolerance_argument("--tolerance"),
+                        help="when not certified exactly, also decide the labelled verdict 'certified within TOL·r': "
+                             "agents ≥ (2 − TOL)·r apart, ≥ (1 − TOL)·r from obstacles, at most TOL·r ahead of the "
+                             "speed bound (0 < TOL < 1; exit 0, never plain CERTIFIED)")
+
+
+#: --snap without a value: durations within 10⁻⁶ r of length / max_speed are taken to be exactly that
+DEFAULT_SNAP_TOLERANCE = "1e-6"
+
+
+def _tolerance_argument(flag: str, zero_ok: bool = False):
+    """argparse type: an exact number TOL in units of r, 0 ≤ TOL < 1 (0 < TOL for --tolerance)."""
+    import argparse
+
+    from ..numbers.parse import read_exact_number
+
+    def parse(text):
+        try:
+            value = read_exact_number(str(text), flag)
+        except MalformedInput as exc:
+            raise argparse.ArgumentTypeError(f"{flag} takes a number (units of r): {exc.message}") from None
+        if value < 0 or value >= 1 or (value == 0 and not zero_ok):
+            raise argparse.ArgumentTypeError(f"{flag} takes a number {'0' if zero_ok else ''} ≤ TOL < 1 "
+                                             f"(units of r), got {text}".replace("  ", " "))
+        return value
+
+    return parse
 
 
 #: violations a float planner's rounding produces (ends off the exact points, arcs off their circles)
@@ -74,25 +104,48 @@ def _snap_summary(moved: list) -> str:
     return f"--snap moved {len(moved)} point(s), at most {size:.3g} ({where})"
 
 
+def _durations_summary(changed: list) -> str:
+    m, k, size = max(changed, key=lambda c: c[2])
+    return (f"--snap made {len(changed)} duration(s) exactly length / max_speed, the largest change {size:.3g} "
+            f"(move {m} piece {k})")
+
+
+def snapped_plan(plan, instance, snap):
+    """(plan, note): ``plan`` snapped with tolerance ``snap`` (units of r) — ends and arcs, then timed durations."""
+    from ..model import snap_durations, snap_to_exact
+
+    snapped = snap_to_exact(plan, instance)
+    note = _snap_summary(snap_displacements(plan, snapped))
+    if snapped.kind == "timed":
+        snapped, changed = snap_durations(snapped, snap * instance.radius)
+        if changed:
+            note += "; " + _durations_summary(changed)
+    return snapped, note
+
+
 def _certify_pair(instance_path: str, plan_path: str, trace_path, kernel: str, progress: bool = True,
-                  snap: bool = False):
-    """(certificate, ok) for one pair; malformed input raises MalformedInput naming the file.  With ``snap`` the
-    plan is snapped exactly first and ``cert.snap`` says what moved; without, ``cert.snap_hint`` says how much
-    snapping would move when only rounding-sized end/arc violations are found."""
+                  snap=None, tolerance=None):
+    """(certificate, ok) for one pair; malformed input raises MalformedInput naming the file.  With ``snap`` (a
+    tolerance in units of r) the plan is snapped exactly first and ``cert.snap`` says what moved; without,
+    ``cert.snap_hint`` says how much snapping would move when only rounding-sized end/arc violations are found.
+    With ``tolerance``, a plan not certified exactly is certified again with the bounds lowered by tolerance·r:
+    ``cert.within_tolerance`` is then True or False (the labelled verdict), and ``ok`` True when it holds."""
     from ..certify import certify, recheck_trace
     from ..model import snap_to_exact
 
     instance = read_instance(instance_path)
     plan = load_plan(plan_path)
     snap_note = None
-    if snap:
-        snapped = snap_to_exact(plan, instance)
-        snap_note = _snap_summary(snap_displacements(plan, snapped))
-        plan = snapped
+    if snap is not None:
+        plan, snap_note = snapped_plan(plan, instance, snap)
     trace = load_exact(trace_path, "trace file") if trace_path else None
     try:
         with counter(len(plan.moves), "certify", unit="move", min_total=200, enabled=progress) as tick:
             cert = certify(instance, plan, kernel=kernel, progress=lambda done, total: tick())
+        cert.within_tolerance = None
+        if tolerance is not None and not cert.certified:
+            loose = certify(instance, plan, kernel=kernel, tolerance=tolerance)
+            cert.tolerance, cert.within_tolerance = tolerance, loose.certified
         if trace is not None:
             cert.recheck = recheck_trace(instance, trace, kernel=kernel)
     except MalformedInput as exc:  # name the file, not just the document
@@ -103,14 +156,14 @@ def _certify_pair(instance_path: str, plan_path: str, trace_path, kernel: str, p
         raise MalformedInput(exc.message, where) from None
     cert.snap = snap_note
     cert.snap_hint = None
-    if not snap and not cert.certified and any(v.check in ROUNDING_CHECKS for v in cert.violations):
+    if snap is None and not cert.certified and any(v.check in ROUNDING_CHECKS for v in cert.violations):
         moved = snap_displacements(plan, snap_to_exact(plan, instance))
         if moved:
             size = max(t[2] for t in moved)
             cert.snap_hint = (f"{sum(1 for v in cert.violations if v.check in ROUNDING_CHECKS)} violation(s) are "
                               f"path or arc ends off their exact points by up to {size:.3g}; if that is a float "
                               "planner's rounding, rerun with --snap")
-    return cert, cert.certified and (cert.recheck is None or cert.recheck.agrees)
+    return cert, (cert.certified or bool(cert.within_tolerance)) and (cert.recheck is None or cert.recheck.agrees)
 
 
 def required_extras(args) -> list:
@@ -129,10 +182,9 @@ def run(args) -> int:
     if not (args.instance and args.plan):
         raise MalformedInput("give INSTANCE and PLAN (or --batch DIR_OR_LIST)", "arguments")
     t0 = time.perf_counter()
-    cert, ok = _certify_pair(args.instance, args.plan, args.trace, args.kernel, snap=args.snap)
-    out = cert.to_json()
-    if cert.snap or cert.snap_hint:
-        out["snap"] = cert.snap or cert.snap_hint
+    cert, ok = _certify_pair(args.instance, args.plan, args.trace, args.kernel, snap=args.snap,
+                             tolerance=args.tolerance)
+    out = certificate_json(cert)
     if args.figure:
         _figure(args, cert)
     if args.output:
@@ -147,6 +199,25 @@ def run(args) -> int:
     return _exit_code(cert, ok)
 
 
+def certificate_json(cert) -> dict:
+    """The certificate JSON, with what --snap did and, under --tolerance, the labelled verdict."""
+    out = cert.to_json()
+    if cert.snap or cert.snap_hint:
+        out["snap"] = cert.snap or cert.snap_hint
+    if cert.within_tolerance is not None:
+        out["tolerance"] = str(cert.tolerance)
+        out["verdict"] = "certified_within_tolerance" if cert.within_tolerance else out.get("verdict", "not_certified")
+    return out
+
+
+def _verdict_word(cert) -> str:
+    if cert.certified:
+        return "CERTIFIED"
+    if cert.within_tolerance:
+        return f"CERTIFIED WITHIN {float(cert.tolerance):.3g}·r (not exactly)"
+    return "UNDECIDED" if cert.undecided else "NOT CERTIFIED"
+
+
 def _exit_code(cert, ok: bool) -> int:
     """0 certified; 3 when nothing was found violated but something stayed undecided; 1 otherwise."""
     if ok:
@@ -157,20 +228,22 @@ def _exit_code(cert, ok: bool) -> int:
 
 
 def _figure(args, cert) -> None:
-    from ..model import snap_to_exact
     from ..outputs import write_atomic
     from ..report.figures import png_bytes, violations_figure
 
     instance = read_instance(args.instance)
     plan = load_plan(args.plan)
-    if args.snap:
-        plan = snap_to_exact(plan, instance)
+    if args.snap is not None:
+        plan, _ = snapped_plan(plan, instance, args.snap)
     word = "certified" if cert.certified else f"{len(cert.violations)} violation(s)"
     write_atomic(args.figure, png_bytes(violations_figure(instance, plan, cert.violations,
                                                           f"{Path(args.plan).name}: {word}")))
 
 
 def _case(name: str, cert, ok: bool, seconds: float):
+    if ok and not cert.certified:  # --tolerance: passed, and labelled as what it is
+        return Case("check", name, "passed", f"{_verdict_word(cert)}: {len(cert.violations)} exact violation(s)",
+                    seconds)
     if ok:
         return Case("check", name, "passed", seconds=seconds)
     lines = [f"[{v.check}] {v.message}" for v in cert.violations[:20]]
@@ -234,10 +307,12 @@ def _run_batch(args) -> int:
         for name, inst, plan in pairs:
             t0 = time.perf_counter()
             try:
-                cert, ok = _certify_pair(inst, plan, None, args.kernel, progress=False, snap=args.snap)
+                cert, ok = _certify_pair(inst, plan, None, args.kernel, progress=False, snap=args.snap,
+                                         tolerance=args.tolerance)
                 case = _case(name, cert, ok, time.perf_counter() - t0)
                 code = _exit_code(cert, ok)
-                status = {EXIT_OK: "CERTIFIED", EXIT_UNKNOWN: "UNDECIDED"}.get(code, "NOT CERTIFIED")
+                status = _verdict_word(cert) if code == EXIT_OK else {EXIT_UNKNOWN: "UNDECIDED"}.get(code,
+                                                                                                "NOT CERTIFIED")
                 detail = case.message
                 results.append({"name": name, "instance": inst, "plan": plan, "certified": ok,
                                 "violations": len(cert.violations), **({"undecided": True} if code == EXIT_UNKNOWN
@@ -305,7 +380,7 @@ def _short(text: str) -> str:
 def _summary(cert, out, stream=None) -> None:
     print = functools.partial(builtins.print, file=stream or sys.stdout)  # noqa: A001 — every line to one stream
 
-    word = "CERTIFIED" if cert.certified else "UNDECIDED" if cert.undecided else "NOT CERTIFIED"
+    word = _verdict_word(cert)
     print(f"{word} ({out['kind']} plan, {out['counts']['moves']} moves, kernel {out['kernel']})")
     if getattr(cert, "snap", None):
         print(f"  {cert.snap}")

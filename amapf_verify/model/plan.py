@@ -232,6 +232,37 @@ def snap_to_exact(plan: Plan, instance=None) -> Plan:
                 agents=plan.agents, at_goal=plan.at_goal, max_speed=plan.max_speed)
 
 
+def snap_durations(plan: Plan, tolerance) -> tuple:
+    """A timed plan with each moving straight section's duration made exactly length / max_speed when it is within
+    ``tolerance`` of it (a distance: |duration·V − length| ≤ tolerance), and the sections' start times rebuilt as
+    sums of the durations before them (as CCBS writes them).  Waits and arcs keep their durations (an arc's length
+    is transcendental, not an exact number).  For logs that print durations with 17 digits: 0.99999999999999911 for
+    a section of length 1.  Returns (plan, [(move, piece, |change| as a float)] of the durations changed)."""
+    if plan.kind != "timed":
+        return plan, []
+    K = get_kernel("exact")
+    V, tol = K.num(plan.max_speed), K.num(tolerance)
+    moves, changed = [], []
+    for m, mv in enumerate(plan.moves):
+        times = [K.num(t) for t in mv.times]
+        new, cur = [times[0]], mv.path.start
+        for k, pc in enumerate(mv.path.pieces):
+            dt = times[k + 1] - times[k]
+            if type(pc) is Line:
+                dx, dy = K.num(pc.to[0]) - K.num(cur[0]), K.num(pc.to[1]) - K.num(cur[1])
+                exact_dt = K.sqrt(dx * dx + dy * dy) / V
+                off = dt - exact_dt
+                size = off if K.sign(off) > 0 else -off
+                if K.sign(size) != 0 and K.cmp(size * V, tol) <= 0:
+                    changed.append((m, k, K.to_float(size)))
+                    dt = exact_dt
+            new.append(new[-1] + dt)
+            cur = pc.to
+        moves.append(Move(mv.agent, mv.goal, mv.path, new, dict(mv.info)))
+    return Plan(moves=moves, radius=plan.radius, kind=plan.kind, algorithm=plan.algorithm, kernel=plan.kernel,
+                agents=plan.agents, at_goal=plan.at_goal, max_speed=plan.max_speed), changed
+
+
 def plan_output_json(plan: Plan, instance=None) -> dict:
     """The JSON a planner writes for ``plan``: exact and symbolic plans with their own exact numbers; a float plan
     snapped exactly (:func:`snap_to_exact`) — arc ends on their circles, path ends on the exact starts and goals — so
