@@ -131,6 +131,7 @@ def _certify_pair(instance_path: str, plan_path: str, trace_path, kernel: str, p
     With ``tolerance``, a plan not certified exactly is certified again with the bounds lowered by tolerance·r:
     ``cert.within_tolerance`` is then True or False (the labelled verdict), and ``ok`` True when it holds."""
     from ..certify import certify, recheck_trace
+    from ..certify.cost import cost_bound
     from ..model import snap_to_exact
 
     instance = read_instance(instance_path)
@@ -143,6 +144,7 @@ def _certify_pair(instance_path: str, plan_path: str, trace_path, kernel: str, p
         with counter(len(plan.moves), "certify", unit="move", min_total=200, enabled=progress) as tick:
             cert = certify(instance, plan, kernel=kernel, progress=lambda done, total: tick())
         cert.within_tolerance = None
+        cert.cost = cost_bound(instance, plan)
         if tolerance is not None and not cert.certified:
             loose = certify(instance, plan, kernel=kernel, tolerance=tolerance)
             cert.tolerance, cert.within_tolerance = tolerance, loose.certified
@@ -204,6 +206,8 @@ def certificate_json(cert) -> dict:
     out = cert.to_json()
     if cert.snap or cert.snap_hint:
         out["snap"] = cert.snap or cert.snap_hint
+    if cert.cost is not None:
+        out["cost_bound"] = cert.cost
     if cert.within_tolerance is not None:
         out["tolerance"] = str(cert.tolerance)
         out["verdict"] = "certified_within_tolerance" if cert.within_tolerance else out.get("verdict", "not_certified")
@@ -397,6 +401,11 @@ def _summary(cert, out, stream=None) -> None:
             glo, ghi = m["gap_bounds_float"]
             print(f"  {label}: distance in [{lo:.17g}, {hi:.17g}] (needs ≥ {m['required']}), gap in "
                   f"[{glo:.6g}, {ghi:.6g}] (rigorous float enclosure)")
+    if getattr(cert, "cost", None):
+        c = cert.cost
+        rel = "" if c["relative_gap_float"] is None else f" ({100 * c['relative_gap_float']:.3g} %)"
+        print(f"  cost (sum of arrival times from t = {_short(c['counted_from'])}): {c['cost_float']:.17g} ≥ certified "
+              f"lower bound {c['lower_bound_float']:.17g} ({c['bound']}); gap ≤ {c['gap_float']:.6g}{rel}")
     for v in cert.violations[:20]:
         print(f"  violation [{v.check}]: {v.message}{_location(v)}")
     if len(cert.violations) > 20:

@@ -42,6 +42,10 @@ def run(tmp_path, capsys, duration, *flags):
 def test_exact_touch_at_2r_certifies(tmp_path, capsys):
     code, out = run(tmp_path, capsys, 1)
     assert code == 0 and out["certified"] and out["min_agent_gap"]["distance"] == "1"
+    # cost: arrival times 1 + 2 (agent 1 waits until t = 2); each agent alone needs 1 (labeled, speed 1)
+    c = out["cost_bound"]
+    assert c["cost"] == "3" and c["agents"] == "labeled" and 2 - 1e-15 <= c["lower_bound_float"] <= 2
+    assert c["gap_float"] == pytest.approx(1, rel=1e-12)
 
 
 def test_printed_duration_is_a_strict_violation_with_its_depth(tmp_path, capsys):
