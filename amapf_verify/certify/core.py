@@ -9,6 +9,7 @@ from __future__ import annotations
 
 import numpy as np
 
+from ..model.plan import Wait
 from ..numbers import get_kernel
 from .certificate import Certificate, Minimum, Violation, gap_violation, merge_duplicates
 from .clearance import Obstacles, check_clearance
@@ -24,15 +25,27 @@ MAX_LOCATED = 200
 
 
 def _locate(K, instance, plan, violations) -> None:
-    """Attach the closest-approach point to each contact violation of a sequential plan (see :mod:`.witness`)."""
-    if plan.kind != "sequential":
-        return
+    """Attach the closest-approach point to each contact violation (see :mod:`.witness`): in a sequential plan
+    against standing agents and obstacles; in a timed plan against obstacles, with the time interval the centre is
+    there (timed agent gaps are located by the timed check itself)."""
     from .witness import locate
 
-    for v in [v for v in violations if v.gap is not None][:MAX_LOCATED]:
+    timed = plan.kind == "timed"
+    for v in [v for v in violations if v.gap is not None and not (timed and v.check == "agent_gap")][:MAX_LOCATED]:
         where = locate(K, instance, plan, v)
         if where is not None:
             v.point, v.parameter = where["point"], where["parameter"]
+            if timed:
+                v.time = _time_at(K, plan.moves[v.move], v.piece, where["parameter"])
+
+
+def _time_at(K, move, piece: int, parameter: float) -> list:
+    """[t, t] when a piece's closest approach is at ``parameter`` (constant speed on the piece); a wait's span."""
+    t0, t1 = K.to_float(K.num(move.times[piece])), K.to_float(K.num(move.times[piece + 1]))
+    if isinstance(move.path.pieces[piece], Wait):
+        return [t0, t1]
+    t = t0 + parameter * (t1 - t0)
+    return [t, t]
 
 
 def certify(instance, plan, kernel="exact", progress=None, tolerance=None) -> Certificate:

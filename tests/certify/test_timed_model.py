@@ -165,3 +165,22 @@ def test_arc_speed_against_pi(duration):
     assert cert.certified == bool(truth), cert.violations
     if not truth:
         assert checks(cert) == ["speed"]
+
+
+def test_obstacle_violations_of_timed_pieces_carry_time_and_point():
+    # agent 0 passes the square [4, 6] × [1, 3] on y = 1/2 (needs 1: short by 1/2) on t ∈ [10, 20], then waits
+    # and a second agent waits 1/2 from the square's left side during [0, 5], then leaves upwards along it
+    inst = instance([(0, "1/2"), ("7/2", 2)], [(10, "1/2"), ("7/2", 10)], obstacles=[[(4, 1), (6, 1), (6, 3), (4, 3)]])
+    p = plan([move(0, 0, (0, "1/2"), [line(10, "1/2")], times=[10, 20]),
+              move(1, 1, ("7/2", 2), [wait("7/2", 2), line("7/2", 10)], times=[0, 5, 12])], kind="timed")
+    cert = certify(inst, p)
+    by_agent = {v.agent: v for v in cert.violations if v.check == "clearance"}
+    assert set(by_agent) == {0, 1}
+    v0 = by_agent[0]
+    assert v0.depth_r == pytest.approx(0.5, rel=1e-12, abs=0)
+    # the closest point on y = 1/2 to the square is anywhere on x ∈ [4, 6]: the witness picks one, at the
+    # matching time (x from 0 to 10 over [10, 20]: t = 10 + x)
+    x = float(sympy.Rational(v0.point["exact"][0]))
+    assert 4 <= x <= 6 and v0.time == [pytest.approx(10 + x)] * 2
+    v1 = by_agent[1]
+    assert v1.time == [0.0, 5.0] and v1.point["exact"] == ["7/2", "2"] and v1.piece == 0
