@@ -31,6 +31,9 @@ from .motion import ArcP, Seg, same_point, sq
 #: branch-and-bound budget per pair of phases (boxes examined) and the working precision of the balls
 BNB_BOXES = 4000
 BNB_PREC = 128
+#: undecided as soon as this many disjoint boxes straddle the bound at once: the distance then runs along it (an
+#: exact contact held over a stretch of time), which no bisection decides — the exact fallbacks do
+BNB_MAX_STRADDLING = 64
 
 
 class Phase:
@@ -303,8 +306,8 @@ def branch_and_bound(K, pa, pb, u, v, bound_sq):
 
     Best first: the box of smallest lower bound is split next, so the search goes where the agents are closest and
     never bisects towards a well-separated end (depth first, it once split [0, 2] down to [0, 5·10⁻³²⁴] next to an
-    end 2.8 apart).  No box is split below 2⁻⁶⁰ of the interval; an unsafe box that small, or the budget spent, is
-    undecided.  After a violation the search goes on a little, only to bound the minimum for the reported depth.
+    end 2.8 apart).  No box is split below 2⁻⁶⁰ of the interval; an unsafe box that small, the budget spent, or more
+    than ``BNB_MAX_STRADDLING`` unsafe boxes at once (a contact held over time) is undecided.  After a violation the search goes on a little, only to bound the minimum for the reported depth.
 
     An end whose distance ball straddles the bound is decided exactly when both positions there are exact (piece
     ends, lines): below the bound is a violation; exactly at it — a contact, safe for open discs — the boxes next
@@ -399,6 +402,9 @@ def branch_and_bound(K, pa, pb, u, v, bound_sq):
                     break
             elif unsafe == 0 and (boxes >= BNB_BOXES // 2 or float(low) >= best_up * (1 - 1e-6)):
                 break  # every box safe, and the reported minimum tight enough (display only)
+            if worst is None and unsafe > BNB_MAX_STRADDLING:
+                spans = [(h[2], h[3]) for h in heap if not h[4]]
+                return ("undecided", min(a for a, _ in spans), max(b for _, b in spans))
             heapq.heappop(heap)
             unsafe -= not safe
             mid = lo + (hi - lo) / 2
