@@ -74,83 +74,93 @@ def test_malformed_extended_fields_name_the_place(obj, fragment):
 
 
 # ----- waits --------------------------------------------------------------------------------------------------
-def passing(gap, at_goal=None, t_wait=(1, 3), times1=(0, 4)):
+def passing(gap, at_goal=None, t_wait=(1, 3), times1=(0, 4), kernel="exact"):
     """Agent 0 goes (0, 0) → (5, 0) on [0, 1], waits there on t_wait, then goes on to (5, −10).  Agent 1 passes
     along y = gap from (−5, gap) to (15, gap) on times1 (speed 5)."""
     inst = instance([(0, 0), (-5, str(gap))], [(5, -10), (15, str(gap))])
     t0, t1 = t_wait
     moves = [move(0, 0, (0, 0), [line(5, 0), wait(5, 0), line(5, -10)], times=[0, t0, t1, t1 + 10]),
              move(1, 1, (-5, str(gap)), [line(15, str(gap))], times=list(times1))]
-    return certify(inst, plan(moves, kind="timed", max_speed=5, **({"at_goal": at_goal} if at_goal else {})))
+    return certify(inst, plan(moves, kind="timed", max_speed=5, **({"at_goal": at_goal} if at_goal else {})),
+                   kernel=kernel)
 
 
-def test_moving_against_waiting_touching_and_just_inside():
+def test_moving_against_waiting_touching_and_just_inside(kernel):
     # agent 1 is at x = 5 at t = 2, inside the wait [1, 3]: the centres are exactly gap apart then
-    assert passing(2).certified
-    cert = passing(f"2 - {EPS}")
+    assert passing(2, kernel=kernel.name).certified
+    assert checks(passing("1.5", kernel=kernel.name)) == ["agent_gap"]
+
+
+def test_moving_against_waiting_just_inside(exact_kernel):
+    cert = passing(f"2 - {EPS}", kernel=exact_kernel.name)
     assert checks(cert) == ["agent_gap"]
     v = cert.violations[0]
     assert {v.agent, v.other_agent} == {0, 1} and v.time == [2.0, 2.0]
     assert v.depth_r == pytest.approx(1e-30, rel=1e-9, abs=0)
 
 
-def test_a_wait_elsewhere_is_a_continuity_violation():
+def test_a_wait_elsewhere_is_a_continuity_violation(kernel):
     inst = instance([(0, 0)], [(5, 0)])
     p = plan([move(0, 0, (0, 0), [line(5, 0), wait(5, 1), line(5, 0)], times=[0, 5, 6, 7])], kind="timed")
-    cert = certify(inst, p)
+    cert = certify(inst, p, kernel=kernel.name)
     assert checks(cert) == ["continuity"] and cert.violations[0].piece == 1
 
 
-def test_standing_before_the_first_time_meets_a_mover():
+def test_standing_before_the_first_time_meets_a_mover(kernel):
     # agent 1 stands at (5, 1) until t = 10; agent 0 passes it at t = 5 one unit away: a violation; 2 away: safe
     def run(y):
         inst = instance([(0, 0), (5, y)], [(10, 0), (5, 20)])
         p = plan([move(0, 0, (0, 0), [line(10, 0)], times=[0, 10]),
                   move(1, 1, (5, y), [line(5, 20)], times=[10, 40])], kind="timed")
-        return certify(inst, p)
+        return certify(inst, p, kernel=kernel.name)
 
     assert checks(run(1)) == ["agent_gap"]
     assert run(2).certified
 
 
-def test_at_goal_vanish_frees_the_goal():
+def test_at_goal_vanish_frees_the_goal(kernel):
     # agent 0 reaches (5, 0) at t = 1; agent 1 drives through (5, 0) at t = 3 (and needs (5, 0) clear)
     inst = instance([(0, 0), (5, -10)], [(5, 0), (5, 10)])
     moves = [move(0, 0, (0, 0), [line(5, 0)], times=[0, 5]),
              move(1, 1, (5, -10), [line(5, 10)], times=[5, 25])]
-    assert checks(certify(inst, plan(moves, kind="timed"))) == ["agent_gap"]
-    assert certify(inst, plan(moves, kind="timed", at_goal="vanish")).certified
+    assert checks(certify(inst, plan(moves, kind="timed"), kernel=kernel.name)) == ["agent_gap"]
+    assert certify(inst, plan(moves, kind="timed", at_goal="vanish"), kernel=kernel.name).certified
     # before it arrives it is still there: agent 1 one time unit earlier meets it on the way
     early = [moves[0], move(1, 1, (5, -10), [line(5, 10)], times=[-6, 14])]
-    assert checks(certify(inst, plan(early, kind="timed", at_goal="vanish"))) == ["agent_gap"]
+    assert checks(certify(inst, plan(early, kind="timed", at_goal="vanish"), kernel=kernel.name)) == ["agent_gap"]
 
 
-def test_labels():
+def test_labels(kernel):
     inst = instance([(0, 0), (10, 0)], [(0, 10), (10, 10)])
     crossed = [move(0, 1, (0, 0), [line(0, -5), line(10, 10)], times=[0, 5, 30]),
                move(1, 0, (10, 0), [line(10, 5), line(0, 10)], times=[0, 5, 30])]
     straight = [move(0, 0, (0, 0), [line(0, 10)], times=[0, 10]), move(1, 1, (10, 0), [line(10, 10)], times=[0, 10])]
-    assert certify(inst, plan(straight, kind="timed", agents="labeled")).certified
-    cert = certify(inst, plan(crossed, kind="timed", agents="labeled"))
+    assert certify(inst, plan(straight, kind="timed", agents="labeled"), kernel=kernel.name).certified
+    cert = certify(inst, plan(crossed, kind="timed", agents="labeled"), kernel=kernel.name)
     assert "label" in checks(cert) and "goals" in checks(cert)
-    assert "label" not in checks(certify(inst, plan(crossed, kind="timed")))  # anonymous: any matching
+    assert "label" not in checks(certify(inst, plan(crossed, kind="timed"), kernel=kernel.name))  # any matching
+    # the same claim for a sequential plan
+    seq = [move(0, 1, (0, 0), [line(0, -5), line(10, 10)]), move(1, 0, (10, 0), [line(10, 5), line(0, 10)])]
+    assert "label" in checks(certify(inst, plan(seq, agents="labeled"), kernel=kernel.name))
 
 
 # ----- speed --------------------------------------------------------------------------------------------------
 @pytest.mark.parametrize("duration,speed,ok", [
     (5, None, True), (f"5 - {EPS}", None, False), ("5/2", 2, True), (f"5/2 - {EPS}", 2, False), (10, "1/2", True),
-    (f"10 - {EPS}", "1/2", False)])
-def test_segment_speed_is_decided_exactly(duration, speed, ok):
+    (f"10 - {EPS}", "1/2", False), ("4.9", None, False)])
+def test_segment_speed_is_decided_exactly(duration, speed, ok, kernel):
+    if kernel.name == "float" and EPS in str(duration):
+        pytest.skip("10⁻³⁰ is below the float kernel's resolution")
     inst = instance([(0, 0)], [(3, 4)])
     fields = {} if speed is None else {"max_speed": speed}
     p = plan([move(0, 0, (0, 0), [line(3, 4)], times=[0, duration])], kind="timed", **fields)
-    cert = certify(inst, p)
+    cert = certify(inst, p, kernel=kernel.name)
     assert cert.certified == ok
     if not ok:
         (v,) = cert.violations
         excess = 5 - (1 if speed is None else sympy.S(speed)) * sympy.S(duration)  # length − V·duration, r = 1
         assert v.check == "speed" and v.piece == 0
-        assert v.depth_r == pytest.approx(float(excess), rel=1e-9, abs=0)
+        assert v.depth_r == pytest.approx(float(excess), rel=1e-9 if kernel.exact else 1e-6, abs=0)
 
 
 @pytest.mark.parametrize("duration", ["1.5707963267948966", "1.5707963267948965", "1.57079632679489661923132169164",
