@@ -371,9 +371,10 @@ def branch_and_bound(K, pa, pb, u, v, bound_sq):
             elif not d >= bound:  # straddles: decide exactly where the positions are exact
                 pa_t, pb_t = position_at(K, pa, exact_t), position_at(K, pb, exact_t)
                 if pa_t is not None and pb_t is not None:
-                    c = K.cmp(sq(K, pa_t, pb_t), bound_sq)
-                    if c < 0:
-                        worst = (d, t, ball)
+                    end_sq = sq(K, pa_t, pb_t)
+                    c = K.cmp(end_sq, bound_sq)
+                    if c < 0:  # below, exactly: its own ball (128 bits) carries the depth
+                        worst = (_ball(K, end_sq), t, ball)
                     if c == 0:
                         touch[name] = True
             best_up = min(best_up, float(d.upper()))
@@ -640,6 +641,7 @@ def _enclosed_violation(K, i, j, result, required, minimum, where) -> Violation:
         minimum.offer_enclosure(float(lowest.lower()), math.nextafter(float(d.upper()), math.inf), where)
     finally:
         flint.ctx.prec = old
+    depth_lo, short_lo = max(depth_lo, flint.arb(0)), max(short_lo, 0.0)  # below the bound: decided, if not shown
     size = f"{short_lo:.2g}" if f"{short_lo:.2g}" == f"{short_hi:.2g}" else f"{short_lo:.2g} to {short_hi:.2g}"
     in_r = "" if K.cmp(K.num(required), K.num(2)) == 0 else f" = {float(depth_lo):.2g} r"
     return Violation("agent_gap", f"agents {i} and {j} are closer than {K.to_str(required)} at t ≈ {t:.17g}: "
