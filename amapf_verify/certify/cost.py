@@ -28,10 +28,9 @@ LP_MAX_AGENTS = 400
 
 
 def _ball(q) -> "flint.arb":
-    from ..geometry.lengths import ball
-    from ..numbers import get_kernel
+    from ..numbers.arb import to_arb
 
-    return ball(get_kernel("exact"), q)
+    return to_arb(q)
 
 
 def _distances(starts, goals) -> list:

@@ -55,14 +55,15 @@ def check_speed(K, plan, all_pieces, r, out, slack=None) -> int:
 def _arc_within(K, arc, reach):
     """True when the arc's length ρ·|θ| ≤ reach, (length, excess) floats when it is certainly longer, None when
     undecided at the highest precision."""
-    from .timed import _ball, turn_ball
+    from ..geometry.lengths import turn_ball
+    from ..numbers.arb import to_arb
 
     old = flint.ctx.prec
     try:
         for prec in ARC_PRECISIONS:
             flint.ctx.prec = prec
-            length = _ball(K, arc.rho_sq).sqrt() * abs(turn_ball(K, arc))
-            diff = length - _ball(K, reach)
+            length = to_arb(arc.rho_sq).nonnegative_part().sqrt() * abs(turn_ball(K, arc))
+            diff = length - to_arb(reach)
             if diff <= 0:
                 return True
             if diff > 0:
