@@ -47,22 +47,20 @@ def _parse_sets(items):
 
 
 def _lemma3(args) -> dict:
-    """Lemma 3 on traces: given --trace/--instance, or the planner's embedded instances when available."""
+    """Lemma 3 on traces: given --trace/--instance, else the planner's exact traces of every embedded instance."""
     from proofs import per_run
 
     if args.trace:
         if not args.instance:
             raise MalformedInput("--trace needs --instance", where="--trace")
-        from amapf_verify.commands import read_instance
+        from amapf_verify.model.reading import read_instance
 
         read_instance(args.instance)  # the instance reader every command uses (refuses what validate refuses)
         rep = per_run.check_files(args.trace, args.instance)
         return per_run.as_result(rep)
-    try:
-        from planner import embedded, plan
-    except ImportError:  # planner not installed: lemma 3 cannot be run on its traces
-        return {"lemma": "lemma3", "status": "skipped", "method": "skipped: no planner", "seconds": 0.0,
-                "counterexample": None}
+    from planner import plan
+
+    from ..model import embedded
 
     def hook():
         """The exact-kernel traces of the relaxed algorithm on every embedded instance."""
@@ -212,7 +210,9 @@ def _theorem5_sep(sets):
     """Theorem 5's separation: ``--set sep=VALUE`` or the paper's 2√3 (exact, positive)."""
     from proofs.lemmas import parse_set_value
 
-    return parse_set_value("sep", sets.get("sep", "2*sqrt(3)"))
+    from ..model.constants import RELAXED_SEPARATION
+
+    return parse_set_value("sep", sets.get("sep", RELAXED_SEPARATION))
 
 
 def _theorem5(args, sep, engines, pool, known=None) -> dict:
