@@ -98,9 +98,11 @@ def test_tolerance_is_a_labelled_verdict(tmp_path, capsys):
                                   ["--snap=-1"], ["--snap=2"]])
 def test_bad_tolerances_exit_2(tmp_path, capsys, flag):
     inst, plan = write_pair(tmp_path, "follow", *follow(1))
-    with pytest.raises(SystemExit) as exc:
-        main(["check", inst, plan, *flag])
-    assert exc.value.code == 2
+    try:  # argparse rejects --tolerance's value; --snap's is read by model.snap (one line, exit 2 either way)
+        code = main(["check", inst, plan, *flag])
+    except SystemExit as exc:
+        code = exc.code
+    assert code == 2
 
 
 def test_moving_overlap_of_1e9_r_is_caught_with_its_depth(tmp_path, capsys):
