@@ -11,6 +11,7 @@ from __future__ import annotations
 from ..errors import MalformedInput
 from ..geometry.pieces import Arc
 from ..geometry.predicates import points_equal, squared_distance
+from ..model.plan import Wait
 
 
 def kpoint(K, p) -> tuple:
@@ -18,7 +19,9 @@ def kpoint(K, p) -> tuple:
 
 
 def move_pieces(K, move) -> list:
-    """The pieces of one move in kernel K (start of piece k+1 = end of piece k by construction of the format)."""
+    """The pieces of one move in kernel K (start of piece k+1 = end of piece k by construction of the format).  A
+    wait is the segment from the current point to its own point: of length zero when it is where it should be
+    (:func:`check_continuity` reports it when it is not)."""
     return move.path.pieces_in(K)
 
 
@@ -61,9 +64,10 @@ def check_structure(instance, plan, where: str = "plan") -> None:
                                          f"{where}: moves[{i}].times")
 
 
-def check_continuity(K, move_index, move, pieces, current, goal_point, out) -> list:
+def check_continuity(K, move_index, move, pieces, current, goal_point, out, labeled: bool = False) -> list:
     """Continuity of one move (violations, not malformations): it starts where its agent stands, every arc ends on
-    its own circle (|to − c|² = |from − c|² exactly), and it ends on the goal it names.  Pieces join by the
+    its own circle (|to − c|² = |from − c|² exactly), every wait is where the agent is, and it ends on the goal it
+    names (in a labeled plan agent i's goal is goal i).  Pieces join by the
     format's construction.  Returns ``usable[k]``: False for an off-circle arc, whose motion is undefined."""
     from .certificate import Violation
 
@@ -79,7 +83,7 @@ def check_continuity(K, move_index, move, pieces, current, goal_point, out) -> l
         out.append(Violation("continuity", f"move {move_index} starts {far['distance_float']:.3g} away from where "
                              f"agent {agent} stands", move=move_index, agent=agent, piece=0, **far))
     usable = []
-    for k, p in enumerate(pieces):
+    for k, (p, raw) in enumerate(zip(pieces, move.path.pieces)):
         ok = not isinstance(p, Arc) or K.cmp(squared_distance(K, p.end, p.center), p.radius_sq) == 0
         if not ok:
             shift = K.sqrt(squared_distance(K, p.end, p.center)) - K.sqrt(p.radius_sq)
@@ -87,7 +91,15 @@ def check_continuity(K, move_index, move, pieces, current, goal_point, out) -> l
             out.append(Violation("arc_off_circle", f"arc {k} of move {move_index} ends {K.to_float(shift):.3g} off "
                                  "its circle (|to − center| ≠ |from − center|)", move=move_index, agent=agent,
                                  piece=k, distance=K.to_str(shift), distance_float=K.to_float(shift)))
+        if isinstance(raw, Wait) and not points_equal(K, p.start, p.end):
+            ok = False
+            out.append(Violation("continuity", f"wait {k} of move {move_index} is at ({K.to_float(p.end[0]):.17g}, "
+                                 f"{K.to_float(p.end[1]):.17g}), not where agent {agent} is", move=move_index,
+                                 agent=agent, piece=k))
         usable.append(ok)
+    if labeled and move.goal != agent:
+        out.append(Violation("label", f"move {move_index} takes agent {agent} to goal {move.goal}; in a labeled "
+                             f"plan agent {agent} must end at goal {agent}", move=move_index, agent=agent))
     end = pieces[-1].end if pieces else kpoint(K, move.path.start)
     if not points_equal(K, end, goal_point):
         far = off(end, goal_point)

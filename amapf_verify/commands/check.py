@@ -14,7 +14,7 @@ import sys
 import time
 from pathlib import Path
 
-from ..errors import EXIT_FAILED, EXIT_OK, MalformedInput
+from ..errors import EXIT_FAILED, EXIT_OK, EXIT_UNKNOWN, MalformedInput
 from ..jsonio import dumps, load_exact, write_json
 from ..junit import Case, write_junit
 from ..model import load_plan
@@ -46,6 +46,31 @@ def add_arguments(parser) -> None:
                              "them, arc ends within TOL·r onto their circles, and a radius within TOL·r onto the "
                              f"instance's (exactly); report the largest move; certify the result (TOL in units of "
                              f"r, default {DEFAULT_TOLERANCE}; write --snap=TOL)")
+    parser.add_argument("--tolerance", metavar="TOL", default=None, type=_tolerance_argument("--tolerance"),
+                        help="when not certified exactly, also decide the labelled verdict 'certified within TOL·r': "
+                             "agents ≥ (2 − TOL)·r apart, ≥ (1 − TOL)·r from obstacles, at most TOL·r ahead of the "
+                             "speed bound (0 < TOL < 1; exit 0, never plain CERTIFIED)")
+
+
+
+def _tolerance_argument(flag: str, zero_ok: bool = False):
+    """argparse type: an exact number TOL in units of r, 0 ≤ TOL < 1 (0 < TOL for --tolerance; --snap has the
+    model.snap reader)."""
+    import argparse
+
+    from ..numbers.reading import read_exact_number
+
+    def parse(text):
+        try:
+            value = read_exact_number(str(text), flag)
+        except MalformedInput as exc:
+            raise argparse.ArgumentTypeError(f"{flag} takes a number (units of r): {exc.message}") from None
+        if value < 0 or value >= 1 or (value == 0 and not zero_ok):
+            raise argparse.ArgumentTypeError(f"{flag} takes a number {'0' if zero_ok else ''} ≤ TOL < 1 "
+                                             f"(units of r), got {text}".replace("  ", " "))
+        return value
+
+    return parse
 
 
 #: violations a float planner's rounding produces (ends off the exact points, arcs off their circles)
@@ -66,24 +91,50 @@ def _snap_tolerance(args):
         raise
 
 
+def _durations_summary(changed: list) -> str:
+    m, k, size = max(changed, key=lambda c: c[2])
+    return (f"--snap made {len(changed)} duration(s) exactly length / max_speed, the largest change {size:.3g} "
+            f"(move {m} piece {k})")
+
+
+def snapped_plan(plan, instance, snap):
+    """(plan, note): ``plan`` snapped with tolerance ``snap`` (units of r) — ends, arc ends and the radius
+    (``model.snap_to_exact``), then a timed plan's straight sections' durations (``model.snap_durations``)."""
+    from ..model import snap_durations, snap_to_exact
+
+    moved = []
+    snapped = snap_to_exact(plan, instance, tolerance=snap, moved=moved)
+    note = snap_summary(moved, instance.radius, snap, end_offsets(snapped, instance))
+    if snapped.kind == "timed":
+        snapped, changed = snap_durations(snapped, snap * instance.radius)
+        if changed:
+            note += "; " + _durations_summary(changed)
+    return snapped, note
+
+
 def _certify_pair(instance_path: str, plan_path: str, trace_path, kernel: str, progress: bool = True,
-                  snap=None):
-    """(certificate, ok) for one pair; malformed input raises MalformedInput naming the file.  With ``snap`` (the
-    tolerance, in units of r) the plan is snapped exactly first and ``cert.snap`` says what moved; without,
-    ``cert.snap_hint`` says how far the ends are off when only rounding-sized end/arc violations are found."""
+                  snap=None, tolerance=None):
+    """(certificate, ok) for one pair; malformed input raises MalformedInput naming the file.  With ``snap`` (a
+    tolerance in units of r) the plan is snapped exactly first and ``cert.snap`` says what moved; without,
+    ``cert.snap_hint`` says how much snapping would move when only rounding-sized end/arc violations are found.
+    With ``tolerance``, a plan not certified exactly is certified again with the bounds lowered by tolerance·r:
+    ``cert.within_tolerance`` is then True or False (the labelled verdict), and ``ok`` True when it holds."""
     from ..certify import certify, recheck_trace
-    from ..model import snap_to_exact
+    from ..certify.cost import cost_bound
 
     instance, plan = read_instance_and_plan(instance_path, plan_path)
     snap_note = None
     if snap is not None:
-        moved = []
-        plan = snap_to_exact(plan, instance, tolerance=snap, moved=moved)
-        snap_note = snap_summary(moved, instance.radius, snap, end_offsets(plan, instance))
+        plan, snap_note = snapped_plan(plan, instance, snap)
     trace = load_exact(trace_path, "trace file") if trace_path else None
     try:
         with counter(len(plan.moves), "certify", unit="move", min_total=200, enabled=progress) as tick:
             cert = certify(instance, plan, kernel=kernel, progress=lambda done, total: tick())
+        cert.within_tolerance = None
+        cert.cost = cost_bound(instance, plan)
+        if tolerance is not None and not cert.certified:
+            loose = certify(instance, plan, kernel=kernel, tolerance=tolerance)
+            cert.tolerance, cert.within_tolerance = tolerance, loose.certified
         if trace is not None:
             cert.recheck = recheck_trace(instance, trace, kernel=kernel)
     except MalformedInput as exc:  # name the file, not just the document
@@ -96,7 +147,7 @@ def _certify_pair(instance_path: str, plan_path: str, trace_path, kernel: str, p
     cert.snap_hint = None
     if snap is None and not cert.certified and any(v.check in ROUNDING_CHECKS for v in cert.violations):
         cert.snap_hint = _snap_hint(plan, instance, cert)
-    return cert, cert.certified and (cert.recheck is None or cert.recheck.agrees)
+    return cert, (cert.certified or bool(cert.within_tolerance)) and (cert.recheck is None or cert.recheck.agrees)
 
 
 def _snap_hint(plan, instance, cert) -> "str | None":
@@ -148,10 +199,9 @@ def run(args) -> int:
     if not (args.instance and args.plan):
         raise MalformedInput("give INSTANCE and PLAN (or --batch DIR_OR_LIST)", "arguments")
     t0 = time.perf_counter()
-    cert, ok = _certify_pair(args.instance, args.plan, args.trace, args.kernel, snap=tolerance)
-    out = cert.to_json()
-    if cert.snap or cert.snap_hint:
-        out["snap"] = cert.snap or cert.snap_hint
+    cert, ok = _certify_pair(args.instance, args.plan, args.trace, args.kernel, snap=tolerance,
+                             tolerance=args.tolerance)
+    out = certificate_json(cert)
     if args.figure:
         _figure(args, cert)
     if args.output:
@@ -163,24 +213,56 @@ def run(args) -> int:
         sys.stdout.write(dumps(out))
     else:  # with -o - the certificate is standard output: the summary goes to stderr
         _summary(cert, out, sys.stderr if args.output == STDOUT else sys.stdout)
-    return EXIT_OK if ok else EXIT_FAILED
+    return _exit_code(cert, ok)
+
+
+def certificate_json(cert) -> dict:
+    """The certificate JSON, with what --snap did and, under --tolerance, the labelled verdict."""
+    out = cert.to_json()
+    if cert.snap or cert.snap_hint:
+        out["snap"] = cert.snap or cert.snap_hint
+    if cert.cost is not None:
+        out["cost_bound"] = cert.cost
+    if cert.within_tolerance is not None:
+        out["tolerance"] = str(cert.tolerance)
+        out["verdict"] = "certified_within_tolerance" if cert.within_tolerance else out.get("verdict", "not_certified")
+    return out
+
+
+def _verdict_word(cert) -> str:
+    if cert.certified:
+        return "CERTIFIED"
+    if cert.within_tolerance:
+        return f"CERTIFIED WITHIN {float(cert.tolerance):.3g}·r (not exactly)"
+    return "UNDECIDED" if cert.undecided else "NOT CERTIFIED"
+
+
+def _exit_code(cert, ok: bool) -> int:
+    """0 certified; 3 when nothing was found violated but something stayed undecided; 1 otherwise."""
+    if ok:
+        return EXIT_OK
+    if cert.undecided and (cert.recheck is None or cert.recheck.agrees):
+        return EXIT_UNKNOWN
+    return EXIT_FAILED
 
 
 def _figure(args, cert) -> None:
-    from ..model import snap_to_exact
     from ..outputs import write_atomic
     from ..report.figures import png_bytes, violations_figure
 
     instance = read_instance(args.instance)
     plan = load_plan(args.plan)
     if args.snap is not None:
-        plan = snap_to_exact(plan, instance, tolerance=_snap_tolerance(args))
+        plan, _ = snapped_plan(plan, instance, _snap_tolerance(args))
     word = "certified" if cert.certified else f"{len(cert.violations)} violation(s)"
     write_atomic(args.figure, png_bytes(violations_figure(instance, plan, cert.violations,
                                                           f"{Path(args.plan).name}: {word}")))
 
 
 def _case(name: str, cert, ok: bool, seconds: float):
+    if ok and not cert.certified:  # --tolerance: passed, and labelled as what it is
+        return Case("check", name, "passed", f"{_verdict_word(cert)}: {len(cert.violations)} exact violation(s)",
+                    seconds)
     if ok:
         return Case("check", name, "passed", seconds=seconds)
     lines = [f"[{v.check}] {v.message}" for v in cert.violations[:20]]
@@ -231,7 +313,8 @@ def batch_pairs(spec: str) -> list:
 
 def _run_batch(args) -> int:
     """Certify every pair; one line per pair; malformed pairs and crashes are recorded and the rest still run.
-    Exit: 4 if a pair crashed, else 2 if one was malformed, else 1 if one is not certified, else 0."""
+    Exit: 4 if a pair crashed, else 2 if one was malformed, else 1 if one is not certified, else 3 if one is
+    undecided, else 0."""
     import traceback
 
     from ..errors import EXIT_INTERNAL, EXIT_MALFORMED, write_error_log
@@ -244,12 +327,16 @@ def _run_batch(args) -> int:
         for name, inst, plan in pairs:
             t0 = time.perf_counter()
             try:
-                cert, ok = _certify_pair(inst, plan, None, args.kernel, progress=False, snap=tolerance)
+                cert, ok = _certify_pair(inst, plan, None, args.kernel, progress=False, snap=tolerance,
+                                         tolerance=args.tolerance)
                 case = _case(name, cert, ok, time.perf_counter() - t0)
-                status = "CERTIFIED" if ok else "NOT CERTIFIED"
+                code = _exit_code(cert, ok)
+                status = _verdict_word(cert) if code == EXIT_OK else {EXIT_UNKNOWN: "UNDECIDED"}.get(code,
+                                                                                                "NOT CERTIFIED")
                 detail = case.message
                 results.append({"name": name, "instance": inst, "plan": plan, "certified": ok,
-                                "violations": len(cert.violations)})
+                                "violations": len(cert.violations), **({"undecided": True} if code == EXIT_UNKNOWN
+                                                                       else {})})
             except MalformedInput as exc:
                 case = Case("check", name, "error", f"malformed input: {exc}", time.perf_counter() - t0)
                 status, detail = "MALFORMED", str(exc)
@@ -282,7 +369,10 @@ def _run_batch(args) -> int:
         return EXIT_INTERNAL
     if any(r.get("malformed") for r in results):
         return EXIT_MALFORMED
-    return EXIT_OK if counts["passed"] == len(cases) else EXIT_FAILED
+    if counts["passed"] == len(cases):
+        return EXIT_OK
+    undecided = sum(1 for r in results if r.get("undecided"))
+    return EXIT_UNKNOWN if undecided == len(cases) - counts["passed"] else EXIT_FAILED
 
 
 def _location(v) -> str:
@@ -310,7 +400,7 @@ def _short(text: str) -> str:
 def _summary(cert, out, stream=None) -> None:
     print = functools.partial(builtins.print, file=stream or sys.stdout)  # noqa: A001 — every line to one stream
 
-    word = "CERTIFIED" if cert.certified else "NOT CERTIFIED"
+    word = _verdict_word(cert)
     print(f"{word} ({out['kind']} plan, {out['counts']['moves']} moves, kernel {out['kernel']})")
     if getattr(cert, "snap", None):
         print(f"  {cert.snap}")
@@ -327,6 +417,11 @@ def _summary(cert, out, stream=None) -> None:
             glo, ghi = m["gap_bounds_float"]
             print(f"  {label}: distance in [{lo:.17g}, {hi:.17g}] (needs ≥ {m['required']}), gap in "
                   f"[{glo:.6g}, {ghi:.6g}] (rigorous float enclosure)")
+    if getattr(cert, "cost", None):
+        c = cert.cost
+        rel = "" if c["relative_gap_float"] is None else f" ({100 * c['relative_gap_float']:.3g} %)"
+        print(f"  cost (sum of arrival times from t = {_short(c['counted_from'])}): {c['cost_float']:.17g} ≥ certified "
+              f"lower bound {c['lower_bound_float']:.17g} ({c['bound']}); gap ≤ {c['gap_float']:.6g}{rel}")
     for v in cert.violations[:20]:
         print(f"  violation [{v.check}]: {v.message}{_location(v)}")
     if len(cert.violations) > 20:

@@ -13,6 +13,11 @@ current point to ``to``; its radius is the distance from its first point to the 
 give each move ``"times": [t0, t1, …]`` at its piece boundaries (one more than the pieces), constant speed on a
 piece.  Numbers are JSON numbers (exact decimals) or exact strings of the number grammar (``"3/2 + sqrt(3)/4"``);
 they are read into the exact kernel, so a plan read back is exactly the plan written.
+
+Timed plans may also hold ``{"wait": [x, y]}`` pieces (stand at the current point, which must be [x, y]) and declare
+``"agents": "anonymous" | "labeled"`` (labeled: agent i must end at goal i), ``"at_goal": "stay" | "vanish"`` (what an
+agent does after its last piece) and ``"max_speed": V`` (default 1); docs/formats.md, "Timed plans", and the JSON
+schema docs/schema/plan.schema.json.
 """
 
 from __future__ import annotations
@@ -27,6 +32,8 @@ from ..numbers import get_kernel
 from ..numbers.reading import read_exact_number, shown
 
 PLAN_KINDS = ("sequential", "timed")
+AGENT_KINDS = ("anonymous", "labeled")
+AT_GOAL = ("stay", "vanish")
 
 
 @dataclass(frozen=True)
@@ -34,6 +41,12 @@ class Line:
     """Straight piece from the current point to ``to``."""
 
     to: tuple
+
+
+@dataclass(frozen=True)
+class Wait(Line):
+    """Standing still at ``to`` (timed plans): a line of length zero, so every consumer that draws or measures
+    lines handles it; the certifier checks that ``to`` is exactly the current point."""
 
 
 @dataclass(frozen=True)
@@ -103,6 +116,9 @@ class Plan:
     kind: str = "sequential"
     algorithm: str | None = None
     kernel: str | None = None
+    agents: str = "anonymous"  # "labeled": agent i must end at goal i
+    at_goal: str = "stay"  # timed plans: after its last piece an agent stays at its goal, or "vanish"es
+    max_speed: object = 1  # timed plans: no piece may be faster (exact number)
 
     # ----- JSON -----------------------------------------------------------------------------------------------
     def to_json(self, kernel="exact") -> dict:
@@ -116,7 +132,9 @@ class Plan:
         for mv in self.moves:
             pieces = []
             for pc in mv.path.pieces:
-                if isinstance(pc, Line):
+                if isinstance(pc, Wait):
+                    pieces.append({"wait": pt(pc.to)})
+                elif isinstance(pc, Line):
                     pieces.append({"line": pt(pc.to)})
                 else:
                     pieces.append({"arc": {"center": pt(pc.center), "to": pt(pc.to), "ccw": bool(pc.ccw)}})
@@ -127,6 +145,12 @@ class Plan:
                 m["info"] = mv.info
             moves.append(m)
         out = {"radius": K.to_json(self.radius), "kind": self.kind}
+        if self.agents != "anonymous":  # the defaults are not written: older plans read and write back unchanged
+            out["agents"] = self.agents
+        if self.at_goal != "stay":
+            out["at_goal"] = self.at_goal
+        if self.max_speed != 1:
+            out["max_speed"] = K.to_json(self.max_speed)
         if self.algorithm is not None:
             out["algorithm"] = self.algorithm
         if self.kernel is not None:
@@ -147,6 +171,19 @@ class Plan:
         if kind not in PLAN_KINDS:
             raise MalformedInput(f"kind must be one of {PLAN_KINDS}, got {kind!r}", f"{where}: kind")
         radius = exact_number(obj.get("radius", 1), f"{where}: radius")
+        agents = obj.get("agents", "anonymous")
+        if agents not in AGENT_KINDS:
+            raise MalformedInput(f"agents must be one of {AGENT_KINDS}, got {agents!r}"[:160], f"{where}: agents")
+        at_goal = obj.get("at_goal", "stay")
+        if at_goal not in AT_GOAL:
+            raise MalformedInput(f"at_goal must be one of {AT_GOAL}, got {at_goal!r}"[:160], f"{where}: at_goal")
+        if kind != "timed":
+            for key in ("at_goal", "max_speed"):
+                if key in obj:
+                    raise MalformedInput(f"{key} is for timed plans (\"kind\": \"timed\")", f"{where}: {key}")
+        max_speed = exact_number(obj.get("max_speed", 1), f"{where}: max_speed")
+        if not max_speed > 0:
+            raise MalformedInput(f"max_speed must be positive, got {obj.get('max_speed')!r}", f"{where}: max_speed")
         moves = []
         for i, raw in enumerate(obj["moves"]):
             w = f"{where}: moves[{i}]"
@@ -156,7 +193,7 @@ class Plan:
             for key, val in (("agent", agent), ("goal", goal)):
                 if not isinstance(val, int) or isinstance(val, bool) or val < 0:
                     raise MalformedInput(f"{key} must be a non-negative integer index, got {val!r}", f"{w}.{key}")
-            start, pieces = read_path(raw.get("path"), f"{w}.path")
+            start, pieces = read_path(raw.get("path"), f"{w}.path", waits=kind == "timed")
             times = None
             if kind == "timed":
                 raw_times = raw.get("times")
@@ -166,7 +203,8 @@ class Plan:
                 times = [exact_number(t, f"{w}.times[{k}]") for k, t in enumerate(raw_times)]
             info = raw.get("info") or {}
             moves.append(Move(agent, goal, Path(start, pieces), times, info if isinstance(info, dict) else {}))
-        return cls(moves=moves, radius=radius, kind=kind, algorithm=obj.get("algorithm"), kernel=obj.get("kernel"))
+        return cls(moves=moves, radius=radius, kind=kind, algorithm=obj.get("algorithm"), kernel=obj.get("kernel"),
+                   agents=agents, at_goal=at_goal, max_speed=max_speed)
 
 
 def snap_to_exact(plan: Plan, instance=None, tolerance=None, moved: "list | None" = None) -> Plan:
@@ -212,7 +250,9 @@ def snap_to_exact(plan: Plan, instance=None, tolerance=None, moved: "list | None
         start, pieces = cur, []
         for k, pc in enumerate(mv.path.pieces):
             to = snapped(pc.to, g_exact, "end", m, k) if k == len(mv.path.pieces) - 1 else pt(pc.to)
-            if isinstance(pc, Arc):
+            if isinstance(pc, Wait):
+                pieces.append(Wait(to))
+            elif isinstance(pc, Arc):
                 c = pt(pc.center)
                 rho_sq = (cur[0] - c[0]) ** 2 + (cur[1] - c[1]) ** 2
                 d_sq = (to[0] - c[0]) ** 2 + (to[1] - c[1]) ** 2
@@ -234,7 +274,39 @@ def snap_to_exact(plan: Plan, instance=None, tolerance=None, moved: "list | None
         radius, d = snap_value(plan.radius, instance.radius, limit)
         if d is not None:
             record.append(Moved("radius", None, None, d, K.to_float(d)))
-    return Plan(moves=moves, radius=radius, kind=plan.kind, algorithm=plan.algorithm, kernel=plan.kernel)
+    return Plan(moves=moves, radius=radius, kind=plan.kind, algorithm=plan.algorithm, kernel=plan.kernel,
+                agents=plan.agents, at_goal=plan.at_goal, max_speed=plan.max_speed)
+
+
+def snap_durations(plan: Plan, tolerance) -> tuple:
+    """A timed plan with each moving straight section's duration made exactly length / max_speed when it is within
+    ``tolerance`` of it (a distance: |duration·V − length| ≤ tolerance), and the sections' start times rebuilt as
+    sums of the durations before them (as CCBS writes them).  Waits and arcs keep their durations (an arc's length
+    is transcendental, not an exact number).  For logs that print durations with 17 digits: 0.99999999999999911 for
+    a section of length 1.  Returns (plan, [(move, piece, |change| as a float)] of the durations changed)."""
+    if plan.kind != "timed":
+        return plan, []
+    K = get_kernel("exact")
+    V, tol = K.num(plan.max_speed), K.num(tolerance)
+    moves, changed = [], []
+    for m, mv in enumerate(plan.moves):
+        times = [K.num(t) for t in mv.times]
+        new, cur = [times[0]], mv.path.start
+        for k, pc in enumerate(mv.path.pieces):
+            dt = times[k + 1] - times[k]
+            if type(pc) is Line:
+                dx, dy = K.num(pc.to[0]) - K.num(cur[0]), K.num(pc.to[1]) - K.num(cur[1])
+                exact_dt = K.sqrt(dx * dx + dy * dy) / V
+                off = dt - exact_dt
+                size = off if K.sign(off) > 0 else -off
+                if K.sign(size) != 0 and K.cmp(size * V, tol) <= 0:
+                    changed.append((m, k, K.to_float(size)))
+                    dt = exact_dt
+            new.append(new[-1] + dt)
+            cur = pc.to
+        moves.append(Move(mv.agent, mv.goal, mv.path, new, dict(mv.info)))
+    return Plan(moves=moves, radius=plan.radius, kind=plan.kind, algorithm=plan.algorithm, kernel=plan.kernel,
+                agents=plan.agents, at_goal=plan.at_goal, max_speed=plan.max_speed), changed
 
 
 def plan_output_json(plan: Plan, instance=None) -> dict:
@@ -248,13 +320,15 @@ def plan_output_json(plan: Plan, instance=None) -> dict:
 
 
 def path_length_ball(path: dict, where: str = "path"):
-    """:meth:`Path.length_ball` of a path JSON object (plan or trace), read exactly by :func:`read_path`."""
-    start, pieces = read_path(path, where)
+    """:meth:`Path.length_ball` of a path JSON object (plan or trace), read exactly by :func:`read_path` (waits
+    allowed: they have length zero)."""
+    start, pieces = read_path(path, where, waits=True)
     return Path(start, pieces).length_ball()
 
 
-def read_path(raw, where: str) -> tuple:
-    """A path JSON object ``{"start": [x, y], "pieces": [...]}`` as (start, pieces), numbers exact."""
+def read_path(raw, where: str, waits: bool = False) -> tuple:
+    """A path JSON object ``{"start": [x, y], "pieces": [...]}`` as (start, pieces), numbers exact; ``waits``:
+    ``{"wait": [x, y]}`` pieces are allowed (timed plans)."""
     if not isinstance(raw, dict) or "start" not in raw or not isinstance(raw.get("pieces"), list):
         raise MalformedInput("path must be {\"start\": [x, y], \"pieces\": [...]}", where)
     start = exact_pair(raw["start"], f"{where}.start")
@@ -264,6 +338,10 @@ def read_path(raw, where: str) -> tuple:
         _check_piece_keys(pc, pw)
         if isinstance(pc, dict) and set(pc) == {"line"}:
             pieces.append(Line(exact_pair(pc["line"], f"{pw}.line")))
+        elif isinstance(pc, dict) and set(pc) == {"wait"}:
+            if not waits:
+                raise MalformedInput("a wait piece needs a timed plan (\"kind\": \"timed\")", f"{pw}.wait")
+            pieces.append(Wait(exact_pair(pc["wait"], f"{pw}.wait")))
         elif isinstance(pc, dict) and set(pc) == {"arc"} and isinstance(pc["arc"], dict):
             a = pc["arc"]
             if not isinstance(a.get("ccw"), bool):
@@ -271,12 +349,13 @@ def read_path(raw, where: str) -> tuple:
             pieces.append(Arc(exact_pair(a.get("center"), f"{pw}.arc.center"),
                               exact_pair(a.get("to"), f"{pw}.arc.to"), a["ccw"]))
         else:
-            raise MalformedInput("a piece is {\"line\": [x, y]} or {\"arc\": {\"center\", \"to\", \"ccw\"}}", pw)
+            raise MalformedInput("a piece is {\"line\": [x, y]}, {\"arc\": {\"center\", \"to\", \"ccw\"}} or, in "
+                                 "timed plans, {\"wait\": [x, y]}", pw)
     return start, pieces
 
 
 #: the keys of each piece kind (the one key naming the kind, and the keys of its object when it has one)
-PIECE_KEYS = {"line": None, "arc": ("center", "to", "ccw")}
+PIECE_KEYS = {"line": None, "wait": None, "arc": ("center", "to", "ccw")}
 
 
 def _check_piece_keys(pc, where: str) -> None:
