@@ -40,7 +40,7 @@ COMMANDS = {
     "report": "render a report from stored certificates and counterexamples",
     "certify": "CI certification run over a suite of instances",
     "sweep": "plan and certify a grid of instances (or a folder, or a MovingAI map) on processes or Dask",
-    "import": "turn a MovingAI map (+ scenario) or a DiscoPygal scene into an instance",
+    "import": "bring in a MovingAI map, a DiscoPygal scene, a CCBS run or waypoint tracks (instance, plan)",
     "export": "write an instance (and a plan's assignment) as a DiscoPygal scene",
 }
 

@@ -38,7 +38,7 @@ from gmpy2 import mpq
 
 from ..errors import MalformedInput
 from ..jsonio import load_exact
-from . import json_number
+from . import finite_decimal, json_number
 
 SUPPORTED_OBSTACLES = ("ObstaclePolygon",)
 SUPPORTED_ROBOTS = ("RobotDisc",)
@@ -152,20 +152,11 @@ class _Literal(str):
 
 def decimal_literal(q, where: str) -> _Literal:
     """The exact decimal of a rational with a finite decimal expansion (``3/8`` → ``0.375``, ``2`` → ``2.0``)."""
-    q = mpq(q)
-    d, twos, fives = int(q.denominator), 0, 0
-    while d % 2 == 0:
-        d, twos = d // 2, twos + 1
-    while d % 5 == 0:
-        d, fives = d // 5, fives + 1
-    if d != 1:
-        raise MalformedInput(f"{json_number(q)} has no finite decimal expansion, and a DiscoPygal scene holds JSON "
-                             f"numbers", where)
-    digits = max(twos, fives)
-    scaled = abs(int(q * 10 ** digits))
-    text = str(scaled).rjust(digits + 1, "0")
-    whole, frac = text[:len(text) - digits], text[len(text) - digits:].rstrip("0")
-    return _Literal(("-" if q < 0 else "") + whole + "." + (frac or "0"))
+    text = finite_decimal(q)
+    if text is None:
+        raise MalformedInput(f"{json_number(mpq(q))} has no finite decimal expansion, and a DiscoPygal scene holds "
+                             f"JSON numbers", where)
+    return _Literal(text)
 
 
 def dumps_scene(obj) -> str:
