@@ -1,0 +1,5 @@
+<?xml version="1.0" ?>
+<root>
+    <agent start_i="0" start_j="0" goal_i="0" goal_j="5"/>
+    <agent start_i="3" start_j="5" goal_i="3" goal_j="0"/>
+</root>

@@ -1,0 +1,7 @@
+<?xml version="1.0" ?>
+<root>
+    <agent start_i="0" start_j="0" goal_i="3" goal_j="2"/>
+    <agent start_i="0" start_j="3" goal_i="2" goal_j="3"/>
+    <agent start_i="0" start_j="1" goal_i="0" goal_j="2"/>
+    <agent start_i="3" start_j="3" goal_i="3" goal_j="3"/>
+</root>
