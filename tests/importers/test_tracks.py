@@ -74,3 +74,22 @@ def test_cli(tmp_path, capsys):
     csv.write_text("agent,t,x,y\n0,0,0,0\n0,-1,1,0\n")
     assert main(["import", "tracks", str(csv), "--instance", str(inst), "-o", str(tmp_path / "q.json")]) == 2
     assert not (tmp_path / "q.json").exists()
+
+
+def test_tracks_check_end_to_end_labeled(tmp_path, capsys):
+    # agent 0 runs (0,0) → (1,0), agent 1 (3,0) → (3,1), agent 2 stands at its goal: ≥ 2 apart, speed ≤ 1
+    inst = tmp_path / "i.json"
+    inst.write_text(json.dumps(INSTANCE))
+    good = "agent,t,x,y\n0,0,0,0\n0,1,1,0\n1,0,3,0\n1,1,3,0\n1,2,3,1\n2,0,0,3\n"
+    # 0 and 1 trade goals: squared distance (1.15t − 3)² + (0.25t)² ≥ 0.40 > (2r)² on [0, 4], speeds √10/4 and 2/5
+    swapped = "agent,t,x,y\n0,0,0,0\n0,4,3,1\n1,0,3,0\n1,5,1,0\n2,0,0,3\n"
+    for text, code in ((good, 0), (swapped, 1)):
+        csv, plan = tmp_path / "t.csv", tmp_path / "p.json"
+        csv.write_text(text)
+        assert main(["import", "tracks", str(csv), "--instance", str(inst), "-o", str(plan)]) == 0
+        capsys.readouterr()
+        assert main(["check", str(inst), str(plan), "--json"]) == code
+        cert = json.loads(capsys.readouterr().out)
+        if code:
+            assert {"agent_gap", "speed"}.isdisjoint(v["check"] for v in cert["violations"])
+            assert cert["violations"]  # each ends on the other's goal: a labeled plan's goal violation
