@@ -368,3 +368,11 @@ def test_fixtures_are_self_consistent():
         assert shutil.os.path.exists(m) and shutil.os.path.exists(log)
         roadmap = name == "roadmap" or name.startswith("pass")
         assert C.read_log(log, roadmap).agents == C.read_task(t, roadmap)
+
+
+@pytest.mark.parametrize("name", sorted(GRIDS) + ["roadmap", "pass_overlap"])
+def test_plans_match_the_published_plan_schema(name):
+    import jsonschema  # a test dependency (pyproject's [test] extra)
+
+    schema = json.loads((Path(__file__).parents[2] / "docs" / "schema" / "plan.schema.json").read_text())
+    jsonschema.validate(imported(name).plan, schema)
