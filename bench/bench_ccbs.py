@@ -301,7 +301,13 @@ def main(argv=None) -> int:
     parser.add_argument("--timelimit", type=float, default=10, help="CCBS's timelimit in seconds (its config)")
     parser.add_argument("--out", default=str(ROOT / "out" / "bench_ccbs"), help="folder for every run's files")
     parser.add_argument("--json", action="store_true", help="print the per-run rows as JSON lines too")
+    parser.add_argument("--from-runs", metavar="RUNS.jsonl",
+                        help="print the tables of a finished run's rows (its --out folder's runs.jsonl); runs nothing")
     args = parser.parse_args(argv)
+    if args.from_runs:
+        rows = [json.loads(line) for line in Path(args.from_runs).read_text().splitlines() if line.strip()]
+        report(rows)
+        return 0
     if not os.access(args.ccbs, os.X_OK):
         sys.exit(f"bench_ccbs: {args.ccbs} is not an executable CCBS binary")
     out = Path(args.out)
@@ -319,16 +325,23 @@ def main(argv=None) -> int:
                   + (f", certified {row['certified']}" if "certified" in row else ""), file=sys.stderr, flush=True)
     print(f"load: {os.getloadavg()[0]:.2f} (1-min average at the end); {len(rows)} runs in "
           f"{time.perf_counter() - t_all:.0f} s\n")
+    report(rows)
+    if args.json:
+        for r in rows:
+            print(json.dumps(r))
+    return 0
+
+
+def report(rows: list) -> None:
     print("By map and agent_size:\n")
     print(table(rows, lambda r: f"{r['case']} {r['size']}"))
     print("\nBy connectedness (grids) / roadmap:\n")
     print(table(rows, lambda r: f"c{r['connectedness']}" if r["connectedness"] else "roadmap"))
-    if args.json:
-        for r in rows:
-            print(json.dumps(r))
+    timed = [r for r in rows if r.get("status") == "timed out"]
+    print(f"\nLogs written at the time limit (checked too): {len(timed)}, certified "
+          f"{sum(1 for r in timed if r.get('certified'))}; violations: {_depths(timed)}")
     counts = Counter(r["status"] for r in rows)
     print(f"\nstatus: {dict(counts)}")
-    return 0
 
 
 if __name__ == "__main__":

@@ -43,6 +43,7 @@ COMMANDS = {
         "plan --allow-below-bound": ["plan", "{bad}", "--allow-below-bound", "-o", "{out}"],
         "sweep --instances": ["sweep", "--instances", "{bad}", "--out", "{outdir}"],
         "import discopygal": ["import", "discopygal", "{bad}", "-o", "{out}"],
+        "import tracks --instance": ["import", "tracks", "{tracks}", "--instance", "{bad}", "-o", "{out}"],
     },
     "plans": {
         "check": ["check", "{inst}", "{bad}", "-o", "{out}"],
@@ -65,7 +66,11 @@ VALUE_COMMANDS = {
     "prove --set": ["prove", "lemma2", "--set", "s={value}", "--engines", "bnb", "--no-search"],
     "search --separation": ["search", "--target", "collision", "--max-examples", "1", "--separation", "{value}",
                             "--out", "{outdir}"],
+    "import ccbs --radius": ["import", "ccbs", "{ccbs}_map.xml", "{ccbs}_task.xml", "{ccbs}_log.xml", "--radius",
+                             "{value}", "-o", "{out}", "--plan", "{out2}"],
 }
+#: a CCBS run without a config (so the radius comes from --radius): tests/importers/data/ccbs
+CCBS_RUN = Path(__file__).parents[1] / "importers" / "data" / "ccbs" / "grid4"
 
 
 #: (kind, case, command) pairs where the case is not malformed: the file is only wrong relative to an instance
@@ -99,8 +104,11 @@ def _good_inputs(tmp_path: Path) -> dict:
     (folder / "inst.json").write_text(json.dumps(INSTANCE))
     (folder / "plan.json").write_text(json.dumps(PLAN))
     (folder / "trace.json").write_text(json.dumps({"format": "amapf-verify-trace/1", "iterations": []}))
+    (folder / "tracks.csv").write_text("agent,t,x,y\n0,0,0,0\n0,6,0,6\n")
     return {"inst": str(folder / "inst.json"), "plan": str(folder / "plan.json"), "trace": str(folder / "trace.json"),
-            "out": str(tmp_path / "out" / "result.json"), "outdir": str(tmp_path / "outdir")}
+            "tracks": str(folder / "tracks.csv"), "ccbs": str(CCBS_RUN),
+            "out": str(tmp_path / "out" / "result.json"), "out2": str(tmp_path / "out" / "result2.json"),
+            "outdir": str(tmp_path / "outdir")}
 
 
 def _snapshot(folder: Path) -> dict:
