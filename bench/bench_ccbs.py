@@ -39,7 +39,15 @@ CONNECTEDNESS = (2, 3, 4, 5)
 AGENTS = (5, 10, 15, 20)
 GRID_MAPS = {"room": "room-32-32-4.map", "maze": "maze-32-32-4.map", "empty": None}
 ROADMAP_NODES, ROADMAP_SIDE, ROADMAP_NEIGHBOURS = 120, 20, 8
-SNAP_TOLERANCE = "1e-9"
+#: check --snap's default (durations within 10⁻⁶ r of their length become it) and the --tolerance of the labelled
+#: verdict "within TOL·r", both in units of r
+SNAP = TOLERANCE = None  # set in main(), exact
+
+
+def _exact(text: str):
+    from gmpy2 import mpq
+
+    return mpq(text)
 
 
 # ----- writing CCBS inputs ---------------------------------------------------------------------------------------
@@ -183,28 +191,20 @@ def prepare(run, out: Path, timelimit: float):
     return folder, m, t, c, len(pairs)
 
 
-def check_pair(inst_path: Path, plan_path: Path, snap: bool):
-    """(certificate, seconds) for one imported pair, by the check command's own reading path."""
+def check_pair(inst_path: Path, plan_path: Path, snap=None, tolerance=None):
+    """(certificate, seconds) for one imported pair, read as ``check`` reads it; ``snap`` and ``tolerance`` (units
+    of r) as ``check --snap TOL`` and ``check --tolerance TOL`` apply them."""
     from amapf_verify.certify import certify
     from amapf_verify.commands import read_instance
+    from amapf_verify.commands.check import snapped_plan
     from amapf_verify.model import load_plan
 
     t0 = time.perf_counter()
     instance, plan = read_instance(str(inst_path)), load_plan(str(plan_path))
-    if snap:
-        plan = snap_durations(plan)
-    cert = certify(instance, plan)
+    if snap is not None:
+        plan, _ = snapped_plan(plan, instance, snap)
+    cert = certify(instance, plan, tolerance=tolerance)
     return cert, time.perf_counter() - t0
-
-
-def snap_durations(plan):
-    """The timed checker's --snap for durations (issue 20.4), when this checkout has it."""
-    from amapf_verify.model import plan as plan_module
-
-    snapper = getattr(plan_module, "snap_durations", None)
-    if snapper is None:
-        raise NotImplementedError
-    return snapper(plan, SNAP_TOLERANCE)
 
 
 def run_one(run, ccbs: str, out: Path, timelimit: float) -> dict:
@@ -239,19 +239,24 @@ def run_one(run, ccbs: str, out: Path, timelimit: float) -> dict:
     inst, plan = folder / "run.json", folder / "run.plan.json"
     write_json(inst, result.instance)
     write_json(plan, result.plan)
-    cert, seconds = check_pair(inst, plan, snap=False)
+    cert, seconds = check_pair(inst, plan)
     row["check_seconds"] = round(seconds, 4)
     row["certified"] = cert.certified
-    row["violations"] = [{"check": v.check, "depth_r": v.depth_r} for v in cert.violations]
+    row["violations"] = _violations(cert)
     if not cert.certified:
-        try:
-            snapped, seconds = check_pair(inst, plan, snap=True)
-            row["snap_certified"] = snapped.certified
-            row["snap_violations"] = [{"check": v.check, "depth_r": v.depth_r} for v in snapped.violations]
-            row["snap_check_seconds"] = round(seconds, 4)
-        except NotImplementedError:
-            pass
+        snapped, seconds = check_pair(inst, plan, snap=SNAP)
+        row["snap_certified"] = snapped.certified
+        row["snap_violations"] = _violations(snapped)
+        row["snap_check_seconds"] = round(seconds, 4)
+        if not snapped.certified:
+            loose, _ = check_pair(inst, plan, snap=SNAP, tolerance=TOLERANCE)
+            row["within_tolerance"] = loose.certified
     return row
+
+
+def _violations(cert) -> list:
+    return [{"check": v.check, "depth_r": v.depth_r, "agents": [v.agent, v.other_agent],
+             "time": v.time} for v in cert.violations]
 
 
 # ----- the table -------------------------------------------------------------------------------------------------
@@ -270,23 +275,23 @@ def _depths(rows, key="violations") -> str:
 
 
 def table(rows: list, group) -> str:
-    lines = ["| case | runs | solved | timed out | certified | certified after --snap | violations (strict) | "
-             "median import s | median check s |", "|---|---|---|---|---|---|---|---|---|"]
+    lines = ["| case | runs | solved | unsolved | certified | after --snap | within 1e-6 r | violations (strict) | "
+             "violations after --snap | median import s | median check s |",
+             "|---|---|---|---|---|---|---|---|---|---|---|"]
     groups = defaultdict(list)
     for r in rows:
         groups[group(r)].append(r)
     for key in sorted(groups, key=str) + ["all"]:
         g = rows if key == "all" else groups[key]
         solved = [r for r in g if r.get("status") == "solved"]
-        timed = [r for r in g if r.get("status") == "timed out"]
-        checked = solved + timed
+        checked = [r for r in g if "check_seconds" in r]
         cert = sum(1 for r in solved if r.get("certified"))
         snap = sum(1 for r in solved if r.get("certified") or r.get("snap_certified"))
-        has_snap = any("snap_certified" in r for r in solved)
+        loose = sum(1 for r in solved if r.get("certified") or r.get("snap_certified") or r.get("within_tolerance"))
         imp = [r["import_seconds"] for r in checked]
         chk = [r["check_seconds"] for r in checked]
-        lines.append(f"| {key} | {len(g)} | {len(solved)} | {len(timed)} | {cert} | "
-                     f"{snap if has_snap else 'n/a'} | {_depths(solved)} | "
+        lines.append(f"| {key} | {len(g)} | {len(solved)} | {len(g) - len(solved)} | {cert} | {snap} | {loose} | "
+                     f"{_depths(solved)} | {_depths(solved, 'snap_violations')} | "
                      f"{statistics.median(imp) if imp else 0:.3f} | {statistics.median(chk) if chk else 0:.3f} |")
     return "\n".join(lines)
 
@@ -304,6 +309,8 @@ def main(argv=None) -> int:
     parser.add_argument("--from-runs", metavar="RUNS.jsonl",
                         help="print the tables of a finished run's rows (its --out folder's runs.jsonl); runs nothing")
     args = parser.parse_args(argv)
+    global SNAP, TOLERANCE
+    SNAP, TOLERANCE = _exact("1e-6"), _exact("1e-6")
     if args.from_runs:
         rows = [json.loads(line) for line in Path(args.from_runs).read_text().splitlines() if line.strip()]
         report(rows)
