@@ -96,3 +96,15 @@ def test_batch_and_junit_accept_the_imported_pairs(tmp_path, capsys):
     assert len(cases) == len(names)
     failed = {name for name, c in cases.items() if c.find("failure") is not None}
     assert {n.split(".")[0].split("/")[-1] for n in failed} == {"grid8", "pass_overlap"}
+
+
+def test_snap_makes_ccbs_s_rounded_durations_exact_and_certifies(tmp_path, capsys):
+    code, cert = certificate("grid8", tmp_path, capsys, "--snap")
+    assert code == 0 and cert["certified"] and cert["violations"] == []
+
+
+def test_tolerance_labels_the_1e_9_r_pass_and_never_calls_it_certified(tmp_path, capsys):
+    code, cert = certificate("pass_overlap", tmp_path, capsys, "--tolerance", "1e-6")
+    assert not cert["certified"] and cert["verdict"] == "certified_within_tolerance"
+    code, cert = certificate("pass_overlap", tmp_path, capsys, "--tolerance", "1e-10")
+    assert code == 1 and not cert["certified"] and cert["verdict"] != "certified_within_tolerance"
