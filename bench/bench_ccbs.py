@@ -239,19 +239,35 @@ def run_one(run, ccbs: str, out: Path, timelimit: float) -> dict:
     inst, plan = folder / "run.json", folder / "run.plan.json"
     write_json(inst, result.instance)
     write_json(plan, result.plan)
-    cert, seconds = check_pair(inst, plan)
+    cert, seconds = _checked(row, "strict", inst, plan)
+    if cert is None:
+        return row
     row["check_seconds"] = round(seconds, 4)
     row["certified"] = cert.certified
     row["violations"] = _violations(cert)
     if not cert.certified:
-        snapped, seconds = check_pair(inst, plan, snap=SNAP)
+        snapped, seconds = _checked(row, "snap", inst, plan, snap=SNAP)
+        if snapped is None:
+            return row
         row["snap_certified"] = snapped.certified
         row["snap_violations"] = _violations(snapped)
         row["snap_check_seconds"] = round(seconds, 4)
         if not snapped.certified:
-            loose, _ = check_pair(inst, plan, snap=SNAP, tolerance=TOLERANCE)
-            row["within_tolerance"] = loose.certified
+            loose, _ = _checked(row, "tolerance", inst, plan, snap=SNAP, tolerance=TOLERANCE)
+            if loose is not None:
+                row["within_tolerance"] = loose.certified
     return row
+
+
+def _checked(row: dict, stage: str, inst, plan, **kw):
+    """check_pair, with an exact sign the kernel could not decide (check's exit 3) recorded, not raised."""
+    from amapf_verify.numbers.exact import ExactnessError
+
+    try:
+        return check_pair(inst, plan, **kw)
+    except ExactnessError as exc:
+        row.setdefault("undecided", {})[stage] = str(exc)
+        return None, None
 
 
 def _violations(cert) -> list:
@@ -306,6 +322,8 @@ def main(argv=None) -> int:
     parser.add_argument("--timelimit", type=float, default=10, help="CCBS's timelimit in seconds (its config)")
     parser.add_argument("--out", default=str(ROOT / "out" / "bench_ccbs"), help="folder for every run's files")
     parser.add_argument("--json", action="store_true", help="print the per-run rows as JSON lines too")
+    parser.add_argument("--resume", action="store_true",
+                        help="keep the rows already in --out's runs.jsonl and run only the missing ones")
     parser.add_argument("--from-runs", metavar="RUNS.jsonl",
                         help="print the tables of a finished run's rows (its --out folder's runs.jsonl); runs nothing")
     args = parser.parse_args(argv)
@@ -321,8 +339,12 @@ def main(argv=None) -> int:
     out.mkdir(parents=True, exist_ok=True)
     rows = []
     todo = runs(args.cases, args.runs_per_case)
+    if args.resume and (out / "runs.jsonl").exists():
+        rows = [json.loads(line) for line in (out / "runs.jsonl").read_text().splitlines() if line.strip()]
+        done = {r["name"] for r in rows}
+        todo = [run for run in todo if run[0] not in done]
     t_all = time.perf_counter()
-    with open(out / "runs.jsonl", "w") as log:
+    with open(out / "runs.jsonl", "a" if args.resume else "w") as log:
         for k, run in enumerate(todo):
             row = run_one(run, args.ccbs, out, args.timelimit)
             rows.append(row)
@@ -344,6 +366,9 @@ def report(rows: list) -> None:
     print(table(rows, lambda r: f"{r['case']} {r['size']}"))
     print("\nBy connectedness (grids) / roadmap:\n")
     print(table(rows, lambda r: f"c{r['connectedness']}" if r["connectedness"] else "roadmap"))
+    undecided = [r["name"] for r in rows if r.get("undecided")]
+    print(f"\nUndecided (an exact sign beyond the kernel's precision limit: check exits 3): {len(undecided)} "
+          f"{undecided}")
     timed = [r for r in rows if r.get("status") == "timed out"]
     print(f"\nLogs written at the time limit (checked too): {len(timed)}, certified "
           f"{sum(1 for r in timed if r.get('certified'))}; violations: {_depths(timed)}")
