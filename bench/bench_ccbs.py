@@ -149,7 +149,8 @@ def write_task(pairs, roadmap_case: bool, path: Path) -> None:
 def write_config(agent_size: str, connectedness: int, timelimit: float, path: Path) -> None:
     path.write_text(f'<?xml version="1.0" ?>\n<root>\n    <algorithm>\n        <use_cardinal>true</use_cardinal>\n'
                     f"        <use_disjoint_splitting>true</use_disjoint_splitting>\n        <hlh_type>2</hlh_type>\n"
-                    f"        <connectedness>{connectedness}</connectedness>\n        <focal_weight>1.0</focal_weight>\n"
+                    f"        <connectedness>{connectedness}</connectedness>\n"
+                    f"        <focal_weight>1.0</focal_weight>\n"
                     f"        <agent_size>{agent_size}</agent_size>\n        <timelimit>{timelimit:g}</timelimit>\n"
                     f"        <precision>0.0000001</precision>\n    </algorithm>\n</root>\n")
 
@@ -314,7 +315,8 @@ def table(rows: list, group) -> str:
 
 def main(argv=None) -> int:
     parser = argparse.ArgumentParser(description=__doc__.split("\n")[0])
-    parser.add_argument("--ccbs", required=True, help="path of the CCBS binary (built from PathPlanning/Continuous-CBS)")
+    parser.add_argument("--ccbs", required=True,
+                        help="path of the CCBS binary (built from PathPlanning/Continuous-CBS)")
     parser.add_argument("--cases", nargs="+", default=["room", "maze", "empty", "roadmap"],
                         choices=["room", "maze", "empty", "roadmap"])
     parser.add_argument("--runs-per-case", type=int, default=3,

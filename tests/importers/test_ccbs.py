@@ -225,7 +225,8 @@ def test_the_radius_is_the_decimal_written_not_its_double(tmp_path):
     # √2/4 printed with 17 digits is 0.35355339059327379, which exceeds √2/4: the instance keeps that decimal
     m, t, log, cfg = files("grid8")
     c = tmp_path / "c.xml"
-    c.write_text(cfg.read_text().replace("<agent_size>0.3</agent_size>", "<agent_size>0.35355339059327379</agent_size>"))
+    c.write_text(cfg.read_text().replace("<agent_size>0.3</agent_size>",
+                                         "<agent_size>0.35355339059327379</agent_size>"))
     out = C.import_ccbs(m, t, log, c)
     r = Fr(out.instance["radius"])
     assert r == Fr("0.35355339059327379") and r * r > Fr(1, 8)
