@@ -24,6 +24,8 @@ import math
 import flint
 import numpy as np
 
+from ..geometry.lengths import turn_ball
+from ..numbers.arb import to_arb
 from .certificate import Violation, depth_in_r, gap_violation, measure, shortfall
 from .distance import cross, dot, sq_dist_arc_arc, sq_dist_point_arc, sq_dist_segment_arc, vec
 from .motion import ArcP, Seg, same_point, sq
@@ -31,6 +33,9 @@ from .motion import ArcP, Seg, same_point, sq
 #: branch-and-bound budget per pair of phases (boxes examined) and the working precision of the balls
 BNB_BOXES = 4000
 BNB_PREC = 128
+#: undecided as soon as this many disjoint boxes straddle the bound at once: the distance then runs along it (an
+#: exact contact held over a stretch of time), which no bisection decides — the exact fallbacks do
+BNB_MAX_STRADDLING = 64
 
 
 class Phase:
@@ -179,37 +184,24 @@ def rigid_rotation_sq(K, pa, pb):
 
 
 # ----- branch and bound with arb balls ---------------------------------------------------------------------
-def _ball(K, x):
-    """An arb ball holding x: exact numbers at the working precision (a rational rounded outward, an algebraic
-    number by arb evaluation of its expression), so 10⁻³⁰ differences stay visible; other kernels' doubles."""
-    if K.name == "exact":
-        from ..numbers import exact as ex
-
-        if isinstance(x, ex.Real):
-            return ex._arb_eval(x, flint.ctx.prec, {})
-        return ex._arb_eval(ex.rational(x), flint.ctx.prec, {})
-    lo, hi = K.interval(x) if K.exact else (float(x), float(x))
-    return flint.arb(lo).union(flint.arb(hi))
-
-
 class _BallPhase:
     """A phase with its data as arb balls, to enclose positions over a time ball."""
 
     def __init__(self, K, ph):
         self.kind = ph.kind
-        self.a = (_ball(K, ph.a[0]), _ball(K, ph.a[1]))
+        self.a = (to_arb(ph.a[0]), to_arb(ph.a[1]))
         if ph.kind == "stand":
             return
-        self.t0 = _ball(K, ph.t0)
-        span = _ball(K, ph.t1) - self.t0
+        self.t0 = to_arb(ph.t0)
+        span = to_arb(ph.t1) - self.t0
         if ph.kind == "line":
-            self.rate = ((_ball(K, ph.b[0]) - self.a[0]) / span, (_ball(K, ph.b[1]) - self.a[1]) / span)
+            self.rate = ((to_arb(ph.b[0]) - self.a[0]) / span, (to_arb(ph.b[1]) - self.a[1]) / span)
             return
         arc = ph.piece
-        self.c = (_ball(K, arc.c[0]), _ball(K, arc.c[1]))
-        u, w = vec(arc.c, arc.a), vec(arc.c, arc.b)
-        self.rel = (_ball(K, u[0]), _ball(K, u[1]))
-        self.omega = _sweep(K, arc, u, w) / span
+        self.c = (to_arb(arc.c[0]), to_arb(arc.c[1]))
+        u = vec(arc.c, arc.a)
+        self.rel = (to_arb(u[0]), to_arb(u[1]))
+        self.omega = turn_ball(K, arc) / span
 
     def velocity(self, T):
         """Enclosure of the velocity over the time ball T (constant on a line, rotating on an arc)."""
@@ -234,11 +226,6 @@ class _BallPhase:
         return (self.c[0] + x * cs - y * sn, self.c[1] + x * sn + y * cs)
 
 
-def turn_ball(K, arc):
-    """The signed angle an arc piece turns (counter-clockwise positive), as an arb ball."""
-    return _sweep(K, arc, vec(arc.c, arc.a), vec(arc.c, arc.b))
-
-
 def ball_phase(K, ph) -> "_BallPhase":
     """The phase's balls at the branch-and-bound precision, made once per phase."""
     if ph.balls is None:
@@ -261,28 +248,13 @@ def _sq_enclosure(K, pa, pb, u, v, memo):
         for t in (u, v):  # u, v are phase ends: the same few numbers again and again
             hit = memo.get(("ball", id(t)))
             if hit is None or hit[1] is not t:
-                hit = memo[("ball", id(t))] = (_ball(K, t), t)
+                hit = memo[("ball", id(t))] = (to_arb(t), t)
             balls.append(hit[0])
         T = balls[0].union(balls[1])
         (ax, ay), (bx, by) = A.at(T), B.at(T)
         return _square(ax - bx) + _square(ay - by)
     finally:
         flint.ctx.prec = old
-
-
-def _sweep(K, arc, u, w):
-    """The signed angle turned by the arc (counter-clockwise positive), as a ball.  The quadrant is decided
-    exactly, so atan2 is only ever asked for an angle in [0, π] (no branch cut inside a ball)."""
-    c, d = cross(u, w), dot(u, w)
-    sc, sd = K.sign(c), K.sign(d)
-    if sc == 0:  # a zero turn (or a zero radius) or exactly a half turn
-        phi = flint.arb.pi() if sd < 0 else flint.arb(0)
-    else:
-        phi = flint.arb.atan2(abs(_ball(K, c)), _ball(K, d))  # the unsigned angle from u to w, in (0, π)
-    two_pi = 2 * flint.arb.pi()
-    if arc.ccw:  # turn in [0, 2π)
-        return phi if sc >= 0 else two_pi - phi
-    return -phi if sc <= 0 else phi - two_pi  # clockwise: turn in (−2π, 0]
 
 
 def _square(x):
@@ -303,8 +275,8 @@ def branch_and_bound(K, pa, pb, u, v, bound_sq):
 
     Best first: the box of smallest lower bound is split next, so the search goes where the agents are closest and
     never bisects towards a well-separated end (depth first, it once split [0, 2] down to [0, 5·10⁻³²⁴] next to an
-    end 2.8 apart).  No box is split below 2⁻⁶⁰ of the interval; an unsafe box that small, or the budget spent, is
-    undecided.  After a violation the search goes on a little, only to bound the minimum for the reported depth.
+    end 2.8 apart).  No box is split below 2⁻⁶⁰ of the interval; an unsafe box that small, the budget spent, or more
+    than ``BNB_MAX_STRADDLING`` unsafe boxes at once (a contact held over time) is undecided.  After a violation the search goes on a little, only to bound the minimum for the reported depth.
 
     An end whose distance ball straddles the bound is decided exactly when both positions there are exact (piece
     ends, lines): below the bound is a violation; exactly at it — a contact, safe for open discs — the boxes next
@@ -319,7 +291,7 @@ def branch_and_bound(K, pa, pb, u, v, bound_sq):
     flint.ctx.prec = BNB_PREC
     try:
         A, B = ball_phase(K, pa), ball_phase(K, pb)
-        bound = _ball(K, bound_sq)
+        bound = to_arb(bound_sq)
         u_lo, u_hi = K.interval(u) if K.exact else (float(u), float(u))
         v_lo, v_hi = K.interval(v) if K.exact else (float(v), float(v))
 
@@ -361,16 +333,17 @@ def branch_and_bound(K, pa, pb, u, v, bound_sq):
         best_up = np.inf
         worst = None  # (squared distance ball, instant, time ball) of the closest sampled instant below the bound
         touch = {}  # "u" / "v": the end is an exact contact (distance exactly the bound)
-        for name, t, ball, exact_t in (("u", u_lo, _ball(K, u), u), ("v", v_lo, _ball(K, v), v)):
+        for name, t, ball, exact_t in (("u", u_lo, to_arb(u), u), ("v", v_lo, to_arb(v), v)):
             d = dist_sq(ball)
             if d < bound:
                 worst = (d, t, ball)
             elif not d >= bound:  # straddles: decide exactly where the positions are exact
                 pa_t, pb_t = position_at(K, pa, exact_t), position_at(K, pb, exact_t)
                 if pa_t is not None and pb_t is not None:
-                    c = K.cmp(sq(K, pa_t, pb_t), bound_sq)
-                    if c < 0:
-                        worst = (d, t, ball)
+                    end_sq = sq(K, pa_t, pb_t)
+                    c = K.cmp(end_sq, bound_sq)
+                    if c < 0:  # below, exactly: its own ball (128 bits) carries the depth
+                        worst = (to_arb(end_sq), t, ball)
                     if c == 0:
                         touch[name] = True
             best_up = min(best_up, float(d.upper()))
@@ -399,6 +372,9 @@ def branch_and_bound(K, pa, pb, u, v, bound_sq):
                     break
             elif unsafe == 0 and (boxes >= BNB_BOXES // 2 or float(low) >= best_up * (1 - 1e-6)):
                 break  # every box safe, and the reported minimum tight enough (display only)
+            if worst is None and unsafe > BNB_MAX_STRADDLING:
+                spans = [(h[2], h[3]) for h in heap if not h[4]]
+                return ("undecided", min(a for a, _ in spans), max(b for _, b in spans))
             heapq.heappop(heap)
             unsafe -= not safe
             mid = lo + (hi - lo) / 2
@@ -434,7 +410,7 @@ def branch_and_bound(K, pa, pb, u, v, bound_sq):
 # ----- the pairwise check ------------------------------------------------------------------------------------
 def _boxes(K, phases_per_agent):
     """Double boxes enclosing every position each agent ever takes (arcs: their whole circle's box)."""
-    from .filter import intervals
+    from ..numbers.interval import enclose
 
     out = np.empty((len(phases_per_agent), 4))
     for i, phases in enumerate(phases_per_agent):
@@ -446,8 +422,8 @@ def _boxes(K, phases_per_agent):
             if ph.kind == "arc":
                 vals += [ph.piece.c[0], ph.piece.c[1]]
                 radii.append(ph.piece.rho_sq)
-        ia = intervals(K, vals)
-        rho = float(intervals(K, radii).sqrt().hi.max()) if radii else 0.0
+        ia = enclose(K, vals)
+        rho = float(enclose(K, radii).sqrt().hi.max()) if radii else 0.0
         xs_lo, xs_hi, ys_lo, ys_hi = ia.lo[0::2], ia.hi[0::2], ia.lo[1::2], ia.hi[1::2]
         out[i] = (xs_lo.min() - rho, ys_lo.min() - rho, xs_hi.max() + rho, ys_hi.max() + rho)
         if rho:
@@ -480,14 +456,14 @@ def _phase_box(K, ph):
     """A double box enclosing every position of the phase (an arc: its circle's box), cached on the phase."""
     box = ph.box
     if box is None:
-        from .filter import intervals
+        from ..numbers.interval import enclose
 
         vals = [ph.a[0], ph.a[1]] + ([ph.b[0], ph.b[1]] if ph.kind != "stand" else [])
         rho = 0.0
         if ph.kind == "arc":
             vals += [ph.piece.c[0], ph.piece.c[1]]
-            rho = float(intervals(K, [ph.piece.rho_sq]).sqrt().hi.max())
-        ia = intervals(K, vals)
+            rho = float(enclose(K, [ph.piece.rho_sq]).sqrt().hi.max())
+        ia = enclose(K, vals)
         box = tuple(float(x) for x in (
             np.nextafter(ia.lo[0::2].min() - rho, -np.inf), np.nextafter(ia.lo[1::2].min() - rho, -np.inf),
             np.nextafter(ia.hi[0::2].max() + rho, np.inf), np.nextafter(ia.hi[1::2].max() + rho, np.inf)))
@@ -525,7 +501,7 @@ def check_pair(K, i, j, phases_i, phases_j, bound, required, minimum, out, memo=
             if u is not None and v is not None:  # where both are during [u, v]: often far apart in time
                 enc = _sq_enclosure(K, pa, pb, u, v, memo)
                 if bound_ball is None:
-                    bound_ball = _ball(K, bound)
+                    bound_ball = to_arb(bound)
                 if enc >= bound_ball and float(enc.lower()) > minimum.hi:
                     continue  # safe, and too far apart to hold the minimum
             where = {"move": pa.move if pa.move is not None else pb.move, "agent": i,
@@ -626,7 +602,7 @@ def _enclosed_violation(K, i, j, result, required, minimum, where) -> Violation:
     old = flint.ctx.prec
     flint.ctx.prec = BNB_PREC
     try:
-        two_r = _ball(K, required)
+        two_r = to_arb(required)
         r = two_r / 2
         dist_hi, dist_lo = d.upper().sqrt(), lowest.nonnegative_part().sqrt()
         depth_lo, depth_hi = ((two_r - dist_hi) / r).lower(), ((two_r - dist_lo) / r).upper()
@@ -634,6 +610,7 @@ def _enclosed_violation(K, i, j, result, required, minimum, where) -> Violation:
         minimum.offer_enclosure(float(lowest.lower()), math.nextafter(float(d.upper()), math.inf), where)
     finally:
         flint.ctx.prec = old
+    depth_lo, short_lo = max(depth_lo, flint.arb(0)), max(short_lo, 0.0)  # below the bound: decided, if not shown
     size = f"{short_lo:.2g}" if f"{short_lo:.2g}" == f"{short_hi:.2g}" else f"{short_lo:.2g} to {short_hi:.2g}"
     in_r = "" if K.cmp(K.num(required), K.num(2)) == 0 else f" = {float(depth_lo):.2g} r"
     return Violation("agent_gap", f"agents {i} and {j} are closer than {K.to_str(required)} at t ≈ {t:.17g}: "

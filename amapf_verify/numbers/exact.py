@@ -30,7 +30,9 @@ import flint
 import gmpy2
 from gmpy2 import mpq, mpz
 
+from ..errors import ExactnessError  # noqa: F401  (raised here, re-exported: the errors module owns it)
 from . import interval as iv
+from .arb import register_dag_type, to_arb
 
 MPQ = type(mpq(0))
 MPZ = type(mpz(0))
@@ -43,8 +45,6 @@ SIGN_STATS = {"rational": 0, "interval": 0, "arb": 0, "separation_bound": 0}
 MAX_PRECISION = 1 << 22
 
 
-class ExactnessError(ArithmeticError):
-    """The exact kernel cannot decide a sign within its resources (never a wrong answer)."""
 
 
 def rational(x) -> MPQ:
@@ -172,6 +172,9 @@ class Real:
         return f"Real({to_str(self)!r})"
 
     __str__ = lambda self: to_str(self)  # noqa: E731
+
+
+register_dag_type(Real)  # to_arb evaluates a Real's DAG (numbers.arb cannot import this module: it is used here)
 
 
 def _coerce(x):
@@ -374,7 +377,7 @@ def _sign_by_arb(x: Real) -> int:
     bits = separation_bits(x)
     prec = 128
     while True:
-        ball = _arb_eval(x, prec, {})
+        ball = to_arb(x, prec)
         if ball > 0:
             SIGN_STATS["arb"] += 1
             return 1
@@ -397,47 +400,6 @@ def _sign_by_arb(x: Real) -> int:
         prec = max(2 * prec, min(int(bits) + 64, 4 * prec))
 
 
-def _arb_leaf(q: MPQ):
-    return flint.arb(flint.fmpq(int(q.numerator), int(q.denominator)))
-
-
-def _arb_eval(x, prec: int, memo: dict):
-    """Rigorous arb ball for x at the given working precision (memoised over the DAG)."""
-    if isinstance(x, MPQ):
-        old = flint.ctx.prec
-        flint.ctx.prec = prec
-        try:
-            return _arb_leaf(x)
-        finally:
-            flint.ctx.prec = old
-    key = id(x)
-    hit = memo.get(key)
-    if hit is not None:
-        return hit
-    a = _arb_eval(x.a, prec, memo)
-    b = _arb_eval(x.b, prec, memo) if x.b is not None else None
-    old = flint.ctx.prec
-    flint.ctx.prec = prec
-    try:
-        op = x.op
-        if op == "+":
-            r = a + b
-        elif op == "-":
-            r = a - b
-        elif op == "*":
-            r = a * b
-        elif op == "/":
-            r = a / b
-        elif op == "neg":
-            r = -a
-        else:  # sqrt: the radicand is known to be ≥ 0, so only its non-negative part matters
-            r = a.sqrt() if a > 0 else a.nonnegative_part().sqrt()
-    finally:
-        flint.ctx.prec = old
-    memo[key] = r
-    return r
-
-
 # ----- conversion -----------------------------------------------------------------------------------------
 def to_float(x) -> float:
     """The correctly rounded double of x (display and float-kernel conversion; never used for decisions).
@@ -453,7 +415,7 @@ def to_float(x) -> float:
         return 0.0  # a ball round an exact zero never rounds to one double
     prec = 64
     while True:
-        ball = _arb_eval(x, prec, {})
+        ball = to_arb(x, prec)
         if ball.is_finite():
             ends = [_arb_to_float(ball.lower()), _arb_to_float(ball.upper())]
             if ends[0] == ends[1] or prec >= 4096:

@@ -32,6 +32,7 @@ import traceback
 
 from ..geometry.lengths import path_length_ball  # the cost-bound target's rigorous lengths
 from ..model import Instance
+from ..numbers.arb import to_arb
 
 TARGETS = ("collision", "theorem5", "decision", "cost-bound", "lemma")
 
@@ -159,8 +160,8 @@ def _theorem5(instance, options):
         state = res.counterexample_state
         details = {"conflicts": state.get("conflicts") if state else None}
         if state is not None and not state.get("filled_goals"):
-            # the initial state: certify it (every optimal assignment examined, exactly; proofs/theorem5_state.py)
-            from proofs.theorem5_state import check_instance
+            # the initial state: certify it (every optimal assignment examined, exactly; planner/theorem5_state.py)
+            from planner.theorem5_state import check_instance
 
             check = check_instance(instance)
             details |= {"certified": check["verdict"] == "no-standalone-goal", "check_verdict": check["verdict"]}
@@ -231,7 +232,7 @@ def _cost_bound(instance, options):
     first = trace["iterations"][0]["assignment"] if trace.get("iterations") else []
     lower = sum((path_length_ball(trace["paths"][e["path"]]) for e in first), start=flint.arb(0))
     m, r = instance.m, float(instance.radius)
-    r_exact = flint.arb(flint.fmpq(int(instance.radius.numerator), int(instance.radius.denominator)))
+    r_exact = to_arb(instance.radius)
     excess = cost - lower - 4 * m * r_exact
     found = bool(excess > 0)  # arb: True only when the whole ball is above 0
     undecided = not found and not bool(excess <= 0)

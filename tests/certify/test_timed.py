@@ -174,10 +174,9 @@ def test_arc_arc_tangent_sweeps_touch_at_an_interior_instant(exact_kernel):
     assert _above_on_samples(f, t, 4, [sympy.Rational(k, 50) for k in range(51) if k != 25])
     cert = run(8)
     assert cert.certified, cert.violations
-    # 10⁻³⁰ closer: the exact kernel's balls carry the data at 128 bits and find the overlap at t = 1/2; the
-    # symbolic kernel hands the balls doubles, which cannot see it — undecided, never safe
-    expected = ["agent_gap"] if exact_kernel.name == "exact" else ["undecided"]
-    assert checks(run(8 - EPS30)) == expected
+    # 10⁻³⁰ closer: the balls carry the data at 128 bits (numbers.arb.to_arb evaluates the exact kernel's DAG and
+    # the symbolic kernel's sympy tree) and find the overlap at t = 1/2
+    assert checks(run(8 - EPS30)) == ["agent_gap"]
 
 
 def test_segment_meets_arc_exactly_at_the_end_of_their_motion(exact_kernel):
@@ -326,9 +325,6 @@ def test_mirrored_arcs_overlap_is_found_with_its_depth(exact_kernel):
     assert _above_on_samples(d, t, 2 - sympy.Rational(1, 10 ** 15), [sympy.Rational(k, 50) for k in range(101)
                                                                      if k != 50])
     cert = mirrored("4 - 1/1000000000000000", exact_kernel)
-    if exact_kernel.name == "symbolic":  # its balls are doubles: 10⁻¹⁵ at distance 2 is below their resolution
-        assert checks(cert) in (["agent_gap"], ["undecided"])
-        return
     assert checks(cert) == ["agent_gap"], cert.violations
     (v,) = cert.violations
     assert {v.agent, v.other_agent} == {0, 1}
