@@ -59,7 +59,7 @@ def _tolerance_argument(flag: str, zero_ok: bool = False):
     """argparse type: an exact number TOL in units of r, 0 ≤ TOL < 1 (0 < TOL for --tolerance)."""
     import argparse
 
-    from ..numbers.parse import read_exact_number
+    from ..numbers.reading import read_exact_number
 
     def parse(text):
         try:

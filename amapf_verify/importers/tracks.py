@@ -25,7 +25,7 @@ import io
 from pathlib import Path
 
 from ..errors import MalformedInput
-from ..numbers.parse import read_exact_rational
+from ..numbers.reading import read_exact_rational
 from . import decimal_number
 
 COLUMNS = ("agent", "t", "x", "y")
