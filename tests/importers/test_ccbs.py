@@ -377,3 +377,11 @@ def test_plans_match_the_published_plan_schema(name):
 
     schema = json.loads((Path(__file__).parents[2] / "docs" / "schema" / "plan.schema.json").read_text())
     jsonschema.validate(imported(name).plan, schema)
+
+
+def test_cli_refuses_one_file_for_instance_and_plan(tmp_path, capsys):
+    m, t, log, cfg = files("grid4")
+    same = tmp_path / "run.json"
+    assert main(["import", "ccbs", str(m), str(t), str(log), "--config", str(cfg), "-o", str(same),
+                 "--plan", str(same)]) == 2
+    assert "two different files" in capsys.readouterr().err and not same.exists()
