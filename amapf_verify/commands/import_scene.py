@@ -16,7 +16,6 @@ formats and the choices made (symbols, coordinates, radius, numbers) are in docs
 
 from __future__ import annotations
 
-import os
 import sys
 
 from ..errors import EXIT_OK, MalformedInput
@@ -114,8 +113,6 @@ def _run_ccbs(args):
     from ..importers.ccbs import grid_moves, import_ccbs
     from ..model.instance import exact_rational
 
-    if os.path.abspath(args.output) == os.path.abspath(args.plan):
-        raise MalformedInput("the instance and the plan need two different files", "--plan")
     radius = exact_rational(args.radius, "--radius") if args.radius is not None else None
     result = import_ccbs(args.map, args.task, args.log, args.config, radius=radius)
     for warning in result.warnings:

@@ -384,4 +384,4 @@ def test_cli_refuses_one_file_for_instance_and_plan(tmp_path, capsys):
     same = tmp_path / "run.json"
     assert main(["import", "ccbs", str(m), str(t), str(log), "--config", str(cfg), "-o", str(same),
                  "--plan", str(same)]) == 2
-    assert "two different files" in capsys.readouterr().err and not same.exists()
+    assert "is also given as --output" in capsys.readouterr().err and not same.exists()  # the output gate
