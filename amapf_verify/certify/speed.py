@@ -12,7 +12,8 @@ from __future__ import annotations
 import flint
 
 from .certificate import Violation
-from .motion import Seg, sq
+from ..geometry.pieces import Segment
+from ..geometry.predicates import squared_distance
 
 #: arb working precisions (bits) tried in turn for an arc's length against V·(t1 − t0)
 ARC_PRECISIONS = (128, 512, 2048)
@@ -32,8 +33,8 @@ def check_speed(K, plan, all_pieces, r, out, slack=None) -> int:
                 continue
             reach = V * dt if slack is None else V * dt + slack
             count += 1
-            if isinstance(p, Seg):
-                length_sq = sq(K, p.a, p.b)
+            if isinstance(p, Segment):
+                length_sq = squared_distance(K, p.start, p.end)
                 if K.cmp(length_sq, reach * reach) > 0:
                     length = K.sqrt(length_sq)
                     out.append(_violation(K, i, mv, k, times, V, K.to_float(length), K.to_float(length - reach),
@@ -62,7 +63,7 @@ def _arc_within(K, arc, reach):
     try:
         for prec in ARC_PRECISIONS:
             flint.ctx.prec = prec
-            length = to_arb(arc.rho_sq).nonnegative_part().sqrt() * abs(turn_ball(K, arc))
+            length = to_arb(arc.radius_sq).nonnegative_part().sqrt() * abs(turn_ball(K, arc))
             diff = length - to_arb(reach)
             if diff <= 0:
                 return True
