@@ -425,8 +425,103 @@ LEMMA4 = Lemma(
     LEMMA4_REDUCTION, _lemma4_build, ("A", "B", "C", "D"), _lemma4_check, _lemma4_seeds,
 )
 
-LEMMAS: dict[str, Lemma] = {"lemma1": LEMMA1, "lemma2": LEMMA2, "lemma4": LEMMA4}
-UNIVERSAL = ("lemma1", "lemma2", "lemma4")
+
+# ================================================================================================================
+# Lemma 5 (the last-exit algorithm's step 6 when its junction lies inside B(τ, 2r): the cost detour, Theorem 6′)
+# ================================================================================================================
+LEMMA5_REDUCTION = """\
+WLOG (rigid motion) A = (0,0), E = (d,0) (d = dist), P = (p,0) with 0 ≤ p ≤ d (P on [A,E]), C = (x,y).  A
+counterexample has |CP| ≤ d, |AC| ≥ sep and |EC| > d; split on p:
+ 'P = A' (p = 0): |AC| = |CP| ≤ d < sep (the certificate |CP| ≤ d plus |AC| ≥ sep, with a small multiplier on the
+   strict |EC| > d, is negative on the box).
+ 'P ≠ A' (p > 0): the case also lists products of its own constraints (implied, so the set is the same):
+   p·(|EC|² − d²) > 0, p·(d² − |CP|²) ≥ 0, (d − p)·(d² − |CP|²) ≥ 0, (d − p)·(|AC|² − sep²) ≥ 0, (d − p)² ≥ 0.
+   λ = 1 on the first four and d on the last gives, after cancellation (the products are expanded, so their
+   monomials cancel exactly), Φ = (d − p)(2d² − sep²): ≤ 0 on p ≤ d iff sep² ≥ 2d².  By hand: |EC|² > d² and
+   |CP|² ≤ d² give (d − p)(d + p − 2x) > 0, so p < d and 2px < p(d + p); |CP|² ≤ d² and |AC|² ≥ sep² give
+   2px ≥ sep² − d² + p²; together sep² < d² + dp ≤ 2d².
+So the lemma holds iff sep ≥ √2·d (2√2 for d = 2).  Tight point (sep = 2√2, d = 2): p = 2 (P = E), C = (2, ±2).
+Each case is exact."""
+
+
+def _lemma5_build(P):
+    sep, d = P["sep"], P["dist"]
+    p, x, y = _S("p"), _S("x"), _S("y")
+    ec = sp.expand((x - d) ** 2 + y**2 - d**2)  # |EC|² − d² (> 0: the conclusion fails)
+    cp = sp.expand(d**2 - (x - p) ** 2 - y**2)  # d² − |CP|² (≥ 0)
+    ac = sp.expand(x**2 + y**2 - sep**2)  # |AC|² − sep² (≥ 0)
+    D = _ub(d)
+    box = {"p": (sp.Integer(0), D), "x": (-D, 2 * D), "y": (-D, D)}
+
+    def lift(m):
+        return {"A": (0, 0), "E": (d, 0), "P": (m["p"], 0), "C": (m["x"], m["y"])}
+
+    base = [
+        Constraint(ec, True, "|EC| > dist (conclusion fails)"),
+        Constraint(cp, False, "|CP| <= dist"),
+        Constraint(ac, False, "|AC| >= sep"),
+        Constraint(p, False, "p >= 0 (P on [A,E])"),
+        Constraint(d - p, False, "p <= dist (P on [A,E])"),
+    ]
+    at_a = [Constraint(ec.subs(p, 0), True, "|EC| > dist (conclusion fails)"),
+            Constraint(cp.subs(p, 0), False, "|CP| <= dist (P = A)"), base[2]]
+    cases = [Case("P = A", ("x", "y"), {"x": (-D, D), "y": (-D, D)}, at_a, "P = A: |AC| = |CP|", True,
+                  lambda m: {"A": (0, 0), "E": (d, 0), "P": (0, 0), "C": (m["x"], m["y"])},
+                  [{0: sp.Rational(1, 100), 1: sp.Integer(1), 2: sp.Integer(1)}])]
+    prod = [
+        Constraint(p, True, "p > 0 (P != A)"),
+        Constraint(sp.expand(p * ec), True, "p·(|EC|² − dist²) > 0 (product of two strict constraints)"),
+        Constraint(sp.expand(p * cp), False, "p·(dist² − |CP|²) >= 0 (product)"),
+        Constraint(sp.expand((d - p) * cp), False, "(dist − p)·(dist² − |CP|²) >= 0 (product)"),
+        Constraint(sp.expand((d - p) * ac), False, "(dist − p)·(|AC|² − sep²) >= 0 (product)"),
+        Constraint(sp.expand((d - p) ** 2), False, "(dist − p)² >= 0 (square)"),
+    ]
+    cases.append(Case("P != A", ("p", "x", "y"), box, base + prod, "P inside (A, E]", True, lift,
+                      [{6: sp.Integer(1), 7: sp.Integer(1), 8: sp.Integer(1), 9: sp.Integer(1), 10: d}]))
+    return cases
+
+
+def _lemma5_check(params, points):
+    K = _kernel()
+    q = _kpar(K, params)
+    pt = _kpts(K, points, ("A", "E", "P", "C"))
+    A, E, Pp, C = pt["A"], pt["E"], pt["P"], pt["C"]
+    d2 = q["dist"] * q["dist"]
+    if K.cmp(_d2(A, E), d2) != 0:
+        return False, "hypothesis |AE| = dist fails"
+    cross = (E[0] - A[0]) * (Pp[1] - A[1]) - (E[1] - A[1]) * (Pp[0] - A[0])
+    if K.sign(cross) != 0 or K.sign(seg_dist2(K, Pp, A, E)) != 0:
+        return False, "hypothesis P on [A,E] fails"
+    if K.cmp(_d2(C, Pp), d2) > 0:
+        return False, "hypothesis |CP| <= dist fails"
+    if K.cmp(_d2(A, C), q["sep"] * q["sep"]) < 0:
+        return False, "hypothesis |AC| >= sep fails"
+    if K.cmp(_d2(E, C), d2) <= 0:
+        return False, "conclusion holds"
+    return True, "hypotheses hold and |EC| > dist"
+
+
+def _lemma5_seeds(P):
+    import math
+
+    sep, d = float(P["sep"]), float(P["dist"])
+    out = []
+    for p in (0.999 * d, 0.99 * d, 0.95 * d, 0.9 * d):
+        x = (sep * sep - d * d + p * p) / (2 * p)  # on both circles |CP| = d, |AC| = sep
+        y = math.sqrt(max(d * d - (x - p) ** 2, 0.0))
+        out.append({"A": (0, 0), "E": (d, 0), "P": (p, 0), "C": (x, y)})
+    return out
+
+
+LEMMA5 = Lemma(
+    "lemma5", "last-exit junction inside B(τ, 2r): the detour from the entry point",
+    "|AE| = dist, P on [A,E], |CP| <= dist, |AC| >= sep  =>  |EC| <= dist",
+    (Param("sep", "2*sqrt(2)", "lower bound on |AC|"), Param("dist", "2", "|AE|, the bound on |CP|, the conclusion")),
+    LEMMA5_REDUCTION, _lemma5_build, ("A", "E", "P", "C"), _lemma5_check, _lemma5_seeds,
+)
+
+LEMMAS: dict[str, Lemma] = {"lemma1": LEMMA1, "lemma2": LEMMA2, "lemma4": LEMMA4, "lemma5": LEMMA5}
+UNIVERSAL = ("lemma1", "lemma2", "lemma4", "lemma5")
 
 
 def resolve_params(lemma: Lemma, overrides: dict[str, str]) -> dict[str, Expr]:

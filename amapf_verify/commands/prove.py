@@ -1,4 +1,4 @@
-"""``amapf-verify prove [lemma1|lemma2|lemma3|lemma4|theorem5|all] [--set NAME=VALUE ...] [--sharp NAME] [--json]``.
+"""``amapf-verify prove [lemma1|lemma2|lemma3|lemma4|lemma5|theorem5|last-exit|all] [--set NAME=VALUE ...] [--sharp NAME] [--json]``.
 
 Exit 0 every requested lemma certified (lemma 3 skipped counts as nothing), 1 one refuted, 3 unknown, 2 bad
 arguments.  See docs/proofs.md.
@@ -14,11 +14,11 @@ from concurrent.futures import ThreadPoolExecutor
 from amapf_verify.errors import EXIT_FAILED, EXIT_OK, EXIT_UNKNOWN, MalformedInput
 from amapf_verify.outputs import input_argument, output_argument
 
-CHOICES = ("lemma1", "lemma2", "lemma3", "lemma4", "theorem5", "all")
+CHOICES = ("lemma1", "lemma2", "lemma3", "lemma4", "lemma5", "theorem5", "last-exit", "all")
 
 
 def add_arguments(parser) -> None:
-    parser.add_argument("lemma", nargs="?", default="all", help="lemma1 | lemma2 | lemma3 | lemma4 | theorem5 | all (default)")
+    parser.add_argument("lemma", nargs="?", default="all", help="lemma1 | lemma2 | lemma3 | lemma4 | lemma5 | theorem5 | last-exit | all (default)")
     parser.add_argument("--set", action="append", default=[], metavar="NAME=VALUE",
                         help="override a parameter with an exact value (2.9, 7/2, 2*sqrt(3)); repeatable")
     parser.add_argument("--sharp", metavar="NAME", help="bisect parameter NAME for its sharp value")
@@ -115,10 +115,12 @@ def run(args) -> int:
     names = list(UNIVERSAL) if args.lemma == "all" else [args.lemma]
     want3 = args.lemma in ("all", "lemma3")
     want5 = args.lemma in ("all", "theorem5")
-    names = [n for n in names if n not in ("lemma3", "theorem5")]
+    want_le = args.lemma in ("all", "last-exit")
+    names = [n for n in names if n not in ("lemma3", "theorem5", "last-exit")]
     sep5 = _theorem5_sep(sets) if want5 else None
+    sep_le = _last_exit_sep(sets) if want_le else None
     if sets:
-        known = {p.name for n in names for p in LEMMAS[n].params} | ({"sep"} if want5 else set())
+        known = {p.name for n in names for p in LEMMAS[n].params} | ({"sep"} if want5 or want_le else set())
         unknown = sorted(set(sets) - known)
         if unknown:
             raise MalformedInput(f"no requested lemma has parameter(s) {', '.join(unknown)}", where="--set")
@@ -129,7 +131,7 @@ def run(args) -> int:
         plans.append((lem, resolve_params(lem, own)))
     if args.sharp:
         targets = [(lem, P) for lem, P in plans if args.sharp in P]
-        if not targets and not (want5 and args.sharp == "sep"):
+        if not targets and not ((want5 or want_le) and args.sharp == "sep"):
             raise MalformedInput(f"no requested lemma has parameter {args.sharp!r}", where="--sharp")
     results, sharp = [], []
     with ThreadPoolExecutor(max_workers=2) as pool:
@@ -144,6 +146,15 @@ def run(args) -> int:
         if want5:
             proved = {(r["lemma"], tuple(sorted(r["params"].items()))): r for r in results if "params" in r}
             results.append(_theorem5(args, sep5, engines, pool, proved))
+        if want_le:
+            proved = {(r["lemma"], tuple(sorted(r["params"].items()))): r for r in results if "cases" in r
+                      and r["lemma"] in LEMMAS}
+            for r in results:  # Theorem 5's chain proves lemma 1 at (σ, 2, 2) too
+                for lem, P, res in r.get("_raw_chain", ()):
+                    proved.setdefault((res["lemma"], tuple(sorted(res["params"].items()))), res)
+            results.append(_last_exit(args, sep_le, engines, pool, proved))
+    for r in results:
+        r.pop("_raw_chain", None)
     if want3:
         results.append(_lemma3(args))
     if args.sharp:
@@ -155,6 +166,17 @@ def run(args) -> int:
             s = sharpness(lem, P, args.sharp, timeout=min(args.timeout, 10.0))
             s["lemma"] = lem.name
             sharp.append(s)
+        if want_le and args.sharp == "sep" and args.lemma == "last-exit":
+            from proofs.last_exit import chain
+
+            # the chain's separation is sharp where its sharpest lemma is: bracket each lemma that depends on it
+            for _role, lem, P in chain(sep_le):
+                name = next((k for k, v in P.items() if v is sep_le and k in ("sep", "clearance")), None)
+                if name is None:
+                    continue
+                s = sharpness(lem, P, name, timeout=min(args.timeout, 10.0))
+                s["lemma"] = f"last-exit/{lem.name}"
+                sharp.append(s)
     statuses = [r["status"] for r in results]
     code = EXIT_FAILED if "refuted" in statuses else EXIT_UNKNOWN if "unknown" in statuses else EXIT_OK
     if args.json:
@@ -225,12 +247,36 @@ def _theorem5(args, sep, engines, pool, known=None) -> dict:
     r = prove_theorem5(sep, engines=engines, timeout=args.timeout, pool=pool, search=not args.no_search,
                        scopes=scopes, known=known)
     raw = r.pop("_raw")
+    r["_raw_chain"] = raw
     if args.certificate:
         from amapf_verify.outputs import make_output_dir, write_atomic
 
         folder = make_output_dir(args.certificate)
         for k, (lem, P, res) in enumerate(raw):
             write_atomic(folder / f"theorem5.{k}.{lem.name}.json", dump(make_certificate(lem, P, res)) + "\n")
+    return r
+
+
+def _last_exit_sep(sets):
+    """The last-exit algorithm's separation: ``--set sep=VALUE`` or its requirement 2√2 (exact, positive)."""
+    from proofs.lemmas import parse_set_value
+
+    return parse_set_value("sep", sets.get("sep", "2*sqrt(2)"))
+
+
+def _last_exit(args, sep, engines, pool, known=None) -> dict:
+    """The last-exit algorithm's lemma chain (proofs/last_exit.py); certificates with ``--certificate``."""
+    from proofs.certificate import dump, make_certificate
+    from proofs.last_exit import prove_last_exit
+
+    r = prove_last_exit(sep, engines=engines, timeout=args.timeout, pool=pool, search=not args.no_search, known=known)
+    raw = r.pop("_raw")
+    if args.certificate:
+        from amapf_verify.outputs import make_output_dir, write_atomic
+
+        folder = make_output_dir(args.certificate)
+        for k, (lem, P, res) in enumerate(raw):
+            write_atomic(folder / f"last-exit.{k}.{lem.name}.json", dump(make_certificate(lem, P, res)) + "\n")
     return r
 
 
