@@ -1,4 +1,5 @@
-"""The two AMAPF-LA algorithms of the paper (section 4): ``original`` (4.1, Solovey et al.) and ``relaxed`` (4.2).
+"""The two AMAPF-LA algorithms of the paper (section 4): ``original`` (4.1, Solovey et al.) and ``relaxed`` (4.2),
+and ``last-exit`` (issue 18: the original step 6 at separation 2√2, proofs/last_exit.py).
 
 Each iteration (paper steps 1–6):
 
@@ -12,7 +13,9 @@ Each iteration (paper steps 1–6):
 5. no blocker other than s_j: agent j moves along γ_j (step 5);
 6. otherwise the blocker i moves: [s_i, γ_j(t)] + γ_j after t (original step 6 and relaxed 6(a), taken when
    |γ_j(t) − τ| ≥ 2r), or [s_i, γ_j(t′)] + γ_j after t′ with |γ_j(t′) − τ| = 2r (relaxed 6(b), eq. 9; every
-   point of γ_j at distance 2r from τ is computed — Lemma 3 says there is one — and the last is taken).
+   point of γ_j at distance 2r from τ is computed — Lemma 3 says there is one — and the last is taken);
+   ``last-exit`` always joins at γ_j(t), and records the move as "6b" when |γ_j(t) − τ| < 2r (where ``relaxed``
+   would take 6(b)), with the entry point E of γ_j into B(τ, 2r) that its cost bound uses (Lemma 5).
 
 τ is then filled (B_2r(τ) leaves F).  After step 5 nothing is recomputed (τ was standalone, so the other paths
 stay in F and the rest of Γ stays optimal); after step 6 only the goals whose geodesic to some start may meet a
@@ -38,9 +41,11 @@ from .freespace import FreeSpace
 from .geodesics import EdgeRejected, SegmentCandidates, TangentGraph
 from .paths import GPath, Seg
 
-ALGORITHMS = ("relaxed", "original")
-#: separation requirement (in units of r) of each algorithm; clearance is √5 r for both
-SEPARATION = {"original": "4", "relaxed": "2*sqrt(3)"}
+ALGORITHMS = ("relaxed", "original", "last-exit")
+#: separation requirement (in units of r) of each algorithm; clearance is √5 r for all three
+SEPARATION = {"original": "4", "relaxed": "2*sqrt(3)", "last-exit": "2*sqrt(2)"}
+#: the cost guarantee cost ≤ OPT + COST_CONSTANT·m·r of each algorithm (Theorem 6; last-exit: Theorem 6′)
+COST_CONSTANT = {"original": 4, "relaxed": 4, "last-exit": 4}
 CLEARANCE = "sqrt(5)"
 TRACE_FORMAT = "amapf-verify-trace/1"
 COUNTEREXAMPLE_FORMAT = "amapf-verify-counterexample/1"
@@ -118,10 +123,12 @@ class PlanResult:
 
     @property
     def cost_bound_ok(self) -> "bool | None":
-        """cost ≤ lower_bound + 4 m r (Theorem 6), None when unsolved."""
+        """cost ≤ lower_bound + c m r (Theorem 6, c = COST_CONSTANT[algorithm]: 4 for all three), None when
+        unsolved."""
         if not self.solved:
             return None
-        return self.cost <= self.lower_bound + 4 * len(self.moves) * self._radius + 1e-9 * max(1.0, self.cost)
+        c = COST_CONSTANT.get(self.algorithm, 4)
+        return self.cost <= self.lower_bound + c * len(self.moves) * self._radius + 1e-9 * max(1.0, self.cost)
 
     _radius: float = 1.0
 
@@ -554,7 +561,7 @@ class _Planner:
             t0 = time.perf_counter()
             rec = self._record_start(it, tau, j) if self.record_trace else None
             tau_pt = fs.goals[tau]
-            lemma2 = lemma3 = lemma4 = None
+            lemma2 = lemma3 = lemma4 = lemma5 = None
             junction = junction_piece = None
             if blocker is None or blocker == j:
                 branch, mover, move_path = "5", j, gamma
@@ -564,11 +571,24 @@ class _Planner:
                 blocker_out = blocker
                 k, t, x = exit_
                 s_i = self.starts[blocker]
-                if self.algorithm == "original" or G.compare_sq(K, G.squared_distance(K, x, tau_pt),
-                                                                fs.four_r_sq) >= 0:
+                outside = G.compare_sq(K, G.squared_distance(K, x, tau_pt), fs.four_r_sq) >= 0
+                if self.algorithm == "original" or outside:
                     branch = "6a"
                     junction, junction_piece = x, k
                     lemma2 = {"A": x, "B": s_i}
+                elif self.algorithm == "last-exit":
+                    # the junction stays the last exit (Lemma 2 covers [s_i, x] at 2√2); the entry point E of γ_j
+                    # into B(τ, 2r) is recorded for the cost bound (Lemma 5: |E s_i| ≤ 2r) and Lemma 3
+                    branch = "6b"
+                    junction, junction_piece = x, k
+                    lemma2 = {"A": x, "B": s_i}
+                    crossings = self._points_at_2r(gamma, tau_pt)
+                    tail = gamma.pieces[crossings[-1][0]:]
+                    single = len(tail) == 1 and isinstance(tail[0], Seg)
+                    lemma3 = {"crossings": len(crossings),
+                              "final_segment": [crossings[-1][1], tau_pt] if single else None,
+                              "holds": len(crossings) == 1 and single}
+                    lemma5 = {"A": tau_pt, "E": crossings[-1][1], "P": x, "C": s_i}
                 else:
                     branch = "6b"
                     crossings = self._points_at_2r(gamma, tau_pt)
@@ -599,6 +619,8 @@ class _Planner:
                                 if lemma3["final_segment"] else None, "holds": lemma3["holds"]}
                                if lemma3 else None),
                     "lemma4": {k: self.jpt(v) for k, v in lemma4.items()} if lemma4 else None,
+                    **({"lemma5": {k: self.jpt(v) for k, v in lemma5.items()} if lemma5 else None}
+                       if self.algorithm == "last-exit" else {}),
                     "standing": self._standing_json(mover),
                     "assignment_certificate": len(self.certificates) - 1,
                 })
@@ -721,7 +743,7 @@ def _path_json(K, path: GPath) -> dict:
 def plan(instance, algorithm: str = "relaxed", kernel: str = "exact", *, trace: bool = True,
          check: bool = True, progress: "bool | None" = None, raise_errors: bool = False,
          incremental: bool = True) -> PlanResult:
-    """Plan ``instance`` with the paper's ``algorithm`` ("relaxed" | "original") deciding with ``kernel``.
+    """Plan ``instance`` with ``algorithm`` ("relaxed" | "original" | "last-exit") deciding with ``kernel``.
 
     Returns a :class:`PlanResult`.  Requirements violated (``check``), no standalone goal (Theorem 5 false on the
     input) and a disconnected free space give ``solved=False`` with ``error`` (and, for the missing standalone

@@ -8,6 +8,12 @@ For every iteration (exact kernel; the trace's numbers are re-read exactly):
   * every added straight segment [s_i, junction]: Lemma 1's hypotheses (|s_i − o| ≥ √5 r for obstacle points o,
     |s_i − junction| ≤ 2r) and its conclusion (segment at distance ≥ r from every obstacle; filled goal discs are
     obstacles of radius r).
+For a ``last-exit`` trace (proofs/last_exit.py) the separation is 2√2 r instead of 2√3 r: every step-6 move is a
+Lemma 2 triangle (|BC| ≥ 2√2 r); a filled goal is a disc of radius 2r (Lemma 1 with clearance 2√2 r, radius 2r:
+|s_i − g| ≥ 2√2 r, conclusion dist(g, [s_i, junction]) ≥ 2r); and a move whose junction P lies inside B(τ, 2r)
+("6b") is checked for Lemma 3 and for Lemma 5 with A = τ, E = the entry point, P, C = s_i (hypotheses |AE| = 2r,
+P on [A, E], |CP| ≤ 2r, |AC| ≥ 2√2 r; conclusion |EC| ≤ 2r), and its cost detour [E, s_i] for Lemma 1 (clear of
+every obstacle by r and of every filled goal, τ included, by 2r).
 A violated hypothesis is reported with the iteration, the move and the points; a violated conclusion with
 hypotheses holding would refute the lemma (never expected).  The small exact predicates are local (written with
 the kernel) because ``amapf_verify.geometry``'s API was still moving when this was written.
@@ -190,26 +196,31 @@ def lemma3_check(path, tau, r):
 def check_trace(trace: dict, instance: dict) -> dict:
     r = K.num(str(trace.get("radius", instance.get("radius", 1))))
     two_r2 = 4 * r * r
-    sep2 = 12 * r * r
+    last_exit = trace.get("algorithm") == "last-exit"
+    sep2 = (8 if last_exit else 12) * r * r
+    sep_text = "2sqrt(2)r" if last_exit else "2sqrt(3)r"
     clear2 = 5 * r * r
+    # a filled goal as an obstacle: a disc of radius r with clearance √5 r (2√3 ≥ √5 + 1), or for last-exit a disc
+    # of radius 2r around the centre, at least 2√2 r away (Lemma 1 with clearance 2√2, reach 2, radius 2)
+    filled_hyp2 = sep2 if last_exit else (K.sqrt(clear2) + r) * (K.sqrt(clear2) + r)
     from amapf_verify.model.instance import obstacle_pieces
 
     # simple polygons whose union is the obstacle region (a polygon with holes is held as several pieces)
     obstacles = [[_pt(p) for p in poly] for poly in obstacle_pieces(instance.get("obstacles", []))]
     goals = [_pt(g) for g in instance["goals"]]
     starts = [_pt(s) for s in instance["starts"]]
-    viol, counts = [], {"lemma1": 0, "lemma2": 0, "lemma3": 0, "lemma4": 0}
+    viol, counts = [], {"lemma1": 0, "lemma2": 0, "lemma3": 0, "lemma4": 0, "lemma5": 0}
     false_lemma = []
     for it in trace.get("iterations", []):
         idx, br = it.get("index"), it.get("branch")
         standing = [_pt(p) for p in it.get("standing", [])]
         tag = f"iteration {idx} (branch {br}, move agent {it.get('move', {}).get('agent')})"
-        if br == "6a" and it.get("lemma2"):
+        if (br == "6a" or last_exit) and it.get("lemma2"):
             A, B = _pt(it["lemma2"]["A"]), _pt(it["lemma2"]["B"])
             for C in standing:
                 counts["lemma2"] += 1
                 hyp = [("|AB| = 2r", K.cmp(_d2(A, B), two_r2) == 0), ("|AC| >= 2r", K.cmp(_d2(A, C), two_r2) >= 0),
-                       ("|BC| >= 2sqrt(3)r", K.cmp(_d2(B, C), sep2) >= 0)]
+                       (f"|BC| >= {sep_text}", K.cmp(_d2(B, C), sep2) >= 0)]
                 concl = K.cmp(seg_dist2(C, A, B), two_r2) >= 0
                 bad = [h for h, ok in hyp if not ok]
                 if bad:
@@ -227,6 +238,8 @@ def check_trace(trace: dict, instance: dict) -> dict:
                 ok, n, detail = lemma3_check(trace["paths"][gp], tau, r)
                 if not ok:
                     viol.append(f"{tag}: lemma3 fails: {detail}")
+            if it.get("lemma5"):
+                _check_lemma5(it, tag, goals, obstacles, r, two_r2, sep2, sep_text, counts, viol, false_lemma)
             if it.get("lemma4"):
                 A, B, C = (_pt(it["lemma4"][k]) for k in ("A", "B", "C"))
                 for D in standing:
@@ -248,7 +261,7 @@ def check_trace(trace: dict, instance: dict) -> dict:
             counts["lemma1"] += 1
             filled = [goals[g] for g in it.get("filled_goals", [])]
             hyp_ok = all(K.cmp(point_poly_d2(v, poly), clear2) >= 0 for poly in obstacles) and all(
-                K.cmp(_d2(v, g), (K.sqrt(clear2) + r) * (K.sqrt(clear2) + r)) >= 0 for g in filled)
+                K.cmp(_d2(v, g), filled_hyp2) >= 0 for g in filled)
             if K.cmp(_d2(v, x), two_r2) > 0:
                 viol.append(f"{tag}: lemma1 hypothesis |v - x| <= 2r fails")
             if not hyp_ok:
@@ -261,11 +274,37 @@ def check_trace(trace: dict, instance: dict) -> dict:
     return {"checked": counts, "violations": viol, "lemma_failures": false_lemma}
 
 
+def _check_lemma5(it, tag, goals, obstacles, r, two_r2, sep2, sep_text, counts, viol, false_lemma) -> None:
+    """Lemma 5 at a last-exit "6b" move, and Lemma 1 for its cost detour [E, s_i] (the next F's path of agent j)."""
+    A, E, P, C = (_pt(it["lemma5"][k]) for k in ("A", "E", "P", "C"))
+    counts["lemma5"] += 1
+    cross = (E[0] - A[0]) * (P[1] - A[1]) - (E[1] - A[1]) * (P[0] - A[0])
+    hyp = [("|AE| = 2r", K.cmp(_d2(A, E), two_r2) == 0),
+           ("P on [A,E]", K.sign(cross) == 0 and K.sign(seg_dist2(P, A, E)) == 0),
+           ("|CP| <= 2r", K.cmp(_d2(C, P), two_r2) <= 0), (f"|AC| >= {sep_text}", K.cmp(_d2(A, C), sep2) >= 0)]
+    bad = [h for h, ok in hyp if not ok]
+    where = f"A={K.to_str(A[0])},{K.to_str(A[1])} E={K.to_str(E[0])},{K.to_str(E[1])} C={K.to_str(C[0])},{K.to_str(C[1])}"
+    if bad:
+        viol.append(f"{tag}: lemma5 hypothesis {', '.join(bad)} fails for {where}")
+    if K.cmp(_d2(E, C), two_r2) > 0:
+        (false_lemma if not bad else viol).append(f"{tag}: lemma5 conclusion |EC| <= 2r fails for {where}")
+    # the detour [E, s_i] in the next F: Lemma 1 against the polygons (|s_i − o| ≥ √5 r) and the filled goals
+    # with τ (|s_i − g| ≥ sep, |E − g| ≥ 2r); its conclusion is what the cost bound uses
+    counts["lemma1"] += 1
+    filled = [goals[g] for g in it.get("filled_goals", [])] + [A]
+    hyp_ok = not bad and all(K.cmp(_d2(C, g), sep2) >= 0 and K.cmp(_d2(E, g), two_r2) >= 0 for g in filled)
+    concl = all(K.cmp(seg_poly_d2(E, C, poly), r * r) >= 0 for poly in obstacles) and all(
+        K.cmp(seg_dist2(g, E, C), two_r2) >= 0 for g in filled)
+    if not concl:
+        (false_lemma if hyp_ok else viol).append(f"{tag}: lemma1 conclusion fails for the detour [E, s_i] ({where})")
+
+
 def merge(reports):
-    out = {"checked": {"lemma1": 0, "lemma2": 0, "lemma3": 0, "lemma4": 0}, "violations": [], "lemma_failures": []}
+    out = {"checked": {"lemma1": 0, "lemma2": 0, "lemma3": 0, "lemma4": 0, "lemma5": 0}, "violations": [],
+           "lemma_failures": []}
     for r in reports:
         for k, v in r["checked"].items():
-            out["checked"][k] += v
+            out["checked"][k] = out["checked"].get(k, 0) + v
         out["violations"] += r["violations"]
         out["lemma_failures"] += r["lemma_failures"]
     return out

@@ -8,7 +8,9 @@ Per iteration:
   last, and the exit point γ_j(t) (with the starts tied at that point);
 * **branch**: 5 without a blocker; otherwise 6(a) when |γ_j(t) − τ| ≥ 2r, else 6(b);
 * **junction**: 6(a) γ_j(t) (at distance exactly 2r from the blocker); 6(b) the point γ_j(t') with
-  |γ_j(t') − τ| = 2r (eq. 9 — Lemma 3 says it is unique);
+  |γ_j(t') − τ| = 2r (eq. 9 — Lemma 3 says it is unique); for a ``last-exit`` trace always γ_j(t), and at a "6b"
+  move (|γ_j(t) − τ| < 2r) the recorded Lemma 5 points: τ, the entry point E (the point of γ_j at distance 2r from
+  τ), γ_j(t), s_i;
 * **move path**: step 5 γ_j; 6(a)/6(b) the segment [s_i, junction] followed by γ_j after the junction;
 * **lemma 2 / 4 points** and the **standing** centres, as recorded.
 
@@ -171,6 +173,7 @@ def recheck_trace(instance, trace, kernel="exact") -> DecisionReport:
     if not isinstance(trace, dict) or trace.get("format") != TRACE_FORMAT:
         raise MalformedInput(f"not a trace (format must be {TRACE_FORMAT!r})", "trace")
     tk = trace.get("kernel", "unknown")
+    last_exit = trace.get("algorithm") == "last-exit"  # step 6 always joins at the exit point
     report = DecisionReport(trace_kernel=str(tk), kernel=K.name)
     float_trace = tk == "float"
     r = K.num(instance.radius)
@@ -297,8 +300,16 @@ def recheck_trace(instance, trace, kernel="exact") -> DecisionReport:
         if branch == "5":
             expected = list(gamma)
         else:
+            entry = None
             if branch == "6a":
                 junction, jpiece = blocking_point, best[1][0]
+            elif last_exit:
+                junction, jpiece = blocking_point, best[1][0]
+                at_2r = points_at_distance(K, gamma, tau, bound)
+                if len(at_2r) != 1:
+                    disagree(it_index, "lemma5", f"{len(at_2r)} points of γ_{j} lie at distance 2r from τ "
+                             "(Lemma 3 says exactly one)", exact=[show(q) for _, q in at_2r])
+                entry = at_2r[-1][1] if at_2r else None
             else:
                 at_2r = points_at_distance(K, gamma, tau, bound)
                 if len(at_2r) != 1:
@@ -322,7 +333,15 @@ def recheck_trace(instance, trace, kernel="exact") -> DecisionReport:
                 disagree(it_index, "junction_piece", f"the junction is not on piece {jp} of γ_{j}", recorded=jp,
                          exact=jpiece)
             expected = [Seg(starts[mover], junction)] + tail_after(K, gamma, jpiece, junction)
-            if branch == "6a" and it.get("lemma2"):
+            if entry is not None:
+                L5 = it.get("lemma5") or {}
+                A, E, P, C = (pt(L5.get(n), f"{w}.lemma5.{n}") if L5.get(n) is not None else None for n in "AEPC")
+                if None in (A, E, P, C) or not (close(A, tau) and close(E, entry) and close(P, junction)
+                                                 and close(C, starts[mover])):
+                    disagree(it_index, "lemma5", "recorded A, E, P, C are not τ, the entry point, γ_j(t), s_i",
+                             recorded=[show(q) for q in (A, E, P, C)],
+                             exact=[show(tau), show(entry), show(junction), show(starts[mover])])
+            if (branch == "6a" or last_exit) and it.get("lemma2"):
                 A, B = pt(it["lemma2"].get("A"), f"{w}.lemma2.A"), pt(it["lemma2"].get("B"), f"{w}.lemma2.B")
                 if not (close(A, junction) and close(B, starts[mover])):
                     disagree(it_index, "lemma2", "recorded A, B are not γ_j(t), s_i", recorded=[show(A), show(B)],

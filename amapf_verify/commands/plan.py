@@ -26,7 +26,7 @@ from . import add_json_argument, add_kernel_argument, read_instance
 def add_arguments(parser) -> None:
     input_argument(parser, "instance", metavar="INSTANCE",
                         help="instance JSON file, or embedded:NAME for a shipped instance (planner.embedded)")
-    parser.add_argument("--algorithm", choices=("relaxed", "original"), default="relaxed",
+    parser.add_argument("--algorithm", choices=("relaxed", "original", "last-exit"), default="relaxed",
                         help="relaxed (paper 4.2, separation 2√3 r, steps 6(a)/6(b)) or original (4.1, separation "
                              "4r); default relaxed")
     add_kernel_argument(parser)

@@ -51,7 +51,7 @@ def add_arguments(parser) -> None:
                         help="pairwise bound (units of r) the instances are generated at, exact: 2sqrt3, 4, 3.3 "
                              "(below the bound, to see what breaks), 7/2, ...; its square must be rational "
                              "(default: the algorithm's requirement, 2sqrt3 relaxed, 4 original)")
-    parser.add_argument("--algorithm", choices=("relaxed", "original"), default="relaxed",
+    parser.add_argument("--algorithm", choices=("relaxed", "original", "last-exit"), default="relaxed",
                         help="planner algorithm (default relaxed)")
     add_kernel_argument(parser, default="exact")
     output_argument(parser, "--out", kind="dir", default="search-results", metavar="DIR",
@@ -77,7 +77,7 @@ def run(args) -> int:
         max_examples = DEFAULT_MAX_EXAMPLES
     from ..engines import engine_from_args, start
 
-    separation = args.separation or {"relaxed": "2*sqrt(3)", "original": "4"}[args.algorithm]
+    separation = args.separation or {"relaxed": "2*sqrt(3)", "original": "4", "last-exit": "2*sqrt(2)"}[args.algorithm]
     engine = engine_from_args(args)
     # processes: run_search sizes the pool itself (one process per shard at most, in-process for one worker)
     executor = start(engine) if args.engine == "dask" else None

@@ -67,7 +67,7 @@ def add_arguments(parser) -> None:
     parser.add_argument("--seeds", type=int, default=5, metavar="N",
                         help="seeds 0..N-1 per combination (--generate; --movingai without SCEN) (default 5)")
     parser.add_argument("--radius", default="1/5", metavar="R", help="disc radius in cells for --movingai")
-    parser.add_argument("--algorithm", choices=("relaxed", "original"), default="relaxed",
+    parser.add_argument("--algorithm", choices=("relaxed", "original", "last-exit"), default="relaxed",
                         help="planner algorithm (default relaxed)")
     add_kernel_argument(parser, default="exact")
     parser.add_argument("--allow-below-bound", action="store_true",

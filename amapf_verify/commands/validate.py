@@ -15,9 +15,10 @@ from . import add_json_argument, add_kernel_argument
 
 def add_arguments(parser) -> None:
     input_argument(parser, "instance", metavar="INSTANCE", help="instance JSON file")
-    parser.add_argument("--separation", default="2sqrt3", metavar="2sqrt3|4|VALUE",
+    parser.add_argument("--separation", default="2sqrt3", metavar="2sqrt3|2sqrt2|4|ALGORITHM|VALUE",
                         help="least distance between any two starts/goals, in radii: 2sqrt3 (relaxed algorithm, "
-                             "default), 4 (original), or an exact VALUE such as 2*sqrt(3), 3.3, 7/2")
+                             "default), 2sqrt2 (last-exit), 4 (original), an algorithm's name (its requirement), "
+                             "or an exact VALUE such as 2*sqrt(3), 3.3, 7/2")
     parser.add_argument("--clearance", default="sqrt5", metavar="sqrt5|VALUE",
                         help="least distance from any start/goal to an obstacle or the box sides, in radii "
                              "(default sqrt5, eq. 5)")

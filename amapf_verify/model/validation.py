@@ -30,8 +30,9 @@ from ..geometry import batch
 from ..numbers import get_kernel
 from .instance import Instance, load_instance
 
-#: short names accepted for the bounds (``--separation 2sqrt3``)
-BOUND_ALIASES = {"2sqrt3": "2*sqrt(3)", "sqrt5": "sqrt(5)"}
+#: short names accepted for the bounds (``--separation 2sqrt3``; an algorithm's name stands for its requirement)
+BOUND_ALIASES = {"2sqrt3": "2*sqrt(3)", "2sqrt2": "2*sqrt(2)", "sqrt5": "sqrt(5)", "relaxed": "2*sqrt(3)",
+                 "original": "4", "last-exit": "2*sqrt(2)"}
 DEFAULT_SEPARATION = "2*sqrt(3)"
 DEFAULT_CLEARANCE = "sqrt(5)"
 
