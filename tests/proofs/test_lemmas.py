@@ -26,6 +26,9 @@ def _prove(name, engines=("bnb",), **sets):
     ("lemma1", {"radius": "0.9"}, "certified"),
     ("lemma4", {}, "certified"),                          # tight at the cap corners (3, ±√3)
     ("lemma4", {"sep": "3.5"}, "certified"),
+    ("lemma5", {}, "certified"),                          # exactly sharp at 2√2 (tight at P = E, C = (2, ±2))
+    ("lemma5", {"sep": "2.83"}, "certified"),
+    ("lemma5", {"sep": "2*sqrt(3)"}, "certified"),
 ])
 def test_certified_side(name, sets, expected):
     r = _prove(name, **sets)
@@ -40,6 +43,8 @@ def test_certified_side(name, sets, expected):
     ("lemma1", {"reach": "2.1"}),
     ("lemma4", {"sep": "3.4"}),
     ("lemma4", {"sep": "2.9"}),
+    ("lemma5", {"sep": "2.82"}),
+    ("lemma5", {"sep": "2"}),
 ])
 def test_refuted_side_with_exact_counterexample(name, sets):
     r = _prove(name, engines=("bnb", "z3", "cvc5"), **sets)

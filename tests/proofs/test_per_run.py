@@ -32,7 +32,7 @@ GOOD_PATH = {"start": [4, 0], "pieces": [{"line": [10, 0]}]}
 def test_clean_trace_passes():
     rep = check_trace(_trace([[-4, 0], [2, 5]], [[7, -4]], GOOD_PATH), _instance())
     assert rep["violations"] == [] and rep["lemma_failures"] == []
-    assert rep["checked"] == {"lemma1": 2, "lemma2": 2, "lemma3": 1, "lemma4": 1}
+    assert rep["checked"] == {"lemma1": 2, "lemma2": 2, "lemma3": 1, "lemma4": 1, "lemma5": 0}
     assert as_result(rep)["status"] == "certified"
 
 
