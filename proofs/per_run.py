@@ -39,6 +39,47 @@ def _cross(o, a, b):
     return (a[0] - o[0]) * (b[1] - o[1]) - (a[1] - o[1]) * (b[0] - o[0])
 
 
+def _f(p):
+    return (K.to_float(p[0]), K.to_float(p[1]))
+
+
+def _fseg_d2(P, X, Y) -> float:
+    dx, dy = Y[0] - X[0], Y[1] - X[1]
+    wx, wy = P[0] - X[0], P[1] - X[1]
+    L = dx * dx + dy * dy
+    t = min(1.0, max(0.0, (wx * dx + wy * dy) / L)) if L > 0 else 0.0
+    ex, ey = X[0] + t * dx - P[0], X[1] + t * dy - P[1]
+    return ex * ex + ey * ey
+
+
+def clearly_far(P, X, Y, bound2: float, scale2: float) -> bool:
+    """A float filter: True only when dist(P, [X, Y])² exceeds ``bound2`` by far more than any rounding error.
+
+    The points are the kernel's numbers rounded to doubles (relative error ≤ 2⁻⁵²); every squared distance below
+    is a few operations on coordinates of magnitude ≤ √scale2, so its absolute error is ≤ ~50·2⁻⁵²·(1 + scale2)
+    < 10⁻¹⁴·(1 + scale2), and the segment's parameter t is stable because the callers pass |XY| ≥ r (or X = Y).  A margin
+    of 10⁻⁷·(1 + scale2) is 10⁷ times that: a True here is what the exact comparison would say.  False decides
+    nothing (the exact check runs)."""
+    return _fseg_d2(P, X, Y) > bound2 + 1e-7 * (1.0 + scale2)
+
+
+def polygon_clearly_clear(v, fv, fx, poly, fpoly, clear2_f: float, r2_f: float) -> bool:
+    """A filter for Lemma 1 against one polygon: True only when |v − poly| ≥ √clear2 and dist([v, x], poly) ≥ r
+    certainly.  v (exact, rational) is outside the polygon (exact test), and every edge is farther than the
+    bounds from v and from the segment's midpoint by more than the half-length (triangle inequality: every point
+    of [v, x] is within half its length of the midpoint) — with :func:`clearly_far`'s margin."""
+    mx, my = (fv[0] + fx[0]) / 2, (fv[1] + fx[1]) / 2
+    h = ((fx[0] - fv[0]) ** 2 + (fx[1] - fv[1]) ** 2) ** 0.5 / 2 * (1 + 1e-12) + 1e-12
+    seg_bound = (r2_f ** 0.5 + h) ** 2
+    scale2 = max(abs(c) for c in fv + fx + tuple(q for p in fpoly for q in p)) ** 2
+    n = len(fpoly)
+    for k in range(n):
+        a, b = fpoly[k], fpoly[(k + 1) % n]
+        if not (clearly_far(fv, a, b, clear2_f, scale2) and clearly_far((mx, my), a, b, seg_bound, scale2)):
+            return False
+    return not _inside(v, poly)
+
+
 def seg_dist2(P, X, Y):
     from .lemmas import seg_dist2 as sd
 
@@ -207,6 +248,7 @@ def check_trace(trace: dict, instance: dict) -> dict:
 
     # simple polygons whose union is the obstacle region (a polygon with holes is held as several pieces)
     obstacles = [[_pt(p) for p in poly] for poly in obstacle_pieces(instance.get("obstacles", []))]
+    obstacles_f = [[_f(p) for p in poly] for poly in obstacles]
     goals = [_pt(g) for g in instance["goals"]]
     starts = [_pt(s) for s in instance["starts"]]
     viol, counts = [], {"lemma1": 0, "lemma2": 0, "lemma3": 0, "lemma4": 0, "lemma5": 0}
@@ -217,8 +259,14 @@ def check_trace(trace: dict, instance: dict) -> dict:
         tag = f"iteration {idx} (branch {br}, move agent {it.get('move', {}).get('agent')})"
         if (br == "6a" or last_exit) and it.get("lemma2"):
             A, B = _pt(it["lemma2"]["A"]), _pt(it["lemma2"]["B"])
+            fA, fB = _f(A), _f(B)
+            two_r2_f, sep2_f = K.to_float(two_r2), K.to_float(sep2)
             for C in standing:
                 counts["lemma2"] += 1
+                fC = _f(C)
+                scale2 = max(abs(v) for v in fA + fB + fC) ** 2
+                if clearly_far(fC, fA, fB, max(two_r2_f, sep2_f), scale2):
+                    continue  # farther than 2r and sep from the whole segment: hypotheses and conclusion hold
                 hyp = [("|AB| = 2r", K.cmp(_d2(A, B), two_r2) == 0), ("|AC| >= 2r", K.cmp(_d2(A, C), two_r2) >= 0),
                        (f"|BC| >= {sep_text}", K.cmp(_d2(B, C), sep2) >= 0)]
                 concl = K.cmp(seg_dist2(C, A, B), two_r2) >= 0
@@ -259,14 +307,20 @@ def check_trace(trace: dict, instance: dict) -> dict:
         if br in ("6a", "6b") and it.get("junction") is not None and it.get("blocker") is not None:
             v, x = starts[it["blocker"]], _pt(it["junction"])
             counts["lemma1"] += 1
-            filled = [goals[g] for g in it.get("filled_goals", [])]
-            hyp_ok = all(K.cmp(point_poly_d2(v, poly), clear2) >= 0 for poly in obstacles) and all(
+            fv, fx = _f(v), _f(x)
+            bound_f = max(K.to_float(filled_hyp2), K.to_float(two_r2))
+            # a filled goal farther than both bounds from the whole segment satisfies hypothesis and conclusion
+            filled = [g for g in (goals[g] for g in it.get("filled_goals", []))
+                      if not clearly_far(_f(g), fv, fx, bound_f, max(abs(c) for c in fv + fx + _f(g)) ** 2)]
+            near = [poly for poly, fpoly in zip(obstacles, obstacles_f)
+                    if not polygon_clearly_clear(v, fv, fx, poly, fpoly, K.to_float(clear2), K.to_float(r * r))]
+            hyp_ok = all(K.cmp(point_poly_d2(v, poly), clear2) >= 0 for poly in near) and all(
                 K.cmp(_d2(v, g), filled_hyp2) >= 0 for g in filled)
             if K.cmp(_d2(v, x), two_r2) > 0:
                 viol.append(f"{tag}: lemma1 hypothesis |v - x| <= 2r fails")
             if not hyp_ok:
                 viol.append(f"{tag}: lemma1 hypothesis clearance >= sqrt(5) r fails at v={K.to_str(v[0])},{K.to_str(v[1])}")
-            concl = all(K.cmp(seg_poly_d2(v, x, poly), r * r) >= 0 for poly in obstacles) and all(
+            concl = all(K.cmp(seg_poly_d2(v, x, poly), r * r) >= 0 for poly in near) and all(
                 K.cmp(seg_dist2(g, v, x), two_r2) >= 0 for g in filled)
             if not concl:
                 (false_lemma if hyp_ok else viol).append(f"{tag}: lemma1 conclusion fails: segment [s_i, junction] "
