@@ -157,7 +157,7 @@ def movingai(m: int, seed: int, cell: int = 8):
 def families(scale: float = 1.0) -> dict:
     n = lambda k: max(1, int(k * scale))  # noqa: E731
     out = {"hex": [generated_instance(m, SEP, "sqrt(5)", obs, seed)
-                   for m in (4, 8, 16, 24) for obs in (0, 1, 3) for seed in range(n(50))]}
+                   for m in (4, 8, 16, 24) for obs in (0, 1, 3) for seed in range(n(56))]}
     out["corner"] = _drawn(S.corner_wrap_instances(max_agents=6, separation_sq=SEP_SQ), n(120), "corner")
     out["scene"] = _drawn(S.scene_instances(max_agents=8, separation_sq=SEP_SQ), n(120), "scene")
     out["swap"] = _drawn(S.swapped_blocks(max_rows=5, max_cols=5, separation_sq=SEP_SQ), n(100), "swap")

@@ -76,3 +76,71 @@ def prove_last_exit(sep, engines=("bnb", "z3", "cvc5"), timeout: float = 30.0, p
 
 
 __all__ = ["SIGMA_LAST_EXIT", "chain", "prove_last_exit"]
+
+
+# ================================================================================================================
+# the obstruction for the relaxed rule: step 6(b)'s meeting point B (|Bτ| = 2r) even with the last-exit knowledge
+# ================================================================================================================
+def relaxed_6b_counterexample(sep_sq, seed: int = 0):
+    """An exact configuration where the relaxed step 6(b) move C → B → τ passes within 2r of a standing agent D
+    although every hypothesis the last-exit rule may use holds: τ = A = (0,0), γ_j's last piece along the x-axis
+    with B = (2,0), C's last exit P = (p,0), 0 < p < 2, |CP| = 2; |AC|², |CD|², |AD|² ≥ sep_sq and
+    dist(D, [P, A]) ≥ 2 (D's disc is left before P).  Floats (scipy) only propose; the returned points are
+    rationals (C on the circle around P by the rational parametrisation) and ``check`` is decided exactly with
+    Fractions.  None if the proposal does not survive the exact check."""
+    from fractions import Fraction as Q
+
+    import numpy as np
+    from scipy.optimize import differential_evolution
+
+    s2 = Q(sep_sq)
+    s = float(s2) ** 0.5 + 1e-4  # the float search keeps 10⁻⁴ inside every hypothesis, so rounding keeps them
+
+    def segd(P, X, Y):
+        d = Y - X
+        t = np.clip((P - X) @ d / (d @ d), 0, 1)
+        return float(np.linalg.norm(X + t * d - P))
+
+    def viol(z):
+        p, th, dx, dy = z
+        A, B, P = np.zeros(2), np.array([2.0, 0]), np.array([p, 0.0])
+        C, D = P + 2 * np.array([np.cos(th), np.sin(th)]), np.array([dx, dy])
+        pen = (min(0, np.linalg.norm(C) - s) + min(0, np.linalg.norm(D - C) - s) + min(0, np.linalg.norm(D) - s)
+               + min(0, segd(D, P, A) - 2 - 1e-4) + min(0, 2 - 1e-4 - p) + min(0, p - 1e-4))
+        return 2 - min(segd(D, C, B), segd(D, B, A)) + 100 * pen
+
+    r = differential_evolution(lambda z: -viol(z), [(0.01, 1.99), (-1.5, 1.5), (-5, 7), (-6, 6)], seed=seed,
+                               tol=1e-12, maxiter=2000)
+    p, th, dx, dy = r.x
+    P = (Q(p).limit_denominator(10**6), Q(0))
+    tq = Q(float(np.tan(th / 2))).limit_denominator(10**6)
+    cs, sn = (1 - tq * tq) / (1 + tq * tq), 2 * tq / (1 + tq * tq)  # a rational point of the unit circle
+    C = (P[0] + 2 * cs, P[1] + 2 * sn)
+    D = (Q(dx).limit_denominator(10**6), Q(dy).limit_denominator(10**6))
+    out = {"A": (Q(0), Q(0)), "B": (Q(2), Q(0)), "P": P, "C": C, "D": D}
+    chk = _check_relaxed_6b(out, s2)
+    if not chk["collides"]:
+        return None
+    return {"points": {k: (str(x), str(y)) for k, (x, y) in out.items()}, "check": chk, "sep_squared": str(s2)}
+
+
+def _check_relaxed_6b(pts, s2) -> dict:
+    """Exact (Fractions) check of a relaxed-6(b) obstruction configuration (see relaxed_6b_counterexample)."""
+    def d2(p, q):
+        return (p[0] - q[0]) ** 2 + (p[1] - q[1]) ** 2
+
+    def seg2(P, X, Y):
+        d = (Y[0] - X[0], Y[1] - X[1])
+        L = d[0] ** 2 + d[1] ** 2
+        t = ((P[0] - X[0]) * d[0] + (P[1] - X[1]) * d[1]) / L
+        t = min(max(t, 0), 1)
+        return d2(P, (X[0] + t * d[0], X[1] + t * d[1]))
+
+    A, B, P, C, D = (pts[k] for k in "ABPCD")
+    hyp = {"|CP| = 2": d2(C, P) == 4, "0 < p < 2": 0 < P[0] < 2 and P[1] == 0,
+           "|AC|^2 >= sep^2": d2(A, C) >= s2, "|CD|^2 >= sep^2": d2(C, D) >= s2, "|AD|^2 >= sep^2": d2(A, D) >= s2,
+           "dist(D, [P, A]) >= 2": seg2(D, P, A) >= 4,
+           "P is C's last exit towards A": (C[0] - P[0]) * (A[0] - P[0]) + (C[1] - P[1]) * (A[1] - P[1]) <= 0}
+    near = min(seg2(D, C, B), seg2(D, B, A))
+    return {"hypotheses": hyp, "min_dist_squared_to_move": str(near),
+            "collides": all(hyp.values()) and near < 4}

@@ -53,7 +53,10 @@ def main(out="last_exit.png"):
     panel(axes[0], "relaxed 6(b) at 2√2: [C, B] passes within 2r of D", "relaxed")
     panel(axes[1], "last-exit: join at P; |EC| ≤ 2r (Lemma 5)", "last-exit")
     fig.tight_layout()
-    fig.savefig(out, dpi=110)
+    fig.savefig(out, dpi=72)
+    from PIL import Image  # matplotlib's own dependency: a 16-colour palette keeps the committed file small
+
+    Image.open(out).convert("RGB").quantize(colors=16).save(out, optimize=True)
 
 
 if __name__ == "__main__":

@@ -65,3 +65,17 @@ def test_lemma5_is_checked_on_a_last_exit_trace():
     rep2 = check_trace(_trace(C2), _instance(C2))
     assert rep2["checked"]["lemma5"] == 1 and not any("lemma5" in v for v in rep2["violations"])
     assert rep2["lemma_failures"] == []
+
+
+def test_the_relaxed_6b_move_collides_at_2_sqrt_2_even_with_the_last_exit_knowledge():
+    from fractions import Fraction
+
+    from proofs.last_exit import _check_relaxed_6b, relaxed_6b_counterexample
+
+    r = relaxed_6b_counterexample(8)
+    assert r is not None and r["check"]["collides"]
+    pts = {k: (Fraction(x), Fraction(y)) for k, (x, y) in r["points"].items()}
+    chk = _check_relaxed_6b(pts, Fraction(8))  # re-decided exactly from the returned text
+    assert all(chk["hypotheses"].values()) and Fraction(chk["min_dist_squared_to_move"]) < 4
+    far = dict(pts, D=(Fraction(40), Fraction(40)))
+    assert not _check_relaxed_6b(far, Fraction(8))["collides"]
