@@ -28,22 +28,25 @@ STATEMENTS = {
     "Theorem 4": "A step-6(b) move causes no conflict with other agents.",
     "Theorem 5": "With separation 2√3·r a standalone goal always exists.",
     "Theorem 6": "With separation 2√3·r and clearance √5·r the relaxed algorithm is complete, cost ≤ OPT + 4mr.",
+    "Lemma 5": "(the toolkit's) |AE| = 2, P ∈ [A, E], |CP| ≤ 2, |AC| ≥ 2√2 ⇒ |EC| ≤ 2.",
+    "Theorem 6′": "(the toolkit's) With separation 2√2·r and clearance √5·r the last-exit algorithm (step 6 always "
+                  "joins at the last exit) is complete, cost ≤ OPT + 4mr.",
 }
 
 ORDER = ("Lemma 1", "Theorem 1", "Theorem 2", "Lemma 2", "Theorem 3", "Lemma 3", "Lemma 4", "Theorem 4",
-         "Theorem 5", "Theorem 6")
+         "Theorem 5", "Theorem 6", "Lemma 5", "Theorem 6′")
 
 
 def _lemma_number(key: str) -> "int | None":
-    m = re.search(r"([1-4])", str(key))
+    m = re.search(r"([1-5])", str(key))
     return int(m.group(1)) if m else None
 
 
 def _aggregate(report: dict) -> dict:
     """Counts over the suite: what ran, what held."""
     agg = {"instances": 0, "iterations": 0, "steps": {"5": 0, "6a": 0, "6b": 0}, "solved": 0, "certified": 0,
-           "within_bound": 0, "recheck_ok": 0, "lemma_checked": {1: 0, 2: 0, 3: 0, 4: 0},
-           "lemma_failed": {1: 0, 2: 0, 3: 0, 4: 0}, "missing": set(), "standalone_missing": 0, "crashed": []}
+           "within_bound": 0, "recheck_ok": 0, "lemma_checked": {1: 0, 2: 0, 3: 0, 4: 0, 5: 0},
+           "lemma_failed": {1: 0, 2: 0, 3: 0, 4: 0, 5: 0}, "missing": set(), "standalone_missing": 0, "crashed": []}
     for rec in report.get("instances", []):
         agg["instances"] += 1
         plan = rec.get("plans", {}).get("exact", {})
@@ -235,6 +238,16 @@ def claims(report: dict) -> list:
                "(lower bound: the first optimal assignment, ≤ OPT)",
         "evidence": f"{agg['solved']}/{n} solved, {agg['certified']}/{n} certified, "
                     f"{agg['within_bound']}/{n} within the 4mr bound" + search_text}
+    rows["Lemma 5"] = _universal(report, agg, "lemma5", 5, "Lemma 5")
+    chain = _proof(report, "last-exit")
+    rows["Theorem 6′"] = {
+        "claim": "Theorem 6′", "statement": STATEMENTS["Theorem 6′"],
+        "verdict": {"certified": "certified", "refuted": "refuted", "unknown": "undecided", "error": "error"}.get(
+            chain.get("status"), "skipped" if (report.get("proofs") or {}).get("status") == "skipped"
+            else "not available"),
+        "how": "lemma chain at 2√2 (docs/proofs.md, 'The last-exit algorithm'): Lemma 2 for the move, Lemma 1 "
+               "(√5, 2, 1) and (2√2, 2, 2), Lemma 5 for the cost detour; Theorem 5 with obstacles at 2√2",
+        "evidence": ", ".join(f"{p.get('lemma')} {p.get('status')}" for p in chain.get("chain") or []) or "—"}
     for row in rows.values():  # an "error" verdict says what crashed, not what failed
         if row["verdict"] == "error" and agg["crashed"]:
             row["evidence"] = "; ".join(agg["crashed"][:3]) + (f" (and {len(agg['crashed']) - 3} more)"

@@ -31,12 +31,13 @@ from .values import get, number, strip_seconds, to_json_value, versions
 REPORT_FORMAT = "amapf-verify-report/1"
 
 #: the lemmas ``prove all`` certifies universally (Lemma 3 is checked per run, on every 6(b) move)
-UNIVERSAL_LEMMAS = ("lemma1", "lemma2", "lemma4")
+UNIVERSAL_LEMMAS = ("lemma1", "lemma2", "lemma4", "lemma5")
 
 #: the constant whose sharp value is reported for each lemma, and its value in the paper
-PAPER_VALUE = {"lemma1": "sqrt(5)", "lemma2": "2*sqrt(3)", "lemma4": "2*sqrt(3)"}
+PAPER_VALUE = {"lemma1": "sqrt(5)", "lemma2": "2*sqrt(3)", "lemma4": "2*sqrt(3)", "lemma5": "2*sqrt(2)"}  # lemma 5: its own
 #: the candidate sharp value of that constant (derived by hand, see :func:`sharp_constant`; checked by the prover)
-SHARP_CANDIDATE = {"lemma1": ("clearance", "sqrt(5)"), "lemma2": ("sep", "2*sqrt(2)"), "lemma4": ("sep", "2*sqrt(3)")}
+SHARP_CANDIDATE = {"lemma1": ("clearance", "sqrt(5)"), "lemma2": ("sep", "2*sqrt(2)"), "lemma4": ("sep", "2*sqrt(3)"),
+                   "lemma5": ("sep", "2*sqrt(2)")}
 #: how far below the candidate the prover must find an exact counterexample (bisection: ``prove --sharp``)
 SHARP_MARGIN = "1/10"  # 1/100 works too but, on a loaded machine, the solvers may time out there
 
@@ -563,7 +564,19 @@ def prove_all(progress: Progress, sharp: bool = True) -> list:
         out.append({"lemma": lemma, **rec})
     label = "prove theorem5" + (" and check its sharp separation" if sharp else "")
     out.append({"lemma": "theorem5", **run_stage(lambda: _prove_theorem5(sharp), progress, label)})
+    out.append({"lemma": "last-exit", **run_stage(_prove_last_exit, progress, "prove last-exit (its lemma chain at 2√2)")})
     return out
+
+
+def _prove_last_exit() -> dict:
+    """The last-exit algorithm's lemma chain at its separation 2√2 (proofs/last_exit.py); its lemmas' sharp
+    values are Lemma 2's and Lemma 5's (checked above)."""
+    prove_last_exit, sigma = need("proofs.last_exit", "prove_last_exit", "SIGMA_LAST_EXIT")
+    result = prove_last_exit(sigma)
+    result.pop("_raw", None)
+    rec = proof_record("last-exit", to_json_value(result))
+    rec["chain"] = [{k: p.get(k) for k in ("role", "lemma", "params", "status")} for p in result.get("chain", [])]
+    return rec
 
 
 def _prove_theorem5(sharp: bool) -> dict:

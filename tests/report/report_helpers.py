@@ -42,7 +42,7 @@ def report_model(**over) -> dict:
     report = {"format": "amapf-verify-report/1", "title": "test", "certified": True,
               "suite": {"source": "given", "status": "ok", "instances": ["two agents"]}, "instances": [inst],
               "lemmas": [{"lemma": lm, "status": "certified", "method": "exact branch-and-bound", "seconds": 1.5}
-                         for lm in ("lemma1", "lemma2", "lemma4")],
+                         for lm in ("lemma1", "lemma2", "lemma4", "lemma5", "last-exit")],
               "search": {"status": "ok", "target": "collision", "seed": 0, "max_examples": 10, "examined": 10,
                          "found": 0, "counterexamples": [], "seconds": 2.0},
               "versions": {"python": "3"}}

@@ -13,7 +13,8 @@ def verdicts(report):
 def test_every_claim_of_the_paper_once_in_order():
     rows = claims(report_model())
     assert [r["claim"] for r in rows] == list(ORDER)
-    assert {f"Lemma {i}" for i in range(1, 5)} | {f"Theorem {i}" for i in range(1, 7)} == set(ORDER)
+    assert ({f"Lemma {i}" for i in range(1, 5)} | {f"Theorem {i}" for i in range(1, 7)}
+            | {"Lemma 5", "Theorem 6′"}) == set(ORDER)  # the paper's claims, then the last-exit algorithm's
 
 
 def test_certified_model():
@@ -22,7 +23,10 @@ def test_certified_model():
     assert v["Theorem 3"] == "holds on every run"  # one 6(a) move, certified
     assert v["Theorem 4"] == "not exercised" and v["Lemma 3"] == "not exercised"  # no 6(b) move
     assert v["Theorem 6"] == "holds on every run"
+    assert v["Lemma 5"] == v["Theorem 6′"] == "certified"
     assert report_certified(report_model())
+    no5 = report_model(lemmas=[{"lemma": lm, "status": "certified"} for lm in ("lemma1", "lemma2", "lemma4")])
+    assert not report_certified(no5) and verdicts(no5)["Theorem 6′"] == "not available"
 
 
 def test_refuted_lemma_and_failed_certificate():

@@ -51,8 +51,8 @@ def test_markdown_tables(tmp_path):
     report, paths = write(tmp_path)
     md = paths["md"].read_text()
     assert md.startswith("# test — CERTIFIED")
-    claim_lines = [ln for ln in md.splitlines() if re.match(r"\| (Lemma|Theorem) \d \|", ln)]
-    assert len(claim_lines) == 10
+    claim_lines = [ln for ln in md.splitlines() if re.match(r"\| (Lemma|Theorem) \d′? \|", ln)]
+    assert len(claim_lines) == 12  # the paper's 10 claims, Lemma 5 and Theorem 6′
     row = next(ln for ln in md.splitlines() if ln.startswith("| two agents |"))
     cells = [c.strip() for c in row.strip("|").split("|")]
     assert cells[1:5] == ["2", "1", "yes", "1/1/0"]
