@@ -5,6 +5,8 @@ leaves the open 2r-disc of s_i for the last time, the latest such exit over all 
 also when |P − τ| < 2r — where the relaxed algorithm's step 6(b) joins at the point B of γ_j at distance 2r from
 τ instead.  Radius 1; docs/proofs.md, "The last-exit algorithm", gives the argument.  Its lemmas:
 
+* **step 5** (j moves along γ_j, s_j's disc is left last): the points of γ_j within 2 of s_j are its first straight
+  piece (Lemma 1 with v = s_j), so a standing D near it is Lemma 2 again with B = s_j, A = s_j's exit point;
 * **safety of the move** [s_i, P] + γ_j after P: every standing agent D has |DP| ≥ 2 (P is the last exit over
   all starts; filled goals: P ∈ F) and |D s_i| ≥ σ, |P s_i| = 2, so dist(D, [s_i, P]) ≥ 2 is **Lemma 2** with
   sep = σ (true iff σ ≥ 2√2); γ_j after P keeps ≥ 2 from every standing start by the choice of P and from every
@@ -43,8 +45,8 @@ def chain(sep) -> list:
 
 
 def prove_last_exit(sep, engines=("bnb", "z3", "cvc5"), timeout: float = 30.0, pool=None, search: bool = True,
-                    known: "dict | None" = None, bnb_time: float = 5.0) -> dict:
-    """The chain at ``sep``: certified iff every lemma is, refuted iff one is (its exact counterexample is the
+                    known: "dict | None" = None, bnb_time: float = 5.0, theorem5: bool = True) -> dict:
+    """The chain at ``sep`` (with Theorem 5's chain unless ``theorem5=False``): certified iff every lemma is, refuted iff one is (its exact counterexample is the
     configuration where the rule's argument — not necessarily a plan — fails), unknown otherwise.  ``known`` maps
     (lemma name, params text) to results already computed in this run."""
     from .engine import prove
@@ -60,6 +62,16 @@ def prove_last_exit(sep, engines=("bnb", "z3", "cvc5"), timeout: float = 30.0, p
         parts.append({"role": role, "lemma": lem.name, "params": r["params"], "status": r["status"],
                       "method": r["method"], "seconds": r["seconds"], "counterexample": r["counterexample"],
                       "cases": [{"case": c["case"], "proved_by": c["proved_by"]} for c in r["cases"]]})
+    if theorem5:  # a standalone goal at every iteration: Theorem 5's chain at the same separation
+        from .theorem5 import prove_theorem5
+
+        t5 = prove_theorem5(sep, engines=engines, timeout=timeout, pool=pool, search=search, known=known,
+                            bnb_time=bnb_time)
+        raw.extend(t5.pop("_raw"))
+        parts.append({"role": "a standalone goal exists at every iteration (Theorem 5, with obstacles)",
+                      "lemma": "theorem5", "params": t5["params"], "status": t5["status"], "method": t5["method"],
+                      "seconds": t5["seconds"], "counterexample": None,
+                      "cases": [{"case": c["case"], "proved_by": c["proved_by"]} for c in t5["cases"]]})
     sts = [p["status"] for p in parts]
     status = "certified" if all(s == "certified" for s in sts) else "refuted" if "refuted" in sts else "unknown"
     counterexample = next(({"lemma": p["lemma"], "params": p["params"], "points": p["counterexample"]}

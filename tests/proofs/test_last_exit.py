@@ -15,12 +15,12 @@ from proofs.per_run import check_trace
 def test_the_chain_is_certified_at_2_sqrt_2():
     r = prove_last_exit(SIGMA_LAST_EXIT, engines=("bnb",), timeout=10)
     assert r["status"] == "certified", [(p["lemma"], p["status"]) for p in r["chain"]]
-    assert {p["lemma"] for p in r["chain"]} == {"lemma1", "lemma2", "lemma5"}
+    assert {p["lemma"] for p in r["chain"]} == {"lemma1", "lemma2", "lemma5", "theorem5"}
 
 
 def test_the_chain_is_refuted_just_below_with_exact_counterexamples():
     sep = sp.Rational(282, 100)
-    r = prove_last_exit(sep, engines=("bnb", "z3"), timeout=10)
+    r = prove_last_exit(sep, engines=("bnb", "z3"), timeout=10, theorem5=False)
     assert r["status"] == "refuted"
     failed = {p["lemma"] for p in r["chain"] if p["status"] == "refuted"}
     assert "lemma5" in failed and "lemma2" in failed
