@@ -174,6 +174,8 @@ def _universal(report: dict, agg: dict, lemma: str, n: int, claim: str) -> dict:
     if proof.get("counterexample"):
         evidence.append(f"counterexample {proof['counterexample']}")
     sharp = _sharp_text(proof.get("sharp"))
+    if sharp and lemma == "lemma5":  # the toolkit's own lemma: its stated constant, not a paper's
+        sharp = sharp.replace("the paper's", "its stated")
     if sharp:
         evidence.append(sharp)
     checked, failed = agg["lemma_checked"][n], agg["lemma_failed"][n]
