@@ -142,7 +142,7 @@ def movingai(m: int, seed: int, cell: int = 8):
     """The embedded MovingAI map, cells of ``cell``·r, its free space packed at 2√2; 2m sites drawn."""
     from amapf_verify.importers.movingai import merged_obstacles, read_map
 
-    grid = read_map(Path(__file__).resolve().parents[1] / "planner" / "instances" / "movingai_rooms.map")
+    grid = read_map(Path(__file__).resolve().parents[1] / "amapf_verify" / "model" / "instances" / "movingai_rooms.map")
     k = mpq(cell)
     polys = [([(k * x, k * y) for x, y in shell], [[(k * x, k * y) for x, y in h] for h in holes])
              for shell, holes in merged_obstacles(grid)]

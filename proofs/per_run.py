@@ -22,6 +22,7 @@ the kernel) because ``amapf_verify.geometry``'s API was still moving when this w
 from __future__ import annotations
 
 from amapf_verify.numbers import get_kernel
+from amapf_verify.model.constants import CLEARANCE_SQ, LAST_EXIT_SEPARATION_SQ, RELAXED_SEPARATION_SQ
 
 K = get_kernel("exact")
 
@@ -238,9 +239,9 @@ def check_trace(trace: dict, instance: dict) -> dict:
     r = K.num(str(trace.get("radius", instance.get("radius", 1))))
     two_r2 = 4 * r * r
     last_exit = trace.get("algorithm") == "last-exit"
-    sep2 = (8 if last_exit else 12) * r * r
+    sep2 = K.num(LAST_EXIT_SEPARATION_SQ if last_exit else RELAXED_SEPARATION_SQ) * r * r
     sep_text = "2sqrt(2)r" if last_exit else "2sqrt(3)r"
-    clear2 = 5 * r * r
+    clear2 = K.num(CLEARANCE_SQ) * r * r
     # a filled goal as an obstacle: a disc of radius r with clearance √5 r (2√3 ≥ √5 + 1), or for last-exit a disc
     # of radius 2r around the centre, at least 2√2 r away (Lemma 1 with clearance 2√2, reach 2, radius 2)
     filled_hyp2 = sep2 if last_exit else (K.sqrt(clear2) + r) * (K.sqrt(clear2) + r)

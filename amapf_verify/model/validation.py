@@ -30,13 +30,14 @@ from ..errors import MalformedInput
 from ..geometry import batch
 from ..numbers import get_kernel
 from ..numbers.filtered import resolve
+from .constants import CLEARANCE, LAST_EXIT_SEPARATION, RELAXED_SEPARATION, SEPARATION
 from .instance import Instance, load_instance
 
 #: short names accepted for the bounds (``--separation 2sqrt3``; an algorithm's name stands for its requirement)
-BOUND_ALIASES = {"2sqrt3": "2*sqrt(3)", "2sqrt2": "2*sqrt(2)", "sqrt5": "sqrt(5)", "relaxed": "2*sqrt(3)",
-                 "original": "4", "last-exit": "2*sqrt(2)"}
-DEFAULT_SEPARATION = "2*sqrt(3)"
-DEFAULT_CLEARANCE = "sqrt(5)"
+BOUND_ALIASES = {"2sqrt3": RELAXED_SEPARATION, "2sqrt2": LAST_EXIT_SEPARATION, "sqrt5": CLEARANCE,
+                 **SEPARATION}
+DEFAULT_SEPARATION = RELAXED_SEPARATION
+DEFAULT_CLEARANCE = CLEARANCE
 
 
 def parse_bound(text, what: str = "separation"):
