@@ -469,8 +469,9 @@ def prove_all(progress: Progress, sharp: bool = True) -> list:
 def _prove_last_exit() -> dict:
     """The last-exit algorithm's lemma chain at its separation 2√2 (proofs/last_exit.py); its lemmas' sharp
     values are Lemma 2's and Lemma 5's (checked above)."""
-    prove_last_exit, sigma = need("proofs.last_exit", "prove_last_exit", "SIGMA_LAST_EXIT")
-    result = prove_last_exit(sigma)
+    from proofs.last_exit import prove_last_exit
+
+    result = prove_last_exit(LAST_EXIT_SEPARATION)
     result.pop("_raw", None)
     rec = proof_record("last-exit", to_json_value(result))
     rec["chain"] = [{k: p.get(k) for k in ("role", "lemma", "params", "status")} for p in result.get("chain", [])]

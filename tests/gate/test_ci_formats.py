@@ -91,7 +91,7 @@ def test_certify_junit(tmp_path, capsys):
     suite, cases = _cases(xml)
     assert cases[("certify.instances", "two")][0] == "passed"
     claims = {name: v for (cls, name), v in cases.items() if cls == "certify.claims"}
-    assert len(claims) == 10 and claims["Theorem 6"][0] == "passed"
+    assert len(claims) == 12 and claims["Theorem 6"][0] == "passed"  # the paper's 10, Lemma 5, Theorem 6′
     assert claims["Lemma 1"][0] == "skipped"  # --no-prove: not proved, and not a failure either
 
 

@@ -27,4 +27,5 @@ def test_the_double_is_the_nearest_one(name):
 
 
 def test_the_algorithms_requirements_are_the_papers():
-    assert C.SEPARATION == {"original": "4", "relaxed": "2*sqrt(3)"} and C.CLEARANCE == "sqrt(5)"
+    assert C.SEPARATION == {"original": "4", "relaxed": "2*sqrt(3)", "last-exit": "2*sqrt(2)"}
+    assert C.CLEARANCE == "sqrt(5)"
