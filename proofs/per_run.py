@@ -13,14 +13,19 @@ Lemma 2 triangle (|BC| ≥ 2√2 r); a filled goal is a disc of radius 2r (Lemma
 |s_i − g| ≥ 2√2 r, conclusion dist(g, [s_i, junction]) ≥ 2r); and a move whose junction P lies inside B(τ, 2r)
 ("6b") is checked for Lemma 3 and for Lemma 5 with A = τ, E = the entry point, P, C = s_i (hypotheses |AE| = 2r,
 P on [A, E], |CP| ≤ 2r, |AC| ≥ 2√2 r; conclusion |EC| ≤ 2r), and its cost detour [E, s_i] for Lemma 1 (clear of
-every obstacle by r and of every filled goal, τ included, by 2r).
+every obstacle by r and of every filled goal, τ included, by 2r).  Standing agents, polygons and filled goals far
+from a segment are passed by a float filter (:func:`clearly_far`) whose margin is 10⁷ times its rounding error.
 A violated hypothesis is reported with the iteration, the move and the points; a violated conclusion with
-hypotheses holding would refute the lemma (never expected).  The small exact predicates are local (written with
-the kernel) because ``amapf_verify.geometry``'s API was still moving when this was written.
+hypotheses holding would refute the lemma (never expected).  Distances and containment are the geometry's exact
+ones (:mod:`amapf_verify.geometry.distances`, :mod:`~amapf_verify.geometry.polygons`); the circle constructions
+along a path are still local (their degenerate arcs differ: a closed arc here is a full circle).
 """
 
 from __future__ import annotations
 
+from amapf_verify.geometry.distances import sq_dist_point_segment
+from amapf_verify.geometry.polygons import sq_dist_point_polygon, sq_dist_segment_polygon
+from amapf_verify.geometry.predicates import point_on_segment
 from amapf_verify.numbers import get_kernel
 from amapf_verify.model.constants import CLEARANCE_SQ, LAST_EXIT_SEPARATION_SQ, RELAXED_SEPARATION_SQ
 
@@ -34,10 +39,6 @@ def _pt(p):
 
 def _d2(p, q):
     return (p[0] - q[0]) * (p[0] - q[0]) + (p[1] - q[1]) * (p[1] - q[1])
-
-
-def _cross(o, a, b):
-    return (a[0] - o[0]) * (b[1] - o[1]) - (a[1] - o[1]) * (b[0] - o[0])
 
 
 def _f(p):
@@ -56,19 +57,19 @@ def _fseg_d2(P, X, Y) -> float:
 def clearly_far(P, X, Y, bound2: float, scale2: float) -> bool:
     """A float filter: True only when dist(P, [X, Y])² exceeds ``bound2`` by far more than any rounding error.
 
-    The points are the kernel's numbers rounded to doubles (relative error ≤ 2⁻⁵²); every squared distance below
-    is a few operations on coordinates of magnitude ≤ √scale2, so its absolute error is ≤ ~50·2⁻⁵²·(1 + scale2)
-    < 10⁻¹⁴·(1 + scale2), and the segment's parameter t is stable because the callers pass |XY| ≥ r (or X = Y).  A margin
-    of 10⁻⁷·(1 + scale2) is 10⁷ times that: a True here is what the exact comparison would say.  False decides
-    nothing (the exact check runs)."""
+    The points are the kernel's numbers correctly rounded to doubles (relative error ≤ 2⁻⁵³); every squared
+    distance below is a few operations on coordinates of magnitude ≤ √scale2, so its absolute error is
+    ≤ ~50·2⁻⁵²·(1 + scale2) < 10⁻¹⁴·(1 + scale2) (the nearest point X + t·(Y − X) is off by a few ulps of the
+    coordinates whatever |XY|).  A margin of 10⁻⁷·(1 + scale2) is 10⁷ times that: a True here is what the exact
+    comparison would say.  False decides nothing (the exact check runs)."""
     return _fseg_d2(P, X, Y) > bound2 + 1e-7 * (1.0 + scale2)
 
 
 def polygon_clearly_clear(v, fv, fx, poly, fpoly, clear2_f: float, r2_f: float) -> bool:
     """A filter for Lemma 1 against one polygon: True only when |v − poly| ≥ √clear2 and dist([v, x], poly) ≥ r
-    certainly.  v (exact, rational) is outside the polygon (exact test), and every edge is farther than the
-    bounds from v and from the segment's midpoint by more than the half-length (triangle inequality: every point
-    of [v, x] is within half its length of the midpoint) — with :func:`clearly_far`'s margin."""
+    certainly.  v (exact, rational) is outside the polygon (exact), and every edge is farther than the bounds
+    from v and from the segment's midpoint by more than the half-length (triangle inequality: every point of
+    [v, x] is within half its length of the midpoint) — with :func:`clearly_far`'s margin."""
     mx, my = (fv[0] + fx[0]) / 2, (fv[1] + fx[1]) / 2
     h = ((fx[0] - fv[0]) ** 2 + (fx[1] - fv[1]) ** 2) ** 0.5 / 2 * (1 + 1e-12) + 1e-12
     seg_bound = (r2_f ** 0.5 + h) ** 2
@@ -78,64 +79,7 @@ def polygon_clearly_clear(v, fv, fx, poly, fpoly, clear2_f: float, r2_f: float) 
         a, b = fpoly[k], fpoly[(k + 1) % n]
         if not (clearly_far(fv, a, b, clear2_f, scale2) and clearly_far((mx, my), a, b, seg_bound, scale2)):
             return False
-    return not _inside(v, poly)
-
-
-def seg_dist2(P, X, Y):
-    from .lemmas import seg_dist2 as sd
-
-    return sd(K, P, X, Y)
-
-
-def _segments_cross(a, b, c, d) -> bool:
-    d1, d2, d3, d4 = (K.sign(_cross(c, d, a)), K.sign(_cross(c, d, b)), K.sign(_cross(a, b, c)),
-                      K.sign(_cross(a, b, d)))
-    if d1 * d2 < 0 and d3 * d4 < 0:
-        return True
-    return any(s == 0 and K.sign(seg_dist2(p, x, y)) == 0
-               for s, p, x, y in ((d1, a, c, d), (d2, b, c, d), (d3, c, a, b), (d4, d, a, b)))
-
-
-def seg_seg_dist2(a, b, c, d):
-    if _segments_cross(a, b, c, d):
-        return K.zero
-    vals = [seg_dist2(a, c, d), seg_dist2(b, c, d), seg_dist2(c, a, b), seg_dist2(d, a, b)]
-    m = vals[0]
-    for v in vals[1:]:
-        if K.cmp(v, m) < 0:
-            m = v
-    return m
-
-
-def _inside(p, poly) -> bool:
-    n, inside = len(poly), False
-    for k in range(n):
-        a, b = poly[k], poly[(k + 1) % n]
-        if (K.sign(a[1] - p[1]) > 0) != (K.sign(b[1] - p[1]) > 0):
-            s = K.sign(_cross(a, b, p))
-            if (s > 0) == (K.sign(b[1] - a[1]) > 0):
-                inside = not inside
-    return inside
-
-
-def point_poly_d2(p, poly):
-    if _inside(p, poly):
-        return K.zero
-    return _min([seg_dist2(p, poly[k], poly[(k + 1) % len(poly)]) for k in range(len(poly))])
-
-
-def seg_poly_d2(a, b, poly):
-    if _inside(a, poly) or _inside(b, poly):
-        return K.zero
-    return _min([seg_seg_dist2(a, b, poly[k], poly[(k + 1) % len(poly)]) for k in range(len(poly))])
-
-
-def _min(vals):
-    m = vals[0]
-    for v in vals[1:]:
-        if K.cmp(v, m) < 0:
-            m = v
-    return m
+    return K.sign(sq_dist_point_polygon(K, v, poly)) > 0  # outside (the distance is 0 inside)
 
 
 def _path_pieces(path):
@@ -227,7 +171,7 @@ def lemma3_check(path, tau, r):
     if ok:
         kind, s, e, _, _ = pieces[-1]
         p = pts[0]
-        on_last = kind == "line" and K.sign(_cross(s, e, p)) == 0 and K.sign(seg_dist2(p, s, e)) == 0
+        on_last = kind == "line" and point_on_segment(K, p, s, e)
         at_end = K.sign(_d2(e, tau)) == 0
         if not (on_last and at_end):
             ok = False
@@ -265,12 +209,11 @@ def check_trace(trace: dict, instance: dict) -> dict:
             for C in standing:
                 counts["lemma2"] += 1
                 fC = _f(C)
-                scale2 = max(abs(v) for v in fA + fB + fC) ** 2
-                if clearly_far(fC, fA, fB, max(two_r2_f, sep2_f), scale2):
+                if clearly_far(fC, fA, fB, max(two_r2_f, sep2_f), max(abs(v) for v in fA + fB + fC) ** 2):
                     continue  # farther than 2r and sep from the whole segment: hypotheses and conclusion hold
                 hyp = [("|AB| = 2r", K.cmp(_d2(A, B), two_r2) == 0), ("|AC| >= 2r", K.cmp(_d2(A, C), two_r2) >= 0),
                        (f"|BC| >= {sep_text}", K.cmp(_d2(B, C), sep2) >= 0)]
-                concl = K.cmp(seg_dist2(C, A, B), two_r2) >= 0
+                concl = K.cmp(sq_dist_point_segment(K, C, A, B), two_r2) >= 0
                 bad = [h for h, ok in hyp if not ok]
                 if bad:
                     viol.append(f"{tag}: lemma2 hypothesis {', '.join(bad)} fails for A={K.to_str(A[0])},{K.to_str(A[1])}"
@@ -298,7 +241,8 @@ def check_trace(trace: dict, instance: dict) -> dict:
                            ("|CD| >= 2sqrt(3)r", K.cmp(_d2(C, D), sep2) >= 0),
                            ("|AD| >= 2sqrt(3)r", K.cmp(_d2(A, D), sep2) >= 0)]
                     bad = [h for h, ok in hyp if not ok]
-                    concl = K.cmp(seg_dist2(D, B, C), two_r2) >= 0 and K.cmp(seg_dist2(D, A, B), two_r2) >= 0
+                    concl = (K.cmp(sq_dist_point_segment(K, D, B, C), two_r2) >= 0
+                             and K.cmp(sq_dist_point_segment(K, D, A, B), two_r2) >= 0)
                     if bad:
                         viol.append(f"{tag}: lemma4 hypothesis {', '.join(bad)} fails for D={K.to_str(D[0])},"
                                     f"{K.to_str(D[1])}")
@@ -315,14 +259,14 @@ def check_trace(trace: dict, instance: dict) -> dict:
                       if not clearly_far(_f(g), fv, fx, bound_f, max(abs(c) for c in fv + fx + _f(g)) ** 2)]
             near = [poly for poly, fpoly in zip(obstacles, obstacles_f)
                     if not polygon_clearly_clear(v, fv, fx, poly, fpoly, K.to_float(clear2), K.to_float(r * r))]
-            hyp_ok = all(K.cmp(point_poly_d2(v, poly), clear2) >= 0 for poly in near) and all(
+            hyp_ok = all(K.cmp(sq_dist_point_polygon(K, v, poly), clear2) >= 0 for poly in near) and all(
                 K.cmp(_d2(v, g), filled_hyp2) >= 0 for g in filled)
             if K.cmp(_d2(v, x), two_r2) > 0:
                 viol.append(f"{tag}: lemma1 hypothesis |v - x| <= 2r fails")
             if not hyp_ok:
                 viol.append(f"{tag}: lemma1 hypothesis clearance >= sqrt(5) r fails at v={K.to_str(v[0])},{K.to_str(v[1])}")
-            concl = all(K.cmp(seg_poly_d2(v, x, poly), r * r) >= 0 for poly in near) and all(
-                K.cmp(seg_dist2(g, v, x), two_r2) >= 0 for g in filled)
+            concl = all(K.cmp(sq_dist_segment_polygon(K, v, x, poly), r * r) >= 0 for poly in near) and all(
+                K.cmp(sq_dist_point_segment(K, g, v, x), two_r2) >= 0 for g in filled)
             if not concl:
                 (false_lemma if hyp_ok else viol).append(f"{tag}: lemma1 conclusion fails: segment [s_i, junction] "
                                                          f"within r of an obstacle")
@@ -333,9 +277,7 @@ def _check_lemma5(it, tag, goals, obstacles, r, two_r2, sep2, sep_text, counts, 
     """Lemma 5 at a last-exit "6b" move, and Lemma 1 for its cost detour [E, s_i] (the next F's path of agent j)."""
     A, E, P, C = (_pt(it["lemma5"][k]) for k in ("A", "E", "P", "C"))
     counts["lemma5"] += 1
-    cross = (E[0] - A[0]) * (P[1] - A[1]) - (E[1] - A[1]) * (P[0] - A[0])
-    hyp = [("|AE| = 2r", K.cmp(_d2(A, E), two_r2) == 0),
-           ("P on [A,E]", K.sign(cross) == 0 and K.sign(seg_dist2(P, A, E)) == 0),
+    hyp = [("|AE| = 2r", K.cmp(_d2(A, E), two_r2) == 0), ("P on [A,E]", point_on_segment(K, P, A, E)),
            ("|CP| <= 2r", K.cmp(_d2(C, P), two_r2) <= 0), (f"|AC| >= {sep_text}", K.cmp(_d2(A, C), sep2) >= 0)]
     bad = [h for h, ok in hyp if not ok]
     where = f"A={K.to_str(A[0])},{K.to_str(A[1])} E={K.to_str(E[0])},{K.to_str(E[1])} C={K.to_str(C[0])},{K.to_str(C[1])}"
@@ -348,8 +290,8 @@ def _check_lemma5(it, tag, goals, obstacles, r, two_r2, sep2, sep_text, counts, 
     counts["lemma1"] += 1
     filled = [goals[g] for g in it.get("filled_goals", [])] + [A]
     hyp_ok = not bad and all(K.cmp(_d2(C, g), sep2) >= 0 and K.cmp(_d2(E, g), two_r2) >= 0 for g in filled)
-    concl = all(K.cmp(seg_poly_d2(E, C, poly), r * r) >= 0 for poly in obstacles) and all(
-        K.cmp(seg_dist2(g, E, C), two_r2) >= 0 for g in filled)
+    concl = all(K.cmp(sq_dist_segment_polygon(K, E, C, poly), r * r) >= 0 for poly in obstacles) and all(
+        K.cmp(sq_dist_point_segment(K, g, E, C), two_r2) >= 0 for g in filled)
     if not concl:
         (false_lemma if hyp_ok else viol).append(f"{tag}: lemma1 conclusion fails for the detour [E, s_i] ({where})")
 

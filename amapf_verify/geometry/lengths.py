@@ -17,14 +17,15 @@ from gmpy2 import mpq
 
 from ..numbers import get_kernel
 from ..numbers.arb import interval_to_arb, to_arb
+from .pieces import Segment
 from .predicates import cross, dot, vsub
 
 
 def turn_ball(K, arc) -> arb:
-    """The signed angle an arc piece (start ``a``, end ``b``, centre ``c``, sense ``ccw``) turns, counter-clockwise
+    """The signed angle an :class:`~.pieces.Arc` (``start``, ``end``, ``center``, ``ccw``) turns, counter-clockwise
     positive, as a ball: in [0, 2π) counter-clockwise, (−2π, 0] clockwise.  The quadrant is decided exactly, so
     atan2 is only ever asked for an angle in [0, π] (no branch cut inside a ball)."""
-    u, w = vsub(arc.a, arc.c), vsub(arc.b, arc.c)
+    u, w = vsub(arc.start, arc.center), vsub(arc.end, arc.center)
     c, d = cross(u, w), dot(u, w)
     sc, sd = K.sign(c), K.sign(d)
     if sc == 0:  # a zero turn (or a zero radius) or exactly a half turn
@@ -38,15 +39,15 @@ def turn_ball(K, arc) -> arb:
 
 
 def piece_length_ball(K, piece) -> arb:
-    """A rigorous enclosure of a motion piece's length: a segment (``a``, ``b``) √(dx² + dy²), an arc (also ``c``,
-    ``rho_sq``, ``ccw``) ρ·|θ| with the turn's quadrant decided exactly."""
+    """A rigorous enclosure of a piece's length (:class:`~.pieces.Segment` or :class:`~.pieces.Arc`): a segment
+    √(dx² + dy²), an arc ρ·|θ| with the turn's quadrant decided exactly."""
     def enclosed(x):  # the schedule's construction: the exact ball of the double enclosure
         return interval_to_arb(*K.interval(x))
 
-    if getattr(piece, "c", None) is None:  # a segment (the certifier's Seg has no centre)
-        dx, dy = enclosed(piece.b[0] - piece.a[0]), enclosed(piece.b[1] - piece.a[1])
+    if isinstance(piece, Segment):
+        dx, dy = enclosed(piece.end[0] - piece.start[0]), enclosed(piece.end[1] - piece.start[1])
         return (dx * dx + dy * dy).nonnegative_part().sqrt()
-    return enclosed(piece.rho_sq).nonnegative_part().sqrt() * abs(turn_ball(K, piece))
+    return enclosed(piece.radius_sq).nonnegative_part().sqrt() * abs(turn_ball(K, piece))
 
 
 def path_length(start, pieces, kernel="exact") -> arb:
