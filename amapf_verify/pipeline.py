@@ -141,8 +141,8 @@ def _cost_bound_enclosed(plan, trace, m: int, radius) -> "dict | None":
     """
     from flint import arb
 
-    from .geometry.lengths import bounds, path_length
-    from .model.plan import read_path
+    from .geometry.lengths import bounds
+    from .model.plan import path_length_ball
     from .numbers.arb import to_arb
 
     try:
@@ -152,12 +152,11 @@ def _cost_bound_enclosed(plan, trace, m: int, radius) -> "dict | None":
         return None
     cost = arb(0)
     for mv in plan.moves:
-        cost += path_length(mv.path.start, mv.path.pieces)
+        cost += mv.path.length_ball()
     lb = arb(0)
     for entry in first:
         p = entry["path"]
-        start, pieces = read_path(paths[p] if isinstance(p, int) else p, "trace")
-        lb += path_length(start, pieces)
+        lb += path_length_ball(paths[p] if isinstance(p, int) else p, "trace")
     excess = cost - lb
     bound = arb(4 * m) * to_arb(radius)
     lo, hi = bounds(excess)
@@ -189,6 +188,9 @@ def _plan(instance: Instance, kernel: str, artifacts: InstanceArtifacts) -> dict
     error = get(result, "error")
     if error:
         rec["error"] = str(error)
+    if get(result, "float_margin") is not None:
+        rec["float_margin"] = to_json_value(get(result, "float_margin"))
+        artifacts.float_margin = rec["float_margin"]
     if get(result, "plan") is not None:
         artifacts.plans[kernel] = get(result, "plan")
     if get(result, "trace") is not None:
@@ -218,6 +220,19 @@ def _certify(instance: Instance, plan: "Plan | None", artifacts: "InstanceArtifa
             "violations": len(violations), "violation_list": violations[:20],
             "min_agent_gap": minimum(get(cert, "min_agent_gap")),
             "min_clearance": minimum(get(cert, "min_clearance"))}
+
+
+def _certify_float(instance: Instance, artifacts: InstanceArtifacts) -> dict:
+    """The float plan certified exactly; a plan of an instance too tight for the float planner's margin that
+    fails is said to need the exact kernel (status "needs the exact kernel", the reason in words), not "failed"."""
+    rec = _certify(instance, artifacts.plans["float"], artifacts, "float")
+    margin = artifacts.float_margin or {}
+    if margin:
+        rec["float_margin"] = margin
+    if not rec["certified"] and margin.get("applied") is False:
+        rec["status"] = "needs the exact kernel"
+        rec["message"] = margin.get("reason", "the instance is too tight for the float planner's margin")
+    return rec
 
 
 def _schedule(instance: Instance, plan: "Plan | None", artifacts: InstanceArtifacts) -> dict:
@@ -354,7 +369,7 @@ def check_instance(name: str, instance: Instance, kernels=("float", "exact"), pr
                                          f"{name}: re-check the float trace exactly")
         rec["kernel_disagreements"] = rec["float_recheck"].get("disagreements")
         if "float" in art.plans:
-            rec["float_certificate"] = run_stage(lambda: _certify(instance, art.plans["float"], art, "float"), progress,
+            rec["float_certificate"] = run_stage(lambda: _certify_float(instance, art), progress,
                                                  f"{name}: certify the float plan exactly")
     rec["lemma_checks"] = run_stage(lambda: _lemma_checks(instance, art.traces.get("exact")), progress,
                                     f"{name}: per-run lemma checks")
@@ -448,10 +463,29 @@ def sharp_constant(lemma: str, prove, at_paper_value: "dict | None" = None) -> d
     at_result = at_paper_value if at_paper_value is not None and candidate == paper else prove(lemma, {name: candidate})
     below_result = prove(lemma, {name: below})
     bracketed = at_result.get("status") == "certified" and below_result.get("status") == "refuted"
-    return {"param": name, "paper_value": paper, "closed_form": candidate,
-            "closed_form_status": at_result.get("status"), "below": below, "below_status": below_result.get("status"),
-            "counterexample_below": below_result.get("counterexample"), "bracketed": bracketed,
-            "paper_value_sharp": bracketed and candidate == paper}
+    out = {"param": name, "paper_value": paper, "closed_form": candidate,
+           "closed_form_status": at_result.get("status"), "below": below, "below_status": below_result.get("status"),
+           "counterexample_below": below_result.get("counterexample"), "bracketed": bracketed,
+           "paper_value_sharp": bracketed and candidate == paper}
+    family = _family(lemma)
+    if family is not None:
+        out["below_all"] = family
+    proven = family is not None and family.get("status") == "proven" and at_result.get("status") == "certified"
+    out["sharp_status"] = "proven for all below" if proven else "bracketed" if bracketed else "not settled"
+    return out
+
+
+def _family(lemma: str) -> "dict | None":
+    """The counterexample family below the lemma's sharp constant, proven for every value of an interval
+    (``proofs.families``): what lifts "sharp" from a bracket to every value below."""
+    from proofs.families import FAMILIES as families, prove_family
+
+    if lemma not in families:
+        return None
+    fam = to_json_value(prove_family(lemma))
+    fam.pop("sympy", None)  # per-engine detail (and its timing) stays in `prove --sharp --json`
+    fam.pop("smt", None)
+    return fam
 
 
 def prove_all(progress: Progress, sharp: bool = True) -> list:
@@ -489,7 +523,34 @@ def _prove_theorem5(sharp: bool) -> dict:
     rec["scopes"] = result.get("scopes")
     if sharp:
         rec["sharp"] = to_json_value(sharp_theorem5(engines=("bnb",), bisect=False))
+        for key in ("below_all", "key_below_all"):  # per-engine detail (and timing) stays in `prove --sharp`
+            for detail in ("sympy", "smt"):
+                ((rec["sharp"].get("sharp") or {}).get("free_space") or {}).get(key, {}).pop(detail, None)
     return rec
+
+
+def _replay_smt2() -> dict:
+    """Every committed .smt2 file of ``prove all`` (``proofs.replay.COMMITTED``) through z3 and cvc5 as child
+    processes, as ``prove --replay`` does."""
+    from proofs.replay import COMMITTED as folder, SolverMissing, replay
+
+    if not folder.is_dir():
+        return {"status": "not available", "message": f"no folder {folder.name}"}
+    try:
+        rep = replay(folder, timeout=60.0)
+    except SolverMissing as exc:
+        return {"status": "not available", "message": str(exc)}
+    return {"status": rep["status"], "folder": "proofs/smt2",
+            "solvers": {s: ("executable" if how.startswith("executable") else "cvc5 wheel (SMT-LIB2 front end)")
+                        for s, how in rep["solvers"].items()},
+            "claims": {c: v["status"] for c, v in rep["claims"].items()},
+            "files": [{"file": f["file"], "status": f["status"], "seconds": sum(a.get("seconds", 0.0)
+                                                                                for a in f["answers"].values())}
+                      for f in rep["files"]]}
+
+
+def replay_stage(progress: Progress) -> dict:
+    return run_stage(_replay_smt2, progress, "replay the SMT-LIB2 files (proofs/smt2) with the solver executables")
 
 
 def _search(seed: int, max_examples: int, target: str = "collision", out: "str | Path | None" = None) -> dict:
@@ -565,6 +626,8 @@ def run_pipeline(suite=None, *, kernels=("float", "exact"), prove: bool = True, 
         artifacts[name] = art
     report["instances"] = instances
     report["lemmas"] = prove_all(progress, sharp=sharp) if prove else []
+    if prove:
+        report["smt2_replay"] = replay_stage(progress)
     if not prove:  # asked not to prove: the lemma claims read "skipped", not "not available"
         report["proofs"] = {"status": "skipped"}
     report["search"] = (search_stage(seed, search_examples, progress, out=search_out) if search

@@ -98,6 +98,9 @@ class Instance:
             raise MalformedInput("an instance is a JSON object", where)
         known = {"radius", "obstacles", "starts", "goals", "bounds", "name", "source"}
         unknown = sorted(set(obj) - known)
+        if "moves" in obj and "starts" not in obj:
+            raise MalformedInput("this is a plan (it has 'moves'), not an instance (which has 'starts' and "
+                                 "'goals')", where)
         if unknown:
             raise MalformedInput(f"unknown field {unknown[0]!r} (fields: {', '.join(sorted(known))})", where)
         for key in ("starts", "goals"):

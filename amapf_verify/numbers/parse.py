@@ -3,15 +3,16 @@
 Grammar (the same one every kernel's ``to_str`` writes)::
 
     expr    := term (("+" | "-") term)*
-    term    := unary ("*" unary)* ["/" unary ("*" unary)*]     -- at most one "/" per term: 4/1/2 is ambiguous
+    term    := unary (("*" | "/") unary)*     -- left to right, at most one "/" per term: 4/1/2 is ambiguous
     unary   := ("-" | "+") unary | atom
     atom    := NUMBER | "sqrt" "(" expr ")" | "(" expr ")"
     NUMBER  := DIGITS ["." DIGITS] [("e" | "E") ["+" | "-"] DIGITS]  |  "." DIGITS [exponent]
     DIGITS  := one or more of the ASCII digits 0-9
 
 Spaces between tokens are allowed; nothing else is (no ``_`` digit separators, no non-ASCII digits such as
-``"١"``, no comments, no names but ``sqrt``).  ``"4/1/2"`` is refused rather than read one way here and another
-way elsewhere: write ``"(4/1)/2"`` or ``"4/(1/2)"``.  A DECIMAL is the exact decimal it spells (``"1e-19"`` is
+``"١"``, no comments, no names but ``sqrt``).  ``*`` and ``/`` apply left to right, as in Python: ``"6/2*3"`` is
+(6/2)·3 = 9, not 6/(2·3) — the exact kernel's ``to_str`` writes such terms (``X/2089*Y``).  ``"4/1/2"`` is refused
+rather than read one way here and another way elsewhere: write ``"(4/1)/2"`` or ``"4/(1/2)"``.  A DECIMAL is the exact decimal it spells (``"1e-19"`` is
 10⁻¹⁹), never a binary float.
 
 Every number text is bounded *before* anything is expanded, so no input can hang the reader or exhaust the stack:
@@ -79,6 +80,28 @@ def decimal_to_rational(text: str) -> mpq:
     if significant:
         value = value * mpq(10) ** exponent if exponent >= 0 else value / mpq(10) ** (-exponent)
     return -value if m.group("sign") == "-" else value
+
+
+def decimal_text(q, max_digits: int = 40) -> str:
+    """A rational as the user would write it in a message: the exact decimal when it terminates in at most
+    ``max_digits`` digits (``11/2`` → ``5.5``), else ``p/q``.  The inverse of :func:`decimal_to_rational` for
+    messages; writers keep the kernels' ``to_str``."""
+    q = mpq(q)
+    if q.denominator == 1:
+        return str(q.numerator)
+    den, twos, fives = mpz(q.denominator), 0, 0
+    while den % 2 == 0:
+        den //= 2
+        twos += 1
+    while den % 5 == 0:
+        den //= 5
+        fives += 1
+    places = max(twos, fives)
+    if den != 1 or places > max_digits:
+        return f"{q.numerator}/{q.denominator}"
+    scaled = abs(q.numerator) * (mpz(10) ** places // q.denominator)
+    whole, frac = divmod(int(scaled), 10 ** places)
+    return f"{'-' if q < 0 else ''}{whole}.{str(frac).rjust(places, '0').rstrip('0')}"
 
 
 def integer_text(text: str) -> int:

@@ -3,13 +3,14 @@
 
 from __future__ import annotations
 
+import json
 import math
 
 from gmpy2 import mpq
 
 from ..errors import MalformedInput
 from . import exact
-from .parse import NumberSyntaxError, _short
+from .parse import NumberSyntaxError, _short, decimal_text
 from .registry import get_kernel
 
 
@@ -18,7 +19,7 @@ def read_exact_number(value, where: str):
     a JSON decimal (already an exact ``mpq``) or text of the grammar above, as an exact-kernel number.  Anything
     else is :class:`~amapf_verify.errors.MalformedInput` naming ``where``."""
     if isinstance(value, bool) or value is None:
-        raise MalformedInput(f"expected a number, got {value!r}", where)
+        raise MalformedInput(f"expected a number, got {shown(value)}", where)
     if isinstance(value, str):
         try:
             return get_kernel("exact").num(value)
@@ -30,7 +31,7 @@ def read_exact_number(value, where: str):
     try:
         return exact.rational(value)
     except (TypeError, ValueError):
-        raise MalformedInput(f"expected a number, got {str(value)[:60]!r}", where) from None
+        raise MalformedInput(f"expected a number, got {shown(value)}", where) from None
 
 
 def read_exact_rational(value, where: str) -> mpq:
@@ -46,4 +47,37 @@ def read_exact_rational(value, where: str) -> mpq:
     try:
         return exact.rational(x)
     except (TypeError, ValueError):
-        raise MalformedInput(f"expected a rational number (a decimal or p/q), got {str(value)[:60]!r}", where) from None
+        raise MalformedInput(f"expected a rational number (a decimal or p/q), got {shown(value)}", where) from None
+
+
+def shown(value, limit: int = 60) -> str:
+    """A parsed JSON value as the user wrote it, for messages: exact decimals as decimals (``5.5``, not
+    ``mpq(11,2)``), other rationals as ``p/q``, strings quoted, lists and objects as JSON; cut at ``limit``."""
+    text = _shown(value)
+    return text if len(text) <= limit else text[: limit - 3] + "..."
+
+
+def _shown(value) -> str:
+    if isinstance(value, bool) or value is None:
+        return json.dumps(value)
+    if isinstance(value, str):
+        return json.dumps(value, ensure_ascii=False)
+    if isinstance(value, list):
+        return "[" + ", ".join(_shown(v) for v in value) + "]"
+    if isinstance(value, dict):
+        return "{" + ", ".join(f"{json.dumps(str(k))}: {_shown(v)}" for k, v in value.items()) + "}"
+    if isinstance(value, int):
+        return str(value)
+    if hasattr(value, "numerator") and hasattr(value, "denominator"):  # mpq, Fraction: decimal when it terminates
+
+        return decimal_text(value)
+    return str(value)
+
+
+def _no_duplicate_keys(pairs):
+    obj = {}
+    for key, value in pairs:
+        if key in obj:
+            raise MalformedInput(f"duplicate key {key!r} in one JSON object")
+        obj[key] = value
+    return obj

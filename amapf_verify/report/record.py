@@ -27,6 +27,7 @@ class InstanceArtifacts:
     counterexample: "Instance | None" = None
     counterexample_state: "dict | None" = None
     timed_plan: "Plan | None" = None  # the certified concurrent schedule of the exact plan (issue 13)
+    float_margin: "dict | None" = None  # the float planner's margin (planner.algorithm.float_margin), when it ran
 
 
 def instance_certified(rec: dict) -> bool:
@@ -54,6 +55,8 @@ def report_certified(report: dict, require_search: bool = True, require_proofs: 
         lemmas = {rec.get("lemma"): rec.get("status") for rec in report.get("lemmas", [])}
         if any(lemmas.get(lemma) != "certified" for lemma in UNIVERSAL_LEMMAS):
             return False
+        if report.get("smt2_replay", {}).get("status") == "contradicted":  # a solver now disagrees with a file
+            return False
     if require_search and report.get("search", {}).get("status") != "ok":
         return False
     return True
@@ -72,6 +75,12 @@ def proof_record(lemma: str, result: dict, sharp=None) -> dict:
                         for c in cases if isinstance(c, dict)]
         rec["cross_checked"] = bool(rec["cases"]) and all(len(c["proved_by"] or []) >= 2 for c in rec["cases"])
     rec["sharp"] = sharp if sharp is not None else result.get("sharp")
+    rec["trusted_base"] = result.get("trusted_base") or []
+    whole = result.get("whole")
+    if isinstance(whole, dict):  # the whole-statement formulas and each solver's answer (timings left out)
+        rec["whole"] = {"status": whole.get("status"),
+                        "formulas": {f.get("formula"): {s: a.get("answer") for s, a in (f.get("answers") or {}).items()}
+                                     for f in whole.get("formulas") or []}}
     return rec
 
 
@@ -79,16 +88,24 @@ def comparable(report: dict, budget_dependent: bool = True) -> dict:
     """The part of a report that must be identical on the same inputs: every ``seconds`` key and the library
     versions removed.  With ``budget_dependent=False`` also what depends on how fast the machine is: which proof
     engines answered within their time budget (a lemma's ``method``, its ``cases``, ``cross_checked``, the
-    counterexample found below a sharp constant, and the claims' ``how`` for lemmas) — the verdicts stay."""
+    counterexample found below a sharp constant, the claims' ``how`` for lemmas, the trusted bases, the
+    whole-statement answers and the replay's per-file answers unless contradicted) — the verdicts stay."""
     out = strip_seconds(report)
     out.pop("versions", None)
     if not budget_dependent:
         for rec in out.get("lemmas", []):
-            for key in ("method", "cases", "cross_checked"):
+            for key in ("method", "cases", "cross_checked", "trusted_base", "whole"):
                 rec.pop(key, None)
             if isinstance(rec.get("sharp"), dict):  # which engine found the counterexample first
                 rec["sharp"].pop("counterexample_below", None)
         for row in out.get("claims", []):
             if row.get("claim", "").startswith("Lemma") and row.get("claim") != "Lemma 3":
                 row.pop("how", None)
+            row.pop("trusted", None)  # which proofs answered in time
+        replay = out.get("smt2_replay")
+        if isinstance(replay, dict):  # a replay answer may time out on a slow machine; contradictions still show
+            replay.pop("files", None)
+            replay["claims"] = {c: v for c, v in (replay.get("claims") or {}).items() if v == "contradicted"}
+            if replay.get("status") == "not reproduced":
+                replay["status"] = "reproduced"
     return out

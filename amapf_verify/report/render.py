@@ -283,7 +283,9 @@ def informative_problems(report: dict) -> list:
         if plan and plan.get("status") not in ("ok", None):
             out.append((f"{rec['name']}: plan (float)", plan.get("status"), plan.get("error") or plan.get("message", "")))
         fc = rec.get("float_certificate")
-        if fc and fc.get("status") not in ("certified", None):
+        if fc and fc.get("status") == "needs the exact kernel":  # tight: no margin for the float planner
+            out.append((f"{rec['name']}: float plan, certified exactly", fc.get("status"), fc.get("message", "")))
+        elif fc and fc.get("status") not in ("certified", None):
             out.append((f"{rec['name']}: float plan, certified exactly", fc.get("status"), float_violations(fc)))
         fr = rec.get("float_recheck")
         if fr and fr.get("disagreements"):
@@ -305,9 +307,9 @@ def lemma_rows(report: dict) -> list:
 
 
 def claim_rows(report: dict) -> list:
-    rows = [["claim", "statement", "verdict", "how", "evidence"]]
+    rows = [["claim", "statement", "verdict", "how", "evidence", "trusted base"]]
     for c in report.get("claims", []):
-        rows.append([c["claim"], c["statement"], c["verdict"], c["how"], c["evidence"]])
+        rows.append([c["claim"], c["statement"], c["verdict"], c["how"], c["evidence"], c.get("trusted", "—")])
     return rows
 
 
