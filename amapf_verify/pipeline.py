@@ -23,16 +23,17 @@ from pathlib import Path
 from .errors import MalformedInput
 from .progress import Progress
 from .model import Instance, Plan, load_instance, snap_to_exact
-from .model.constants import CLEARANCE, LEMMA2_SHARP_SEPARATION, RELAXED_SEPARATION
+from .model.constants import CLEARANCE, LAST_EXIT_SEPARATION, LEMMA2_SHARP_SEPARATION, RELAXED_SEPARATION
 from .report.record import (REPORT_FORMAT, UNIVERSAL_LEMMAS, InstanceArtifacts, comparable, instance_certified,
                             proof_record, report_certified)
 from .report.values import get, number, to_json_value, versions
 
 #: the constant whose sharp value is reported for each lemma, and its value in the paper
-PAPER_VALUE = {"lemma1": CLEARANCE, "lemma2": RELAXED_SEPARATION, "lemma4": RELAXED_SEPARATION}
+PAPER_VALUE = {"lemma1": CLEARANCE, "lemma2": RELAXED_SEPARATION, "lemma4": RELAXED_SEPARATION,
+               "lemma5": LAST_EXIT_SEPARATION}  # lemma 5 is the toolkit's: its own stated value
 #: the candidate sharp value of that constant (derived by hand, see :func:`sharp_constant`; checked by the prover)
 SHARP_CANDIDATE = {"lemma1": ("clearance", CLEARANCE), "lemma2": ("sep", LEMMA2_SHARP_SEPARATION),
-                   "lemma4": ("sep", RELAXED_SEPARATION)}
+                   "lemma4": ("sep", RELAXED_SEPARATION), "lemma5": ("sep", LAST_EXIT_SEPARATION)}
 #: how far below the candidate the prover must find an exact counterexample (bisection: ``prove --sharp``)
 SHARP_MARGIN = "1/10"  # 1/100 works too but, on a loaded machine, the solvers may time out there
 
@@ -495,7 +496,20 @@ def prove_all(progress: Progress, sharp: bool = True) -> list:
         out.append({"lemma": lemma, **rec})
     label = "prove theorem5" + (" and check its sharp separation" if sharp else "")
     out.append({"lemma": "theorem5", **run_stage(lambda: _prove_theorem5(sharp), progress, label)})
+    out.append({"lemma": "last-exit", **run_stage(_prove_last_exit, progress, "prove last-exit (its lemma chain at 2√2)")})
     return out
+
+
+def _prove_last_exit() -> dict:
+    """The last-exit algorithm's lemma chain at its separation 2√2 (proofs/last_exit.py); its lemmas' sharp
+    values are Lemma 2's and Lemma 5's (checked above)."""
+    from proofs.last_exit import prove_last_exit
+
+    result = prove_last_exit(LAST_EXIT_SEPARATION)
+    result.pop("_raw", None)
+    rec = proof_record("last-exit", to_json_value(result))
+    rec["chain"] = [{k: p.get(k) for k in ("role", "lemma", "params", "status")} for p in result.get("chain", [])]
+    return rec
 
 
 def _prove_theorem5(sharp: bool) -> dict:

@@ -8,6 +8,13 @@ For every iteration (exact kernel; the trace's numbers are re-read exactly):
   * every added straight segment [s_i, junction]: Lemma 1's hypotheses (|s_i − o| ≥ √5 r for obstacle points o,
     |s_i − junction| ≤ 2r) and its conclusion (segment at distance ≥ r from every obstacle; filled goal discs are
     obstacles of radius r).
+For a ``last-exit`` trace (proofs/last_exit.py) the separation is 2√2 r instead of 2√3 r: every step-6 move is a
+Lemma 2 triangle (|BC| ≥ 2√2 r); a filled goal is a disc of radius 2r (Lemma 1 with clearance 2√2 r, radius 2r:
+|s_i − g| ≥ 2√2 r, conclusion dist(g, [s_i, junction]) ≥ 2r); and a move whose junction P lies inside B(τ, 2r)
+("6b") is checked for Lemma 3 and for Lemma 5 with A = τ, E = the entry point, P, C = s_i (hypotheses |AE| = 2r,
+P on [A, E], |CP| ≤ 2r, |AC| ≥ 2√2 r; conclusion |EC| ≤ 2r), and its cost detour [E, s_i] for Lemma 1 (clear of
+every obstacle by r and of every filled goal, τ included, by 2r).  Standing agents, polygons and filled goals far
+from a segment are passed by a float filter (:func:`clearly_far`) whose margin is 10⁷ times its rounding error.
 A violated hypothesis is reported with the iteration, the move and the points; a violated conclusion with
 hypotheses holding would refute the lemma (never expected).  Distances and containment are the geometry's exact
 ones (:mod:`amapf_verify.geometry.distances`, :mod:`~amapf_verify.geometry.polygons`); the circle constructions
@@ -20,7 +27,7 @@ from amapf_verify.geometry.distances import sq_dist_point_segment
 from amapf_verify.geometry.polygons import sq_dist_point_polygon, sq_dist_segment_polygon
 from amapf_verify.geometry.predicates import point_on_segment
 from amapf_verify.numbers import get_kernel
-from amapf_verify.model.constants import CLEARANCE_SQ, RELAXED_SEPARATION_SQ
+from amapf_verify.model.constants import CLEARANCE_SQ, LAST_EXIT_SEPARATION_SQ, RELAXED_SEPARATION_SQ
 
 K = get_kernel("exact")
 
@@ -32,6 +39,47 @@ def _pt(p):
 
 def _d2(p, q):
     return (p[0] - q[0]) * (p[0] - q[0]) + (p[1] - q[1]) * (p[1] - q[1])
+
+
+def _f(p):
+    return (K.to_float(p[0]), K.to_float(p[1]))
+
+
+def _fseg_d2(P, X, Y) -> float:
+    dx, dy = Y[0] - X[0], Y[1] - X[1]
+    wx, wy = P[0] - X[0], P[1] - X[1]
+    L = dx * dx + dy * dy
+    t = min(1.0, max(0.0, (wx * dx + wy * dy) / L)) if L > 0 else 0.0
+    ex, ey = X[0] + t * dx - P[0], X[1] + t * dy - P[1]
+    return ex * ex + ey * ey
+
+
+def clearly_far(P, X, Y, bound2: float, scale2: float) -> bool:
+    """A float filter: True only when dist(P, [X, Y])² exceeds ``bound2`` by far more than any rounding error.
+
+    The points are the kernel's numbers correctly rounded to doubles (relative error ≤ 2⁻⁵³); every squared
+    distance below is a few operations on coordinates of magnitude ≤ √scale2, so its absolute error is
+    ≤ ~50·2⁻⁵²·(1 + scale2) < 10⁻¹⁴·(1 + scale2) (the nearest point X + t·(Y − X) is off by a few ulps of the
+    coordinates whatever |XY|).  A margin of 10⁻⁷·(1 + scale2) is 10⁷ times that: a True here is what the exact
+    comparison would say.  False decides nothing (the exact check runs)."""
+    return _fseg_d2(P, X, Y) > bound2 + 1e-7 * (1.0 + scale2)
+
+
+def polygon_clearly_clear(v, fv, fx, poly, fpoly, clear2_f: float, r2_f: float) -> bool:
+    """A filter for Lemma 1 against one polygon: True only when |v − poly| ≥ √clear2 and dist([v, x], poly) ≥ r
+    certainly.  v (exact, rational) is outside the polygon (exact), and every edge is farther than the bounds
+    from v and from the segment's midpoint by more than the half-length (triangle inequality: every point of
+    [v, x] is within half its length of the midpoint) — with :func:`clearly_far`'s margin."""
+    mx, my = (fv[0] + fx[0]) / 2, (fv[1] + fx[1]) / 2
+    h = ((fx[0] - fv[0]) ** 2 + (fx[1] - fv[1]) ** 2) ** 0.5 / 2 * (1 + 1e-12) + 1e-12
+    seg_bound = (r2_f ** 0.5 + h) ** 2
+    scale2 = max(abs(c) for c in fv + fx + tuple(q for p in fpoly for q in p)) ** 2
+    n = len(fpoly)
+    for k in range(n):
+        a, b = fpoly[k], fpoly[(k + 1) % n]
+        if not (clearly_far(fv, a, b, clear2_f, scale2) and clearly_far((mx, my), a, b, seg_bound, scale2)):
+            return False
+    return K.sign(sq_dist_point_polygon(K, v, poly)) > 0  # outside (the distance is 0 inside)
 
 
 def _path_pieces(path):
@@ -134,26 +182,37 @@ def lemma3_check(path, tau, r):
 def check_trace(trace: dict, instance: dict) -> dict:
     r = K.num(str(trace.get("radius", instance.get("radius", 1))))
     two_r2 = 4 * r * r
-    sep2 = K.num(RELAXED_SEPARATION_SQ) * r * r
+    last_exit = trace.get("algorithm") == "last-exit"
+    sep2 = K.num(LAST_EXIT_SEPARATION_SQ if last_exit else RELAXED_SEPARATION_SQ) * r * r
+    sep_text = "2sqrt(2)r" if last_exit else "2sqrt(3)r"
     clear2 = K.num(CLEARANCE_SQ) * r * r
+    # a filled goal as an obstacle: a disc of radius r with clearance √5 r (2√3 ≥ √5 + 1), or for last-exit a disc
+    # of radius 2r around the centre, at least 2√2 r away (Lemma 1 with clearance 2√2, reach 2, radius 2)
+    filled_hyp2 = sep2 if last_exit else (K.sqrt(clear2) + r) * (K.sqrt(clear2) + r)
     from amapf_verify.model.instance import obstacle_pieces
 
     # simple polygons whose union is the obstacle region (a polygon with holes is held as several pieces)
     obstacles = [[_pt(p) for p in poly] for poly in obstacle_pieces(instance.get("obstacles", []))]
+    obstacles_f = [[_f(p) for p in poly] for poly in obstacles]
     goals = [_pt(g) for g in instance["goals"]]
     starts = [_pt(s) for s in instance["starts"]]
-    viol, counts = [], {"lemma1": 0, "lemma2": 0, "lemma3": 0, "lemma4": 0}
+    viol, counts = [], {"lemma1": 0, "lemma2": 0, "lemma3": 0, "lemma4": 0, "lemma5": 0}
     false_lemma = []
     for it in trace.get("iterations", []):
         idx, br = it.get("index"), it.get("branch")
         standing = [_pt(p) for p in it.get("standing", [])]
         tag = f"iteration {idx} (branch {br}, move agent {it.get('move', {}).get('agent')})"
-        if br == "6a" and it.get("lemma2"):
+        if (br == "6a" or last_exit) and it.get("lemma2"):
             A, B = _pt(it["lemma2"]["A"]), _pt(it["lemma2"]["B"])
+            fA, fB = _f(A), _f(B)
+            two_r2_f, sep2_f = K.to_float(two_r2), K.to_float(sep2)
             for C in standing:
                 counts["lemma2"] += 1
+                fC = _f(C)
+                if clearly_far(fC, fA, fB, max(two_r2_f, sep2_f), max(abs(v) for v in fA + fB + fC) ** 2):
+                    continue  # farther than 2r and sep from the whole segment: hypotheses and conclusion hold
                 hyp = [("|AB| = 2r", K.cmp(_d2(A, B), two_r2) == 0), ("|AC| >= 2r", K.cmp(_d2(A, C), two_r2) >= 0),
-                       ("|BC| >= 2sqrt(3)r", K.cmp(_d2(B, C), sep2) >= 0)]
+                       (f"|BC| >= {sep_text}", K.cmp(_d2(B, C), sep2) >= 0)]
                 concl = K.cmp(sq_dist_point_segment(K, C, A, B), two_r2) >= 0
                 bad = [h for h, ok in hyp if not ok]
                 if bad:
@@ -171,6 +230,8 @@ def check_trace(trace: dict, instance: dict) -> dict:
                 ok, n, detail = lemma3_check(trace["paths"][gp], tau, r)
                 if not ok:
                     viol.append(f"{tag}: lemma3 fails: {detail}")
+            if it.get("lemma5"):
+                _check_lemma5(it, tag, goals, obstacles, r, two_r2, sep2, sep_text, counts, viol, false_lemma)
             if it.get("lemma4"):
                 A, B, C = (_pt(it["lemma4"][k]) for k in ("A", "B", "C"))
                 for D in standing:
@@ -191,14 +252,20 @@ def check_trace(trace: dict, instance: dict) -> dict:
         if br in ("6a", "6b") and it.get("junction") is not None and it.get("blocker") is not None:
             v, x = starts[it["blocker"]], _pt(it["junction"])
             counts["lemma1"] += 1
-            filled = [goals[g] for g in it.get("filled_goals", [])]
-            hyp_ok = all(K.cmp(sq_dist_point_polygon(K, v, poly), clear2) >= 0 for poly in obstacles) and all(
-                K.cmp(_d2(v, g), (K.sqrt(clear2) + r) * (K.sqrt(clear2) + r)) >= 0 for g in filled)
+            fv, fx = _f(v), _f(x)
+            bound_f = max(K.to_float(filled_hyp2), K.to_float(two_r2))
+            # a filled goal farther than both bounds from the whole segment satisfies hypothesis and conclusion
+            filled = [g for g in (goals[g] for g in it.get("filled_goals", []))
+                      if not clearly_far(_f(g), fv, fx, bound_f, max(abs(c) for c in fv + fx + _f(g)) ** 2)]
+            near = [poly for poly, fpoly in zip(obstacles, obstacles_f)
+                    if not polygon_clearly_clear(v, fv, fx, poly, fpoly, K.to_float(clear2), K.to_float(r * r))]
+            hyp_ok = all(K.cmp(sq_dist_point_polygon(K, v, poly), clear2) >= 0 for poly in near) and all(
+                K.cmp(_d2(v, g), filled_hyp2) >= 0 for g in filled)
             if K.cmp(_d2(v, x), two_r2) > 0:
                 viol.append(f"{tag}: lemma1 hypothesis |v - x| <= 2r fails")
             if not hyp_ok:
                 viol.append(f"{tag}: lemma1 hypothesis clearance >= sqrt(5) r fails at v={K.to_str(v[0])},{K.to_str(v[1])}")
-            concl = all(K.cmp(sq_dist_segment_polygon(K, v, x, poly), r * r) >= 0 for poly in obstacles) and all(
+            concl = all(K.cmp(sq_dist_segment_polygon(K, v, x, poly), r * r) >= 0 for poly in near) and all(
                 K.cmp(sq_dist_point_segment(K, g, v, x), two_r2) >= 0 for g in filled)
             if not concl:
                 (false_lemma if hyp_ok else viol).append(f"{tag}: lemma1 conclusion fails: segment [s_i, junction] "
@@ -206,11 +273,35 @@ def check_trace(trace: dict, instance: dict) -> dict:
     return {"checked": counts, "violations": viol, "lemma_failures": false_lemma}
 
 
+def _check_lemma5(it, tag, goals, obstacles, r, two_r2, sep2, sep_text, counts, viol, false_lemma) -> None:
+    """Lemma 5 at a last-exit "6b" move, and Lemma 1 for its cost detour [E, s_i] (the next F's path of agent j)."""
+    A, E, P, C = (_pt(it["lemma5"][k]) for k in ("A", "E", "P", "C"))
+    counts["lemma5"] += 1
+    hyp = [("|AE| = 2r", K.cmp(_d2(A, E), two_r2) == 0), ("P on [A,E]", point_on_segment(K, P, A, E)),
+           ("|CP| <= 2r", K.cmp(_d2(C, P), two_r2) <= 0), (f"|AC| >= {sep_text}", K.cmp(_d2(A, C), sep2) >= 0)]
+    bad = [h for h, ok in hyp if not ok]
+    where = f"A={K.to_str(A[0])},{K.to_str(A[1])} E={K.to_str(E[0])},{K.to_str(E[1])} C={K.to_str(C[0])},{K.to_str(C[1])}"
+    if bad:
+        viol.append(f"{tag}: lemma5 hypothesis {', '.join(bad)} fails for {where}")
+    if K.cmp(_d2(E, C), two_r2) > 0:
+        (false_lemma if not bad else viol).append(f"{tag}: lemma5 conclusion |EC| <= 2r fails for {where}")
+    # the detour [E, s_i] in the next F: Lemma 1 against the polygons (|s_i − o| ≥ √5 r) and the filled goals
+    # with τ (|s_i − g| ≥ sep, |E − g| ≥ 2r); its conclusion is what the cost bound uses
+    counts["lemma1"] += 1
+    filled = [goals[g] for g in it.get("filled_goals", [])] + [A]
+    hyp_ok = not bad and all(K.cmp(_d2(C, g), sep2) >= 0 and K.cmp(_d2(E, g), two_r2) >= 0 for g in filled)
+    concl = all(K.cmp(sq_dist_segment_polygon(K, E, C, poly), r * r) >= 0 for poly in obstacles) and all(
+        K.cmp(sq_dist_point_segment(K, g, E, C), two_r2) >= 0 for g in filled)
+    if not concl:
+        (false_lemma if hyp_ok else viol).append(f"{tag}: lemma1 conclusion fails for the detour [E, s_i] ({where})")
+
+
 def merge(reports):
-    out = {"checked": {"lemma1": 0, "lemma2": 0, "lemma3": 0, "lemma4": 0}, "violations": [], "lemma_failures": []}
+    out = {"checked": {"lemma1": 0, "lemma2": 0, "lemma3": 0, "lemma4": 0, "lemma5": 0}, "violations": [],
+           "lemma_failures": []}
     for r in reports:
         for k, v in r["checked"].items():
-            out["checked"][k] += v
+            out["checked"][k] = out["checked"].get(k, 0) + v
         out["violations"] += r["violations"]
         out["lemma_failures"] += r["lemma_failures"]
     return out

@@ -52,7 +52,7 @@ def add_arguments(parser) -> None:
                         help="pairwise bound (units of r) the instances are generated at, exact: 2sqrt3, 4, 3.3 "
                              "(below the bound, to see what breaks), 7/2, ...; its square must be rational "
                              "(default: the algorithm's requirement, 2sqrt3 relaxed, 4 original)")
-    parser.add_argument("--algorithm", choices=("relaxed", "original"), default="relaxed",
+    parser.add_argument("--algorithm", choices=("relaxed", "original", "last-exit"), default="relaxed",
                         help="planner algorithm (default relaxed)")
     add_kernel_argument(parser, default="exact")
     output_argument(parser, "--out", kind="dir", default="search-results", metavar="DIR",

@@ -31,8 +31,13 @@ LEMMA2_SHARP_SEPARATION_SQ = mpq(8)
 THEOREM5_FREE_SEPARATION = "4*sqrt(3)/3"
 THEOREM5_FREE_SEPARATION_SQ = mpq(16, 3)
 
+#: the last-exit algorithm's separation (issue 18, docs/proofs.md "The last-exit algorithm"): 2√2, where every
+#: σ-dependent lemma of its argument (Lemma 2, Lemma 1 for filled goals, Lemma 5, Theorem 5's obstacle chain) is sharp
+LAST_EXIT_SEPARATION = LEMMA2_SHARP_SEPARATION
+LAST_EXIT_SEPARATION_SQ = LEMMA2_SHARP_SEPARATION_SQ
+
 #: each algorithm's separation requirement
-SEPARATION = {"original": ORIGINAL_SEPARATION, "relaxed": RELAXED_SEPARATION}
+SEPARATION = {"original": ORIGINAL_SEPARATION, "relaxed": RELAXED_SEPARATION, "last-exit": LAST_EXIT_SEPARATION}
 
 RELAXED_SEPARATION_FLOAT = math.sqrt(RELAXED_SEPARATION_SQ)
 ORIGINAL_SEPARATION_FLOAT = math.sqrt(ORIGINAL_SEPARATION_SQ)

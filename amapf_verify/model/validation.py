@@ -30,11 +30,12 @@ from ..errors import MalformedInput
 from ..geometry import batch
 from ..numbers import get_kernel
 from ..numbers.filtered import resolve
-from .constants import CLEARANCE, RELAXED_SEPARATION
+from .constants import CLEARANCE, LAST_EXIT_SEPARATION, RELAXED_SEPARATION, SEPARATION
 from .instance import Instance, load_instance
 
-#: short names accepted for the bounds (``--separation 2sqrt3``)
-BOUND_ALIASES = {"2sqrt3": RELAXED_SEPARATION, "sqrt5": CLEARANCE}
+#: short names accepted for the bounds (``--separation 2sqrt3``; an algorithm's name stands for its requirement)
+BOUND_ALIASES = {"2sqrt3": RELAXED_SEPARATION, "2sqrt2": LAST_EXIT_SEPARATION, "sqrt5": CLEARANCE,
+                 **SEPARATION}
 DEFAULT_SEPARATION = RELAXED_SEPARATION
 DEFAULT_CLEARANCE = CLEARANCE
 

@@ -30,22 +30,25 @@ STATEMENTS = {
     "Theorem 4": "A step-6(b) move causes no conflict with other agents.",
     "Theorem 5": "With separation 2√3·r a standalone goal always exists.",
     "Theorem 6": "With separation 2√3·r and clearance √5·r the relaxed algorithm is complete, cost ≤ OPT + 4mr.",
+    "Lemma 5": "(the toolkit's) |AE| = 2, P ∈ [A, E], |CP| ≤ 2, |AC| ≥ 2√2 ⇒ |EC| ≤ 2.",
+    "Theorem 6′": "(the toolkit's) With separation 2√2·r and clearance √5·r the last-exit algorithm (step 6 always "
+                  "joins at the last exit) is complete, cost ≤ OPT + 4mr.",
 }
 
 ORDER = ("Lemma 1", "Theorem 1", "Theorem 2", "Lemma 2", "Theorem 3", "Lemma 3", "Lemma 4", "Theorem 4",
-         "Theorem 5", "Theorem 6")
+         "Theorem 5", "Theorem 6", "Lemma 5", "Theorem 6′")
 
 
 def _lemma_number(key: str) -> "int | None":
-    m = re.search(r"([1-4])", str(key))
+    m = re.search(r"([1-5])", str(key))
     return int(m.group(1)) if m else None
 
 
 def _aggregate(report: dict) -> dict:
     """Counts over the suite: what ran, what held."""
     agg = {"instances": 0, "iterations": 0, "steps": {"5": 0, "6a": 0, "6b": 0}, "solved": 0, "certified": 0,
-           "within_bound": 0, "recheck_ok": 0, "lemma_checked": {1: 0, 2: 0, 3: 0, 4: 0},
-           "lemma_failed": {1: 0, 2: 0, 3: 0, 4: 0}, "missing": set(), "standalone_missing": 0, "crashed": []}
+           "within_bound": 0, "recheck_ok": 0, "lemma_checked": {1: 0, 2: 0, 3: 0, 4: 0, 5: 0},
+           "lemma_failed": {1: 0, 2: 0, 3: 0, 4: 0, 5: 0}, "missing": set(), "standalone_missing": 0, "crashed": []}
     for rec in report.get("instances", []):
         agg["instances"] += 1
         plan = rec.get("plans", {}).get("exact", {})
@@ -183,6 +186,8 @@ def _universal(report: dict, agg: dict, lemma: str, n: int, claim: str) -> dict:
     if proof.get("counterexample"):
         evidence.append(f"counterexample {proof['counterexample']}")
     sharp = _sharp_text(proof.get("sharp"))
+    if sharp and lemma == "lemma5":  # the toolkit's own lemma: its stated constant, not a paper's
+        sharp = sharp.replace("the paper's", "its stated")
     if sharp:
         evidence.append(sharp)
     checked, failed = agg["lemma_checked"][n], agg["lemma_failed"][n]
@@ -265,11 +270,22 @@ def claims(report: dict) -> list:
                "(lower bound: the first optimal assignment, ≤ OPT)",
         "evidence": f"{agg['solved']}/{n} solved, {agg['certified']}/{n} certified, "
                     f"{agg['within_bound']}/{n} within the 4mr bound" + search_text}
+    rows["Lemma 5"] = _universal(report, agg, "lemma5", 5, "Lemma 5")
+    chain = _proof(report, "last-exit")
+    rows["Theorem 6′"] = {
+        "claim": "Theorem 6′", "statement": STATEMENTS["Theorem 6′"],
+        "verdict": {"certified": "certified", "refuted": "refuted", "unknown": "undecided", "error": "error"}.get(
+            chain.get("status"), "skipped" if (report.get("proofs") or {}).get("status") == "skipped"
+            else "not available"),
+        "how": "lemma chain at 2√2 (docs/proofs.md, 'The last-exit algorithm'): Lemma 2 for the move, Lemma 1 "
+               "(√5, 2, 1) and (2√2, 2, 2), Lemma 5 for the cost detour; Theorem 5 with obstacles at 2√2",
+        "evidence": ", ".join(f"{p.get('lemma')} {p.get('status')}" for p in chain.get("chain") or []) or "—"}
     for key, row in rows.items():
         if key in RUN_TRUST:
             row["trusted"] = RUN_TRUST[key]
         else:
-            lemma = {"Lemma 1": "lemma1", "Lemma 2": "lemma2", "Lemma 4": "lemma4", "Theorem 5": "theorem5"}[key]
+            lemma = {"Lemma 1": "lemma1", "Lemma 2": "lemma2", "Lemma 4": "lemma4", "Theorem 5": "theorem5",
+                     "Lemma 5": "lemma5", "Theorem 6′": "last-exit"}[key]
             base = _proof(report, lemma).get("trusted_base")
             row["trusted"] = trusted_text(base) if base else (RUN_TRUST["Theorem 2"] if key == "Theorem 5" else "—")
     for row in rows.values():  # an "error" verdict says what crashed, not what failed

@@ -13,7 +13,7 @@ from .values import strip_seconds
 REPORT_FORMAT = "amapf-verify-report/1"
 
 #: the lemmas ``prove all`` certifies universally (Lemma 3 is checked per run, on every 6(b) move)
-UNIVERSAL_LEMMAS = ("lemma1", "lemma2", "lemma4")
+UNIVERSAL_LEMMAS = ("lemma1", "lemma2", "lemma4", "lemma5")
 
 @dataclass
 class InstanceArtifacts:
