@@ -41,6 +41,7 @@ OUTPUT_ARGV = {
     ("schedule", "--output"): ["schedule", "{i}", "{p}", "-o", "{x}"],
     ("animate", "--output"): ["animate", "{i}", "{p}", "-o", "{x}"],
     ("prove", "--certificate"): ["prove", "lemma1", "--certificate", "{x}"],
+    ("prove", "--export-smt2"): ["prove", "lemma1", "--export-smt2", "{x}"],
     ("check-theorem5", "--output"): ["check-theorem5", "{i}", "-o", "{x}"],
     ("search", "--out"): ["search", "--target", "collision", "--max-examples", "1", "--out", "{x}"],
     ("report", "--out"): ["report", "{p}", "--out", "{x}"],
@@ -49,6 +50,11 @@ OUTPUT_ARGV = {
     ("sweep", "--out"): ["sweep", "--instances", "{i}", "--out", "{x}"],
     ("import movingai", "--output"): ["import", "movingai", "{i}", "--agents", "1", "-o", "{x}"],
     ("import discopygal", "--output"): ["import", "discopygal", "{i}", "-o", "{x}"],
+    ("import ccbs", "--output"): ["import", "ccbs", "{i}", "{i}", "{i}", "--radius", "1/2", "-o", "{x}",
+                                  "--plan", "{ok}"],
+    ("import ccbs", "--plan"): ["import", "ccbs", "{i}", "{i}", "{i}", "--radius", "1/2", "-o", "{ok}",
+                                "--plan", "{x}"],
+    ("import tracks", "--output"): ["import", "tracks", "{i}", "--instance", "{i}", "-o", "{x}"],
     ("export discopygal", "--output"): ["export", "discopygal", "{i}", "-o", "{x}"],
 }
 
