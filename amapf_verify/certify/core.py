@@ -9,6 +9,7 @@ from __future__ import annotations
 
 import numpy as np
 
+from ..model.plan import Wait
 from ..numbers import get_kernel
 from .certificate import Certificate, Minimum, Violation, gap_violation, merge_duplicates
 from .clearance import Obstacles, check_clearance
@@ -25,25 +26,43 @@ MAX_LOCATED = 200
 
 
 def _locate(K, instance, plan, violations) -> None:
-    """Attach the closest-approach point to each contact violation of a sequential plan (see :mod:`.witness`)."""
-    if plan.kind != "sequential":
-        return
+    """Attach the closest-approach point to each contact violation (see :mod:`.witness`): in a sequential plan
+    against standing agents and obstacles; in a timed plan against obstacles, with the time interval the centre is
+    there (timed agent gaps are located by the timed check itself)."""
     from .witness import locate
 
-    for v in [v for v in violations if v.gap is not None][:MAX_LOCATED]:
+    timed = plan.kind == "timed"
+    for v in [v for v in violations if v.gap is not None and not (timed and v.check == "agent_gap")][:MAX_LOCATED]:
         where = locate(K, instance, plan, v)
         if where is not None:
             v.point, v.parameter = where["point"], where["parameter"]
+            if timed:
+                v.time = _time_at(K, plan.moves[v.move], v.piece, where["parameter"])
 
 
-def certify(instance, plan, kernel="exact", progress=None) -> Certificate:
+def _time_at(K, move, piece: int, parameter: float) -> list:
+    """[t, t] when a piece's closest approach is at ``parameter`` (constant speed on the piece); a wait's span."""
+    t0, t1 = K.to_float(K.num(move.times[piece])), K.to_float(K.num(move.times[piece + 1]))
+    if isinstance(move.path.pieces[piece], Wait):
+        return [t0, t1]
+    t = t0 + parameter * (t1 - t0)
+    return [t, t]
+
+
+def certify(instance, plan, kernel="exact", progress=None, tolerance=None) -> Certificate:
     """Certify ``plan`` for ``instance``; raises MalformedInput when the plan does not fit the instance.
-    ``progress(done, total)``, if given, is called after every move (the CLI shows it on a terminal)."""
+    ``progress(done, total)``, if given, is called after every move (the CLI shows it on a terminal).
+
+    ``tolerance`` (a number 0 < TOL < 1, units of r): certify the weaker claim "within TOL·r" instead — agents
+    ≥ (2 − TOL)·r apart, ≥ (1 − TOL)·r from obstacles and bounds, no piece more than TOL·r ahead of the speed
+    bound — exactly as strictly as the plain claim.  ``check --tolerance`` reports it as its own verdict."""
     K = get_kernel(kernel)
     check_structure(instance, plan)
     r = K.num(instance.radius)
-    two_r = 2 * r
-    agent_bound, obstacle_bound = two_r * two_r, r * r
+    slack = None if tolerance is None else K.num(tolerance) * r
+    two_r = 2 * r if slack is None else 2 * r - slack
+    clear_r = r if slack is None else r - slack
+    agent_bound, obstacle_bound = two_r * two_r, clear_r * clear_r
     starts = [kpoint(K, p) for p in instance.starts]
     goals = [kpoint(K, p) for p in instance.goals]
     obs = Obstacles(K, instance)
@@ -62,7 +81,8 @@ def certify(instance, plan, kernel="exact", progress=None) -> Certificate:
         if moved[mv.agent]:
             violations.append(Violation("moved_twice", f"agent {mv.agent} moves a second time in move {i}",
                                         move=i, agent=mv.agent))
-        usable = check_continuity(K, i, mv, pieces, positions[mv.agent], goals[mv.goal], violations)
+        usable = check_continuity(K, i, mv, pieces, positions[mv.agent], goals[mv.goal], violations,
+                                  labeled=plan.agents == "labeled")
         if plan.kind == "sequential":
             others = np.arange(len(starts)) != mv.agent
             counts["exact_evaluations"] += check_move_against_standing(
@@ -82,19 +102,22 @@ def certify(instance, plan, kernel="exact", progress=None) -> Certificate:
     idle = [a for a in range(len(starts)) if not moved[a]]
     # an agent that never moves must itself stand clear of the obstacles (a point piece)
     clear_items += [(None, a, None, Segment(starts[a], starts[a])) for a in idle]
-    counts["exact_evaluations"] += check_clearance(K, obs, clear_items, obstacle_bound, r, clear_min, violations)
+    counts["exact_evaluations"] += check_clearance(K, obs, clear_items, obstacle_bound, clear_r, clear_min,
+                                                   violations)
     if plan.kind == "sequential":
         counts["exact_evaluations"] += _idle_pairs(K, idle, starts, agent_bound, two_r, agent_min, violations)
     else:
+        from .speed import check_speed
         from .timed import check_timed
 
         counts["exact_evaluations"] += check_timed(K, plan, starts, all_pieces, agent_bound, two_r, agent_min,
                                                    violations)
-    check_goals(K, goals, positions, violations)
+        counts["exact_evaluations"] += check_speed(K, plan, all_pieces, r, violations, slack)
+    check_goals(K, goals, positions, violations, labeled=plan.agents == "labeled")
     violations = merge_duplicates(violations)
     _locate(K, instance, plan, violations)
     return Certificate(kernel=K.name, kind=plan.kind, radius_text=K.to_str(r), violations=violations,
-                       min_agent_gap=agent_min.to_json(two_r), min_clearance=clear_min.to_json(r), counts=counts)
+                       min_agent_gap=agent_min.to_json(two_r), min_clearance=clear_min.to_json(clear_r), counts=counts)
 
 
 def _idle_pairs(K, idle, starts, bound, required, minimum, out) -> int:

@@ -29,11 +29,14 @@ from ..geometry.lengths import turn_ball
 from ..geometry.pieces import Segment
 from ..geometry.predicates import cross, dot, points_equal, squared_distance, vsub
 from ..numbers.arb import to_arb
-from .certificate import Violation, gap_violation, measure
+from .certificate import Violation, depth_in_r, gap_violation, measure, shortfall
 
 #: branch-and-bound budget per pair of phases (boxes examined) and the working precision of the balls
 BNB_BOXES = 4000
 BNB_PREC = 128
+#: undecided as soon as this many disjoint boxes straddle the bound at once: the distance then runs along it (an
+#: exact contact held over a stretch of time), which no bisection decides — the exact fallbacks do
+BNB_MAX_STRADDLING = 64
 
 
 class Phase:
@@ -51,8 +54,9 @@ class Phase:
         self.span = (lo, hi)
 
 
-def _phases(K, start, timed_move, out):
-    """Phases of one agent (None = ±∞ time ends)."""
+def _phases(K, start, timed_move, out, vanish=False):
+    """Phases of one agent (None = ±∞ time ends).  A wait (a piece of length zero) is a standing phase; with
+    ``vanish`` an agent that has moved is gone after its last time (``"at_goal": "vanish"``)."""
     if timed_move is None:
         return [Phase(None, None, "stand", start, K=K)]
     i, mv, pieces, usable = timed_move
@@ -67,12 +71,15 @@ def _phases(K, start, timed_move, out):
                 out.append(Violation("timing", f"piece {k} of move {i} has positive length but takes no time",
                                      move=i, agent=mv.agent, piece=k))
             continue
-        if isinstance(p, Segment):
+        if isinstance(p, Segment) and points_equal(K, p.start, p.end):
+            phases.append(Phase(t0, t1, "stand", p.start, piece_index=k, move=i, K=K))
+        elif isinstance(p, Segment):
             phases.append(Phase(t0, t1, "line", p.start, p.end, p, k, i, K=K))
         else:
             phases.append(Phase(t0, t1, "arc", p.start, p.end, p, k, i, K=K))
-    end = pieces[-1].end if pieces else start
-    phases.append(Phase(times[-1], None, "stand", end, move=i, K=K))
+    if not vanish:
+        end = pieces[-1].end if pieces else start
+        phases.append(Phase(times[-1], None, "stand", end, move=i, K=K))
     return phases
 
 
@@ -247,9 +254,16 @@ def _sq_enclosure(K, pa, pb, u, v, memo):
             balls.append(hit[0])
         T = balls[0].union(balls[1])
         (ax, ay), (bx, by) = A.at(T), B.at(T)
-        return (ax - bx) ** 2 + (ay - by) ** 2
+        return _square(ax - bx) + _square(ay - by)
     finally:
         flint.ctx.prec = old
+
+
+def _square(x):
+    """x² as a ball.  Not ``x ** 2``: python-flint computes that as a real power, which is nan for a ball holding 0
+    (two mirrored agents' y difference, say) — every box was then undecided.  x·x does not know its factors are one
+    number, so the negative part it may hold is cut off."""
+    return (x * x).nonnegative_part()
 
 
 def branch_and_bound(K, pa, pb, u, v, bound_sq):
@@ -257,8 +271,14 @@ def branch_and_bound(K, pa, pb, u, v, bound_sq):
 
     Returns ("safe", lo, hi, touch) — lo a double lower bound of the minimum (every box decided ≥ bound), hi the
     smallest squared distance enclosure's upper end seen at a sampled instant, touch True when an end of [u, v] is
-    an exact contact —, ("violated", t, hi) with t an instant of [u, v] where the squared distance is decided
-    < bound (≤ hi), or ("undecided", t_lo, t_hi).
+    an exact contact —, ("violated", t, d, lo, where) with t an instant of [u, v] where the squared distance is
+    decided < bound (d its ball; lo an arb lower bound of the minimum over [u, v], ``where`` the two centres at t
+    as float pairs), or ("undecided", t_lo, t_hi).
+
+    Best first: the box of smallest lower bound is split next, so the search goes where the agents are closest and
+    never bisects towards a well-separated end (depth first, it once split [0, 2] down to [0, 5·10⁻³²⁴] next to an
+    end 2.8 apart).  No box is split below 2⁻⁶⁰ of the interval; an unsafe box that small, the budget spent, or more
+    than ``BNB_MAX_STRADDLING`` unsafe boxes at once (a contact held over time) is undecided.  After a violation the search goes on a little, only to bound the minimum for the reported depth.
 
     An end whose distance ball straddles the bound is decided exactly when both positions there are exact (piece
     ends, lines): below the bound is a violation; exactly at it — a contact, safe for open discs — the boxes next
@@ -267,6 +287,8 @@ def branch_and_bound(K, pa, pb, u, v, bound_sq):
     a line or a standing point it cannot vanish unless its coefficient does (a non-zero algebraic angle has a
     transcendental cosine, Lindemann–Weierstrass), so bisection reaches a box that proves it.  Safe boxes are
     refined a little further only to tighten the reported minimum; the safety decision never depends on it."""
+    import heapq
+
     old = flint.ctx.prec
     flint.ctx.prec = BNB_PREC
     try:
@@ -277,7 +299,7 @@ def branch_and_bound(K, pa, pb, u, v, bound_sq):
 
         def dist_sq(T):
             (ax, ay), (bx, by) = A.at(T), B.at(T)
-            return (ax - bx) ** 2 + (ay - by) ** 2
+            return _square(ax - bx) + _square(ay - by)
 
         def slope_box(T):
             (ax, ay), (bx, by) = A.at(T), B.at(T)
@@ -295,50 +317,94 @@ def branch_and_bound(K, pa, pb, u, v, bound_sq):
                 return natural.intersection(mean_value)
             return natural
 
+        def lower(d) -> float:
+            """The largest double ≤ every value of the ball (a 4 stays 4: contacts must not look closer)."""
+            low = d.lower()
+            x = float(low)
+            if not math.isfinite(x):
+                return -math.inf
+            return x if flint.arb(x) <= low else math.nextafter(x, -math.inf)
+
+        b_mid = bound.mid()
+
+        def key(d) -> float:
+            """Heap order: the lower end relative to the bound, so that 10⁻¹⁵ below 4 still orders boxes."""
+            x = float((d.lower() - b_mid).lower())
+            return x if math.isfinite(x) else -math.inf
+
         best_up = np.inf
+        worst = None  # (squared distance ball, instant, time ball) of the closest sampled instant below the bound
         touch = {}  # "u" / "v": the end is an exact contact (distance exactly the bound)
         for name, t, ball, exact_t in (("u", u_lo, to_arb(u), u), ("v", v_lo, to_arb(v), v)):
             d = dist_sq(ball)
             if d < bound:
-                return ("violated", t, float(d.upper()))
-            if not d >= bound:  # straddles: decide exactly where the positions are exact
+                worst = (d, t, ball)
+            elif not d >= bound:  # straddles: decide exactly where the positions are exact
                 pa_t, pb_t = position_at(K, pa, exact_t), position_at(K, pb, exact_t)
                 if pa_t is not None and pb_t is not None:
-                    c = K.cmp(squared_distance(K, pa_t, pb_t), bound_sq)
-                    if c < 0:
-                        return ("violated", t, float(d.upper()))
+                    end_sq = squared_distance(K, pa_t, pb_t)
+                    c = K.cmp(end_sq, bound_sq)
+                    if c < 0:  # below, exactly: its own ball (128 bits) carries the depth
+                        worst = (to_arb(end_sq), t, ball)
                     if c == 0:
                         touch[name] = True
             best_up = min(best_up, float(d.upper()))
-        stack = [(u_lo, v_hi)]
-        boxes, lowest = 0, np.inf
-        while stack:
-            lo, hi = stack.pop()
+        min_width = (v_hi - u_lo) * 2.0 ** -60
+        heap, boxes, unsafe, settled = [], 0, 0, []  # settled: lower ends (arb) of boxes no longer split
+
+        def push(lo, hi):
+            nonlocal boxes, unsafe
             boxes += 1
             dsq = dist_sq_box(lo, hi)
-            mid = lo + (hi - lo) / 2
             safe = dsq >= bound
             if not safe and (("u" in touch and lo == u_lo) or ("v" in touch and hi == v_hi)):
                 g = slope_box(flint.arb(lo).union(flint.arb(hi)))
                 # growing away from the contact end over the whole box: every value ≥ the end's, = the bound
                 if (lo == u_lo and "u" in touch and g >= 0) or (hi == v_hi and "v" in touch and g <= 0):
-                    lowest = min(lowest, float(bound.lower()))
-                    continue
-            splittable = lo < mid < hi
-            if safe and (boxes >= BNB_BOXES // 2 or not splittable
-                         or float(dsq.lower()) >= best_up * (1 - 1e-6)):  # display only: tight enough
-                lowest = min(lowest, float(dsq.lower()))
+                    return  # its minimum is the contact's, exactly the bound: the caller offers that (touch)
+            unsafe += not safe
+            heapq.heappush(heap, (key(dsq), boxes, lo, hi, safe, dsq.lower()))
+
+        push(u_lo, v_hi)
+        depth_budget = boxes + BNB_BOXES // 4  # after a violation: boxes spent on the reported depth only
+        while heap:
+            _, _, lo, hi, safe, low = heap[0]
+            if worst is not None:  # the minimum is in [low, worst]: stop once that pins the depth to 0.1 %
+                if boxes >= depth_budget or worst[0].upper() - low <= (bound - worst[0].upper()) * 1e-3:
+                    break
+            elif unsafe == 0 and (boxes >= BNB_BOXES // 2 or float(low) >= best_up * (1 - 1e-6)):
+                break  # every box safe, and the reported minimum tight enough (display only)
+            if worst is None and unsafe > BNB_MAX_STRADDLING:
+                spans = [(h[2], h[3]) for h in heap if not h[4]]
+                return ("undecided", min(a for a, _ in spans), max(b for _, b in spans))
+            heapq.heappop(heap)
+            unsafe -= not safe
+            mid = lo + (hi - lo) / 2
+            if not (lo < mid < hi and hi - lo > min_width) or boxes >= BNB_BOXES:
+                if not safe and worst is None:
+                    return ("undecided", lo, hi)
+                settled.append(low)
                 continue
             if u_hi < mid < v_lo:  # an instant truly inside the common interval
                 dm = dist_sq(flint.arb(mid))
-                if dm < bound:
-                    return ("violated", mid, float(dm.upper()))
+                if dm < bound and (worst is None or dm.upper() < worst[0].upper()):
+                    if worst is None:
+                        depth_budget = boxes + BNB_BOXES // 4
+                    worst = (dm, mid, flint.arb(mid))
                 best_up = min(best_up, float(dm.upper()))
-            if not safe and (boxes >= BNB_BOXES or not splittable):
-                return ("undecided", lo, hi)
-            stack.append((mid, hi))
-            stack.append((lo, mid))
-        return ("safe", lowest, best_up, bool(touch))
+            push(lo, mid)
+            push(mid, hi)
+        lows = settled + [h[5] for h in heap]
+        if worst is not None:
+            d, t, ball = worst
+            lowest = d.lower()
+            for x in lows:  # exact ends (radius 0): compared exactly, not as doubles that may tie
+                if x < lowest:
+                    lowest = x
+            (ax, ay), (bx, by) = A.at(ball), B.at(ball)
+            where = ([float(ax.mid()), float(ay.mid())], [float(bx.mid()), float(by.mid())])
+            return ("violated", t, d, lowest, where)
+        return ("safe", min([math.inf] + [lower(x) for x in lows]), best_up, bool(touch))
     finally:
         flint.ctx.prec = old
 
@@ -452,17 +518,32 @@ def check_pair(K, i, j, phases_i, phases_j, bound, required, minimum, out, memo=
                 c = c[0]
                 minimum.offer(bound if c == 0 else sq_min, where)  # a contact: the same number, cheaply compared
                 if c < 0:
-                    d, gap = measure(K, sq_min, required)
-                    out.append(Violation("agent_gap", f"agents {i} and {j} are {K.to_float(d):.17g} apart at "
-                                         f"t = {K.to_float(t):.17g} (need {K.to_str(required)})", **where,
-                                         distance=K.to_str(d), distance_float=K.to_float(d),
-                                         required=K.to_str(required), gap=K.to_str(gap),
-                                         gap_float=K.to_float(gap), time=[K.to_float(t), K.to_float(t)]))
+                    out.append(_affine_violation(K, i, j, pa, pb, sq_min, t, u, required, where))
                 continue
             if u is None or v is None:  # cannot happen: an arc phase is bounded in time
                 raise AssertionError("unbounded arc phase")
             exact_count += _check_arc_pair(K, i, j, pa, pb, u, v, bound, required, minimum, out, where)
     return exact_count
+
+
+def _point_json(K, p) -> dict:
+    return {"exact": [K.to_str(p[0]), K.to_str(p[1])], "float": [K.to_float(p[0]), K.to_float(p[1])]}
+
+
+def _affine_violation(K, i, j, pa, pb, sq_min, t, u, required, where) -> Violation:
+    """Two straight or standing agents closest at the exact instant t: distance, gap, depth and both centres."""
+    d, gap = measure(K, sq_min, required)
+    r = required / 2
+    at = t if t is not None else u
+    extra = {}
+    if at is not None:
+        extra = {"point": _point_json(K, position_at(K, pa, at)), "other_point": _point_json(K, position_at(K, pb, at))}
+    when = "at every instant" if t is None else f"at t = {K.to_float(t):.17g}"
+    return Violation("agent_gap", f"agents {i} and {j} are {K.to_float(d):.17g} apart {when} (need "
+                     f"{K.to_str(required)}; {shortfall(K, gap, r)})", **where, distance=K.to_str(d),
+                     distance_float=K.to_float(d), required=K.to_str(required), gap=K.to_str(gap),
+                     gap_float=K.to_float(gap), depth_r=depth_in_r(K, gap, r),
+                     time=None if t is None else [K.to_float(t), K.to_float(t)], **extra)
 
 
 def _check_arc_pair(K, i, j, pa, pb, u, v, bound, required, minimum, out, where) -> int:
@@ -478,6 +559,8 @@ def _check_arc_pair(K, i, j, pa, pb, u, v, bound, required, minimum, out, where)
             result = branch_and_bound(K, pa, pb, u, v, bound)
             if result[0] == "safe":
                 minimum.offer_enclosure(result[1], result[2], where)
+                if result[3]:
+                    minimum.offer(bound, where)  # an exact contact at an end of the common interval
                 return exact_count
             arc = pa if pa.kind == "arc" else pb
             if K.cmp(u, arc.t0) == 0 and K.cmp(v, arc.t1) == 0:  # the whole arc: its distance is the minimum
@@ -492,10 +575,7 @@ def _check_arc_pair(K, i, j, pa, pb, u, v, bound, required, minimum, out, where)
             minimum.offer(bound, where)  # an exact contact at an end of the common interval
         return exact_count
     if result[0] == "violated":
-        hi = result[2]
-        out.append(Violation("agent_gap", f"agents {i} and {j} are closer than {K.to_str(required)} at "
-                             f"t ≈ {result[1]:.17g} (squared distance ≤ {hi:.17g})", **where,
-                             required=K.to_str(required), time=[result[1], result[1]]))
+        out.append(_enclosed_violation(K, i, j, result, required, minimum, where))
         return exact_count
     exact_count += 1
     if pa.kind != "stand" and pb.kind != "stand":
@@ -517,6 +597,32 @@ def _check_arc_pair(K, i, j, pa, pb, u, v, bound, required, minimum, out, where)
     return exact_count
 
 
+def _enclosed_violation(K, i, j, result, required, minimum, where) -> Violation:
+    """A violation branch and bound found: decided below 2r at one instant; the distance and the depth (in r) are
+    reported as enclosures — the sampled instant's upper end and the search's lower bound of the minimum."""
+    _, t, d, lowest, (p_i, p_j) = result
+    old = flint.ctx.prec
+    flint.ctx.prec = BNB_PREC
+    try:
+        two_r = to_arb(required)
+        r = two_r / 2
+        dist_hi, dist_lo = d.upper().sqrt(), lowest.nonnegative_part().sqrt()
+        depth_lo, depth_hi = ((two_r - dist_hi) / r).lower(), ((two_r - dist_lo) / r).upper()
+        short_lo, short_hi = float((two_r - dist_hi).lower()), float((two_r - dist_lo).upper())
+        minimum.offer_enclosure(float(lowest.lower()), math.nextafter(float(d.upper()), math.inf), where)
+    finally:
+        flint.ctx.prec = old
+    depth_lo, short_lo = max(depth_lo, flint.arb(0)), max(short_lo, 0.0)  # below the bound: decided, if not shown
+    size = f"{short_lo:.2g}" if f"{short_lo:.2g}" == f"{short_hi:.2g}" else f"{short_lo:.2g} to {short_hi:.2g}"
+    in_r = "" if K.cmp(K.num(required), K.num(2)) == 0 else f" = {float(depth_lo):.2g} r"
+    return Violation("agent_gap", f"agents {i} and {j} are closer than {K.to_str(required)} at t ≈ {t:.17g}: "
+                     f"distance in [{float(dist_lo):.17g}, {float(dist_hi):.17g}] (need {K.to_str(required)}; "
+                     f"short by {size}{in_r})", **where, required=K.to_str(required), time=[t, t],
+                     distance_float=float(dist_hi), gap_float=-short_lo, depth_r=float(depth_lo),
+                     depth_r_bounds=[float(depth_lo), float(depth_hi)], point={"float": p_i},
+                     other_point={"float": p_j})
+
+
 def _offer_lower(K, minimum, sq_lower, where) -> None:
     """Only a lower bound of the pair's minimum is known (the distance of the point sets they sweep)."""
     minimum.offer_enclosure(K.interval(sq_lower)[0] if K.exact else float(sq_lower), np.inf, where)
@@ -529,7 +635,8 @@ def check_timed(K, plan, starts, all_pieces, bound, required, minimum, out) -> i
     for entry in all_pieces:
         i, pieces, usable = entry
         by_agent.setdefault(plan.moves[i].agent, (i, plan.moves[i], pieces, usable))  # a 2nd move is a violation
-    phases = [_phases(K, starts[a], by_agent.get(a), out) for a in range(len(starts))]
+    vanish = plan.at_goal == "vanish"
+    phases = [_phases(K, starts[a], by_agent.get(a), out, vanish) for a in range(len(starts))]
     n = len(starts)
     if n < 2:
         return 0
