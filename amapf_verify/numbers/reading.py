@@ -72,12 +72,3 @@ def _shown(value) -> str:
 
         return decimal_text(value)
     return str(value)
-
-
-def _no_duplicate_keys(pairs):
-    obj = {}
-    for key, value in pairs:
-        if key in obj:
-            raise MalformedInput(f"duplicate key {key!r} in one JSON object")
-        obj[key] = value
-    return obj
