@@ -67,7 +67,9 @@ def test_prove_all_within_budget():
     t = time.perf_counter()
     rc, out, _ = _run("all")
     assert rc == 0, out
-    assert time.perf_counter() - t < 60
+    # a guard against a pathological slowdown, not a benchmark: `prove all` now also decides the whole-statement
+    # formulas, the last-exit chain and the sharpness families (68 s measured beside another slow test at load 3)
+    assert time.perf_counter() - t < 180
 
 
 def test_lemma3_on_a_trace_file(tmp_path):
