@@ -28,6 +28,7 @@ from scipy.sparse.csgraph import dijkstra
 from amapf_verify import geometry as G
 
 from .paths import ARC_STEP, GPath, arc, segment
+from .shadows import Shadows
 
 #: float graph nodes whose bitangent radicand is this close to 0 (relative to scale²) are left out: the exact
 #: kernel could find the tangent degenerate (touching circles), and a zero-length bitangent is never needed
@@ -88,7 +89,7 @@ class SegmentCandidates:
     unless a new disc comes near its circle.
     """
 
-    def __init__(self, fs):
+    def __init__(self, fs, shadows=True):
         self.fs = fs
         self.m = fs.instance.m
         self.nV = len(fs.wrap_vertices_f)
@@ -109,6 +110,10 @@ class SegmentCandidates:
         self.arc_circle = np.zeros(0, np.int64)
         #: how many kept edges the last update measured against the new discs (the rest the index ruled out)
         self.last_retested = 0
+        #: the shadow profiles (planner.shadows) prune candidates before the accelerator; made at the first update
+        self.use_shadows, self.shadows = shadows, None
+        #: candidate edges the shadows dropped (they never reached the accelerator)
+        self.shadowed = 0
 
     def _ids(self, n):
         ids = np.arange(self.next_id, self.next_id + n, dtype=np.int64)
@@ -142,6 +147,10 @@ class SegmentCandidates:
     def update(self, starts, goals) -> None:
         fs, m = self.fs, self.m
         self._circles()
+        if self.use_shadows:
+            if self.shadows is None:
+                self.shadows = Shadows(fs, self._term_points(np.arange(2 * m)))
+            self.shadows.sync(self.C, self.R)
         codes = np.concatenate([np.asarray(starts, dtype=np.int64), m + np.asarray(goals, dtype=np.int64)])
         present = np.zeros(2 * m, dtype=bool)
         present[codes] = True
@@ -188,7 +197,9 @@ class SegmentCandidates:
                 si, gi = np.meshgrid(s_codes, g_codes, indexing="ij")
                 si, gi = si.ravel(), gi.ravel()
                 A, B = self._term_points(si), self._term_points(m + gi)
-                ok = fs.admit_segments(A, B)
+                ok = np.zeros(len(si), dtype=bool)
+                idx = self._unshadowed_direct(np.arange(len(si)), si, gi, A, B)
+                ok[idx[fs.admit_segments(A[idx], B[idx])]] = True
                 self.direct = {"s": si[ok], "g": gi[ok], "id": self._ids(int(ok.sum()))}
         new_c = np.arange(old_nC, nC)
         if len(new_c):
@@ -253,6 +264,38 @@ class SegmentCandidates:
                 ok[wrap[t > kappa]] = False
         return ok
 
+    # ----- shadows: candidates surely out of F, dropped before the accelerator (planner.shadows) ---------------
+    def _drop(self, idx, out):
+        self.shadowed += int(out.sum())
+        return idx[~out]
+
+    def _unshadowed_direct(self, idx, s_codes, g_codes, A, B):
+        """idx less the start → goal segments A → B the shadows prove out of F (from either end)."""
+        if self.shadows is None:
+            return idx
+        D = B - A
+        L = np.hypot(D[:, 0], D[:, 1])
+        return self._drop(idx, self.shadows.from_points(s_codes, D, L)
+                          | self.shadows.from_points(self.m + g_codes, -D, L))
+
+    def _unshadowed(self, idx, t_codes, circles, T, P, nrm):
+        """idx less the terminal tangents T – P (P on the circles, unit normal nrm) the shadows prove out of F."""
+        if self.shadows is None:
+            return idx
+        D = P - T
+        L = np.hypot(D[:, 0], D[:, 1])
+        return self._drop(idx, self.shadows.from_points(t_codes, D, L)
+                          | self.shadows.from_circles(circles, nrm, -D, L))
+
+    def _unshadowed_pairs(self, idx, i_, j_, t1, t2, n, s2):
+        """idx less the bitangents t1 → t2 (circles i_ → j_, unit normal n at t1, s2·n at t2) the shadows prove
+        out of F."""
+        if self.shadows is None:
+            return idx
+        D = t2 - t1
+        L = np.hypot(D[:, 0], D[:, 1])
+        return self._drop(idx, self.shadows.from_circles(i_, n, D, L) | self.shadows.from_circles(j_, s2 * n, -D, L))
+
     def _add_tangents(self, codes, circles):
         fs = self.fs
         T = self._term_points(codes)
@@ -271,7 +314,9 @@ class SegmentCandidates:
             ti = ti + lo
             for which, P in ((0, base + off), (1, base - off)):
                 cc = circles[ci]
-                idx = np.nonzero(self._cone_clear((P - C[ci]) / Rv[:, None], cc))[0]
+                nrm = (P - C[ci]) / Rv[:, None]
+                idx = np.nonzero(self._cone_clear(nrm, cc))[0]
+                idx = self._unshadowed(idx, codes[ti[idx]], cc[idx], T[ti[idx]], P[idx], nrm[idx])
                 idx = idx[fs.admit_points(P[idx], own_goal=self.own_goal[cc[idx]])]
                 idx = idx[fs.admit_segments(T[ti[idx]], P[idx])]
                 parts["t"].append(codes[ti[idx]])
@@ -310,6 +355,7 @@ class SegmentCandidates:
                     t1 = C[i_] + R[i_][:, None] * n
                     t2 = C[j_] + (s2 * R[j_])[:, None] * n
                     idx = np.nonzero(self._cone_clear(n, i_) & self._cone_clear(s2 * n, j_))[0]
+                    idx = self._unshadowed_pairs(idx, i_[idx], j_[idx], t1[idx], t2[idx], n[idx], s2)
                     idx = idx[fs.admit_points(t1[idx], own_goal=self.own_goal[i_[idx]])]
                     idx = idx[fs.admit_points(t2[idx], own_goal=self.own_goal[j_[idx]])]
                     idx = idx[fs.admit_segments(t1[idx], t2[idx])]
