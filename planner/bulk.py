@@ -94,6 +94,20 @@ class BlockerGrid:
         order = np.argsort(cid, kind="stable")
         self.cell_items = item[order]
         self.cell_start = np.searchsorted(cid[order], np.arange(self.shape[0] * self.shape[1] + 1))
+        # the blockers of each 2 × 2 block of cells (by its lower-left cell), without repeats: a piece (≤ one cell
+        # long) meets only cells of the block at its box's lower-left cell, so one lookup finds all its blockers
+        # (and a few of cells it misses, which the box and distance tests measure like the others)
+        nx, ny = int(self.shape[0]), int(self.shape[1])
+        cx, cy = cid % nx, cid // nx
+        keys = [item]
+        bids = [cid]
+        for dx, dy in ((1, 0), (0, 1), (1, 1)):
+            ok = (cx >= dx) & (cy >= dy)
+            keys.append(item[ok])
+            bids.append((cy[ok] - dy) * nx + (cx[ok] - dx))
+        key = np.unique(np.concatenate(bids) * self.n + np.concatenate(keys))
+        self.block_items = key % self.n
+        self.block_start = np.searchsorted(key // self.n, np.arange(nx * ny + 1))
 
     def _registrations(self, A, B, lo, hi):
         """(blocker, cell id) pairs: every cell a point within the blocker's bound of it can lie in.
@@ -144,23 +158,16 @@ class BlockerGrid:
     def _cells(self, P):
         return np.clip(np.floor((P - self.origin) / self.cell).astype(np.int64), 0, self.shape - 1)
 
-    def _pairs(self, P0, P1):
-        """(piece, blocker) candidate pairs: blockers registered in the ≤ 2 × 2 cells the pieces' boxes meet."""
-        c_lo, c_hi = self._cells(np.minimum(P0, P1)), self._cells(np.maximum(P0, P1))
-        pieces, cells = [], []
-        for dx in (0, 1):
-            for dy in (0, 1):
-                ix, iy = c_lo[:, 0] + dx, c_lo[:, 1] + dy
-                ok = (ix <= c_hi[:, 0]) & (iy <= c_hi[:, 1])
-                idx = np.nonzero(ok)[0]
-                pieces.append(idx)
-                cells.append(iy[idx] * self.shape[0] + ix[idx])
-        pieces, cells = np.concatenate(pieces), np.concatenate(cells)
-        a, b = self.cell_start[cells], self.cell_start[cells + 1]
+    def _pairs(self, lo):
+        """(piece, blocker) candidate pairs: the blockers of the 2 × 2 block of cells at the lower-left cell ``lo``
+        of each piece's box (a piece is at most one cell long, so its box meets no other cell)."""
+        c = self._cells(lo)
+        block = c[:, 1] * self.shape[0] + c[:, 0]
+        a, b = self.block_start[block], self.block_start[block + 1]
         counts = b - a
-        piece = np.repeat(pieces, counts)
-        pos = np.arange(counts.sum()) - np.repeat(np.cumsum(counts) - counts, counts) + np.repeat(a, counts)
-        return piece, self.cell_items[pos]
+        piece = np.repeat(np.arange(len(lo)), counts)
+        pos = np.arange(counts.sum()) - np.repeat(np.cumsum(counts) - counts - a, counts)
+        return piece, self.block_items[pos]
 
     def _blocked_pieces(self, P0, P1, slack, own):
         """Mask over pieces: some blocker (other than the piece's own) is provably closer than its bound."""
@@ -171,7 +178,9 @@ class BlockerGrid:
         step = max(1, PAIR_BATCH // 8)
         for lo in range(0, len(P0), step):
             sl = slice(lo, lo + step)
-            piece, item = self._pairs(P0[sl], P1[sl])
+            p0, p1 = P0[sl], P1[sl]
+            plo, phi = np.minimum(p0, p1), np.maximum(p0, p1)
+            piece, item = self._pairs(plo)
             if not len(piece):
                 continue
             if own is not None:
@@ -180,11 +189,8 @@ class BlockerGrid:
             # boxes first: most pairs sharing a cell are farther apart than the bound along x or y
             sk = slack[sl][piece]
             bx0, by0, bx1, by1 = self.box
-            p0, p1 = P0[sl], P1[sl]
-            px0, px1 = np.minimum(p0[:, 0], p1[:, 0]), np.maximum(p0[:, 0], p1[:, 0])
-            py0, py1 = np.minimum(p0[:, 1], p1[:, 1]), np.maximum(p0[:, 1], p1[:, 1])
-            near = np.nonzero((px0[piece] < bx1[item] - sk) & (px1[piece] > bx0[item] + sk)
-                              & (py0[piece] < by1[item] - sk) & (py1[piece] > by0[item] + sk))[0]
+            near = np.nonzero((plo[piece, 0] < bx1[item] - sk) & (phi[piece, 0] > bx0[item] + sk)
+                              & (plo[piece, 1] < by1[item] - sk) & (phi[piece, 1] > by0[item] + sk))[0]
             piece, item, sk = piece[near], item[near], sk[near]
             d = segment_distance_upper(p0[piece], p1[piece], self.A[item], self.B[item], self.scale)
             out[lo + piece[d < self.bound[item] - sk]] = True
@@ -211,10 +217,11 @@ class BlockerGrid:
             per = np.minimum(n_pieces[live] - first, step)
             seg = np.repeat(live, per)
             j = first + np.arange(per.sum()) - np.repeat(np.cumsum(per) - per, per)
-            t0 = (j / n_pieces[seg])[:, None]
-            t1 = ((j + 1) / n_pieces[seg])[:, None]
-            P0 = A[seg] + t0 * D[seg]
-            P1 = np.where(j[:, None] + 1 == n_pieces[seg][:, None], B[seg], A[seg] + t1 * D[seg])
+            ns, As, Ds = n_pieces[seg], A[seg], D[seg]
+            P0 = As + (j / ns)[:, None] * Ds
+            P1 = As + ((j + 1) / ns)[:, None] * Ds
+            last = np.nonzero(j + 1 == ns)[0]
+            P1[last] = B[seg[last]]
             hit = self._blocked_pieces(P0, P1, slack[seg], None if own is None else own[seg])
             out[seg[hit]] = True
             first += step

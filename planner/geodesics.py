@@ -65,11 +65,12 @@ class EdgeIndex:
         self.tree = shapely.STRtree(shapely.box(lo[:, 0], lo[:, 1], hi[:, 0], hi[:, 1]))
 
     def near(self, centres, dist):
+        """(centre index, edge id) pairs whose box query hits (an edge may come with several centres)."""
         import shapely
 
         c = np.asarray(centres, float).reshape(-1, 2)
         hits = self.tree.query(shapely.box(c[:, 0] - dist, c[:, 1] - dist, c[:, 0] + dist, c[:, 1] + dist))
-        return self.ids[np.unique(hits[1])]
+        return hits[0], self.ids[hits[1]]
 
 
 class SegmentCandidates:
@@ -133,16 +134,12 @@ class SegmentCandidates:
         self.own_goal = np.concatenate([np.full(self.nV, -1), filled]).astype(np.int64)
 
     def _far_from(self, A, B, centres, bound):
-        """Float mask: segments [A, B] keep > bound − slack from every centre (chunked numpy)."""
-        ok = np.ones(len(A), dtype=bool)
+        """Float mask over (segment [A_k, B_k], centre k) pairs: the segment keeps > bound − slack from the centre."""
         d = B - A
         L = np.einsum("ij,ij->i", d, d)
-        for c in centres:
-            w = c[None, :] - A
-            t = np.clip(np.divide(np.einsum("ij,ij->i", w, d), L, out=np.zeros_like(L), where=L > 0), 0, 1)
-            near = np.hypot(*(w - t[:, None] * d).T)
-            ok &= near > bound - self.fs.slack
-        return ok
+        w = centres - A
+        t = np.clip(np.divide(np.einsum("ij,ij->i", w, d), L, out=np.zeros_like(L), where=L > 0), 0, 1)
+        return np.hypot(*(w - t[:, None] * d).T) > bound - self.fs.slack
 
     def update(self, starts, goals) -> None:
         fs, m = self.fs, self.m
@@ -160,7 +157,7 @@ class SegmentCandidates:
             new_goals = fs.filled[self.version:]
             centres = fs.goals_f[new_goals].reshape(-1, 2)
             bound = 2 * fs.rf
-            near = self._near_ids(centres, bound + 2 * fs.slack)
+            near_c, near_id = self._near_pairs(centres, bound + 2 * fs.slack)
             self.last_retested = 0
             for name, ends in (("tangent", lambda e: (self._term_points(e["t"]), e["P"])),
                                ("bitangent", lambda e: (e["P1"], e["P2"])),
@@ -171,13 +168,17 @@ class SegmentCandidates:
                     keep &= present[e["t"]]
                 elif name == "direct":
                     keep &= present[e["s"]] & present[m + e["g"]]
-                if len(centres) and len(near):
-                    # only the kept edges the index found near a new disc are measured (ids are sorted)
-                    pos = np.nonzero(keep & np.isin(e["id"], near, assume_unique=True))[0]
+                if len(near_id) and len(e["id"]):
+                    # only the (kept edge, new disc) pairs the index found are measured (ids are sorted)
+                    at = np.minimum(np.searchsorted(e["id"], near_id), len(e["id"]) - 1)
+                    mine = np.nonzero(e["id"][at] == near_id)[0]
+                    pos, cen = at[mine], near_c[mine]
+                    live = keep[pos]
+                    pos, cen = pos[live], cen[live]
                     if len(pos):
                         A, B = ends({k: v[pos] for k, v in e.items()})
-                        keep[pos] = self._far_from(A, B, centres, bound)
-                        self.last_retested += len(pos)
+                        keep[pos[~self._far_from(A, B, centres[cen], bound)]] = False
+                        self.last_retested += len(np.unique(pos))
                 setattr(self, name, {k: v[keep] for k, v in e.items()})
             # arc verdicts on circles a new disc comes near are re-tested by the next graph (dropped here)
             if len(centres) and len(self.arc_keys):
@@ -223,13 +224,12 @@ class SegmentCandidates:
             self.index.append(EdgeIndex(np.concatenate([p[0] for p in parts]), np.concatenate([p[1] for p in parts]),
                                         np.concatenate([p[2] for p in parts]), self.next_id))
 
-    def _near_ids(self, centres, dist):
-        """Sorted ids of the kept edges whose bounding box comes within ``dist`` of one of the centres."""
-        if not len(centres):
-            return np.zeros(0, np.int64)
-        found = [ix.near(centres, dist) for ix in self.index]
-        return np.unique(np.concatenate(found)) if found else np.zeros(0, np.int64)
-
+    def _near_pairs(self, centres, dist):
+        """(centre index, edge id) pairs: the kept edges whose bounding box comes within ``dist`` of a centre."""
+        found = [ix.near(centres, dist) for ix in self.index] if len(centres) else []
+        if not found:
+            return np.zeros(0, np.int64), np.zeros(0, np.int64)
+        return np.concatenate([f[0] for f in found]), np.concatenate([f[1] for f in found])
 
     def _term_points(self, codes):
         fs, m = self.fs, self.m
@@ -278,30 +278,13 @@ class SegmentCandidates:
         return self._drop(idx, self.shadows.from_points(s_codes, D, L)
                           | self.shadows.from_points(self.m + g_codes, -D, L))
 
-    def _unshadowed(self, idx, t_codes, circles, T, P, nrm):
-        """idx less the terminal tangents T – P (P on the circles, unit normal nrm) the shadows prove out of F."""
-        if self.shadows is None:
-            return idx
-        D = P - T
-        L = np.hypot(D[:, 0], D[:, 1])
-        return self._drop(idx, self.shadows.from_points(t_codes, D, L)
-                          | self.shadows.from_circles(circles, nrm, -D, L))
-
-    def _unshadowed_pairs(self, idx, i_, j_, t1, t2, n, s2):
-        """idx less the bitangents t1 → t2 (circles i_ → j_, unit normal n at t1, s2·n at t2) the shadows prove
-        out of F."""
-        if self.shadows is None:
-            return idx
-        D = t2 - t1
-        L = np.hypot(D[:, 0], D[:, 1])
-        return self._drop(idx, self.shadows.from_circles(i_, n, D, L) | self.shadows.from_circles(j_, s2 * n, -D, L))
-
     def _add_tangents(self, codes, circles):
         fs = self.fs
         T = self._term_points(codes)
         C, R = self.C[circles], self.R[circles]
         parts = {k: [v] for k, v in self.tangent.items()}
         step = max(1, BATCH // max(1, len(circles)))
+        sh = self.shadows
         for lo in range(0, len(T), step):
             D = T[lo:lo + step, None, :] - C[None, :, :]
             d2 = np.einsum("ijk,ijk->ij", D, D)
@@ -309,14 +292,35 @@ class SegmentCandidates:
             if not len(ti):
                 continue
             Dv, d2v, Rv = D[ti, ci], d2[ti, ci], R[ci]
+            ti = ti + lo
+            # which = 0: the tangent point P = base + off, normal at arg(T − C) + γ (γ = arccos(R / d)), reached from
+            # T along arg(C − T) − arcsin(R / d) and left towards T turning cw; which = 1 mirrored (ccw)
+            if sh is not None:
+                d = np.sqrt(d2v)
+                th = np.arctan2(Dv[:, 1], Dv[:, 0])
+                gam = np.arccos(np.minimum(Rv / d, 1.0))
+                L = np.sqrt(np.maximum(d2v - Rv ** 2, 0.0))
+                safe = d > Rv * (1 + 1e-6)  # γ well conditioned (else nothing is pruned)
+                cc, tc = circles[ci], codes[ti]
+                live = []
+                for which, sgn, sense in ((0, 1.0, 1), (1, -1.0, 0)):
+                    # the terminal's end first (its profile row is shared by the batch's circles: cache-friendly)
+                    ok = ~(safe & (L > sh.point_bound(tc, th + math.pi - sgn * (0.5 * math.pi - gam))))
+                    at = np.nonzero(ok & safe)[0]
+                    ok[at[L[at] > sh.circle_bound(cc[at], sense, th[at] + sgn * gam[at])]] = False
+                    self.shadowed += int((~ok).sum())
+                    live.append(ok)
+                keep = np.nonzero(live[0] | live[1])[0]
+                ti, ci, Dv, d2v, Rv = ti[keep], ci[keep], Dv[keep], d2v[keep], Rv[keep]
+                live = [w[keep] for w in live]
+            else:
+                live = [np.ones(len(ti), bool)] * 2
             base = C[ci] + (Rv ** 2 / d2v)[:, None] * Dv
             off = (Rv * np.sqrt(d2v - Rv ** 2) / d2v)[:, None] * _perp(Dv)
-            ti = ti + lo
             for which, P in ((0, base + off), (1, base - off)):
                 cc = circles[ci]
                 nrm = (P - C[ci]) / Rv[:, None]
-                idx = np.nonzero(self._cone_clear(nrm, cc))[0]
-                idx = self._unshadowed(idx, codes[ti[idx]], cc[idx], T[ti[idx]], P[idx], nrm[idx])
+                idx = np.nonzero(live[which] & self._cone_clear(nrm, cc))[0]
                 idx = idx[fs.admit_points(P[idx], own_goal=self.own_goal[cc[idx]])]
                 idx = idx[fs.admit_segments(T[ti[idx]], P[idx])]
                 parts["t"].append(codes[ti[idx]])
@@ -333,6 +337,7 @@ class SegmentCandidates:
         C, R = self.C, self.R
         parts = {k: [v] for k, v in self.bitangent.items()}
         new_c = np.asarray(new_c, dtype=np.int64)
+        sh = self.shadows
         # pairs (i, j), i < j, j new: consecutive runs of j with their count of partners j
         per_j = np.maximum(1, BATCH // max(1, int(new_c.max()) if len(new_c) else 1))
         for lo in range(0, len(new_c), per_j):
@@ -343,10 +348,31 @@ class SegmentCandidates:
                 continue
             D = C[jj] - C[ii]
             d2 = np.einsum("ij,ij->i", D, D)
+            if sh is not None:
+                dist, th = np.sqrt(d2), np.arctan2(D[:, 1], D[:, 0])
             for kind_idx, s2 in ((0, 1.0), (1, -1.0)):
                 k = R[ii] - R[jj] if kind_idx == 0 else R[ii] + R[jj]
                 rest = d2 - k * k
-                sel = rest > DEGENERATE * scale_sq
+                sel = np.nonzero(rest > DEGENERATE * scale_sq)[0]
+                # sign 0: the normal n = along + off at arg(D) + β (β = arccos(k / d)), leaving circle i cw and
+                # circle j (normal s2·n) ccw for an outer bitangent, cw for an inner one; sign 1 mirrored
+                if sh is not None:
+                    beta = np.arccos(np.clip(k[sel] / dist[sel], -1.0, 1.0))
+                    L = np.sqrt(rest[sel])
+                    live = []
+                    for sgn_idx, sgn in ((0, 1.0), (1, -1.0)):
+                        phi = th[sel] + sgn * beta
+                        sense_j = sgn_idx if kind_idx == 0 else 1 - sgn_idx
+                        # circle j's end first (j is constant along a run of pairs: cache-friendly), then i's
+                        ok = L <= sh.circle_bound(jj[sel], sense_j, phi + kind_idx * math.pi)
+                        at = np.nonzero(ok)[0]
+                        ok[at[L[at] > sh.circle_bound(ii[sel][at], 1 - sgn_idx, phi[at])]] = False
+                        self.shadowed += int((~ok).sum())
+                        live.append(ok)
+                    keep = live[0] | live[1]
+                    sel, live = sel[keep], [w[keep] for w in live]
+                else:
+                    live = [np.ones(len(sel), bool)] * 2
                 i_, j_, Ds, d2s, ks, rs = ii[sel], jj[sel], D[sel], d2[sel], k[sel], rest[sel]
                 along = (ks / d2s)[:, None] * Ds
                 off = (np.sqrt(rs) / d2s)[:, None] * _perp(Ds)
@@ -354,8 +380,7 @@ class SegmentCandidates:
                     which = 2 * kind_idx + sgn_idx  # position in geometry.bitangents' list
                     t1 = C[i_] + R[i_][:, None] * n
                     t2 = C[j_] + (s2 * R[j_])[:, None] * n
-                    idx = np.nonzero(self._cone_clear(n, i_) & self._cone_clear(s2 * n, j_))[0]
-                    idx = self._unshadowed_pairs(idx, i_[idx], j_[idx], t1[idx], t2[idx], n[idx], s2)
+                    idx = np.nonzero(live[sgn_idx] & self._cone_clear(n, i_) & self._cone_clear(s2 * n, j_))[0]
                     idx = idx[fs.admit_points(t1[idx], own_goal=self.own_goal[i_[idx]])]
                     idx = idx[fs.admit_points(t2[idx], own_goal=self.own_goal[j_[idx]])]
                     idx = idx[fs.admit_segments(t1[idx], t2[idx])]

@@ -34,7 +34,7 @@ BINS = 1024
 ANGLE_PAD = 1e-8
 #: blockers each source is measured against: its nearest obstacle pieces, and the filled goals within
 #: GOAL_REACH·r (whose shadows are narrow farther away)
-NEAREST = 48
+NEAREST = 32
 GOAL_REACH = 12.0
 #: (source, blocker) pairs per numpy batch
 PAIR_BATCH = 1 << 15
@@ -202,6 +202,15 @@ class Shadows:
         np.minimum.at(flat, row + np.mod(k, BINS), np.repeat(far, n).astype(np.float32))
 
     # ----- lookups -------------------------------------------------------------------------------------------
+    def point_bound(self, codes, angle) -> np.ndarray:
+        """The shadow bound of the rays from terminals ``codes`` at direction ``angle`` (radians, any turn)."""
+        return self.term[codes, np.floor(angle / self.w).astype(np.int64) % BINS]
+
+    def circle_bound(self, circles, sense, angle) -> np.ndarray:
+        """The shadow bound of the tangent rays leaving ``circles`` in ``sense`` (0 ccw, 1 cw) at the tangent point
+        of normal angle ``angle``."""
+        return self.circ[circles, sense, np.floor(angle / self.w).astype(np.int64) % BINS]
+
     def _bin(self, x, y):
         return np.floor(np.arctan2(y, x) / self.w).astype(np.int64) % BINS
 
