@@ -288,33 +288,35 @@ class SegmentCandidates:
         for lo in range(0, len(T), step):
             D = T[lo:lo + step, None, :] - C[None, :, :]
             d2 = np.einsum("ijk,ijk->ij", D, D)
-            ti, ci = np.nonzero(d2 > (R[None, :] ** 2) * (1 + 1e-12))
+            valid = d2 > (R[None, :] ** 2) * (1 + 1e-12)
+            # which = 0: the tangent point P = base + off, normal at arg(T − C) + γ (γ = arccos(R / d)), reached from
+            # T along arg(C − T) − arcsin(R / d) and left towards T turning cw; which = 1 mirrored (ccw).  The
+            # shadows are looked up on the (terminal, circle) table, before any tangent point is made
+            if sh is not None:
+                d = np.sqrt(d2)
+                th = np.arctan2(D[..., 1], D[..., 0])
+                gam = np.arccos(np.minimum(R[None, :] / d, 1.0))
+                L = np.sqrt(np.maximum(d2 - R[None, :] ** 2, 0.0))
+                safe = valid & (d > R[None, :] * (1 + 1e-6))  # γ well conditioned (else nothing is pruned)
+                tc = codes[lo:lo + step, None]
+                live = []
+                for which, sgn, sense in ((0, 1.0, 1), (1, -1.0, 0)):
+                    # the terminal's end first (one profile row per row of the table: cache-friendly)
+                    out = safe & (L > sh.point_bound(tc, th + (math.pi - sgn * 0.5 * math.pi) + sgn * gam))
+                    r_, c_ = np.nonzero(safe & ~out)
+                    hit = L[r_, c_] > sh.circle_bound(circles[c_], sense, th[r_, c_] + sgn * gam[r_, c_])
+                    out[r_[hit], c_[hit]] = True
+                    self.shadowed += int(out.sum())
+                    live.append(~out)
+                ti, ci = np.nonzero(valid & (live[0] | live[1]))
+                live = [w[ti, ci] for w in live]
+            else:
+                ti, ci = np.nonzero(valid)
+                live = [np.ones(len(ti), bool)] * 2
             if not len(ti):
                 continue
             Dv, d2v, Rv = D[ti, ci], d2[ti, ci], R[ci]
             ti = ti + lo
-            # which = 0: the tangent point P = base + off, normal at arg(T − C) + γ (γ = arccos(R / d)), reached from
-            # T along arg(C − T) − arcsin(R / d) and left towards T turning cw; which = 1 mirrored (ccw)
-            if sh is not None:
-                d = np.sqrt(d2v)
-                th = np.arctan2(Dv[:, 1], Dv[:, 0])
-                gam = np.arccos(np.minimum(Rv / d, 1.0))
-                L = np.sqrt(np.maximum(d2v - Rv ** 2, 0.0))
-                safe = d > Rv * (1 + 1e-6)  # γ well conditioned (else nothing is pruned)
-                cc, tc = circles[ci], codes[ti]
-                live = []
-                for which, sgn, sense in ((0, 1.0, 1), (1, -1.0, 0)):
-                    # the terminal's end first (its profile row is shared by the batch's circles: cache-friendly)
-                    ok = ~(safe & (L > sh.point_bound(tc, th + math.pi - sgn * (0.5 * math.pi - gam))))
-                    at = np.nonzero(ok & safe)[0]
-                    ok[at[L[at] > sh.circle_bound(cc[at], sense, th[at] + sgn * gam[at])]] = False
-                    self.shadowed += int((~ok).sum())
-                    live.append(ok)
-                keep = np.nonzero(live[0] | live[1])[0]
-                ti, ci, Dv, d2v, Rv = ti[keep], ci[keep], Dv[keep], d2v[keep], Rv[keep]
-                live = [w[keep] for w in live]
-            else:
-                live = [np.ones(len(ti), bool)] * 2
             base = C[ci] + (Rv ** 2 / d2v)[:, None] * Dv
             off = (Rv * np.sqrt(d2v - Rv ** 2) / d2v)[:, None] * _perp(Dv)
             for which, P in ((0, base + off), (1, base - off)):

@@ -29,7 +29,7 @@ import math
 import numpy as np
 
 #: direction bins per source (and sense)
-BINS = 1024
+BINS = 512
 #: a bin is covered only when it lies this far (radians) inside a blocker's interval of directions
 ANGLE_PAD = 1e-8
 #: blockers each source is measured against: its nearest obstacle pieces, and the filled goals within
@@ -202,17 +202,22 @@ class Shadows:
         np.minimum.at(flat, row + np.mod(k, BINS), np.repeat(far, n).astype(np.float32))
 
     # ----- lookups -------------------------------------------------------------------------------------------
+    def _bins(self, angle):
+        # floor by truncation of a positive number (angles above −8 turns); its rounding (≈ 1e-15 rad) is far
+        # inside ANGLE_PAD
+        return (np.asarray(angle) * (1 / self.w) + 8 * BINS).astype(np.int64) & (BINS - 1)
+
     def point_bound(self, codes, angle) -> np.ndarray:
-        """The shadow bound of the rays from terminals ``codes`` at direction ``angle`` (radians, any turn)."""
-        return self.term[codes, np.floor(angle / self.w).astype(np.int64) % BINS]
+        """The shadow bound of the rays from terminals ``codes`` at direction ``angle`` (radians, > −8 turns)."""
+        return self.term[codes, self._bins(angle)]
 
     def circle_bound(self, circles, sense, angle) -> np.ndarray:
         """The shadow bound of the tangent rays leaving ``circles`` in ``sense`` (0 ccw, 1 cw) at the tangent point
-        of normal angle ``angle``."""
-        return self.circ[circles, sense, np.floor(angle / self.w).astype(np.int64) % BINS]
+        of normal angle ``angle`` (radians, > −8 turns)."""
+        return self.circ[circles, sense, self._bins(angle)]
 
     def _bin(self, x, y):
-        return np.floor(np.arctan2(y, x) / self.w).astype(np.int64) % BINS
+        return self._bins(np.arctan2(y, x))
 
     def from_points(self, codes, D, L) -> np.ndarray:
         """Mask: the segments from terminals ``codes`` along D (not normalised) of length L are surely out of F."""
