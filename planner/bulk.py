@@ -108,6 +108,14 @@ class BlockerGrid:
         key = np.unique(np.concatenate(bids) * self.n + np.concatenate(keys))
         self.block_items = key % self.n
         self.block_start = np.searchsorted(key // self.n, np.arange(nx * ny + 1))
+        # [ix, iy]: the Chebyshev distance (in cells) from the cell to the nearest block with blockers (blocks
+        # named by their lower-left cell; ≥ 1 where the cell's own block is empty), for skipping void pieces
+        from scipy.ndimage import distance_transform_cdt
+
+        empty = (self.block_start[1:] == self.block_start[:-1]).reshape(ny, nx).T
+        self.block_clear = (distance_transform_cdt(empty, metric="chessboard") if empty.any() and not empty.all()
+                            else np.full((nx, ny), 0 if not empty.any() else nx + ny, dtype=np.int64))
+        self.n_pieces_skippable = bool(empty.any())
 
     def _registrations(self, A, B, lo, hi):
         """(blocker, cell id) pairs: every cell a point within the blocker's bound of it can lie in.
@@ -210,13 +218,27 @@ class BlockerGrid:
         D = B - A
         n_pieces = np.maximum(1, np.ceil(np.hypot(*D.T) / self.cell)).astype(np.int64)
         live = np.arange(k)
-        first, step = 0, FIRST_ROUND
+        nxt = np.zeros(k, dtype=np.int64)  # each segment's next piece
+        step = FIRST_ROUND
         while len(live):
-            # the next few pieces of every live segment, from its start (more each round: the survivors are
-            # mostly admitted edges, tested to their end)
+            # skip the pieces that surely meet no blocker: from a piece start whose cell has every block within
+            # Chebyshev distance q − 1 empty, the next q − 2 pieces (each ≤ one cell, ± a cell for rounding) only
+            # use blocks within q − 1 — pieces without pairs, whose test is void
+            if len(live) and self.n_pieces_skippable:
+                jl = nxt[live]
+                S = A[live] + (jl / n_pieces[live])[:, None] * D[live]
+                c = self._cells(S)
+                skip = np.maximum(self.block_clear[c[:, 0], c[:, 1]] - 2, 0)
+                nxt[live] = jl + skip
+                live = live[n_pieces[live] > nxt[live]]
+                if not len(live):
+                    break
+            # the next few pieces of every live segment (more each round: the survivors are mostly admitted
+            # edges, tested to their end)
+            first = nxt[live]
             per = np.minimum(n_pieces[live] - first, step)
             seg = np.repeat(live, per)
-            j = first + np.arange(per.sum()) - np.repeat(np.cumsum(per) - per, per)
+            j = np.repeat(first, per) + np.arange(per.sum()) - np.repeat(np.cumsum(per) - per, per)
             ns, As, Ds = n_pieces[seg], A[seg], D[seg]
             P0 = As + (j / ns)[:, None] * Ds
             P1 = As + ((j + 1) / ns)[:, None] * Ds
@@ -224,9 +246,9 @@ class BlockerGrid:
             P1[last] = B[seg[last]]
             hit = self._blocked_pieces(P0, P1, slack[seg], None if own is None else own[seg])
             out[seg[hit]] = True
-            first += step
+            nxt[live] = first + per
             step = min(2 * step, MAX_ROUND)
-            live = live[~out[live] & (n_pieces[live] > first)]
+            live = live[~out[live] & (n_pieces[live] > nxt[live])]
         return out
 
 
