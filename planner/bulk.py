@@ -4,11 +4,13 @@ A blocker is a segment (an obstacle edge) or a point (a filled goal) with a boun
 to it is out of F.  The grid registers each blocker in every cell its bounding box, widened by b, meets — or, for a
 long slanted edge whose box would cover many cells, only in the cells along a grid walk of it
 (:meth:`BlockerGrid._registrations`); a candidate
-segment is cut into pieces no longer than a cell, each piece meets at most 2 × 2 cells, and the distances of the
-(piece, blocker) pairs found there are computed with numpy — millions of pairs per second, where shapely's STRtree
+segment is cut into pieces no longer than a cell, each piece meets at most the 2 × 2 block of cells at its lower-left
+cell (whose blockers are listed once per block), and the distances of the (piece, blocker) pairs found there are
+computed with numpy — millions of pairs per second, where shapely's STRtree
 ``dwithin`` pays one GEOS distance per envelope hit of a long segment (measured 3–5× slower on the warehouse
 benchmark).  The pieces of a segment are tested in order from its start and a segment is dropped as soon as one of
-its pieces is blocked, so a blocked edge — most candidates are — costs a few pieces, not its whole length.
+its pieces is blocked, so a blocked edge costs a few pieces, not its whole length; pieces that can only meet empty
+blocks (a Chebyshev distance transform of the blocks tells how many in a row) are skipped untested.
 Hand-written because no library offers vectorised segment–segment distances with an early exit per segment.
 
 Exactness: the grid only prunes.  A pair is called blocked when its computed distance is below b − slack, where the

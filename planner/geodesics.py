@@ -85,6 +85,9 @@ class SegmentCandidates:
     position (wrap vertices, then filled goals in the order they were filled); each edge has a persistent ``id``
     (increasing in the order edges are made), a tangent point the id ``2·id + end`` (:meth:`point_ids`).
 
+    Before the accelerator, :class:`planner.shadows.Shadows` drops the candidates it proves out of F by a lookup
+    per end (``shadows=False``: the unpruned path, which the tests compare against; the same edges either way).
+
     The verdicts of the elementary arcs between consecutive tangent points round a circle (:class:`TangentGraph`)
     are kept here too (:attr:`arc_keys`, :attr:`arc_ok`): an arc between the same two points keeps its verdict
     unless a new disc comes near its circle.

@@ -4,22 +4,26 @@ The tangent graph's candidates are segments leaving a *source* — a terminal po
 along one of its tangents, in the sense of travel ccw or cw — in a direction, with a length.  Most of them (over
 90 % on a dense warehouse) run into an obstacle after a few metres; the float accelerator (:mod:`planner.bulk`)
 finds that by marching each one.  A shadow profile finds it by one lookup: for each source, sense and direction
-bin it keeps the least length ``f`` at which *every* ray of that bin has surely entered a *blocker* — a convex set
-of points closer than r − 3·slack to an obstacle (an obstacle's convex piece ⊕ an octagon inscribed in the disc of
-that radius) or closer than 2r − 3·slack to a filled goal (an octagon inscribed in that disc).  A candidate of
-length ≥ f is out of F (the accelerator would drop it as well: it is blocked with a margin of two slacks); the
-shadows only prune before the accelerator, which still decides the rest, so the admitted edge set is unchanged.
+bin it keeps a length ``f`` at which *every* ray of that bin has surely entered a *blocker* — a convex set of
+points closer than r − 3·slack to an obstacle (a convex piece of an obstacle ⊕ the disc of that radius) or closer
+than 2r − 3·slack to a filled goal (that disc).  A candidate longer than f is out of F, and the accelerator drops
+it as well (it is blocked with a margin of two slacks against the accelerator's one), so the shadows, which only
+prune before it, leave the admitted edge set unchanged (tests/planner/test_shadows.py).  Candidates are looked up
+in polar form — for a (terminal, circle) or (circle, circle) pair the directions and lengths of its tangents are
+closed-form angles — before any tangent point is made, so a pruned pair costs a few operations.
 
 Why a bin is covered (soundness).  For a circle source, each point x outside the closed disc lies on exactly one
 ccw tangent ray — the one whose tangent point has normal angle φ(x) = arg(x − C) − arccos(R / |x − C|) — and one
-cw ray, at arg(x − C) + arccos(R / |x − C|) (a terminal: R = 0, the ray at arg(x − C)).  A blocker Q is convex
-and disjoint from the disc (its core is checked to be farther than the blocker's radius plus R), so arg is a
-continuous lift on Q within less than π, φ is continuous on Q, and φ(Q) is an interval containing φ at the points
-whose hull Q is: every φ between their least and greatest is φ(x) of some x ∈ Q.  That x lies on the ray of φ at a
-distance at most max_p |p − t(φ)| ≤ max_p |p − C| + R from its tangent point t(φ) (the hull's farthest point is a
-vertex).  Bins are covered only when they lie ANGLE_PAD inside that interval, far more than the rounding of the
-angles; lengths are rounded up.  Which blockers a source is measured against (its nearest ones) only decides how
-much is pruned.  Hand-written: no library offers angular occlusion bounds of tangent rays.
+cw ray, at arg(x − C) + arccos(R / |x − C|) (a terminal: R = 0, the ray at arg(x − C)).  A blocker Q = core ⊕
+B(ρ) is convex and disjoint from the disc (the core is checked to be farther than ρ + R from C), so arg has a
+continuous lift on Q within less than π, φ is continuous on Q and φ(Q) is an interval.  It contains the φ of the
+two tangent rays touching each vertex disc B(v, ρ) ⊂ Q — α_v − arccos((R ± ρ) / |v − C|) (ccw), α_v +
+arccos((R ± ρ) / |v − C|) (cw), α_v = arg(v − C) — hence the hull of them over the core's vertices: every φ in it is φ(x) of some
+x ∈ Q, which lies on the ray of φ at distance at most max_v |v − C| + ρ + R from its tangent point.  Bins are
+covered only when they lie ANGLE_PAD inside that interval (far more than the rounding of the angles, whose
+arguments stay away from ±1: the core is a margin of 10⁻⁶·scale farther than needed), and the lengths are rounded
+up.  Which blockers a source is measured against (its nearest ones) only decides how much is pruned.
+Hand-written: no library offers angular occlusion bounds of tangent rays.
 """
 
 from __future__ import annotations
@@ -38,6 +42,7 @@ NEAREST = 32
 GOAL_REACH = 12.0
 #: (source, blocker) pairs per numpy batch
 PAIR_BATCH = 1 << 15
+
 
 def _convex_pieces(polygons_f):
     """Triangles covering each obstacle polygon (shapely's constrained Delaunay triangulation; convex polygons
