@@ -96,8 +96,8 @@ def run_replay(path, n_builds) -> dict:
         g = TangentGraph(fs, b["starts"], b["goals"], candidates=cand)
         dt = time.perf_counter() - t0
         u, v, w, kind = g.edges
-        digest = _digest([cand.tangent[k] for k in sorted(cand.tangent)] + [cand.bitangent[k] for k in sorted(cand.bitangent)]
-                         + [cand.direct[k] for k in sorted(cand.direct)] + [cand.arc_keys, cand.arc_ok, u, v, w, kind])
+        digest = _digest([e[k] for e in (cand.tangent, cand.bitangent, cand.direct) for k in sorted(e)]
+                         + [cand.arc_keys, cand.arc_ok, u, v, w, kind])
         out.append({"filled": len(fs.filled), "seconds": round(dt, 3), "edges": int(g.n_edges), "digest": digest,
                     "tangents": len(cand.tangent["id"]), "bitangents": len(cand.bitangent["id"])})
     return {"free_space": round(setup, 2), "builds": out,

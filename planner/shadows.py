@@ -18,12 +18,12 @@ cw ray, at arg(x − C) + arccos(R / |x − C|) (a terminal: R = 0, the ray at a
 B(ρ) is convex and disjoint from the disc (the core is checked to be farther than ρ + R from C), so arg has a
 continuous lift on Q within less than π, φ is continuous on Q and φ(Q) is an interval.  It contains the φ of the
 two tangent rays touching each vertex disc B(v, ρ) ⊂ Q — α_v − arccos((R ± ρ) / |v − C|) (ccw), α_v +
-arccos((R ± ρ) / |v − C|) (cw), α_v = arg(v − C) — hence the hull of them over the core's vertices: every φ in it is φ(x) of some
-x ∈ Q, which lies on the ray of φ at distance at most max_v |v − C| + ρ + R from its tangent point.  Bins are
-covered only when they lie ANGLE_PAD inside that interval (far more than the rounding of the angles, whose
-arguments stay away from ±1: the core is a margin of 10⁻⁶·scale farther than needed), and the lengths are rounded
-up.  Which blockers a source is measured against (its nearest ones) only decides how much is pruned.
-Hand-written: no library offers angular occlusion bounds of tangent rays.
+arccos((R ± ρ) / |v − C|) (cw), α_v = arg(v − C) — hence the hull of them over the core's vertices: every φ in
+it is φ(x) of some x ∈ Q, which lies on the ray of φ at distance at most max_v |v − C| + ρ + R from its tangent
+point.  Bins are covered only when they lie ANGLE_PAD inside that interval (far more than the rounding of the
+angles, whose arguments stay away from ±1: the core is a margin of 10⁻⁶·scale farther than needed), and the
+lengths are rounded up.  Which blockers a source is measured against (its nearest ones) only decides how much is
+pruned.  Hand-written: no library offers angular occlusion bounds of tangent rays.
 """
 
 from __future__ import annotations

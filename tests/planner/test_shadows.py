@@ -94,8 +94,11 @@ def _random_instance(rng):
     x, y = rng.integers(0, 60, size=2) / 2
     obstacles.append([(x, y), (x + 4, y), (x + 4, y + 1), (x + 1, y + 1), (x + 1, y + 3), (x, y + 3)])
     goals = [tuple(rng.integers(0, 160, size=2) / 4) for _ in range(6)]
-    obj = {"name": "shadows", "radius": 1, "obstacles": [[[str(Fraction(c)) for c in v] for v in p] for p in obstacles],
-           "starts": [[str(Fraction(c)) for c in v] for v in goals], "goals": [[str(Fraction(c)) for c in v] for v in goals]}
+    def txt(points):
+        return [[str(Fraction(c)) for c in v] for v in points]
+
+    obj = {"name": "shadows", "radius": 1, "obstacles": [txt(p) for p in obstacles], "starts": txt(goals),
+           "goals": txt(goals)}
     return Instance.from_json(obj)
 
 
