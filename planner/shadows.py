@@ -133,8 +133,10 @@ class Shadows:
         if len(C) > old:
             C, R = np.asarray(C, float).reshape(-1, 2), np.asarray(R, float)
             self.C, self.R = C.copy(), R.copy()
-            grow = np.full((len(C) - old, 2, BINS), np.inf, np.float32)
-            self.circ = np.concatenate([self.circ, grow])
+            if len(C) > len(self.circ):  # room for more circles than asked (goals fill a few at a time)
+                grown = np.full((max(len(C), len(self.circ) * 3 // 2), 2, BINS), np.inf, np.float32)
+                grown[:old] = self.circ[:old]
+                self.circ = grown
             new = np.arange(old, len(C))
             for g in self.groups:
                 if g.core.shape[1] == 1:
