@@ -3,16 +3,24 @@
 Cases: ``room100`` (room-64-64-8, 100 agents), ``berlin20`` and ``berlin100`` (Berlin_1_256, 20 and 100 agents),
 agents from the first rows of each map's ``-random-1.scen`` in order, radius 1/5 (the importer's default).  For each
 case it reports the time of every phase — import (map + scenario → instance JSON), read (the instance parsed
-exactly), plan (with the planner's own phases), the planner's pre-write safety check, write, certify (instance and
-plan read back from the files, then the independent exact certifier) — each phase's share of the case, the case
-against the 60 s target, and the ratios between cases measured in this run (berlin100 / berlin20 is the agent
+exactly), plan (with the planner's own phases), the pre-write check (what ``amapf-verify plan`` runs before it
+writes: the independent certifier on the plan JSON in memory, ``commands.plan._independent_check`` — the planner's
+own ``check_moves`` is not part of the command, so it is not timed), write, certify (instance and plan read back from
+the files, then the independent exact certifier, as ``amapf-verify check``) — each phase's share of the case, the
+case against the 60 s target (and the subtotal of the ``plan`` command: import and check excluded), and the ratios between cases measured in this run (berlin100 / berlin20 is the agent
 scaling on one map; berlin20 / room100 the map-size effect).
+
+Without the scenario files, ``--draw SEED`` takes the agents from the importer's seeded draw instead
+(``import_movingai(map, agents=N, seed=SEED)``; the report says so): other agents, so not comparable to a
+``-random-1.scen`` run, but the same on every run.  ``--profile DIR`` writes a cProfile of every phase to
+``DIR/CASE.PHASE.prof`` and prints its top functions on standard error.
 
 Each case runs in a child process so that one over ``--time-limit`` is stopped and reported with the phase it was
 in, instead of hanging the run.  The maps are not in the repository: bench/maps/README.md says where they come
 from.
 
     .venv/bin/python bench/bench_maps.py [--cases room100 berlin20 berlin100] [--time-limit 900] [--json]
+                                         [--maps DIR] [--draw SEED] [--profile DIR]
 """
 
 from __future__ import annotations
@@ -33,14 +41,36 @@ TARGET_SECONDS = 60.0
 
 
 # ----- one case (child process) -------------------------------------------------------------------------------
-def run_case(name: str, maps: Path, out: Path) -> None:
+def run_case(name: str, maps: Path, out: Path, draw: "int | None" = None, profile: "Path | None" = None) -> None:
     """Run one case, printing one JSON line per finished phase on stdout (the parent reads them as they come)."""
+    profiler = None
+
+    def start_phase():
+        nonlocal profiler
+        if profile is not None:
+            import cProfile
+
+            profiler = cProfile.Profile()
+            profiler.enable()
+        return time.perf_counter()
 
     def report(**row):
+        if profiler is not None:
+            import io
+            import pstats
+
+            profiler.disable()
+            profile.mkdir(parents=True, exist_ok=True)
+            stem = f"{name}.{row['phase'].replace(' ', '_')}"
+            profiler.dump_stats(profile / f"{stem}.prof")
+            text = io.StringIO()
+            pstats.Stats(profiler, stream=text).sort_stats("cumulative").print_stats(25)
+            (profile / f"{stem}.txt").write_text(text.getvalue())
         print(json.dumps(row), flush=True)
 
     import planner
     from amapf_verify.certify import certify
+    from amapf_verify.commands.plan import _independent_check
     from amapf_verify.importers.movingai import import_movingai
     from amapf_verify.jsonio import write_json
     from amapf_verify.model import load_instance, load_plan, plan_output_json
@@ -49,45 +79,52 @@ def run_case(name: str, maps: Path, out: Path) -> None:
     out.mkdir(parents=True, exist_ok=True)
     inst_path, plan_path = out / f"{name}.instance.json", out / f"{name}.plan.json"
 
-    t = time.perf_counter()
-    obj = import_movingai(maps / f"{stem}.map", maps / f"{stem}-random-1.scen", agents=agents)
+    t = start_phase()
+    if draw is None:
+        obj = import_movingai(maps / f"{stem}.map", maps / f"{stem}-random-1.scen", agents=agents)
+    else:
+        obj = import_movingai(maps / f"{stem}.map", agents=agents, seed=draw)
     write_json(inst_path, obj)
     obstacles = obj["obstacles"]
     rings = [o if isinstance(o, list) else o["shell"] for o in obstacles]
     holes = [h for o in obstacles if isinstance(o, dict) for h in o["holes"]]
     report(phase="import", seconds=time.perf_counter() - t, polygons=len(obstacles), holes=len(holes),
            vertices=sum(map(len, rings)) + sum(map(len, holes)), agents=len(obj["starts"]),
-           skipped=obj["source"]["skipped"])
+           skipped=obj["source"].get("skipped", 0),
+           scenario=obj["source"].get("scen", f"seeded draw (seed {draw})"))
 
-    t = time.perf_counter()
+    t = start_phase()
     instance = load_instance(inst_path)
     report(phase="read", seconds=time.perf_counter() - t)
 
-    t = time.perf_counter()
+    t = start_phase()
     res = planner.plan(instance, algorithm="relaxed", kernel="exact", trace=False)
     report(phase="plan", seconds=time.perf_counter() - t, solved=res.solved, error=res.error,
            planner_phases={k: round(v, 3) for k, v in res.phases.items()}, steps=res.steps)
     if not res.solved:
         return
 
-    t = time.perf_counter()
-    violations = planner.check_moves(instance, res.plan, "exact")
-    report(phase="safety check", seconds=time.perf_counter() - t, violations=len(violations))
+    t = start_phase()
+    plan_json = plan_output_json(res.plan, instance)
+    rejection = _independent_check(instance, plan_json)
+    report(phase="pre-write check", seconds=time.perf_counter() - t, certified=rejection is None)
 
-    t = time.perf_counter()
-    write_json(plan_path, plan_output_json(res.plan, instance))
+    t = start_phase()
+    write_json(plan_path, plan_json)
     report(phase="write", seconds=time.perf_counter() - t)
 
-    t = time.perf_counter()
+    t = start_phase()
     cert = certify(load_instance(inst_path), load_plan(plan_path), kernel="exact")
     report(phase="certify", seconds=time.perf_counter() - t, certified=cert.certified,
            violations=len(cert.violations))
 
 
 # ----- the run (parent) ---------------------------------------------------------------------------------------
-def run_child(name: str, maps: Path, out: Path, time_limit: float) -> dict:
+def run_child(name: str, maps: Path, out: Path, time_limit: float, draw=None, profile=None) -> dict:
     """The case's phases as the child reported them; ``timed_out`` names the phase it was in when stopped."""
     cmd = [sys.executable, str(Path(__file__).resolve()), "--run-case", name, "--maps", str(maps), "--out", str(out)]
+    cmd += [] if draw is None else ["--draw", str(draw)]
+    cmd += [] if profile is None else ["--profile", str(profile)]
     start = time.perf_counter()
     child = subprocess.Popen(cmd, stdout=subprocess.PIPE, text=True, cwd=ROOT)
     phases = []
@@ -136,11 +173,11 @@ def summarize(results: list) -> list:
         head = phases[0] if phases else {}
         lines.append(f"{r['case']}: {head.get('agents', '?')} agents, {head.get('polygons', '?')} obstacle polygons "
                      f"({head.get('vertices', '?')} vertices, {head.get('holes', '?')} holes), "
-                     f"{head.get('skipped', '?')} scenario rows skipped")
+                     f"{head.get('skipped', '?')} scenario rows skipped ({head.get('scenario', '?')})")
         for p in phases:
             share = f"{100 * p['seconds'] / total:5.1f} %" if total else ""
             extra = {k: v for k, v in p.items() if k not in ("phase", "seconds", "polygons", "holes", "vertices",
-                                                             "agents", "skipped")}
+                                                             "agents", "skipped", "scenario")}
             lines.append(f"  {p['phase']:13s} {p['seconds']:9.2f} s  {share}  {json.dumps(extra) if extra else ''}")
             if p["phase"] == "plan" and p.get("planner_phases"):
                 rest = p["seconds"] - sum(p["planner_phases"].values())
@@ -154,8 +191,10 @@ def summarize(results: list) -> list:
             lines.append(f"  FAILED (exit {r.get('exit')}): not planned or not certified, no verdict")
         else:
             verdict = phases[-1].get("certified")
+            command = sum(p["seconds"] for p in phases if p["phase"] in ("read", "plan", "pre-write check", "write"))
             lines.append(f"  end to end {total:.2f} s = {total / TARGET_SECONDS:.2f} × the "
-                         f"{TARGET_SECONDS:.0f} s target; certified: {verdict}")
+                         f"{TARGET_SECONDS:.0f} s target; certified: {verdict}; the plan command's share (read, "
+                         f"plan, pre-write check, write) {command:.2f} s")
     for a, b, what in (("berlin100", "berlin20", "agents ×5 on Berlin"),
                        ("berlin20", "room100", "Berlin/20 vs room/100"),
                        ("berlin100", "room100", "Berlin vs room, 100 agents")):
@@ -172,22 +211,26 @@ def main(argv=None) -> int:
                     help="where the instances and plans are written")
     ap.add_argument("--time-limit", type=float, default=900.0, metavar="SECONDS", help="per case (default 900)")
     ap.add_argument("--json", action="store_true", help="print the results as JSON")
+    ap.add_argument("--draw", type=int, metavar="SEED",
+                    help="agents from the importer's seeded draw instead of the -random-1.scen files")
+    ap.add_argument("--profile", type=Path, metavar="DIR", help="write a cProfile of every phase to DIR")
     ap.add_argument("--run-case", help=argparse.SUPPRESS)
     args = ap.parse_args(argv)
     if args.run_case:
         try:
-            run_case(args.run_case, args.maps, args.out)
+            run_case(args.run_case, args.maps, args.out, args.draw, args.profile)
         except Exception as exc:  # reported as the case's result (a failure, never a verdict), then exit 1
             print(json.dumps({"phase": "error", "seconds": 0.0, "error": f"{type(exc).__name__}: {exc}"[:300]}),
                   flush=True)
             return 1
         return 0
-    missing = sorted({f"{CASES[c][0]}{ext}" for c in args.cases for ext in (".map", "-random-1.scen")
+    exts = (".map",) if args.draw is not None else (".map", "-random-1.scen")
+    missing = sorted({f"{CASES[c][0]}{ext}" for c in args.cases for ext in exts
                       if not (args.maps / f"{CASES[c][0]}{ext}").is_file()})
     if missing:
         print(f"bench_maps: missing in {args.maps}: {', '.join(missing)} (see bench/maps/README.md)", file=sys.stderr)
         return 2
-    results = [run_child(c, args.maps, args.out, args.time_limit) for c in args.cases]
+    results = [run_child(c, args.maps, args.out, args.time_limit, args.draw, args.profile) for c in args.cases]
     if args.json:
         print(json.dumps(results, indent=1))
     else:

@@ -7,17 +7,20 @@ inside it (a piece at positive distance from every edge crosses none, so one of 
 
 from __future__ import annotations
 
+import math
+
 import numpy as np
 
 from ..geometry.arcs import arc_contains_direction
+from ..geometry.batch import PointsIv, near_pairs, points_in_polygon
 from ..geometry.containment import point_in_polygon
 from ..geometry.distances import sq_dist_piece_segment
 from ..geometry.pieces import Arc, Segment
 from ..geometry.predicates import points_equal
-from ..numbers.filtered import judge
+from ..numbers.filtered import judge_pairs
 from ..numbers.interval import IntervalArray, enclose
-from .certificate import Violation, depth_in_r, measure, shortfall
-from .filter import points_ia, sq_dist_points_segments
+from .certificate import Minimum, Violation, depth_in_r, measure, shortfall
+from .filter import boxes, points_ia, sq_dist_point_segment_pairs
 
 
 class Obstacles:
@@ -36,6 +39,9 @@ class Obstacles:
         if self.edges:
             self.ea = points_ia(K, [e[1] for e in self.edges])
             self.eb = points_ia(K, [e[2] for e in self.edges])
+            (ax, ay), (bx, by) = self.ea, self.eb
+            self.ea_eb_hull = (ax.like(np.minimum(ax.lo, bx.lo), np.maximum(ax.hi, bx.hi)),
+                               ay.like(np.minimum(ay.lo, by.lo), np.maximum(ay.hi, by.hi)))
         # polygon bounding boxes as doubles enclosing them (outward-rounded through intervals)
         self.boxes = []
         for poly in self.polys:
@@ -43,70 +49,87 @@ class Obstacles:
             self.boxes.append((xs.lo.min(), ys.lo.min(), xs.hi.max(), ys.hi.max()))
 
 
-def _t(ia: IntervalArray) -> IntervalArray:
-    return ia.like(ia.lo.T, ia.hi.T)
-
-
 def _orient(ax, ay, bx, by, cx, cy) -> IntervalArray:
     """cross(b − a, c − a) with a, b rows (k × 1) and c columns (1 × E) or any broadcastable shapes."""
     return (bx - ax) * (cy - ay) - (by - ay) * (cx - ax)
-
-
-def _col(ia: IntervalArray) -> IntervalArray:
-    return ia.like(ia.lo[None, :], ia.hi[None, :])
-
-
-def _row(ia: IntervalArray) -> IntervalArray:
-    return ia.like(ia.lo[:, None], ia.hi[:, None])
 
 
 def _same_side(o1: IntervalArray, o2: IntervalArray):
     return ((o1.lo > 0) & (o2.lo > 0)) | ((o1.hi < 0) & (o2.hi < 0))
 
 
-def enclose_pieces_edges(K, obs: Obstacles, pieces) -> IntervalArray:
-    """Enclosures (pieces × edges) of the squared piece-to-edge distance.  Segments: the four end-to-other
-    distances, or [0, ·] unless one segment is decided strictly on one side of the other's line.  Arcs: at least
-    (dist(centre, edge) − ρ)², at most the distance of either end of the arc."""
-    k, E = len(pieces), len(obs.edges)
-    lo, hi = np.zeros((k, E)), np.full((k, E), np.inf)
-    (eax, eay), (ebx, eby) = obs.ea, obs.eb
-    seg_idx = [i for i, p in enumerate(pieces) if isinstance(p, Segment)]
-    arc_idx = [i for i, p in enumerate(pieces) if isinstance(p, Arc)]
-    if seg_idx:
-        sax, say = points_ia(K, [pieces[i].start for i in seg_idx])
-        sbx, sby = points_ia(K, [pieces[i].end for i in seg_idx])
-        d1 = _t(sq_dist_points_segments(eax, eay, ebx, eby, sax, say))
-        d2 = _t(sq_dist_points_segments(eax, eay, ebx, eby, sbx, sby))
-        d3 = sq_dist_points_segments(sax, say, sbx, sby, eax, eay)
-        d4 = sq_dist_points_segments(sax, say, sbx, sby, ebx, eby)
-        m4 = d1.minimum(d2).minimum(d3).minimum(d4)
+#: pairs of a piece and an edge whose boxes are farther apart than √PRUNE_FACTOR · r are never measured (they can
+#: neither violate nor hold the minimum once a pair within that reach is found — otherwise all are measured)
+PRUNE_FACTOR = 16
+
+
+class PieceArrays:
+    """The pieces' ends (and arcs' centres and radii) as interval arrays, and their bounding boxes (an arc's is its
+    whole circle's)."""
+
+    def __init__(self, K, pieces):
+        self.is_arc = np.array([isinstance(p, Arc) for p in pieces], dtype=bool)
+        self.start = points_ia(K, [p.start for p in pieces])
+        self.end = points_ia(K, [p.end for p in pieces])
+        arcs = [p for p in pieces if isinstance(p, Arc)]
+        (sx, sy), (ex, ey) = self.start, self.end
+        x0, y0, x1, y1 = np.minimum(sx.lo, ex.lo), np.minimum(sy.lo, ey.lo), np.maximum(sx.hi, ex.hi), np.maximum(
+            sy.hi, ey.hi)
+        if arcs:
+            self.centre = points_ia(K, [p.center for p in arcs])
+            self.rho = enclose(K, [p.radius_sq for p in arcs]).sqrt()
+            (cx, cy), rho = self.centre, self.rho
+            x0[self.is_arc], y0[self.is_arc] = (cx - rho).lo, (cy - rho).lo
+            x1[self.is_arc], y1[self.is_arc] = (cx + rho).hi, (cy + rho).hi
+            self.arc_row = np.cumsum(self.is_arc) - 1  # piece index → its row among the arcs
+        self.boxes = (x0, y0, x1, y1)
+        self.point = np.array([points_equal(K, p.start, p.end) for p in pieces], dtype=bool)
+
+
+def _at(pts, idx):
+    return pts[0].take(idx), pts[1].take(idx)
+
+
+def enclose_pairs(K, obs: Obstacles, P: PieceArrays, rows, cols) -> IntervalArray:
+    """Enclosures of the squared distance from piece ``rows[t]`` to edge ``cols[t]``.  Segments: the four
+    end-to-other distances, or [0, ·] unless one segment is decided strictly on one side of the other's line.
+    Arcs: at least (dist(centre, edge) − ρ)², at most the distance of either end of the arc."""
+    lo, hi = np.zeros(len(rows)), np.full(len(rows), np.inf)
+    C, D = _at(obs.ea, cols), _at(obs.eb, cols)
+    seg = ~P.is_arc[rows]
+    if seg.any():
+        r = rows[seg]
+        A, B, Cs, Ds = _at(P.start, r), _at(P.end, r), _at(C, seg), _at(D, seg)
+        d1 = sq_dist_point_segment_pairs(*Cs, *Ds, *A)
+        m4 = (d1.minimum(sq_dist_point_segment_pairs(*Cs, *Ds, *B)).minimum(sq_dist_point_segment_pairs(*A, *B, *Cs))
+              .minimum(sq_dist_point_segment_pairs(*A, *B, *Ds)))
         # a point piece (an idle agent, a zero-length segment) is just its point: the edge ends measured against a
         # zero-length segment would only widen the enclosure (its direction is undefined in intervals)
-        point = np.array([points_equal(K, pieces[i].start, pieces[i].end) for i in seg_idx])[:, None]
+        point = P.point[r]
         m4 = m4.like(np.where(point, d1.lo, m4.lo), np.where(point, d1.hi, m4.hi))
-        A, B, C, D = (_row(sax), _row(say)), (_row(sbx), _row(sby)), (_col(eax), _col(eay)), (_col(ebx), _col(eby))
-        apart = (_same_side(_orient(*A, *B, *C), _orient(*A, *B, *D))
-                 | _same_side(_orient(*C, *D, *A), _orient(*C, *D, *B)))
-        lo[seg_idx] = np.where(apart, m4.lo, 0.0)
-        hi[seg_idx] = m4.hi
-    if arc_idx:
-        cx, cy = points_ia(K, [pieces[i].center for i in arc_idx])
-        aax, aay = points_ia(K, [pieces[i].start for i in arc_idx])
-        abx, aby = points_ia(K, [pieces[i].end for i in arc_idx])
-        rho = _row(enclose(K, [pieces[i].radius_sq for i in arc_idx]).sqrt())
-        centre = _t(sq_dist_points_segments(eax, eay, ebx, eby, cx, cy)).sqrt()
-        lower = (centre - rho).nonneg().square()
-        ends = _t(sq_dist_points_segments(eax, eay, ebx, eby, aax, aay)).minimum(
-            _t(sq_dist_points_segments(eax, eay, ebx, eby, abx, aby)))
-        lo[arc_idx], hi[arc_idx] = lower.lo, ends.hi
+        apart = (_same_side(_orient(*A, *B, *Cs), _orient(*A, *B, *Ds))
+                 | _same_side(_orient(*Cs, *Ds, *A), _orient(*Cs, *Ds, *B)))
+        lo[seg], hi[seg] = np.where(apart, m4.lo, 0.0), m4.hi
+    arc = ~seg
+    if arc.any():
+        r = rows[arc]
+        Ca, Da = _at(C, arc), _at(D, arc)
+        centre = sq_dist_point_segment_pairs(*Ca, *Da, *_at(P.centre, P.arc_row[r])).sqrt()
+        lower = (centre - P.rho.take(P.arc_row[r])).nonneg().square()
+        ends = sq_dist_point_segment_pairs(*Ca, *Da, *_at(P.start, r)).minimum(
+            sq_dist_point_segment_pairs(*Ca, *Da, *_at(P.end, r)))
+        lo[arc], hi[arc] = lower.lo, ends.hi
     return obs.ea[0].like(lo, hi)
 
 
 def check_clearance(K, obs: Obstacles, items, r_sq, radius, minimum, out):
     """``items``: (move index | None, agent, piece index, piece) for every piece of the plan (order-independent,
     so all pieces go through the filter in one batch).  Appends clearance violations — one per piece and
-    polygon, at its nearest edge — and bounds violations, and offers the minimum.  Returns exact evaluations."""
+    polygon, at its nearest edge — and bounds violations, and offers the minimum.  Returns exact evaluations.
+
+    Only the piece–edge pairs whose boxes come within √PRUNE_FACTOR · r are measured (shapely's STRtree finds
+    them); every other pair is farther than that, so it neither violates nor — once a measured pair within that
+    reach is found — holds the minimum.  If none is found, all pairs are measured (the minimum may be far)."""
     if not items:
         return 0
     ps = [it[3] for it in items]
@@ -119,7 +142,7 @@ def check_clearance(K, obs: Obstacles, items, r_sq, radius, minimum, out):
     exact_count = 0
     worst: dict = {}  # (piece, polygon) -> smallest violating squared distance
     if obs.edges:
-        enclosure = enclose_pieces_edges(K, obs, ps)
+        P = PieceArrays(K, ps)
 
         def exact_sq(i, j):
             _, a, b = obs.edges[j]
@@ -130,18 +153,39 @@ def check_clearance(K, obs: Obstacles, items, r_sq, radius, minimum, out):
             if key not in worst or K.cmp(sq, worst[key]) < 0:
                 worst[key] = sq
 
-        exact_count += judge(K, enclosure, r_sq, exact_sq, violated, minimum,
-                             lambda i, j: where_of(i, obs.edges[j][0]))
-        # a piece far from every edge of a polygon may still lie inside it
-        ax, ay = points_ia(K, [p.start for p in ps])
+        b_hi = K.interval(r_sq)[1] if K.exact else float(r_sq)
+        reach = math.nextafter(math.sqrt(PRUNE_FACTOR * b_hi), math.inf)  # ≥ √(PRUNE_FACTOR · r²)
+        rows, cols = near_pairs(P.boxes, boxes(*obs.ea_eb_hull), reach)
+        nearest = Minimum(K)  # the minimum of this batch, offered to ``minimum`` once it is known to be the one
+        exact_count += judge_pairs(K, rows, cols, enclose_pairs(K, obs, P, rows, cols), r_sq, exact_sq, violated,
+                                   nearest, lambda i, j: where_of(i, obs.edges[j][0]))
+        if not nearest.hi <= math.nextafter(reach * reach, -math.inf):  # no pair surely within reach: measure all
+            rows, cols = np.divmod(np.arange(len(ps) * len(obs.edges), dtype=np.intp), len(obs.edges))
+            worst.clear()
+            nearest = Minimum(K)
+            exact_count += judge_pairs(K, rows, cols, enclose_pairs(K, obs, P, rows, cols), r_sq, exact_sq,
+                                       violated, nearest, lambda i, j: where_of(i, obs.edges[j][0]))
+        if nearest.sq is not None:
+            minimum.offer(nearest.sq, nearest.where)
+        # a piece far from every edge of a polygon may still lie inside it: its start, located in each polygon
+        # whose box holds it (the interval filter first, exactly where it cannot tell)
+        ax, ay = P.start
         for poly_index, (x0, y0, x1, y1) in enumerate(obs.boxes):
             maybe = ~((ax.hi < x0) | (ax.lo > x1) | (ay.hi < y0) | (ay.lo > y1))
-            for i in np.nonzero(maybe)[0]:
-                i = int(i)
-                if (i, poly_index) in worst:
-                    continue
-                exact_count += 1
-                if point_in_polygon(K, ps[i].start, obs.polys[poly_index]) < 0:
+            todo = [int(i) for i in np.nonzero(maybe)[0] if (int(i), poly_index) not in worst]
+            if not todo:
+                continue
+            if K.exact:
+                loc, undecided = points_in_polygon(K, PointsIv(ax.take(todo), ay.take(todo)), obs.polys[poly_index])
+            else:  # the float kernel's own predicate, as it says
+                loc, undecided = None, np.ones(len(todo), dtype=bool)
+            for t, i in enumerate(todo):
+                if undecided[t]:
+                    exact_count += 1
+                    inside = point_in_polygon(K, ps[i].start, obs.polys[poly_index]) < 0
+                else:
+                    inside = loc[t] < 0
+                if inside:
                     worst[(i, poly_index)] = K.zero
                     minimum.offer(K.zero, where_of(i, poly_index))
     for (i, poly_index), sq in sorted(worst.items(), key=lambda kv: kv[0]):

@@ -18,6 +18,11 @@ from ..geometry.pieces import Arc, Segment
 INF = np.inf
 
 
+def boxes(xs: IntervalArray, ys: IntervalArray):
+    """(xlo, ylo, xhi, yhi) arrays: the enclosures' bounding boxes."""
+    return xs.lo, ys.lo, xs.hi, ys.hi
+
+
 def points_ia(K, pts):
     """(xs, ys) interval arrays of a list of points."""
     flat = enclose(K, [c for p in pts for c in p])
@@ -46,6 +51,12 @@ def sq_dist_points_segments(ax, ay, bx, by, px, py) -> IntervalArray:
     of the two and the line distance never exceeds the end distance."""
     (Ax, Px), (Ay, Py) = _grid(ax, px), _grid(ay, py)
     Bx, By = _grid(bx, px)[0], _grid(by, py)[0]
+    return sq_dist_point_segment_pairs(Ax, Ay, Bx, By, Px, Py)
+
+
+def sq_dist_point_segment_pairs(Ax, Ay, Bx, By, Px, Py) -> IntervalArray:
+    """The same enclosure elementwise: point (Px, Py) against segment [A, B], arrays of one (broadcastable)
+    shape — the pairs a spatial index kept (:func:`amapf_verify.geometry.batch.near_pairs`), not a whole grid."""
     dx, dy = Bx - Ax, By - Ay
     wx, wy = Px - Ax, Py - Ay
     vx, vy = Px - Bx, Py - By
@@ -90,6 +101,28 @@ class PieceBatch:
             self.aa = points_ia(K, [a.start for a in arcs])
             self.ab = points_ia(K, [a.end for a in arcs])
             self.ar = enclose(K, [a.radius_sq for a in arcs])
+
+    def box(self):
+        """(xlo, ylo, xhi, yhi): doubles enclosing every piece (an arc by its whole circle)."""
+        parts = []  # (xs, ys) interval arrays whose hull holds the pieces
+        if self.seg_idx:
+            parts += [self.sa, self.sb]
+        if self.arc_idx:
+            rho = self.ar.sqrt()
+            (cx, cy) = self.ac
+            parts += [(cx - rho, cy - rho), (cx + rho, cy + rho)]
+        return (min(x.lo.min() for x, _ in parts), min(y.lo.min() for _, y in parts),
+                max(x.hi.max() for x, _ in parts), max(y.hi.max() for _, y in parts))
+
+
+def within_reach(px: IntervalArray, py: IntervalArray, box, reach: float):
+    """Mask of the points whose enclosures come within ``reach`` of the box in both x and y (the box widened with
+    outward rounding): every point left out is surely farther than ``reach`` from everything in the box."""
+    x0, y0, x1, y1 = box
+    with np.errstate(over="ignore", invalid="ignore"):
+        x0, y0 = np.nextafter(x0 - reach, -INF), np.nextafter(y0 - reach, -INF)
+        x1, y1 = np.nextafter(x1 + reach, INF), np.nextafter(y1 + reach, INF)
+    return ~((px.hi < x0) | (px.lo > x1) | (py.hi < y0) | (py.lo > y1))
 
 
 def sq_dist_to_points(batch: PieceBatch, px: IntervalArray, py: IntervalArray) -> IntervalArray:

@@ -3,10 +3,18 @@ at distance ≥ 2r from every standing centre (eq. 2 of the paper for one moving
 
 from __future__ import annotations
 
+import math
+
+import numpy as np
+
 from ..geometry.distances import sq_dist_point_piece
 from ..numbers.filtered import judge
-from .certificate import gap_violation
-from .filter import PieceBatch, points_ia, sq_dist_to_points
+from .certificate import Minimum, gap_violation
+from .filter import PieceBatch, points_ia, sq_dist_to_points, within_reach
+
+#: standing agents farther than √PRUNE_FACTOR · 2r from the box of a move are not measured: they can neither
+#: violate nor hold the minimum once some gap within that reach is known (otherwise the move is measured against all)
+PRUNE_FACTOR = 16
 
 
 def check_move_against_standing(K, move_index, agent, pieces, usable, standing, positions, bound, required,
@@ -20,16 +28,32 @@ def check_move_against_standing(K, move_index, agent, pieces, usable, standing, 
         return 0
     batch = PieceBatch(K, [pieces[k] for k in keep])
     px, py = standing_ia if standing_ia is not None else points_ia(K, [positions[b] for b in standing])
-    enclosure = sq_dist_to_points(batch, px, py)
 
-    def exact_sq(i, j):
-        return sq_dist_point_piece(K, positions[standing[j]], batch.pieces[i])
+    def measure(cols):
+        """Judge the move against the standing agents ``standing[cols]``: (their minimum, violations, count)."""
+        found, violations = Minimum(K), []
+        found.hi = minimum.hi  # a candidate above the minimum so far is not worth an exact evaluation
+        enclosure = sq_dist_to_points(batch, px.take(cols), py.take(cols))
 
-    def where(i, j):
-        return {"move": move_index, "agent": agent, "piece": keep[i], "other_agent": int(standing[j])}
+        def exact_sq(i, j):
+            return sq_dist_point_piece(K, positions[standing[cols[j]]], batch.pieces[i])
 
-    def violated(i, j, sq):
-        out.append(gap_violation(K, "agent_gap", lambda d: f"agent {agent} comes within {d} of standing agent "
-                                 f"{int(standing[j])}", where(i, j), sq, required))
+        def where(i, j):
+            return {"move": move_index, "agent": agent, "piece": keep[i], "other_agent": int(standing[cols[j]])}
 
-    return judge(K, enclosure, bound, exact_sq, violated, minimum, where)
+        def violated(i, j, sq):
+            violations.append(gap_violation(K, "agent_gap", lambda d: f"agent {agent} comes within {d} of standing "
+                                            f"agent {int(standing[cols[j]])}", where(i, j), sq, required))
+
+        return found, violations, judge(K, enclosure, bound, exact_sq, violated, found, where)
+
+    b_hi = K.interval(bound)[1] if K.exact else float(bound)
+    reach = math.nextafter(math.sqrt(PRUNE_FACTOR * b_hi), math.inf)  # ≥ √PRUNE_FACTOR · 2r
+    found, violations, count = measure(np.nonzero(within_reach(px, py, batch.box(), reach))[0])
+    if not found.hi <= math.nextafter(reach * reach, -math.inf):  # no gap surely within reach: measure them all
+        found, violations, more = measure(np.arange(len(standing)))
+        count += more
+    out.extend(violations)
+    if found.sq is not None:
+        minimum.offer(found.sq, found.where)
+    return count

@@ -249,40 +249,84 @@ def pairwise_compare_sq_dist(K, points, bound_sq, block: int = 512):
     return signs, undecided
 
 
-def points_in_polygon(K, points, poly):
+def points_in_polygon(K, points, poly, block: int = 1 << 18):
     """Point location for many points against one polygon: ``(location, undecided)`` with location −1 inside,
     +1 outside (decided entries; points on the boundary are always undecided, as are those for which an orientation
     or a y-comparison the crossing number needs is within rounding) — send undecided ones to
-    :func:`~amapf_verify.geometry.polygons.point_in_polygon`."""
+    :func:`~amapf_verify.geometry.polygons.point_in_polygon`.
+
+    The crossing number of the ray towards +x, every (point, edge) pair at once: points × edges arrays, in blocks
+    of about ``block`` pairs (a polygon of thousands of edges — a map's outer wall — costs a few array operations,
+    not a Python loop over its edges)."""
     P = points_iv(K, points)
-    n = len(P)
-    inside = np.zeros(n, dtype=bool)
+    n, m = len(P), len(poly)
+    V = points_iv(K, poly)
+    nxt = np.roll(np.arange(m), -1)
+    vx, vy = V.x.take(np.arange(m)), V.y.take(np.arange(m))
+    wx, wy = V.x.take(nxt), V.y.take(nxt)
+    dx, dy = wx - vx, wy - vy
+    loc = np.ones(n, dtype=np.int8)
     undecided = np.zeros(n, dtype=bool)
-    m = len(poly)
-    vx = [enclose_scalar(K, v[0]) for v in poly]
-    vy = [enclose_scalar(K, v[1]) for v in poly]
-    # above[i]: vertex i strictly above p (known where decided)
-    above = [_gt0((y.broadcast(P.x.lo) - P.y)) for y in vy]
-    for i in range(m):
-        j = (i + 1) % m
-        ai, bj = above[i], above[j]
-        # skippable: both surely above, or both surely strictly below (p.y − v.y > 0)
-        strictly_below_i = _gt0((P.y - vy[i].broadcast(P.x.lo)))
-        strictly_below_j = _gt0((P.y - vy[j].broadcast(P.x.lo)))
-        skip = ((ai.known & ai.val & bj.known & bj.val)
-                | (strictly_below_i.known & strictly_below_i.val & strictly_below_j.known & strictly_below_j.val))
+    rows = max(1, block // max(1, m))
+
+    def row(a):  # edges along the second axis
+        return IntervalArray(a.lo[None, :], a.hi[None, :])
+
+    for start in range(0, n, rows):
+        sl = slice(start, min(n, start + rows))
+        px, py = IntervalArray(P.x.lo[sl, None], P.x.hi[sl, None]), IntervalArray(P.y.lo[sl, None], P.y.hi[sl, None])
+        ai, bj = _gt0(row(vy) - py), _gt0(row(wy) - py)  # edge ends strictly above p (known where decided)
+        below_i, below_j = _gt0(py - row(vy)), _gt0(py - row(wy))
+        # skippable: both surely above, or both surely strictly below
+        skip = (ai.known & ai.val & bj.known & bj.val) | (below_i.known & below_i.val & below_j.known & below_j.val)
         known_sides = ai.known & bj.known
-        straddle = known_sides & (ai.val != bj.val)
-        dx, dy = (vx[j] - vx[i]), (vy[j] - vy[i])
-        o = _iv_cross(dx.broadcast(P.x.lo), dy.broadcast(P.x.lo),
-                      (P.x - vx[i].broadcast(P.x.lo)),
-                      (P.y - vy[i].broadcast(P.x.lo)))
-        o_pos, o_neg = o.lo > 0, o.hi < 0
-        o_known = o_pos | o_neg
-        relevant = ~skip
-        undecided |= relevant & (~known_sides | ~o_known)
-        flip = straddle & o_known & (o_pos == bj.val)
-        inside ^= flip & ~undecided
-    loc = np.where(inside, -1, 1).astype(np.int8)
+        o = _iv_cross(row(dx), row(dy), px - row(vx), py - row(vy))
+        o_pos = o.lo > 0
+        o_known = o_pos | (o.hi < 0)
+        und = (~skip & (~known_sides | ~o_known)).any(axis=1)
+        flips = (known_sides & (ai.val != bj.val) & o_known & (o_pos == bj.val)).sum(axis=1)
+        loc[sl] = np.where(flips % 2 == 1, -1, 1)
+        undecided[sl] = und
     loc[undecided] = 0
     return loc, undecided
+
+
+def iv_sq_dist_points_segments_paired(P: PointsIv, A: PointsIv, B: PointsIv) -> IntervalArray:
+    """Enclosures of |p_t − [a_t, b_t]|² elementwise (the pairs a spatial index kept, :func:`near_pairs`), the
+    segment's direction enclosed too (not computed exactly as in :func:`iv_sq_dist_point_segment`): where
+    0 < t < |d|² surely, ((p − a) × d)²/|d|²; where surely outside, the nearer end; where undecided, between the
+    two (the line is never farther than the segment, the segment never farther than its nearer end)."""
+    ends = iv_sq_dist_point_point(P, A.x, A.y).minimum(iv_sq_dist_point_point(P, B.x, B.y))
+    dx, dy = B.x - A.x, B.y - A.y
+    ex, ey = P.x - A.x, P.y - A.y
+    t = ex * dx + ey * dy
+    L = _sq_norm(dx, dy)
+    perp = (_iv_cross(dx, dy, ex, ey).square() / L).nonneg()
+    outside = (t.hi <= 0) | (t.lo >= L.hi)
+    inside = (t.lo > 0) & (t.hi < L.lo)
+    mixed = IntervalArray(np.minimum(perp.lo, ends.lo), ends.hi)
+    on_foot = IntervalArray(perp.lo, np.minimum(perp.hi, ends.hi))
+    return IntervalArray.where(outside, ends, IntervalArray.where(inside, on_foot, mixed))
+
+
+def near_pairs(query_boxes, tree_boxes, reach: float):
+    """(query, tree) index arrays, sorted (row-major order), of every pair of boxes ``(xlo, ylo, xhi, yhi)`` within
+    ``reach`` of each other in both x and y — a superset of the pairs of things inside them at distance ≤ reach.
+    The query boxes are widened by ``reach`` with outward rounding and intersected with the tree boxes by
+    shapely's STRtree, whose envelope test only compares doubles (exact), so a pair left out is surely farther
+    apart than ``reach``.  Non-finite boxes (an unbounded enclosure) give every pair."""
+    import shapely
+
+    n_q, n_t = len(query_boxes[0]), len(tree_boxes[0])
+    if not all(np.isfinite(b).all() for b in (*query_boxes, *tree_boxes)):
+        q, t = np.divmod(np.arange(n_q * n_t, dtype=np.intp), n_t)
+        return q, t
+    if not n_q or not n_t:
+        return np.zeros(0, dtype=np.intp), np.zeros(0, dtype=np.intp)
+    tree = shapely.STRtree(shapely.box(*tree_boxes))
+    with np.errstate(over="ignore", invalid="ignore"):
+        x0, y0 = (np.nextafter(v - reach, -INF) for v in query_boxes[:2])
+        x1, y1 = (np.nextafter(v + reach, INF) for v in query_boxes[2:])
+    q, t = tree.query(shapely.box(x0, y0, x1, y1))
+    order = np.lexsort((t, q))
+    return q[order].astype(np.intp), t[order].astype(np.intp)

@@ -20,6 +20,7 @@ Malformed input — polygons that are not simple or have zero area or repeated v
 
 from __future__ import annotations
 
+import math
 import re
 from dataclasses import dataclass, field
 
@@ -29,7 +30,8 @@ from .. import geometry as G
 from ..errors import MalformedInput
 from ..geometry import batch
 from ..numbers import get_kernel
-from ..numbers.filtered import resolve
+from ..numbers.filtered import decide, resolve
+from ..numbers.interval import enclose_scalar
 from .constants import CLEARANCE, LAST_EXIT_SEPARATION, RELAXED_SEPARATION, SEPARATION
 from .instance import Instance, load_instance
 
@@ -40,21 +42,33 @@ DEFAULT_SEPARATION = RELAXED_SEPARATION
 DEFAULT_CLEARANCE = CLEARANCE
 
 
+#: the named bounds as :func:`parse_bound` computes them through sympy (tests/model/test_validation.py checks the
+#: table against it): the algorithms' own bounds need no sympy import, which costs ~0.9 s in a fresh process
+NAMED_BOUNDS = {"2*sqrt(3)": ("2*sqrt(3)", "12"), "sqrt(5)": ("sqrt(5)", "5"), "4": ("4", "16"),
+                "2*sqrt(2)": ("2*sqrt(2)", "8")}
+
+
 def parse_bound(text, what: str = "separation"):
     """An exactly given non-negative constant: ``(canonical_text, squared_text)``.
 
     Accepts the aliases ``2sqrt3`` / ``sqrt5``, ``NsqrtM`` (N·√M) and any text of the number grammar (``4``,
     ``3.3``, ``7/2``, ``2*sqrt(3)``); numbers are taken as exact.  The square is formed symbolically (sympy), so
     (2√3)² is the integer 12 and comparisons against it stay rational."""
-    import sympy
-
-    from ..numbers import NumberSyntaxError
-
     raw = str(text).strip().replace("√", "sqrt")
     canon = BOUND_ALIASES.get(raw.replace(" ", "").lower())
     if canon is None:
         m = re.fullmatch(r"(\d+(?:\.\d+)?)?\s*sqrt\s*(\d+(?:\.\d+)?)", raw)
         canon = f"{m.group(1) + '*' if m.group(1) else ''}sqrt({m.group(2)})" if m else raw
+    if canon in NAMED_BOUNDS:
+        return NAMED_BOUNDS[canon]
+    return _parse_bound_sympy(raw, canon, what)
+
+
+def _parse_bound_sympy(raw, canon, what):
+    import sympy
+
+    from ..numbers import NumberSyntaxError
+
     S = get_kernel("symbolic")
     try:
         value = S.num(canon)
@@ -261,7 +275,12 @@ def _near_obstacle_pairs(K, P, polys, bound_sq):
 
 
 def _clearance_violations(K, points, polys, clr_sq, stats):
-    """(point, obstacle, squared distance, inside) for every point closer than √clr_sq to an obstacle (or in it)."""
+    """(point, obstacle, squared distance, inside) for every point closer than √clr_sq to an obstacle (or in it).
+
+    Exact kernels: only the point–edge pairs a spatial index (:func:`~amapf_verify.geometry.batch.near_pairs`)
+    finds within reach of the bound are measured in intervals — every other edge is surely farther — and each
+    point is located in the polygons whose box holds it; a (point, obstacle) pair that is not surely clear is
+    decided exactly."""
     out = []
     stats["point_obstacle"] = len(points) * len(polys)
     stats["point_obstacle_exact"] = 0
@@ -269,28 +288,35 @@ def _clearance_violations(K, points, polys, clr_sq, stats):
         return out
     P = batch.points_iv(K, points)
     near_i, near_k = _near_obstacle_pairs(K, P, polys, clr_sq)
-    for k in np.unique(near_k).tolist():
-        poly = polys[k]
-        near = near_i[near_k == k]
-        if not K.exact:
-            for i in near.tolist():
+    if not K.exact:
+        for k in np.unique(near_k).tolist():
+            poly = polys[k]
+            for i in near_i[near_k == k].tolist():  # what float says: the float kernel's own predicates
                 sq = G.sq_dist_point_polygon(K, points[i], poly)
                 if K.cmp(sq, clr_sq) < 0:
                     out.append((i, k, sq, G.point_in_polygon(K, points[i], poly) < 0))
-            continue
-        sub = P.take(near)
-        far_from_edges = np.ones(len(near), dtype=bool)  # every edge surely at ≥ the bound
-        m = len(poly)
-        for e in range(m):
-            s, u = batch.compare_sq_dist_points_segment(K, sub, poly[e], poly[(e + 1) % m], clr_sq)
-            far_from_edges &= ~u & (s >= 0)
-        loc, loc_u = batch.points_in_polygon(K, sub, poly)
-        surely_fine = far_from_edges & ~loc_u & (loc > 0)
-        for idx in np.nonzero(~surely_fine)[0].tolist():
-            i = int(near[idx])
-            stats["point_obstacle_exact"] += 1
-            sq = G.sq_dist_point_polygon(K, points[i], poly)
-            if K.cmp(sq, clr_sq) < 0:
-                out.append((i, k, sq, G.point_in_polygon(K, points[i], poly) < 0))
-    out.sort(key=lambda t: (t[0], t[1]))
+        out.sort(key=lambda t: (t[0], t[1]))
+        return out
+    # every edge of every polygon, the polygon it belongs to, its ends
+    edge_poly = np.repeat(np.arange(len(polys)), [len(poly) for poly in polys])
+    A = batch.points_iv(K, [v for poly in polys for v in poly])
+    B = batch.points_iv(K, [poly[(e + 1) % len(poly)] for poly in polys for e in range(len(poly))])
+    hull = (np.minimum(A.x.lo, B.x.lo), np.minimum(A.y.lo, B.y.lo), np.maximum(A.x.hi, B.x.hi),
+            np.maximum(A.y.hi, B.y.hi))
+    reach = math.nextafter(math.sqrt(K.interval(clr_sq)[1]), math.inf)  # ≥ the bound's distance
+    pi, ei = batch.near_pairs((P.x.lo, P.y.lo, P.x.hi, P.y.hi), hull, reach)
+    stats["point_edge_pairs_measured"] = len(pi)
+    signs, undecided = decide(batch.iv_sq_dist_points_segments_paired(P.take(pi), A.take(ei), B.take(ei)),
+                              enclose_scalar(K, clr_sq))
+    close = undecided | (signs < 0)  # an edge not surely at ≥ the bound
+    suspects = set(zip(pi[close].tolist(), edge_poly[ei[close]].tolist()))
+    for k in np.unique(near_k).tolist():  # a point clear of every edge may still lie inside
+        near = near_i[near_k == k]
+        loc, loc_u = batch.points_in_polygon(K, P.take(near), polys[k])
+        suspects.update((int(i), k) for i in near[loc_u | (loc < 0)].tolist())
+    for i, k in sorted(suspects):
+        stats["point_obstacle_exact"] += 1
+        sq = G.sq_dist_point_polygon(K, points[i], polys[k])
+        if K.cmp(sq, clr_sq) < 0:
+            out.append((i, k, sq, G.point_in_polygon(K, points[i], polys[k]) < 0))
     return out

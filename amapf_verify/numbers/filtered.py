@@ -46,6 +46,15 @@ def judge(K, enclosure: IntervalArray, bound, exact_sq, on_violation, minimum, w
     called for each violated pair.  The running ``minimum`` is offered the pairs whose lower end does not exceed
     the best upper end so far.  ``exact_sq(i, j)`` computes one squared distance in kernel K; ``where(i, j)``
     describes the pair for the certificate.  Returns the number of exact evaluations."""
+    rows, cols = np.indices(np.shape(enclosure.lo))
+    return judge_pairs(K, rows.ravel(), cols.ravel(), enclosure.like(enclosure.lo.ravel(), enclosure.hi.ravel()),
+                       bound, exact_sq, on_violation, minimum, where)
+
+
+def judge_pairs(K, rows, cols, enclosure: IntervalArray, bound, exact_sq, on_violation, minimum, where):
+    """:func:`judge` for a list of pairs (``rows[t]``, ``cols[t]``) with 1-D ``enclosure`` — the pairs a spatial
+    index left of a k × n batch, in row-major order (the order of the offers to the minimum, which keeps the first
+    of equal candidates)."""
     b_lo, b_hi = K.interval(bound) if K.exact else (float(bound), float(bound))
     lo, hi = enclosure.lo, enclosure.hi
     if lo.size == 0:
@@ -59,13 +68,13 @@ def judge(K, enclosure: IntervalArray, bound, exact_sq, on_violation, minimum, w
         return cache[key]
 
     maybe = ~(lo >= b_hi)  # not decided safe: undecided or decided violated
-    for i, j in zip(*np.nonzero(maybe)):
-        i, j = int(i), int(j)
-        if hi[i, j] < b_lo or K.cmp(value(i, j), bound) < 0:
+    for t in np.nonzero(maybe)[0]:
+        i, j = int(rows[t]), int(cols[t])
+        if hi[t] < b_lo or K.cmp(value(i, j), bound) < 0:
             on_violation(i, j, value(i, j))
     finite = hi[~np.isnan(hi)]
     cut = min(minimum.hi, float(finite.min())) if finite.size else np.inf
-    for i, j in zip(*np.nonzero(~(lo > cut))):  # NaN lower ends stay candidates
-        i, j = int(i), int(j)
+    for t in np.nonzero(~(lo > cut))[0]:  # NaN lower ends stay candidates
+        i, j = int(rows[t]), int(cols[t])
         minimum.offer(value(i, j), where(i, j))
     return len(cache)

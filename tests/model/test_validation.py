@@ -16,7 +16,7 @@ from hypothesis import strategies as st
 from amapf_verify.cli import main
 from amapf_verify.errors import MalformedInput
 from amapf_verify.model import Instance, ValidationResult, validate
-from amapf_verify.model.validation import parse_bound
+from amapf_verify.model.validation import NAMED_BOUNDS, _parse_bound_sympy, parse_bound
 from amapf_verify.numbers import get_kernel
 
 # 2√3 = 3.46410161513775458705…
@@ -94,6 +94,17 @@ def test_clearance_exactly_sqrt5_is_valid(exact_kernel):
     assert not validate(j, kernel=exact_kernel.name).valid
 
 
+def test_far_from_every_edge_yet_inside(kernel):
+    """Only edges near a point are measured: a goal deep inside a big obstacle (50 from every edge) is still
+    inside it, and a start near a long slanted edge (its ends far away) is still too close to it."""
+    big = [[0, 0], [100, 0], [100, 100], [0, 100]]
+    slanted = [[200, 0], [400, 201], [400, 0]]
+    i = inst([[300, "101.5"]], [[50, 50]], [big, slanted])
+    r = validate(i, kernel=kernel)
+    got = sorted((v.kind, v.points, v.obstacle, v.inside) for v in r.violations)
+    assert got == [("clearance", (("goal", 0),), 0, True), ("clearance", (("start", 0),), 1, False)]
+
+
 def test_touching_grid_obstacles():
     cells = [[[x, y], [x + 1, y], [x + 1, y + 1], [x, y + 1]] for x in range(5) for y in range(5)]
     ok = inst([[-3, 2]], [[8, 2]], cells)
@@ -112,6 +123,11 @@ def test_parse_bound(text, canon, square):
     assert c == canon
     if square is not None:
         assert sq == square
+
+
+@pytest.mark.parametrize("canon", sorted(NAMED_BOUNDS))
+def test_named_bounds_table_is_what_sympy_computes(canon):
+    assert NAMED_BOUNDS[canon] == _parse_bound_sympy(canon, canon, "separation")
 
 
 @pytest.mark.parametrize("text", ["abc", "-1", "sqrt(-2)", "1/0", ""])
