@@ -249,6 +249,25 @@ def pairwise_compare_sq_dist(K, points, bound_sq, block: int = 512):
     return signs, undecided
 
 
+def compare_sq_dist_point_pairs(K, points, i, j, bound_sq):
+    """sign(|p_i − p_j|² − bound_sq) for the pairs (i[t], j[t]): ``(signs, undecided)`` as 1-D arrays — the
+    semi-static stage of :func:`pairwise_compare_sq_dist`, then intervals for what it leaves, on just these pairs
+    (those :func:`near_pairs` finds within reach, say)."""
+    P = points_iv(K, points)
+    bound = enclose_scalar(K, bound_sq)
+    mx, my = P.x.lo, P.y.lo
+    with np.errstate(over="ignore", invalid="ignore"):
+        wx = np.where(P.x.hi == P.x.lo, 0.0, np.nextafter(P.x.hi - P.x.lo, INF))
+        wy = np.where(P.y.hi == P.y.lo, 0.0, np.nextafter(P.y.hi - P.y.lo, INF))
+        signs, undecided = _semi_static_sq_dist(mx[i], wx[i], my[i], wy[i], mx[j], wx[j], my[j], wy[j],
+                                                bound.lo, bound.hi)
+    t = np.nonzero(undecided)[0]
+    if len(t):
+        a, b = P.take(i[t]), P.take(j[t])
+        signs[t], undecided[t] = decide(_sq_norm(a.x - b.x, a.y - b.y), bound)
+    return signs, undecided
+
+
 def points_in_polygon(K, points, poly, block: int = 1 << 18):
     """Point location for many points against one polygon: ``(location, undecided)`` with location −1 inside,
     +1 outside (decided entries; points on the boundary are always undecided, as are those for which an orientation

@@ -8,9 +8,11 @@ Requirements (paper §3, eq. 4–5; §4 relaxes the first): with disc radius r,
    the instance has ``bounds``, inside the box at distance ≥ √5·r from its sides (outside the box is obstacle).
 
 Every comparison is of a squared distance with an exactly given squared bound (sep²r², 5r²), decided by the
-chosen kernel.  For the ``exact`` and ``symbolic`` kernels the O(m²) pair test and the point–obstacle tests run
-through the numpy interval filters of :mod:`amapf_verify.geometry.batch` first, and only the pairs they cannot
-decide go to the exact predicate (:func:`amapf_verify.numbers.filtered.resolve`, the filter-then-exact scheme the
+chosen kernel.  Only the pairs of points and the point–edge pairs that a spatial index (shapely's STRtree,
+:func:`amapf_verify.geometry.batch.near_pairs`) finds within reach of the bound are measured — every other one is
+surely farther — so both tests are O(m log m) rather than O(m²) and O(m·edges).  For the ``exact`` and
+``symbolic`` kernels they run through the numpy interval filters of :mod:`amapf_verify.geometry.batch` first, and
+only the pairs they cannot decide go to the exact predicate (:func:`amapf_verify.numbers.filtered.resolve`, the filter-then-exact scheme the
 certifier's batches use too); ``float`` evaluates the plain float predicate (what float says).
 
 Malformed input — polygons that are not simple or have zero area or repeated vertices — raises
@@ -200,30 +202,38 @@ def validate(instance, separation=DEFAULT_SEPARATION, clearance=DEFAULT_CLEARANC
 
 
 def _separation_violations(K, points, sep_sq, stats):
-    """(i, j, squared distance) for every pair i < j closer than √sep_sq, in (i, j) order."""
+    """(i, j, squared distance) for every pair i < j closer than √sep_sq, in (i, j) order.  Only the pairs a
+    spatial index (:func:`~amapf_verify.geometry.batch.near_pairs`) finds within reach of the bound are measured:
+    every other pair is surely farther apart (O(m log m), not the m² pairs)."""
     n = len(points)
     stats["pairs"] = n * (n - 1) // 2
     if n < 2:
         return []
+    P = batch.points_iv(K, points)
+    bound_hi = K.interval(sep_sq)[1] if K.exact else float(sep_sq)
+    box = (P.x.lo, P.y.lo, P.x.hi, P.y.hi)
+    i, j = batch.near_pairs(box, box, math.nextafter(math.sqrt(bound_hi), math.inf))
+    i, j = i[i < j], j[i < j]
+    stats["pairs_near"] = len(i)
     if not K.exact:
-        # what float says: the float kernel's own predicate, dx·dx + dy·dy against the rounded bound, vectorised
+        # what float says: the float kernel's own predicate, dx·dx + dy·dy against the rounded bound (a pair the
+        # index leaves out has |dx| or |dy| above √bound, so its float square is ≥ the bound too)
         xs = np.array([p[0] for p in points], dtype=float)
         ys = np.array([p[1] for p in points], dtype=float)
-        out = []
-        for i in range(n - 1):
-            dx = xs[i] - xs[i + 1:]
-            dy = ys[i] - ys[i + 1:]
-            sq = dx * dx + dy * dy
-            for j in np.nonzero(sq < sep_sq)[0].tolist():
-                out.append((i, i + 1 + j, float(sq[j])))
+        dx, dy = xs[i] - xs[j], ys[i] - ys[j]
+        sq = dx * dx + dy * dy
         stats["pairs_float"] = stats["pairs"]
-        return out
-    signs, undecided = batch.pairwise_compare_sq_dist(K, points, sep_sq)
+        return [(int(i[t]), int(j[t]), float(sq[t])) for t in np.nonzero(sq < sep_sq)[0].tolist()]
+    signs, undecided = batch.compare_sq_dist_point_pairs(K, P, i, j, sep_sq)
     stats["pairs_exact"] = int(undecided.sum())
     stats["pairs_filtered"] = stats["pairs"] - stats["pairs_exact"]
-    exact = resolve(signs, undecided, lambda ij: G.compare_sq(K, G.squared_distance(K, points[ij[0]], points[ij[1]]),
-                                                               sep_sq))
-    return [(i, j, G.squared_distance(K, points[i], points[j])) for i, j in np.argwhere(exact < 0).tolist()]
+
+    def exact_sign(t):
+        return G.compare_sq(K, G.squared_distance(K, points[i[t]], points[j[t]]), sep_sq)
+
+    exact = resolve(signs, undecided, exact_sign)
+    return [(int(i[t]), int(j[t]), G.squared_distance(K, points[i[t]], points[j[t]]))
+            for t in np.nonzero(exact < 0)[0].tolist()]
 
 
 def _by_shape(K, instance, points, polys, found):

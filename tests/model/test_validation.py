@@ -105,6 +105,20 @@ def test_far_from_every_edge_yet_inside(kernel):
     assert got == [("clearance", (("goal", 0),), 0, True), ("clearance", (("start", 0),), 1, False)]
 
 
+@pytest.mark.parametrize("kernel", ["exact", "float"])
+def test_separation_pairs_are_every_close_pair(kernel):
+    """Only pairs near in a spatial index are measured: the violations are still every pair closer than 2√3 r
+    (ground truth: all pairs, exactly; on this 1/8 grid none is at exactly 2√3: 768 is no sum of two squares)."""
+    rng = np.random.default_rng(11)
+    pts = [[f"{x / 8}", f"{y / 8}"] for x, y in rng.integers(0, 400, size=(160, 2))]
+    i = Instance.from_json({"starts": pts[:80], "goals": pts[80:]})
+    got = {(v.points[0], v.points[1]) for v in validate(i, kernel=kernel).violations if v.kind == "separation"}
+    labels = [("start", k) for k in range(80)] + [("goal", k) for k in range(80)]
+    close = {(labels[a], labels[b]) for a in range(160) for b in range(a + 1, 160)
+             if (Fr(pts[a][0]) - Fr(pts[b][0])) ** 2 + (Fr(pts[a][1]) - Fr(pts[b][1])) ** 2 < 12}
+    assert got == close and close
+
+
 def test_touching_grid_obstacles():
     cells = [[[x, y], [x + 1, y], [x + 1, y + 1], [x, y + 1]] for x in range(5) for y in range(5)]
     ok = inst([[-3, 2]], [[8, 2]], cells)
