@@ -129,7 +129,8 @@ def check_clearance(K, obs: Obstacles, items, r_sq, radius, minimum, out):
 
     Only the piece–edge pairs whose boxes come within √PRUNE_FACTOR · r are measured (shapely's STRtree finds
     them); every other pair is farther than that, so it neither violates nor — once a measured pair within that
-    reach is found — holds the minimum.  If none is found, all pairs are measured (the minimum may be far)."""
+    reach is found — holds the minimum.  If none is found, the reach grows fourfold until one is, or every pair is
+    measured."""
     if not items:
         return 0
     ps = [it[3] for it in items]
@@ -141,12 +142,16 @@ def check_clearance(K, obs: Obstacles, items, r_sq, radius, minimum, out):
 
     exact_count = 0
     worst: dict = {}  # (piece, polygon) -> smallest violating squared distance
+    radius_hi = K.interval(radius)[1] if K.exact else float(radius)
+    P = PieceArrays(K, ps)
     if obs.edges:
-        P = PieceArrays(K, ps)
+        measured = {}  # (piece, edge) → exact squared distance, kept when the reach grows
 
         def exact_sq(i, j):
-            _, a, b = obs.edges[j]
-            return sq_dist_piece_segment(K, ps[i], a, b)
+            if (i, j) not in measured:
+                _, a, b = obs.edges[j]
+                measured[(i, j)] = sq_dist_piece_segment(K, ps[i], a, b)
+            return measured[(i, j)]
 
         def violated(i, j, sq):
             key = (i, obs.edges[j][0])
@@ -155,16 +160,17 @@ def check_clearance(K, obs: Obstacles, items, r_sq, radius, minimum, out):
 
         b_hi = K.interval(r_sq)[1] if K.exact else float(r_sq)
         reach = math.nextafter(math.sqrt(PRUNE_FACTOR * b_hi), math.inf)  # ≥ √(PRUNE_FACTOR · r²)
-        rows, cols = near_pairs(P.boxes, boxes(*obs.ea_eb_hull), reach)
-        nearest = Minimum(K)  # the minimum of this batch, offered to ``minimum`` once it is known to be the one
-        exact_count += judge_pairs(K, rows, cols, enclose_pairs(K, obs, P, rows, cols), r_sq, exact_sq, violated,
-                                   nearest, lambda i, j: where_of(i, obs.edges[j][0]))
-        if not nearest.hi <= math.nextafter(reach * reach, -math.inf):  # no pair surely within reach: measure all
-            rows, cols = np.divmod(np.arange(len(ps) * len(obs.edges), dtype=np.intp), len(obs.edges))
+        edge_boxes = boxes(*obs.ea_eb_hull)
+        while True:
+            rows, cols = near_pairs(P.boxes, edge_boxes, reach)
             worst.clear()
-            nearest = Minimum(K)
-            exact_count += judge_pairs(K, rows, cols, enclose_pairs(K, obs, P, rows, cols), r_sq, exact_sq,
-                                       violated, nearest, lambda i, j: where_of(i, obs.edges[j][0]))
+            nearest = Minimum(K)  # the minimum of this batch, offered to ``minimum`` once it is known to be the one
+            judge_pairs(K, rows, cols, enclose_pairs(K, obs, P, rows, cols), r_sq, exact_sq, violated, nearest,
+                        lambda i, j: where_of(i, obs.edges[j][0]))
+            if len(rows) == len(ps) * len(obs.edges) or nearest.hi <= math.nextafter(reach * reach, -math.inf):
+                break
+            reach *= 4  # no pair surely within reach: the least distance may be farther, look farther
+        exact_count += len(measured)
         if nearest.sq is not None:
             minimum.offer(nearest.sq, nearest.where)
         # a piece far from every edge of a polygon may still lie inside it: its start, located in each polygon
@@ -194,7 +200,9 @@ def check_clearance(K, obs: Obstacles, items, r_sq, radius, minimum, out):
                               f"agent {w['agent']} comes within {{d}} of obstacle {w['obstacle']} "
                               f"(needs {K.to_str(radius)})"))
     if obs.bounds is not None:
-        for i, p in enumerate(ps):
+        for i, (p, gap) in enumerate(zip(ps, _wall_gaps(K, obs.bounds, P.boxes))):
+            if gap > radius_hi and gap * gap * (1 - 2.0 ** -50) > minimum.hi:
+                continue  # surely farther from every wall than r and than the least distance so far
             wd = _wall_distance(K, obs.bounds, p)
             w = where_of(i, "bounds")
             sq = wd * wd if K.sign(wd) > 0 else K.zero
@@ -224,6 +232,17 @@ def piece_extremes(K, p) -> list:
             if arc_contains_direction(K, p, (K.num(ux), K.num(uy))):
                 pts.append((p.center[0] + ux * rho, p.center[1] + uy * rho))
     return pts
+
+
+def _wall_gaps(K, bounds, piece_boxes):
+    """A double lower bound of each piece's distance to the nearest wall (from the pieces' boxes; ≤ 0 when the
+    box reaches a wall)."""
+    x0, y0, x1, y1 = (K.interval(b) if K.exact else (float(b), float(b)) for b in bounds)
+    bx0, by0, bx1, by1 = piece_boxes
+    with np.errstate(over="ignore", invalid="ignore"):
+        gaps = [np.nextafter(bx0 - x0[1], -np.inf), np.nextafter(by0 - y0[1], -np.inf),
+                np.nextafter(x1[0] - bx1, -np.inf), np.nextafter(y1[0] - by1, -np.inf)]
+    return np.minimum(np.minimum(gaps[0], gaps[1]), np.minimum(gaps[2], gaps[3])).tolist()
 
 
 def _wall_distance(K, bounds, piece):

@@ -29,14 +29,19 @@ def check_move_against_standing(K, move_index, agent, pieces, usable, standing, 
     batch = PieceBatch(K, [pieces[k] for k in keep])
     px, py = standing_ia if standing_ia is not None else points_ia(K, [positions[b] for b in standing])
 
+    measured = {}  # (piece, standing agent) → exact squared distance, kept if the move is measured again
+
     def measure(cols):
-        """Judge the move against the standing agents ``standing[cols]``: (their minimum, violations, count)."""
+        """Judge the move against the standing agents ``standing[cols]``: (their minimum, violations)."""
         found, violations = Minimum(K), []
         found.hi = minimum.hi  # a candidate above the minimum so far is not worth an exact evaluation
         enclosure = sq_dist_to_points(batch, px.take(cols), py.take(cols))
 
         def exact_sq(i, j):
-            return sq_dist_point_piece(K, positions[standing[cols[j]]], batch.pieces[i])
+            key = (i, int(standing[cols[j]]))
+            if key not in measured:
+                measured[key] = sq_dist_point_piece(K, positions[key[1]], batch.pieces[i])
+            return measured[key]
 
         def where(i, j):
             return {"move": move_index, "agent": agent, "piece": keep[i], "other_agent": int(standing[cols[j]])}
@@ -45,15 +50,15 @@ def check_move_against_standing(K, move_index, agent, pieces, usable, standing, 
             violations.append(gap_violation(K, "agent_gap", lambda d: f"agent {agent} comes within {d} of standing "
                                             f"agent {int(standing[cols[j]])}", where(i, j), sq, required))
 
-        return found, violations, judge(K, enclosure, bound, exact_sq, violated, found, where)
+        judge(K, enclosure, bound, exact_sq, violated, found, where)
+        return found, violations
 
     b_hi = K.interval(bound)[1] if K.exact else float(bound)
     reach = math.nextafter(math.sqrt(PRUNE_FACTOR * b_hi), math.inf)  # ≥ √PRUNE_FACTOR · 2r
-    found, violations, count = measure(np.nonzero(within_reach(px, py, batch.box(), reach))[0])
+    found, violations = measure(np.nonzero(within_reach(px, py, batch.box(), reach))[0])
     if not found.hi <= math.nextafter(reach * reach, -math.inf):  # no gap surely within reach: measure them all
-        found, violations, more = measure(np.arange(len(standing)))
-        count += more
+        found, violations = measure(np.arange(len(standing)))
     out.extend(violations)
     if found.sq is not None:
         minimum.offer(found.sq, found.where)
-    return count
+    return len(measured)

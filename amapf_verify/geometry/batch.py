@@ -333,11 +333,11 @@ def near_pairs(query_boxes, tree_boxes, reach: float):
     ``reach`` of each other in both x and y — a superset of the pairs of things inside them at distance ≤ reach.
     The query boxes are widened by ``reach`` with outward rounding and intersected with the tree boxes by
     shapely's STRtree, whose envelope test only compares doubles (exact), so a pair left out is surely farther
-    apart than ``reach``.  Non-finite boxes (an unbounded enclosure) give every pair."""
+    apart than ``reach``.  Non-finite boxes (an unbounded enclosure) or reach give every pair."""
     import shapely
 
     n_q, n_t = len(query_boxes[0]), len(tree_boxes[0])
-    if not all(np.isfinite(b).all() for b in (*query_boxes, *tree_boxes)):
+    if not (np.isfinite(reach) and all(np.isfinite(b).all() for b in (*query_boxes, *tree_boxes))):
         q, t = np.divmod(np.arange(n_q * n_t, dtype=np.intp), n_t)
         return q, t
     if not n_q or not n_t:
