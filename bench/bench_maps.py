@@ -7,13 +7,14 @@ exactly), plan (with the planner's own phases), the pre-write check (what ``amap
 writes: the independent certifier on the plan JSON in memory, ``commands.plan._independent_check`` — the planner's
 own ``check_moves`` is not part of the command, so it is not timed), write, certify (instance and plan read back from
 the files, then the independent exact certifier, as ``amapf-verify check``) — each phase's share of the case, the
-case against the 60 s target (and the subtotal of the ``plan`` command: import and check excluded), and the ratios between cases measured in this run (berlin100 / berlin20 is the agent
+case against the 30 s target (issue 22; issue 10 asked for 60 s), the subtotal of the ``plan`` command (import and
+check excluded), and the ratios between cases measured in this run (berlin100 / berlin20 is the agent
 scaling on one map; berlin20 / room100 the map-size effect).
 
 Without the scenario files, ``--draw SEED`` takes the agents from the importer's seeded draw instead
 (``import_movingai(map, agents=N, seed=SEED)``; the report says so): other agents, so not comparable to a
 ``-random-1.scen`` run, but the same on every run.  ``--profile DIR`` writes a cProfile of every phase to
-``DIR/CASE.PHASE.prof`` and prints its top functions on standard error.
+``DIR/CASE.PHASE.prof`` (and its top 25 functions by cumulative time to ``DIR/CASE.PHASE.txt``).
 
 Each case runs in a child process so that one over ``--time-limit`` is stopped and reported with the phase it was
 in, instead of hanging the run.  The maps are not in the repository: bench/maps/README.md says where they come
@@ -37,7 +38,7 @@ sys.path.insert(0, str(ROOT))
 
 MAPS = ROOT / "bench" / "maps"
 CASES = {"room100": ("room-64-64-8", 100), "berlin20": ("Berlin_1_256", 20), "berlin100": ("Berlin_1_256", 100)}
-TARGET_SECONDS = 60.0
+TARGET_SECONDS = 30.0  # issue 22: Berlin_1_256 with 100 agents end to end
 
 
 # ----- one case (child process) -------------------------------------------------------------------------------

@@ -14,9 +14,9 @@ import numpy as np
 from ..geometry.arcs import arc_contains_direction
 from ..geometry.batch import PointsIv, near_pairs, points_in_polygon
 from ..geometry.containment import point_in_polygon
-from ..geometry.distances import sq_dist_piece_segment
+from ..geometry.distances import sq_dist_piece_segment, sq_dist_point_segment
 from ..geometry.pieces import Arc, Segment
-from ..geometry.predicates import points_equal
+from ..geometry.predicates import kmin, points_equal
 from ..numbers.filtered import judge_pairs
 from ..numbers.interval import IntervalArray, enclose
 from .certificate import Minimum, Violation, depth_in_r, measure, shortfall
@@ -90,26 +90,37 @@ def _at(pts, idx):
     return pts[0].take(idx), pts[1].take(idx)
 
 
-def enclose_pairs(K, obs: Obstacles, P: PieceArrays, rows, cols) -> IntervalArray:
+def enclose_pairs(K, obs: Obstacles, P: PieceArrays, rows, cols):
     """Enclosures of the squared distance from piece ``rows[t]`` to edge ``cols[t]``.  Segments: the four
     end-to-other distances, or [0, ·] unless one segment is decided strictly on one side of the other's line.
-    Arcs: at least (dist(centre, edge) − ρ)², at most the distance of either end of the arc."""
+    Arcs: at least (dist(centre, edge) − ρ)², at most the distance of either end of the arc.
+
+    Returns (enclosures, apart, candidates): for segment pairs ``apart[t]`` says the filter proved them apart (so
+    they do not meet) and ``candidates[t]`` which of the four end-to-other distances may be the least — the ones
+    :func:`exact_sq_segment_edge` then computes exactly."""
     lo, hi = np.zeros(len(rows)), np.full(len(rows), np.inf)
+    apart_all, candidates = np.zeros(len(rows), dtype=bool), np.ones((len(rows), 4), dtype=bool)
     C, D = _at(obs.ea, cols), _at(obs.eb, cols)
     seg = ~P.is_arc[rows]
     if seg.any():
         r = rows[seg]
         A, B, Cs, Ds = _at(P.start, r), _at(P.end, r), _at(C, seg), _at(D, seg)
-        d1 = sq_dist_point_segment_pairs(*Cs, *Ds, *A)
-        m4 = (d1.minimum(sq_dist_point_segment_pairs(*Cs, *Ds, *B)).minimum(sq_dist_point_segment_pairs(*A, *B, *Cs))
-              .minimum(sq_dist_point_segment_pairs(*A, *B, *Ds)))
+        # the candidates of geometry.distances.sq_dist_segment_segment, in its order: a, b to [c, d]; c, d to [a, b]
+        d = [sq_dist_point_segment_pairs(*Cs, *Ds, *A), sq_dist_point_segment_pairs(*Cs, *Ds, *B),
+             sq_dist_point_segment_pairs(*A, *B, *Cs), sq_dist_point_segment_pairs(*A, *B, *Ds)]
+        m4 = d[0].minimum(d[1]).minimum(d[2]).minimum(d[3])
         # a point piece (an idle agent, a zero-length segment) is just its point: the edge ends measured against a
         # zero-length segment would only widen the enclosure (its direction is undefined in intervals)
         point = P.point[r]
-        m4 = m4.like(np.where(point, d1.lo, m4.lo), np.where(point, d1.hi, m4.hi))
+        m4 = m4.like(np.where(point, d[0].lo, m4.lo), np.where(point, d[0].hi, m4.hi))
         apart = (_same_side(_orient(*A, *B, *Cs), _orient(*A, *B, *Ds))
                  | _same_side(_orient(*Cs, *Ds, *A), _orient(*Cs, *Ds, *B)))
         lo[seg], hi[seg] = np.where(apart, m4.lo, 0.0), m4.hi
+        if K.exact:  # rigorous enclosures only: the float kernel keeps its own predicates, every candidate
+            apart_all[seg] = apart
+            # a candidate whose lower end exceeds another's upper end is surely not the least (NaN: keep all)
+            keep = np.stack([x.lo for x in d], axis=1) <= np.min([x.hi for x in d], axis=0)[:, None]
+            candidates[seg] = keep | ~keep.any(axis=1)[:, None]
     arc = ~seg
     if arc.any():
         r = rows[arc]
@@ -119,7 +130,18 @@ def enclose_pairs(K, obs: Obstacles, P: PieceArrays, rows, cols) -> IntervalArra
         ends = sq_dist_point_segment_pairs(*Ca, *Da, *_at(P.start, r)).minimum(
             sq_dist_point_segment_pairs(*Ca, *Da, *_at(P.end, r)))
         lo[arc], hi[arc] = lower.lo, ends.hi
-    return obs.ea[0].like(lo, hi)
+    return obs.ea[0].like(lo, hi), apart_all, candidates
+
+
+def exact_sq_segment_edge(K, piece, c, d, candidates):
+    """|piece − [c, d]|² for a segment piece the filter proved apart from the edge: exactly what
+    :func:`~amapf_verify.geometry.distances.sq_dist_segment_segment` computes for segments that do not meet (the
+    least of its four end-to-other candidates, the first on ties: the certificate prints its exact text), without
+    the intersection test and with only the ``candidates`` that may be the least."""
+    a, b = piece.start, piece.end
+    terms = [lambda: sq_dist_point_segment(K, a, c, d), lambda: sq_dist_point_segment(K, b, c, d),
+             lambda: sq_dist_point_segment(K, c, a, b), lambda: sq_dist_point_segment(K, d, a, b)]
+    return kmin(K, [term() for term, keep in zip(terms, candidates) if keep])
 
 
 def check_clearance(K, obs: Obstacles, items, r_sq, radius, minimum, out):
@@ -147,10 +169,16 @@ def check_clearance(K, obs: Obstacles, items, r_sq, radius, minimum, out):
     if obs.edges:
         measured = {}  # (piece, edge) → exact squared distance, kept when the reach grows
 
+        batch = {}  # this pass: pair keys (row-major, sorted), and the filter's hints for segment pairs
+
         def exact_sq(i, j):
             if (i, j) not in measured:
                 _, a, b = obs.edges[j]
-                measured[(i, j)] = sq_dist_piece_segment(K, ps[i], a, b)
+                t = int(np.searchsorted(batch["keys"], i * len(obs.edges) + j))
+                if batch["apart"][t]:
+                    measured[(i, j)] = exact_sq_segment_edge(K, ps[i], a, b, batch["candidates"][t])
+                else:
+                    measured[(i, j)] = sq_dist_piece_segment(K, ps[i], a, b)
             return measured[(i, j)]
 
         def violated(i, j, sq):
@@ -165,7 +193,9 @@ def check_clearance(K, obs: Obstacles, items, r_sq, radius, minimum, out):
             rows, cols = near_pairs(P.boxes, edge_boxes, reach)
             worst.clear()
             nearest = Minimum(K)  # the minimum of this batch, offered to ``minimum`` once it is known to be the one
-            judge_pairs(K, rows, cols, enclose_pairs(K, obs, P, rows, cols), r_sq, exact_sq, violated, nearest,
+            enclosure, batch["apart"], batch["candidates"] = enclose_pairs(K, obs, P, rows, cols)
+            batch["keys"] = rows * len(obs.edges) + cols
+            judge_pairs(K, rows, cols, enclosure, r_sq, exact_sq, violated, nearest,
                         lambda i, j: where_of(i, obs.edges[j][0]))
             if len(rows) == len(ps) * len(obs.edges) or nearest.hi <= math.nextafter(reach * reach, -math.inf):
                 break
