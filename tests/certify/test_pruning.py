@@ -76,3 +76,33 @@ def test_an_idle_agent_inside_a_far_obstacle_is_found(kernel):
     p = plan([move(0, 0, (0, 0), [line(0, 6)])])
     cert = certify(inst, p, kernel=kernel)
     assert [(v.check, v.agent, v.obstacle) for v in cert.violations] == [("clearance", 1, 0)]
+
+
+def test_segment_shortcut_is_the_geometry_minimum():
+    """Segments the filter proves apart from an edge skip the intersection test and the candidates proved larger:
+    the exact value — and its text, which certificates print — is still geometry's sq_dist_segment_segment."""
+    import numpy as np
+
+    from amapf_verify.geometry.pieces import Segment
+    from amapf_verify.model import load_instance
+
+    K = get_kernel("exact")
+    s2, s3 = K.sqrt(K.num(2)), K.sqrt(K.num(3))
+    rng = np.random.default_rng(5)
+    pieces = []
+    for x0, y0, x1, y1 in rng.integers(-6, 7, size=(40, 4)).tolist():
+        a, b = (K.num(x0) + s2 / 3, K.num(y0) - s3 / 5), (K.num(x1) - s3 / 7, K.num(y1) + s2)
+        pieces.append(Segment(a, b))
+    pieces.append(Segment((s2, s3), (s2, s3)))  # a point piece
+    inst = load_instance({"radius": 1, "starts": [[50, 50]], "goals": [[50, 50]],
+                          "obstacles": [[[0, 0], [3, 1], [1, 4]], [[-5, -5], [-2, -5], [-2, -1], [-5, "-1.5"]]]})
+    obs = clearance.Obstacles(K, inst)
+    P = clearance.PieceArrays(K, pieces)
+    rows, cols = np.divmod(np.arange(len(pieces) * len(obs.edges)), len(obs.edges))
+    _, apart, candidates = clearance.enclose_pairs(K, obs, P, rows, cols)
+    assert apart.sum() > len(rows) // 2 and (~candidates[apart]).any()  # the shortcut and the skips are used
+    for t in np.nonzero(apart)[0].tolist():
+        _, c, d = obs.edges[cols[t]]
+        p = pieces[rows[t]]
+        got = clearance.exact_sq_segment_edge(K, p, c, d, candidates[t])
+        assert K.to_str(got) == K.to_str(G.sq_dist_segment_segment(K, p.start, p.end, c, d))
