@@ -3,6 +3,12 @@ polygons, edges and interiors — eq. 1, B_r(x) ∩ O = ∅) and at distance ≥
 
 A piece is at distance ≥ r from a polygon exactly when it is at distance ≥ r from every edge and does not lie
 inside it (a piece at positive distance from every edge crosses none, so one of its points tells inside from out).
+
+Only what is near is measured: the piece–edge pairs whose boxes come within a reach of a few r (shapely's STRtree,
+:func:`~amapf_verify.geometry.batch.near_pairs`), enclosed in intervals, computed exactly where the enclosure cannot
+decide; a far pair can neither violate nor — once a nearer pair is known — hold the minimum.  A piece is located in
+the polygons whose box holds its start (one array pass, exactly where that cannot tell), and measured against the
+walls unless its box is surely farther from them than r and than the least distance so far.
 """
 
 from __future__ import annotations
@@ -58,8 +64,8 @@ def _same_side(o1: IntervalArray, o2: IntervalArray):
     return ((o1.lo > 0) & (o2.lo > 0)) | ((o1.hi < 0) & (o2.hi < 0))
 
 
-#: pairs of a piece and an edge whose boxes are farther apart than √PRUNE_FACTOR · r are never measured (they can
-#: neither violate nor hold the minimum once a pair within that reach is found — otherwise all are measured)
+#: pairs of a piece and an edge whose boxes are farther apart than √PRUNE_FACTOR · r are not measured (they can
+#: neither violate nor hold the minimum once a pair within that reach is found — until then the reach grows)
 PRUNE_FACTOR = 16
 
 
@@ -73,8 +79,8 @@ class PieceArrays:
         self.end = points_ia(K, [p.end for p in pieces])
         arcs = [p for p in pieces if isinstance(p, Arc)]
         (sx, sy), (ex, ey) = self.start, self.end
-        x0, y0, x1, y1 = np.minimum(sx.lo, ex.lo), np.minimum(sy.lo, ey.lo), np.maximum(sx.hi, ex.hi), np.maximum(
-            sy.hi, ey.hi)
+        x0, y0 = np.minimum(sx.lo, ex.lo), np.minimum(sy.lo, ey.lo)
+        x1, y1 = np.maximum(sx.hi, ex.hi), np.maximum(sy.hi, ey.hi)
         if arcs:
             self.centre = points_ia(K, [p.center for p in arcs])
             self.rho = enclose(K, [p.radius_sq for p in arcs]).sqrt()
