@@ -287,6 +287,114 @@ def check_instance(instance_json: dict, sep) -> dict:
 
 
 # ================================================================================================================
+# with filled goals below 2√2: a state with no standalone goal above 4/√3 (the two-disc 2-cycle)
+# ================================================================================================================
+#: the largest separation at which :func:`two_disc_state` is certified here (exact check, docs/proofs.md)
+SIGMA_FILLED_REFUTED = sp.Rational(493, 200)
+#: the radial one-disc family refutes the key inequality for every σ below √(4 + (2√3 − 2π/3)²) (outside the
+#: number grammar: π); its float value, for reports
+SIGMA_ONE_DISC_KEY_TEXT = "sqrt(4 + (2*sqrt(3) - 2*pi/3)^2)"
+SIGMA_ONE_DISC_KEY_FLOAT = (4 + (2 * 3**0.5 - 2 * 3.141592653589793 / 3) ** 2) ** 0.5
+
+TWO_DISC_NOTE = """\
+The failure mode of the key inequality with a filled goal (a disc of radius 2r round o, |to| ≥ σ): γ wraps the
+disc and leaves it at p for t, |pt| = √(|to|² − 4) ≈ √(σ² − 4) < 2.  A goal t′ sits radially outside p at
+|pt′| = ρ − 2 < 2 (so γ blocks t′), |t′o| = ρ close to 4.  The geodesic from s to t′ cannot go radially: it leaves
+the circle at t′'s own tangent point, acos(2/ρ) before p, and saves only 2·acos(2/ρ) of arc for a tangent of
+√(ρ² − 4).  So g(s,t′) − g(s,t) = √(ρ² − 4) − 2·acos(2/ρ) − |pt|, which tends to 2√3 − 2π/3 − √(σ² − 4) as ρ → 4:
+positive for σ < √(4 + (2√3 − 2π/3)²) ≈ 2.42407.  Two such agents A, B whose goals block each other's paths
+(each wraps its own filled disc: t_B radially outside p_A and t_A radially outside p_B, the right triangles
+p_A t_A t_B and p_B t_B t_A on one Thales circle, mirror images) make a 2-cycle whose swap is *dearer* than the
+identity, and where the second disc also lengthens the other agent's swap path, the state survives above 2.424."""
+
+
+def two_disc_state(sep, rho: float = 3.99, slack: float = 0.01, back: float = 1.5, tangent: float = 3.0,
+                   digits: int = 6) -> dict:
+    """The 2-cycle state with two filled goals at separation ``sep`` (floats only build it; :func:`check_state`
+    decides it exactly).  Goals 0, 1 (t_A, t_B) and starts 0, 1 (s_A, s_B) remain; goals 2, 3 are the filled discs
+    o_1, o_2, whose agents (starts 2, 3) are placed far away, as if they had moved.  ``rho`` = |t_B o_1| = |t_A o_2|
+    (< 4, so each goal is within 2r of the other path); |p_A t_A| = √(σ² − (ρ − 2)²) + ``slack``; each start lies
+    ``back`` radians back along its circle from p and then ``tangent`` back on the tangent there."""
+    import math
+    from fractions import Fraction
+
+    sig = float(sep)
+    r2 = rho - 2
+    ell = math.sqrt(sig**2 - r2**2) + slack
+    h = math.hypot(r2, ell)
+    tA, tB = (0.0, 0.0), (h, 0.0)
+    pA = (ell * ell / h, ell * r2 / h)  # on the Thales circle over t_A t_B: |p_A t_A| = ell, |p_A t_B| = ρ − 2
+    o1 = (pA[0] + 2 * (pA[0] - tB[0]) / r2, pA[1] + 2 * (pA[1] - tB[1]) / r2)
+    pB, o2 = (h - pA[0], pA[1]), (h - o1[0], o1[1])  # the mirror image in the perpendicular bisector of t_A t_B
+
+    def start_behind(o, p, goal):
+        """``back`` rad back along the circle from p (against the travel towards ``goal``), then ``tangent``."""
+        ux, uy = (p[0] - o[0]) / 2, (p[1] - o[1]) / 2
+        sg = 1 if ux * (goal[1] - p[1]) - uy * (goal[0] - p[0]) > 0 else -1
+        th = math.atan2(uy, ux) - sg * back
+        q = (o[0] + 2 * math.cos(th), o[1] + 2 * math.sin(th))
+        return (q[0] + tangent * sg * math.sin(th), q[1] - tangent * sg * math.cos(th))
+
+    sA, sB = start_behind(o1, pA, tA), start_behind(o2, pB, tB)
+    den = 10**digits
+
+    def qp(p):
+        return [str(Fraction(round(p[0] * den), den)), str(Fraction(round(p[1] * den), den))]
+
+    gone = [(o1[0] - 30, -40.0), (o2[0] + 30, -40.0)]  # the agents that filled o_1, o_2: far from everything
+    return {"name": f"two filled goals, 2-cycle without a standalone goal (separation {value_text(sp.sympify(sep))})",
+            "radius": 1, "obstacles": [], "starts": [qp(p) for p in (sA, sB, *gone)],
+            "goals": [qp(p) for p in (tA, tB, o1, o2)]}
+
+
+def check_state(instance_json: dict, filled, sep) -> dict:
+    """Exact check that a *state* refutes the standalone-goal claim at separation ``sep``: the instance (every
+    start and goal, the filled ones included) validated at ``sep``, the goals ``filled`` filled (B_2r leaves F)
+    with their agents gone, and then every optimal assignment of the rest examined
+    (:mod:`amapf_verify.certify.theorem5` on the planner's exact tangent-graph geodesics, as
+    ``plan --allow-below-bound`` does on a planner state)."""
+    from amapf_verify.certify.theorem5 import examine
+    from amapf_verify.model import load_instance
+    from amapf_verify.model.validation import validate
+    from planner.algorithm import _Planner
+    from planner.theorem5_state import planner_state_costs
+
+    inst = load_instance(instance_json)
+    val = validate(inst, separation=value_text(sp.sympify(sep)), clearance=CLEARANCE, kernel="exact")
+    p = _Planner(inst, "relaxed", "exact", False, False)
+    for g in filled:  # the agent with start index g reached goal g (step 5) and left
+        p.fs.fill(g)
+        p.rem_goals.remove(g)
+        p.rem_starts.remove(g)
+    goals, paths, costs = planner_state_costs(p)
+    res = examine(goals, inst.radius, paths, costs)
+    ok = val.valid and res["verdict"] == "no-standalone-goal"
+    return {"refutes": ok, "valid_at_sep": val.valid, "verdict": res["verdict"], "reason": res["reason"],
+            "filled_goals": list(filled),
+            "scope": "a state (filled goals as discs of radius 2r, centres >= sep from every remaining start and goal "
+                     "and from each other), not shown reachable by the planner from an initial instance",
+            "optimal_assignments": [{k: a[k] for k in ("assignment", "optimal", "cost_interval", "standalone_goals",
+                                                      "blocked")} for a in res["assignments"]]}
+
+
+def filled_counterexample(sep) -> "dict | None":
+    """An exactly checked two-disc state without a standalone goal at separation ``sep`` (4/√3 ≤ sep ≤
+    :data:`SIGMA_FILLED_REFUTED`), or None.  A state valid at σ is valid at every smaller separation, so the one
+    built at the top of the range serves every ``sep`` in it."""
+    sep = sp.sympify(sep)
+    if bool(sep > SIGMA_FILLED_REFUTED):
+        return None
+    build_at = SIGMA_FILLED_REFUTED
+    inst = two_disc_state(build_at, **TWO_DISC_PARAMS)
+    chk = check_state(inst, (2, 3), sep)
+    return {"instance": inst, "filled_goals": [2, 3], "check": chk} if chk["refutes"] else None
+
+
+#: the construction parameters certified at :data:`SIGMA_FILLED_REFUTED`
+TWO_DISC_PARAMS = {"rho": 3.997, "slack": 0.003, "back": 0.9, "tangent": 6.0}
+
+
+# ================================================================================================================
 # the theorem: run the chain; the sharp separation
 # ================================================================================================================
 def prove_theorem5(sep, engines=("bnb", "z3", "cvc5"), timeout: float = 30.0, pool=None, search: bool = True,
@@ -326,6 +434,7 @@ def prove_theorem5(sep, engines=("bnb", "z3", "cvc5"), timeout: float = 30.0, po
     counterexample = None
     for s, sts in per_scope.items():
         scope_status[s] = "certified" if all(x == "certified" for x in sts) else "not proved"
+    refuted_by = "exact counterexample instance (hexagram)"
     if "free_space" in scopes and scope_status["free_space"] != "certified" and bool(sep < SIGMA_FREE):
         inst = hexagram(sep)
         chk = check_instance(inst, sep)
@@ -334,10 +443,18 @@ def prove_theorem5(sep, engines=("bnb", "z3", "cvc5"), timeout: float = 30.0, po
             scope_status["free_space"] = "refuted"
             if "obstacles" in scope_status:
                 scope_status["obstacles"] = "refuted"  # an obstacle-free instance is an instance with obstacles
+    if (search and scope_status.get("obstacles") == "not proved" and bool(sep >= SIGMA_FREE)
+            and bool(sep <= SIGMA_FILLED_REFUTED)):
+        state = filled_counterexample(sep)  # the two-disc 2-cycle: the obstacle form fails with filled goals
+        if state is not None:
+            counterexample = state
+            scope_status["obstacles"] = "refuted"
+            refuted_by = ("exact counterexample state: two filled goals, no standalone goal (valid at this separation; "
+                          "reachability by the planner not shown)")
     sts = list(scope_status.values())
     status = ("refuted" if "refuted" in sts else "certified" if all(x == "certified" for x in sts) else "unknown")
     method = {"certified": "lemma chain " + "+".join(sorted({p["lemma"] for p in parts})),
-              "refuted": "exact counterexample instance (hexagram)",
+              "refuted": refuted_by,
               "unknown": "a lemma of the argument fails at this separation; no counterexample known"}[status]
     if status == "certified":
         strongest = {}
@@ -350,6 +467,11 @@ def prove_theorem5(sep, engines=("bnb", "z3", "cvc5"), timeout: float = 30.0, po
                                "'Theorem 5 - The argument'; proofs/theorem5.py)",
                                "each lemma of the chain, by its strongest proof: "
                                + "; ".join(f"{k}: {v}" for k, v in strongest.items())]}]
+    elif status == "refuted" and counterexample is not None and "filled_goals" in counterexample:
+        trusted = [{"engine": "exact counterexample state",
+                    "trusts": ["the exact Theorem 5 check of a state (amapf_verify/certify/theorem5.py)",
+                               "the planner's tangent-graph geodesics as shortest paths (planner/, as for "
+                               "check-theorem5 with obstacles)", "the exact validation of the separation"]}]
     elif status == "refuted":
         trusted = [{"engine": "exact counterexample instance",
                     "trusts": ["the exact free-space Theorem 5 check (amapf_verify/certify/theorem5.py)"]}]
@@ -411,17 +533,33 @@ def sharp_theorem5(engines=("bnb", "z3", "cvc5"), timeout: float = 10.0, best_ob
                                                           "closed_form_status", "just_below")},
             "tight_configuration": "hexagram: goals an equilateral triangle of side 4/√3, each start the outer apex "
                                    "on one side; each goal at height exactly 2r over another path"}
-    obst = {"lower": value_text(SIGMA_FREE),
-            "lower_evidence": "the free-space counterexamples (an obstacle-free instance meets clearance √5)",
+    state = filled_counterexample(SIGMA_FILLED_REFUTED)
+    lower = SIGMA_FILLED_REFUTED if state is not None else SIGMA_FREE
+    obst = {"lower": value_text(lower),
+            "lower_evidence": (("an exact state with two filled goals and two agents (a 2-cycle) without a standalone "
+                                f"goal, valid at {value_text(SIGMA_FILLED_REFUTED)} and so at every smaller "
+                                "separation; that the planner reaches such a state is not shown")
+                               if state is not None else
+                               "the free-space counterexamples (an obstacle-free instance meets clearance √5)"),
+            "lower_kind": "state" if state is not None else "instance",
+            "polygons_only": {"lower": value_text(SIGMA_FREE), "upper": value_text(SIGMA_OBSTACLES),
+                              "note": "without filled goals (the initial state): the free-space hexagram is the best "
+                                      "counterexample known; the chain's t5_entry is what fails below 2√2"},
+            "key_inequality_one_disc": {"supremum": SIGMA_ONE_DISC_KEY_TEXT, "float": SIGMA_ONE_DISC_KEY_FLOAT,
+                                        "note": "the radial one-disc family refutes the key inequality for every "
+                                                "σ below this value (docs/proofs.md); a second disc pushes the "
+                                                "failure of the theorem itself higher"},
+            "filled_state": state,
             "upper": value_text(SIGMA_OBSTACLES) if upper["status"] == "certified" else None,
             "upper_status": upper["status"],
             "upper_evidence": "lemma chain certified at 2√2: " + ", ".join(p["lemma"] for p in upper["chain"]),
             "below_upper": {"sep": value_text(under_sep), "status": under["status"], "failing_lemmas": failing,
                             "counterexamples": {p["lemma"] + " " + str(p["params"]): p["counterexample"]
                                                 for p in under["chain"] if p["counterexample"]}},
-            "counterexample": best_obstacle_counterexample or bel["counterexample"],
+            "counterexample": best_obstacle_counterexample or state or bel["counterexample"],
             "counterexample_note": ("best counterexample known with obstacles: "
                                     + ("found by the cycle search" if best_obstacle_counterexample else
+                                       "the two-disc 2-cycle state" if state is not None else
                                        "the free-space hexagram (no better one found)"))}
     from .families import prove_family
 
@@ -435,5 +573,6 @@ def sharp_theorem5(engines=("bnb", "z3", "cvc5"), timeout: float = 10.0, best_ob
             "seconds": round(time.perf_counter() - t0, 3)}
 
 
-__all__ = ["T5_KEY", "T5_TANGENT", "T5_ENTRY", "SIGMA_FREE", "SIGMA_OBSTACLES", "chain", "hexagram", "check_instance",
-           "prove_theorem5", "sharp_theorem5"]
+__all__ = ["T5_KEY", "T5_TANGENT", "T5_ENTRY", "SIGMA_FREE", "SIGMA_OBSTACLES", "SIGMA_FILLED_REFUTED", "chain",
+           "hexagram", "check_instance", "two_disc_state", "check_state", "filled_counterexample", "prove_theorem5",
+           "sharp_theorem5"]

@@ -383,6 +383,14 @@ def _print_theorem5_sharp(s) -> None:
               f"{kb.get('closed_form')} ({kb.get('closed_form_status')})")
     print(f"sharp theorem5.sep (obstacles, clearance sqrt(5)): in [{o['lower']}, {o['upper']}] "
           f"(upper: {o['upper_status']}; just below it: {', '.join(o['below_upper']['failing_lemmas']) or '-'} fail)")
+    if o.get("lower_kind") == "state":
+        print(f"  lower: {o['lower_evidence']}")
+    if o.get("polygons_only"):
+        p = o["polygons_only"]
+        print(f"  polygons only (no filled goal): in [{p['lower']}, {p['upper']}]")
+    if o.get("key_inequality_one_disc"):
+        k = o["key_inequality_one_disc"]
+        print(f"  key inequality with one filled goal: fails below {k['supremum']} = {k['float']:.6f}")
     for key in ("below_all", "key_below_all"):
         if f.get(key):
             print(f"  {'theorem' if key == 'below_all' else 't5_key'}: {f[key]['text']}")

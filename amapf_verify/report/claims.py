@@ -131,7 +131,11 @@ def theorem5_sharp_text(sharp: dict) -> str:
     if f.get("sharp_status") == "proven for all below":
         text += (f"; sharp: proven for every sep in {family.get('interval')} (the hexagram family, "
                  f"{', '.join(family.get('proven_by') or [])})")
-    text += f"; with obstacles in [{o.get('lower')}, {o.get('upper') or '?'}] (bracketed)"
+    text += f"; with obstacles in [{o.get('lower')}, {o.get('upper') or '?'}] (bracketed"
+    if o.get("lower_kind") == "state":
+        text += ", the lower end by an exact state with two filled goals"
+    poly = o.get("polygons_only") or {}
+    text += (f"; polygons only: [{poly.get('lower')}, {poly.get('upper')}])" if poly else ")")
     return text + f"; paper {sharp.get('paper_value', RELAXED_SEPARATION)}: not sharp"
 
 

@@ -15,8 +15,9 @@ from hypothesis import strategies as st
 from amapf_verify.certify.theorem5 import check_free_space
 from amapf_verify.model import load_instance
 from proofs.engine import prove
-from proofs.theorem5 import (SIGMA_FREE, SIGMA_OBSTACLES, T5_ENTRY, T5_KEY, T5_TANGENT, check_instance, hexagram,
-                             key_counterexample, prove_theorem5)
+from proofs.lemmas import value_text
+from proofs.theorem5 import (SIGMA_FREE, SIGMA_OBSTACLES, T5_ENTRY, T5_KEY, T5_TANGENT, check_instance,
+                             filled_counterexample, hexagram, key_counterexample, prove_theorem5)
 
 BNB = ("bnb",)
 
@@ -89,6 +90,13 @@ def test_theorem_scopes():
     assert at_free["status"] == "certified"
     both = prove_theorem5(SIGMA_FREE, engines=BNB, search=False)
     assert both["status"] == "unknown" and both["scopes"] == {"free_space": "certified", "obstacles": "not proved"}
+    # with the search, the two-disc state refutes the obstacle form at 4/√3 (and up to SIGMA_FILLED_REFUTED)
+    known = {(lem.name, tuple(sorted((k, value_text(sp.sympify(v))) for k, v in P.items()))): r
+             for lem, P, r in both["_raw"]}  # the chain's lemmas are already proved: only the state is new
+    state = prove_theorem5(SIGMA_FREE, engines=BNB, known=known)
+    assert state["status"] == "refuted" and state["scopes"] == {"free_space": "certified", "obstacles": "refuted"}
+    assert state["counterexample"]["filled_goals"] == [2, 3] and state["counterexample"]["check"]["refutes"]
+    assert filled_counterexample(sp.Rational(5, 2)) is None  # above the certified state: nothing claimed
     paper = prove_theorem5(2 * sp.sqrt(3), engines=BNB, search=False)
     assert paper["status"] == "certified"
     below = prove_theorem5(sp.Rational(23, 10), engines=BNB, search=False, scopes=("free_space",))
@@ -224,3 +232,93 @@ def test_examine_balls_undecided_and_decided():
     res = examine(goals2, 1, paths2, tie)
     kinds = {tuple(a["assignment"]): bool(a["standalone_goals"]) for a in res["assignments"]}
     assert set(kinds.values()) == {True, False} and res["verdict"] == "undecided"
+
+
+# ----- with filled goals: the two-disc 2-cycle state ---------------------------------------------------------------
+def _arb(v):
+    from fractions import Fraction
+
+    from flint import arb
+
+    f = Fraction(str(v))
+    return arb(f.numerator) / f.denominator
+
+
+def _seg_dist2(p, a, b):
+    """arb: squared distance from p to [a, b] (the clamping decided with certainty)."""
+    dx, dy = b[0] - a[0], b[1] - a[1]
+    u = ((p[0] - a[0]) * dx + (p[1] - a[1]) * dy) / (dx * dx + dy * dy)
+    if u <= 0:
+        return (p[0] - a[0]) ** 2 + (p[1] - a[1]) ** 2
+    if u >= 1:
+        return (p[0] - b[0]) ** 2 + (p[1] - b[1]) ** 2
+    assert u > 0 and u < 1
+    qx, qy = a[0] + u * dx - p[0], a[1] + u * dy - p[1]
+    return qx * qx + qy * qy
+
+
+def _wraps(P, Q, o):
+    """arb: the two ways round the disc B(o, 2) from P to Q: (length, departure point, arrival point)."""
+    from flint import arb
+
+    two_pi = 2 * arb.pi()
+    out = []
+    for sg in (1, -1):
+        (px, py), (qx, qy) = ((P[0] - o[0], P[1] - o[1]), (Q[0] - o[0], Q[1] - o[1]))
+        dp, dq = (px * px + py * py).sqrt(), (qx * qx + qy * qy).sqrt()
+        a_p = arb.atan2(py, px) + sg * (2 / dp).acos()
+        a_q = arb.atan2(qy, qx) - sg * (2 / dq).acos()
+        span = (a_q - a_p) * sg
+        while span < 0:
+            span += two_pi
+        while span >= two_pi:
+            span -= two_pi
+        assert span > 0, "undecided arc"
+        out.append(((dp * dp - 4).sqrt() + (dq * dq - 4).sqrt() + 2 * span,
+                    (o[0] + 2 * a_p.cos(), o[1] + 2 * a_p.sin()), (o[0] + 2 * a_q.cos(), o[1] + 2 * a_q.sin())))
+    return out
+
+
+def test_two_disc_state_refutes_the_obstacle_form_above_4_over_sqrt3():
+    """The 2-cycle with two filled goals at σ = 12/5 > 4/√3: proved here without the planner.  Each agent's path is
+    its one-disc geodesic round its own filled goal (it misses the other disc, so it is shortest in F, where more
+    obstacles only lengthen paths); the other goal lies within 2 of the point where it leaves the circle; and the
+    swap, bounded below by one-disc geodesics, costs more (arb balls, decided with certainty)."""
+    from proofs.theorem5 import check_state, two_disc_state
+
+    sep = sp.Rational(12, 5)
+    assert sep > SIGMA_FREE
+    inst = two_disc_state(sep)
+    pts = [_sym_point(p) for p in inst["starts"] + inst["goals"]]
+    assert all((a - b).dot(a - b) >= sep**2 for a, b in itertools.combinations(pts, 2))
+    sA, sB, _, _ = [tuple(_arb(c) for c in p) for p in inst["starts"]]
+    tA, tB, o1, o2 = [tuple(_arb(c) for c in p) for p in inst["goals"]]
+    q1, q2 = _sym_point(inst["goals"][2]), _sym_point(inst["goals"][3])
+    assert (q1 - q2).dot(q1 - q2) >= 16  # the circles lie outside each other's discs
+    total_id = 0
+    for s, t, own, other, t_other in ((sA, tA, o1, o2, tB), (sB, tB, o2, o1, tA)):
+        assert _seg_dist2(own, s, t) < 4  # the straight segment is blocked: the path wraps
+        (la, qa, pa), (lb, qb, pb) = _wraps(s, t, own)
+        (length, q, p) = (la, qa, pa) if la < lb else (lb, qb, pb)
+        assert la < lb or lb < la
+        assert _seg_dist2(other, s, q) > 4 and _seg_dist2(other, p, t) > 4  # in F: it misses the other disc
+        assert (t_other[0] - p[0]) ** 2 + (t_other[1] - p[1]) ** 2 < 4  # the other goal is blocked
+        total_id += length
+    swap_lower = 0
+    for s, t, own in ((sA, tB, o1), (sB, tA, o2)):
+        assert _seg_dist2(own, s, t) < 4
+        (la, _, _), (lb, _, _) = _wraps(s, t, own)
+        swap_lower += la if la < lb else lb
+    assert swap_lower > total_id  # the identity is the unique optimum, and no goal of it is standalone
+    chk = check_state(inst, (2, 3), sep)
+    assert chk["refutes"] and [a["assignment"] for a in chk["optimal_assignments"]] == [[0, 1]]
+    assert all(not a["standalone_goals"] for a in chk["optimal_assignments"])
+
+
+def test_two_disc_state_is_decided_not_assumed():
+    """Moved apart (ρ ≥ 4: each goal more than 2r from the other path's circle) the same construction has a
+    standalone goal: the check can say no."""
+    from proofs.theorem5 import check_state, two_disc_state
+
+    chk = check_state(two_disc_state(sp.Rational(12, 5), rho=4.3), (2, 3), sp.Rational(12, 5))
+    assert not chk["refutes"] and chk["verdict"] == "standalone"
