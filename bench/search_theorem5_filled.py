@@ -113,7 +113,7 @@ def search_key(sep: float, starts: int) -> float:
 def main(argv=None) -> int:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--key", default="2.35,2.4,2.42,2.43,2.45,2.5")
-    ap.add_argument("--state", default="12/5,493/200,247/100")
+    ap.add_argument("--state", default="12/5,2471/1000,309/125")
     ap.add_argument("--starts", type=int, default=50, help="random Nelder-Mead starts per separation (--key)")
     a = ap.parse_args(argv)
     print(f"load {os.getloadavg()[0]:.1f}")

@@ -290,7 +290,7 @@ def check_instance(instance_json: dict, sep) -> dict:
 # with filled goals below 2√2: a state with no standalone goal above 4/√3 (the two-disc 2-cycle)
 # ================================================================================================================
 #: the largest separation at which :func:`two_disc_state` is certified here (exact check, docs/proofs.md)
-SIGMA_FILLED_REFUTED = sp.Rational(493, 200)
+SIGMA_FILLED_REFUTED = sp.Rational(2471, 1000)
 #: the radial one-disc family refutes the key inequality for every σ below √(4 + (2√3 − 2π/3)²) (outside the
 #: number grammar: π); its float value, for reports
 SIGMA_ONE_DISC_KEY_TEXT = "sqrt(4 + (2*sqrt(3) - 2*pi/3)^2)"
@@ -391,7 +391,7 @@ def filled_counterexample(sep) -> "dict | None":
 
 
 #: the construction parameters certified at :data:`SIGMA_FILLED_REFUTED`
-TWO_DISC_PARAMS = {"rho": 3.997, "slack": 0.003, "back": 0.9, "tangent": 6.0}
+TWO_DISC_PARAMS = {"rho": 3.9999, "slack": 0.0005, "back": 1.0, "tangent": 6.0}
 
 
 # ================================================================================================================
