@@ -202,7 +202,8 @@ class _Planner:
         self.phases = {"geodesics": 0.0, "graph_builds": 0.0, "assignment": 0.0, "paths": 0.0,
                        "standalone_blocker": 0.0, "constructions": 0.0}
         self.counters = {"columns_computed": 0, "columns_recomputed": 0, "graph_builds": 0, "assignment_rounds": 0,
-                         "dual_widenings": 0, "stale_pairs_verified": 0, "augmentations": 0, "trees_dropped": 0}
+                         "dual_widenings": 0, "stale_pairs_verified": 0, "augmentations": 0, "trees_dropped": 0,
+                         "edges_rejected": 0}
         self.trace_paths = []
         self.iterations = []
         self.certificates = []
@@ -410,12 +411,12 @@ class _Planner:
                 self.phases["paths"] += time.perf_counter() - t0
                 continue
             except EdgeRejected as exc:
-                # the accelerator admitted an edge the exact test rejects: without it every length can only
-                # grow, so the entries stay lower bounds — none is exact any more
+                # the accelerator admitted an edge the exact test rejects: banned, the graph rebuilt without it,
+                # and only the columns whose kept tree uses it lose their exact lengths (_forget_edge)
                 self.banned.add(exc.key)
                 self.graph = None
-                self.exact_at[:] = -1
-                self.path_cache.clear()
+                self.counters["edges_rejected"] += 1
+                self._forget_edge(exc.key)
                 self.phases["paths"] += time.perf_counter() - t0
                 continue
             self.phases["paths"] += time.perf_counter() - t0
@@ -423,6 +424,31 @@ class _Planner:
             if self.record_trace:
                 self._record_certificate()
             return
+
+    def _forget_edge(self, key) -> None:
+        """After the edge ``key`` (node keys u → v) was banned: without it every length can only grow, so a column
+        whose kept shortest-path tree does not use it keeps its exact lengths (its paths are still shortest: the
+        tree is still one of the graph without the edge); a column that uses it, or kept no tree, is a lower
+        bound only.  Before, every column was dropped — on the dense warehouse the float margin run (r' = r + 2B
+        closes the rack gaps of exactly 2r) rejects one edge and recomputed all m columns (docs/planner.md)."""
+        ends = {}  # graph version -> (u, v) node indices of the edge in it (None where it has no such node)
+        for goal in self.rem_goals:
+            tree = self.col_tree.get(goal, False)
+            if tree is False:  # never computed: nothing exact to forget
+                continue
+            uses = tree is None
+            if not uses:
+                g = tree.graph
+                if id(g) not in ends:
+                    found = g.nodes_of(key)
+                    ends[id(g)] = [(u, v) for u in found.get(key[0], ()) for v in found.get(key[1], ())]
+                for u, v in ends[id(g)]:
+                    at = int(np.searchsorted(tree.nodes, u))
+                    uses = uses or (at < len(tree.nodes) and tree.nodes[at] == u and tree.parent[at] == v)
+            if uses:
+                self.exact_at[:, goal] = -1
+                for s in self.rem_starts:
+                    self.path_cache.pop((s, goal), None)
 
     def path_for(self, agent, goal) -> GPath:
         key = (agent, goal)

@@ -572,8 +572,11 @@ class TangentGraph:
             w = np.zeros(0)
             kind = np.zeros(0, dtype=np.int8)
         w = np.maximum(w, 1e-300)
-        if banned:
-            keep = np.array([(self.node_key(a), self.node_key(b)) not in banned for a, b in zip(u, v)], dtype=bool)
+        if banned:  # the few banned edges by their ends' node indices (one key per node, not per edge)
+            at = self.nodes_of({k for edge in banned for k in edge})
+            bad = np.array([x * self.N + y for a, b in banned for x in at.get(a, ()) for y in at.get(b, ())],
+                           dtype=np.int64)
+            keep = ~np.isin(u.astype(np.int64) * self.N + v, bad)
             u, v, w, kind = u[keep], v[keep], w[keep], kind[keep]
         self.edges = (u, v, w, kind)
         self.n_edges = len(u)
@@ -598,6 +601,44 @@ class TangentGraph:
         if kind == 0:
             return ("PT", self.terminal_key(a), self.circle_key(b), which, sense)
         return ("BT", self.circle_key(a), self.circle_key(b), which, end, sense)
+
+    def nodes_of(self, keys) -> dict:
+        """Node key (:meth:`node_key`) -> the node indices of this graph with that key, for the given keys; keys
+        naming no node of this graph are left out.  Vectorised over the nodes (used for the few banned edges)."""
+        nT = self.nT
+        rec, sense = self.Prec[self.node_p[nT:]], self.node_s[nT:]
+        found = {}
+        for key in set(keys):
+            if key[0] == "T":
+                hits = self._terminal_positions(key[1:])
+            else:
+                if key[0] == "PT":  # ("PT", terminal, circle, which, sense)
+                    kind, a, b, which, end, s = 0, self._terminal_positions(key[1]), self._circle_positions(key[2]), \
+                        key[3], None, key[4]
+                else:  # ("BT", circle, circle, which, end, sense)
+                    kind, a, b, which, end, s = 1, self._circle_positions(key[1]), self._circle_positions(key[2]), \
+                        key[3], key[4], key[5]
+                hit = ((rec[:, 0] == kind) & np.isin(rec[:, 1], a) & np.isin(rec[:, 2], b) & (rec[:, 3] == which)
+                       & (sense == s))
+                if end is not None:
+                    hit &= rec[:, 4] == end
+                hits = (nT + np.nonzero(hit)[0]).tolist()
+            if len(hits):
+                found[key] = [int(n) for n in hits]
+        return found
+
+    def _terminal_positions(self, tk) -> list:
+        """Inverse of :meth:`terminal_key` (a list: empty when the terminal is not in this graph)."""
+        kind, i = tk
+        where, offset = (self.starts, 0) if kind == "s" else (self.goals, self.nS)
+        return [offset + k for k, x in enumerate(where) if x == i]
+
+    def _circle_positions(self, ck) -> np.ndarray:
+        """Inverse of :meth:`circle_key`."""
+        kind, i = ck
+        if kind == "v":
+            return np.array([i] if 0 <= i < self.nV else [], dtype=np.int64)
+        return self.nV + np.nonzero(self.own_goal[self.nV:] == i)[0]
 
     def point_key(self, n):
         """The node's point, independent of the sense of travel and of the graph version."""

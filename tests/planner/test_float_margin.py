@@ -133,3 +133,46 @@ def test_the_float_trace_is_rechecked_at_the_radius_it_was_planned_at():
     bad = dict(res.trace, float_margin={"planned_radius": "2"})
     with pytest.raises(MalformedInput, match="planned radius"):
         recheck_trace(instance, bad)
+
+
+def _slot_instance():
+    """Two racks exactly 2r apart (the dense warehouse's rack gaps): at r the slot between them is passable,
+    touching both; at the margin's r' = r + 2B it is closed.  Agent 0's straight path runs through it, the other
+    four are in the open.  (Built here, exactly: ground truth is the exact certifier.)"""
+    from amapf_verify.model import Instance
+
+    starts = [[0, -4]] + [[10 + 4 * k, -4] for k in range(4)]
+    goals = [[0, 4]] + [[10 + 4 * k, 4] for k in range(4)]
+    return Instance.from_json({"name": "slot_2r", "radius": 1,
+                               "obstacles": [[[-3, -1], [-1, -1], [-1, 1], [-3, 1]], [[1, -1], [3, -1], [3, 1], [1, 1]]],
+                               "starts": starts, "goals": goals})
+
+
+def test_margin_closing_a_2r_slot_forgets_only_the_columns_that_use_it():
+    """The margin run rejects the slot's edge (the accelerator admits it, its slack ≫ B): that edge is banned and
+    only the column whose tree used it is recomputed — before, every column was (m of them: on the dense warehouse
+    at m = 1000 that doubled the float plan's time).  The plan still certifies exactly at r."""
+    instance = _slot_instance()
+    ok, res, cert = _float_plan_certifies(instance)
+    assert res.float_margin["applied"] is True
+    assert ok, [v.message for v in cert.violations[:3]]
+    assert res.counters["edges_rejected"] >= 1  # several tangents run through the slot, one rejected at a time
+    # each rejection recomputes the one column whose tree used the edge (before: all m columns, 25 here)
+    assert res.counters["columns_recomputed"] <= res.counters["edges_rejected"]
+
+
+def test_nodes_of_inverts_node_key():
+    from planner.freespace import FreeSpace
+    from planner.geodesics import TangentGraph
+
+    instance = _slot_instance()
+    fs = FreeSpace(get_kernel("float"), instance)
+    fs.fill(2)
+    graph = TangentGraph(fs, [0, 1, 3, 4], [0, 1, 3, 4])
+    keys = [graph.node_key(n) for n in range(graph.N)]
+    assert any(k[0] == "BT" for k in keys) and any(k[0] == "PT" for k in keys)
+    absent = [("T", "s", 2), ("BT", ("v", 99), ("v", 0), 0, 0, 0), ("PT", ("g", 2), ("v", 0), 0, 0)]
+    want = {}
+    for n, k in enumerate(keys):
+        want.setdefault(k, []).append(n)
+    assert graph.nodes_of(keys + absent) == want
