@@ -1,8 +1,8 @@
 """`amapf-verify sweep` — plan → certify → re-check → per-run lemma checks over many instances, on any engine.
 
     amapf-verify sweep (--instances DIR | --movingai MAP [SCEN] --agents 10,20,40 |
-                        --generate --m 4,8,16 --separation 2sqrt3,3.3 [--clearance sqrt5,...] [--obstacles 0,2]
-                                   [--seeds N])
+                        --generate [--family hex|wrap-tiles|wrap-tiles-6] --m 4,8,16 --separation 2sqrt3,3.3
+                                   [--clearance sqrt5,...] [--obstacles 0,2] [--seeds N])
                        [--algorithm relaxed|original] [--kernel K] [--allow-below-bound]
                        [--engine local|processes|dask] [--scheduler ADDRESS] [--workers N] --out DIR
 
@@ -57,13 +57,20 @@ def add_arguments(parser) -> None:
                              "obstacles, seed)")
     parser.add_argument("--agents", default=None, metavar="N,N,...",
                         help="agent counts for --movingai (first usable .scen rows, or a seeded draw)")
+    # the names of amapf_verify.sweep.generate.FAMILIES (not imported here: it loads hypothesis; a test keeps them equal)
+    parser.add_argument("--family", choices=("hex", "wrap-tiles", "wrap-tiles-6"), default="hex",
+                        help="generator family for --generate: hex (tight hexagonal packings with rectangles), "
+                             "wrap-tiles (wrap motifs tiled on the packing, mixed polygons between them: the "
+                             "last-exit plans turn round filled goals) or wrap-tiles-6 (the motif whose step-6 move "
+                             "turns round one); docs/sweep.md (default hex)")
     parser.add_argument("--m", default="4,8", metavar="M,M,...", help="agent counts for --generate (default 4,8)")
     parser.add_argument("--separation", default="2sqrt3,3.3", metavar="S,S,...",
                         help="separations for --generate, exact (2sqrt3, 3.3, 4, 7/2; default 2sqrt3,3.3)")
     parser.add_argument("--clearance", default="sqrt5", metavar="C,C,...",
                         help="clearances from obstacles for --generate (default sqrt5)")
     parser.add_argument("--obstacles", default="0", metavar="K,K,...",
-                        help="rectangular obstacles per generated instance (default 0)")
+                        help="obstacles per generated instance: rectangles (hex), mixed polygons between the "
+                             "tiles (wrap-tiles) (default 0)")
     parser.add_argument("--seeds", type=int, default=5, metavar="N",
                         help="seeds 0..N-1 per combination (--generate; --movingai without SCEN) (default 5)")
     parser.add_argument("--radius", default="1/5", metavar="R", help="disc radius in cells for --movingai")
@@ -86,6 +93,8 @@ def build_tasks(args) -> list:
     from ..sweep import tasks as T
 
     common = (args.algorithm, args.kernel, args.allow_below_bound)
+    if args.family != "hex" and not args.generate:
+        raise MalformedInput("--family chooses the generator of --generate", "--family")
     if args.instances:
         return T.folder_tasks(args.instances, *common)
     if args.movingai:
@@ -94,7 +103,7 @@ def build_tasks(args) -> list:
         raise MalformedInput(f"must be at least 1, got {args.seeds}", "--seeds")
     return T.generated_tasks(_list(args.m, "m", int), _list(args.separation, "separation"),
                              _list(args.clearance, "clearance"), _list(args.obstacles, "obstacles", int),
-                             args.seeds, *common)
+                             args.seeds, *common, family=args.family)
 
 
 def _movingai_tasks(args, common) -> list:

@@ -42,6 +42,7 @@ def empty_row(task: dict) -> dict:
            "lemma_checks_ok": None, "verified": None,
            "cost": None, "lower_bound": None, "cost_gap": None, "cost_gap_per_mr": None, "within_cost_bound": None,
            "steps_5": None, "steps_6a": None, "steps_6b": None,
+           "filled_goal_arcs": None, "wrapping_moves": None, "wrapping_moves_6": None, "wrapping_moves_6b": None,
            "theorem5_verdict": None, "theorem5_iteration": None,
            "violations": None, "violation_kinds": None, "decision_disagreements": None, "lemma_checked": None, "lemma_violations": None,
            "t_validate": None, "t_plan": None, "t_certify": None, "t_recheck": None, "t_lemma_checks": None,
@@ -140,6 +141,8 @@ def _run(task: dict, row: dict) -> None:
     row["violations"] = len(cert.violations)
     kinds = Counter(v.check for v in cert.violations)
     row["violation_kinds"] = ";".join(f"{k}:{n}" for k, n in sorted(kinds.items()))
+    wraps = filled_goal_wraps(instance, plan, [mv.info.get("branch") for mv in res.plan.moves])
+    row.update(wraps)
     report = _timed(row, "t_recheck", lambda: recheck_trace(instance, res.trace, kernel="exact"))
     row["decisions_confirmed"] = bool(report.agrees)
     row["decision_disagreements"] = len(report.disagreements)
@@ -148,6 +151,46 @@ def _run(task: dict, row: dict) -> None:
     row["lemma_checks_ok"] = lemmas[1] == 0
     row["verified"] = row["certified"] and row["decisions_confirmed"] and row["lemma_checks_ok"]
     row["status"] = "verified" if row["verified"] else "not verified"
+
+
+def filled_goal_wraps(instance, plan, branches=None) -> dict:
+    """How often the plan turns round a *filled* goal: arcs of radius 2r centred on a goal filled by an earlier
+    move (decided exactly: the centre equals the goal, the arc's first point is at squared distance 4r² from it),
+    the moves with at least one, and among them the step-6 moves and the "6b" moves (last-exit: the junction P
+    inside B(τ, 2r), the Lemma 5 case) by ``branches`` (the planner's per-move branch, in move order).  A plan's
+    other arcs are round obstacle corners (radius r).  Informative columns (they test no claim)."""
+    from ..model.plan import Arc
+    from ..numbers import get_kernel
+
+    import numpy as np
+
+    K = get_kernel("exact")
+    goals = [(K.num(g[0]), K.num(g[1])) for g in instance.goals]
+    goals_f = np.array([[K.to_float(x), K.to_float(y)] for x, y in goals], dtype=float).reshape(-1, 2)
+    four_r_sq = 4 * K.num(instance.radius) ** 2
+    filled: set = set()
+    arcs = moves = moves_6 = moves_6b = 0
+    for k, mv in enumerate(plan.moves):
+        cur, n = (K.num(mv.path.start[0]), K.num(mv.path.start[1])), 0
+        for pc in mv.path.pieces:
+            to = (K.num(pc.to[0]), K.num(pc.to[1]))
+            if isinstance(pc, Arc):
+                c = (K.num(pc.center[0]), K.num(pc.center[1]))
+                # floats only pick the candidate goals (a centre equal to a goal is within rounding of it);
+                # equality and the radius are decided exactly
+                near = np.nonzero(np.abs(goals_f - [K.to_float(c[0]), K.to_float(c[1])]).max(axis=1) < 1e-6)[0]
+                if any(int(g) in filled and K.sign(c[0] - goals[g][0]) == 0 and K.sign(c[1] - goals[g][1]) == 0
+                       for g in near) and K.sign((cur[0] - c[0]) ** 2 + (cur[1] - c[1]) ** 2 - four_r_sq) == 0:
+                    n += 1
+            cur = to
+        branch = branches[k] if branches is not None and k < len(branches) else None
+        arcs += n
+        moves += n > 0
+        moves_6 += n > 0 and branch in ("6a", "6b")
+        moves_6b += n > 0 and branch == "6b"
+        filled.add(mv.goal)
+    return {"filled_goal_arcs": arcs, "wrapping_moves": moves, "wrapping_moves_6": moves_6,
+            "wrapping_moves_6b": moves_6b}
 
 
 def _no_standalone_goal(row: dict, exc) -> None:

@@ -35,9 +35,10 @@ def _float_value(text: str) -> float:
 
 
 def generated_tasks(ms, separations, clearances, obstacle_counts, seeds: int, algorithm: str, kernel: str,
-                    allow_below_bound: bool) -> list:
-    """One task per combination of the grid and seed 0 … seeds − 1 (see :mod:`.generate`)."""
-    from .generate import bound_squared, generated_instance
+                    allow_below_bound: bool, family: str = "hex") -> list:
+    """One task per combination of the grid and seed 0 … seeds − 1 (see :mod:`.generate`; ``family`` one of
+    ``generate.FAMILIES``).  The hexagonal family's ids and params are those it always had."""
+    from .generate import bound_squared, family_instance
 
     tasks = []
     for sep in separations:
@@ -47,11 +48,15 @@ def generated_tasks(ms, separations, clearances, obstacle_counts, seeds: int, al
             for obs in obstacle_counts:
                 for m in ms:
                     for seed in range(seeds):
-                        inst = generated_instance(m, sep_text, clr_text, obs, seed)
+                        inst = family_instance(family, m, sep_text, clr_text, obs, seed)
                         params = {"source": "generated", "name": inst.name, "m": m, "separation": sep_text,
                                   "separation_value": _float_value(sep_text), "clearance": clr_text,
                                   "obstacles": obs, "seed": seed}
-                        label = _slug(f"gen-m{m}-sep{sep_text}-clr{clr_text}-obs{obs}-s{seed}")
+                        prefix = "gen"
+                        if family != "hex":
+                            params["family"] = family
+                            prefix = f"gen-{family}"
+                        label = _slug(f"{prefix}-m{m}-sep{sep_text}-clr{clr_text}-obs{obs}-s{seed}")
                         tasks.append(_task(label, params, inst.to_json(), algorithm, kernel, allow_below_bound))
     return tasks
 
