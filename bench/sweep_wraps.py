@@ -311,6 +311,37 @@ def find_motifs(m: int, draws: int, rows: int = 5, cols: int = 5, seed: int = 2,
     return found
 
 
+def find_corner_motifs(m: int, draws: int, rows: int = 5, cols: int = 5, seed: int = 8, limit: int = 4) -> list:
+    """Wrap motifs with a polygon: per draw, a mixed polygon (kind, a site of the patch, size 1/4 or 3/8) and m
+    starts and m goals among the sites at clearance ≥ √5 from it (exact); kept when the last-exit plan turns round a
+    filled goal and round a polygon corner.  ``WRAP_CORNER_MOTIFS`` is find_corner_motifs(4, 5000) (its first
+    ``limit`` finds)."""
+    from amapf_verify.model.plan import Arc
+    from amapf_verify.sweep.generate import _mixed_polygon
+
+    a, c = _lattice(8)
+    keys = [(i, k) for k in range(rows) for i in range(cols)]
+    rng = random.Random(seed)
+    found = []
+    for _ in range(draws):
+        if len(found) >= limit:
+            break
+        pk = rng.choice(keys)
+        kind = rng.choice(("triangle", "rotated", "L"))
+        size = mpq(rng.choice((2, 3)), 8)
+        poly = _mixed_polygon(kind, _site(*pk, a, c), size)
+        free = [q for q in keys if q != pk and S._sq_clearance(_site(*q, a, c), poly) >= 5]
+        if len(free) < 2 * m:
+            continue
+        ch = rng.sample(free, 2 * m)
+        inst = Instance(starts=[_site(i, k, a, c) for i, k in ch[:m]],
+                        goals=[_site(i, k, a, c) for i, k in ch[m:]], obstacles=[poly], radius=mpq(1), name="motif")
+        solved, counts, _, _ = plan_wraps(inst)
+        if solved and counts["wrapping_moves"] and counts["corner_arcs"]:
+            found.append((ch[:m], ch[m:], (kind, pk, size)))
+    return found
+
+
 def movingai_tiles(m: int, seed: int, cell: int = 12):
     """A MovingAI-derived scene with wrap motifs: the embedded map ``movingai_rooms`` (cells of ``cell``·r), its
     free space covered by the packing at 2√2 (sites at clearance √5, in the largest component), and motifs of
@@ -422,7 +453,8 @@ def _group(r: dict) -> str:
     name = str(r.get("name") or r.get("id"))
     if "movingai" in name:
         return "movingai-tiles"
-    fam = "wrap-tiles-6" if "wrap-tiles-6" in str(r.get("id")) else "wrap-tiles"
+    rid = str(r.get("id"))
+    fam = next((f for f in ("wrap-tiles-corners", "wrap-tiles-6") if f"gen-{f}-" in rid), "wrap-tiles")
     return fam + (" + polygons" if (r.get("obstacles") or 0) > 0 and "movingai" not in name else "")
 
 
@@ -456,6 +488,9 @@ def tabulate(folders) -> dict:
             "filled_goal_arcs": sum(int(r.get("filled_goal_arcs") or 0) for r in rs),
             "wrapping_moves_6": sum(int(r.get("wrapping_moves_6") or 0) for r in rs),
             "wrapping_moves_6b": sum(int(r.get("wrapping_moves_6b") or 0) for r in rs),
+            # None: these runs were made before the column existed
+            "corner_arcs": (sum(int(r["corner_arcs"]) for r in rs)
+                            if all(r.get("corner_arcs") is not None for r in rs) else None),
             "steps_6a": sum(int(r.get("steps_6a") or 0) for r in rs),
             "steps_6b": sum(int(r.get("steps_6b") or 0) for r in rs),
             "runs_with_6b": sum(int(r.get("steps_6b") or 0) > 0 for r in rs),
@@ -464,9 +499,31 @@ def tabulate(folders) -> dict:
         })
     total = {k: sum(t[k] for t in table) for k in table[0] if isinstance(table[0][k], int) and k != "m"} \
         if table else {}
+    total["corner_arcs"] = sum(t["corner_arcs"] or 0 for t in table)
     total.pop("wrapping_moves_max", None)
     return {"format": "amapf-verify-wrap-sweep/1", "runs": len(rows), "total": total, "by_group_and_m": table,
-            "wrapping_moves_histogram": {("≥20" if k == 20 else str(k)): v for k, v in sorted(hist.items())}}
+            "wrapping_moves_histogram": {("≥20" if k == 20 else str(k)): v for k, v in sorted(hist.items())},
+            "rows": rows}
+
+
+#: the per-run columns kept in the committed CSV (the sweeps' own tables are larger)
+RUN_COLUMNS = ("id", "m", "obstacles", "status", "certified", "decisions_confirmed", "lemma_checks_ok",
+               "lemma_checked", "within_cost_bound", "cost_gap_per_mr", "steps_5", "steps_6a", "steps_6b",
+               "filled_goal_arcs", "wrapping_moves", "wrapping_moves_6", "wrapping_moves_6b")
+
+
+def write_runs_csv(rows, path: Path) -> None:
+    import csv
+    import io
+
+    buf = io.StringIO()
+    w = csv.writer(buf, lineterminator="\n")
+    w.writerow(RUN_COLUMNS)
+    for r in sorted(rows, key=lambda r: r["id"]):
+        w.writerow([round(r[k], 4) if isinstance(r.get(k), float) else r.get(k) for k in RUN_COLUMNS])
+    tmp = path.with_suffix(path.suffix + ".tmp")
+    tmp.write_text(buf.getvalue())
+    tmp.replace(path)
 
 
 def markdown(tab: dict, survey_js: "dict | None" = None, compare_js: "dict | None" = None) -> str:
@@ -484,17 +541,20 @@ def markdown(tab: dict, survey_js: "dict | None" = None, compare_js: "dict | Non
         out.append("")
     out += ["## The wrap sweeps (`sweep --algorithm last-exit`, exact): every run", "",
             "| scenes | m | runs | verified | lemma checks (all held) | cost ≤ W₀ + 4mr | runs with a wrap | "
-            "wrapping moves (max per run) | in step-6 moves | 6b joins (runs) | max (cost − W₀)/(m·r) |",
-            "|---|---|---|---|---|---|---|---|---|---|---|"]
+            "wrapping moves (max per run) | in step-6 moves | 6b joins (runs) | corner arcs | "
+            "max (cost − W₀)/(m·r) |",
+            "|---|---|---|---|---|---|---|---|---|---|---|---|"]
     for t in tab["by_group_and_m"]:
         out.append(f"| {t['group']} | {t['m']} | {t['runs']} | {t['verified']} | {t['lemma_checked']} "
                    f"({t['lemma_checks_ok']} runs) | {t['within_cost_bound']} | {t['runs_with_wraps']} | "
                    f"{t['wrapping_moves']} ({t['wrapping_moves_max']}) | {t['wrapping_moves_6']} | "
-                   f"{t['steps_6b']} ({t['runs_with_6b']}) | {t['cost_gap_per_mr_max']} |")
+                   f"{t['steps_6b']} ({t['runs_with_6b']}) | "
+                   f"{'–' if t['corner_arcs'] is None else t['corner_arcs']} | {t['cost_gap_per_mr_max']} |")
     T = tab["total"]
     out += [f"| **all** | | **{T['runs']}** | **{T['verified']}** | {T['lemma_checked']} ({T['lemma_checks_ok']} runs) "
             f"| {T['within_cost_bound']} | {T['runs_with_wraps']} | {T['wrapping_moves']} | {T['wrapping_moves_6']} | "
-            f"{T['steps_6b']} ({T['runs_with_6b']}) | |", "",
+            f"{T['steps_6b']} ({T['runs_with_6b']}) | {T['corner_arcs']} | |", "",
+            "Corner arcs (radius r round a polygon corner): – where the runs predate that column.", "",
             "Wrapping moves per run (histogram): " + ", ".join(f"{k}: {v}" for k, v in
                                                               tab["wrapping_moves_histogram"].items()), ""]
     if compare_js:
@@ -525,6 +585,7 @@ def main(argv=None) -> int:
     mode.add_argument("--tabulate", nargs="+", metavar="DIR", help="sum the wrap sweeps in DIR... (to --json)")
     ap.add_argument("--json", help="--tabulate: output JSON file")
     ap.add_argument("--markdown", help="--tabulate: also the tables as markdown (with --survey-json, --compare-json)")
+    ap.add_argument("--runs-csv", help="--tabulate: the runs' main columns as CSV")
     ap.add_argument("--survey-json", help="--tabulate --markdown: the --survey output")
     ap.add_argument("--compare-json", help="--tabulate --markdown: the --compare output")
     ap.add_argument("--m", default=None, help="agent counts")
@@ -539,13 +600,23 @@ def main(argv=None) -> int:
                                             (5, 6000, 6, 6, True)):
             for motif in find_motifs(m, draws, rows, cols, step6=step6):
                 print("WRAP6_MOTIFS" if step6 else "WRAP_MOTIFS", motif, flush=True)
+        for motif in find_corner_motifs(4, 5000):
+            print("WRAP_CORNER_MOTIFS", motif, flush=True)
         return 0
     if args.tabulate:
         tab = tabulate(args.tabulate)
+        rows = tab.pop("rows")
+        if args.runs_csv:
+            write_runs_csv(rows, Path(args.runs_csv))
+        load = lambda p: json.loads(Path(p).read_text()) if p else None  # noqa: E731
+        survey_js, compare_js = load(args.survey_json), load(args.compare_json)
+        if survey_js:
+            tab["survey"] = survey_js
+        if compare_js:
+            tab["compare_relaxed"] = {k: v for k, v in compare_js.items() if k != "rows"}
         write_json(Path(args.json), tab)
         if args.markdown:
-            load = lambda p: json.loads(Path(p).read_text()) if p else None  # noqa: E731
-            Path(args.markdown).write_text(markdown(tab, load(args.survey_json), load(args.compare_json)) + "\n")
+            Path(args.markdown).write_text(markdown(tab, survey_js, compare_js) + "\n")
         return 0
     if args.survey:
         ms = [int(x) for x in (args.m or "10,16,24,32,48").split(",")]

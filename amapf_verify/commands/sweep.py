@@ -1,8 +1,8 @@
 """`amapf-verify sweep` — plan → certify → re-check → per-run lemma checks over many instances, on any engine.
 
     amapf-verify sweep (--instances DIR | --movingai MAP [SCEN] --agents 10,20,40 |
-                        --generate [--family hex|wrap-tiles|wrap-tiles-6] --m 4,8,16 --separation 2sqrt3,3.3
-                                   [--clearance sqrt5,...] [--obstacles 0,2] [--seeds N])
+                        --generate [--family hex|wrap-tiles|wrap-tiles-6|wrap-tiles-corners] --m 4,8,16
+                                   --separation 2sqrt3,3.3 [--clearance sqrt5,...] [--obstacles 0,2] [--seeds N])
                        [--algorithm relaxed|original] [--kernel K] [--allow-below-bound]
                        [--engine local|processes|dask] [--scheduler ADDRESS] [--workers N] --out DIR
 
@@ -57,12 +57,14 @@ def add_arguments(parser) -> None:
                              "obstacles, seed)")
     parser.add_argument("--agents", default=None, metavar="N,N,...",
                         help="agent counts for --movingai (first usable .scen rows, or a seeded draw)")
-    # the names of amapf_verify.sweep.generate.FAMILIES (not imported here: it loads hypothesis; a test keeps them equal)
-    parser.add_argument("--family", choices=("hex", "wrap-tiles", "wrap-tiles-6"), default="hex",
+    # generate.FAMILIES's names (not imported here: that loads hypothesis; a test keeps the two equal)
+    parser.add_argument("--family", default="hex",
+                        choices=("hex", "wrap-tiles", "wrap-tiles-6", "wrap-tiles-corners"),
                         help="generator family for --generate: hex (tight hexagonal packings with rectangles), "
                              "wrap-tiles (wrap motifs tiled on the packing, mixed polygons between them: the "
-                             "last-exit plans turn round filled goals) or wrap-tiles-6 (the motif whose step-6 move "
-                             "turns round one); docs/sweep.md (default hex)")
+                             "last-exit plans turn round filled goals), wrap-tiles-6 (the motif whose step-6 move "
+                             "turns round one) or wrap-tiles-corners (motifs with a polygon whose corner is wrapped "
+                             "too); docs/sweep.md (default hex)")
     parser.add_argument("--m", default="4,8", metavar="M,M,...", help="agent counts for --generate (default 4,8)")
     parser.add_argument("--separation", default="2sqrt3,3.3", metavar="S,S,...",
                         help="separations for --generate, exact (2sqrt3, 3.3, 4, 7/2; default 2sqrt3,3.3)")

@@ -53,7 +53,7 @@ def _rng(*parts) -> random.Random:
 
 
 #: the generator families of ``sweep --generate --family``
-FAMILIES = ("hex", "wrap-tiles", "wrap-tiles-6")
+FAMILIES = ("hex", "wrap-tiles", "wrap-tiles-6", "wrap-tiles-corners")
 
 
 def family_instance(family: str, m: int, separation: str = "2sqrt3", clearance: str = "sqrt5", obstacles: int = 0,
@@ -65,6 +65,8 @@ def family_instance(family: str, m: int, separation: str = "2sqrt3", clearance: 
         return wrap_tiles_instance(m, separation, clearance, obstacles, seed)
     if family == "wrap-tiles-6":
         return wrap_tiles_instance(m, separation, clearance, obstacles, seed, motifs=WRAP6_MOTIFS)
+    if family == "wrap-tiles-corners":
+        return wrap_tiles_instance(m, separation, clearance, obstacles, seed, motifs=WRAP_CORNER_MOTIFS)
     from ..errors import MalformedInput
 
     raise MalformedInput(f"unknown family {family!r} (one of {', '.join(FAMILIES)})", "--family")
@@ -126,6 +128,18 @@ WRAP6_MOTIFS = (
 )
 
 
+#: Wrap motifs with a polygon inside the patch: (starts, goals, (kind, site, size)) — a mixed polygon
+#: (:func:`_mixed_polygon`) centred on a free site of the patch.  Alone, the last-exit plan turns round a filled goal
+#: *and* round a corner of the polygon (an arc of radius r): the first four finds of a seeded search over 4-agent
+#: draws with a random polygon (bench/sweep_wraps.py --find-motifs, ``find_corner_motifs``).
+WRAP_CORNER_MOTIFS = (
+    (((3, 0), (1, 3), (0, 1), (1, 0)), ((2, 3), (3, 3), (2, 2), (2, 4)), ("triangle", (1, 1), mpq(1, 4))),
+    (((3, 4), (0, 4), (1, 3), (0, 3)), ((1, 0), (2, 4), (1, 1), (3, 0)), ("triangle", (1, 2), mpq(1, 4))),
+    (((2, 0), (3, 1), (2, 2), (0, 1)), ((1, 1), (4, 1), (2, 3), (4, 4)), ("triangle", (3, 2), mpq(3, 8))),
+    (((1, 4), (3, 3), (2, 3), (2, 0)), ((3, 0), (0, 3), (1, 0), (0, 4)), ("L", (1, 3), mpq(1, 4))),
+)
+
+
 def _mixed_polygon(kind: str, at, size) -> list:
     """A triangle, a square rotated by the rational unit vector (3/5, 4/5), or an L, centred near ``at``; exact
     vertices, counter-clockwise, every vertex within size·√2 of ``at``."""
@@ -146,8 +160,8 @@ def wrap_tiles_instance(m: int, separation: str = "2sqrt2", clearance: str = "sq
     """Wrap motifs tiled on a tight hexagonal packing (the module docstring's margin): tiles as wide as the motifs'
     patch and one row higher, rounded up to an even number of rows (an even row offset keeps the packing's
     stagger), in rows of about √(m/2) tiles, each a motif drawn from ``motifs`` (:data:`WRAP_MOTIFS`; family
-    ``wrap-tiles-6``: :data:`WRAP6_MOTIFS`) — the last one cut to its first agents when m is not a sum of motif
-    sizes — ``gap`` free
+    ``wrap-tiles-6``: :data:`WRAP6_MOTIFS`; ``wrap-tiles-corners``: :data:`WRAP_CORNER_MOTIFS`, each with its
+    polygon) — the last one cut to its first agents when m is not a sum of motif sizes — ``gap`` free
     columns between tiles — drawn from 1–3 (with 1 neighbouring tiles' paths interact), 3 when ``obstacles`` > 0.
     ``obstacles`` mixed polygons (kind and size drawn) go into the gaps, one per gap, left to right and top
     down; a polygon closer than the clearance to a site is not placed (decided exactly)."""
@@ -156,7 +170,7 @@ def wrap_tiles_instance(m: int, separation: str = "2sqrt2", clearance: str = "sq
     rng = _rng("amapf-verify wrap-tiles instance", m, sep_text, clr_text, obstacles, seed)
     a, c = S._hex_spacing(sep_sq, mpq(1), MARGIN_DIGITS, 0)
     gap = 3 if obstacles else rng.randint(1, 3)
-    cells = [q for st, gl in motifs for q in st + gl]
+    cells = [q for motif in motifs for q in motif[0] + motif[1]]
     tile_cols = max(i for i, _ in cells) + 1
     tile_rows = max(k for _, k in cells) + 2
     tile_rows += tile_rows % 2
@@ -165,19 +179,23 @@ def wrap_tiles_instance(m: int, separation: str = "2sqrt2", clearance: str = "sq
     def site(i, k):
         return (i * a + (a / 2 if k % 2 else 0), k * c)
 
-    starts, goals, slots = [], [], []
+    starts, goals, slots, inner = [], [], [], []
     t = 0
     while len(starts) < m:
         ox, oy = (t % across) * (tile_cols + gap), (t // across) * tile_rows
-        tile_starts, tile_goals = motifs[rng.randrange(len(motifs))]
+        motif = motifs[rng.randrange(len(motifs))]
+        tile_starts, tile_goals = motif[0], motif[1]
         n = min(len(tile_starts), m - len(starts))
         starts += [site(i + ox, k + oy) for i, k in tile_starts[:n]]
         goals += [site(i + ox, k + oy) for i, k in tile_goals[:n]]
+        if len(motif) > 2:  # the motif's own polygon, on its free site
+            kind, (i, k), size = motif[2]
+            inner.append(_mixed_polygon(kind, site(i + ox, k + oy), size))
         if t % across != across - 1:  # the gap to the tile's right: its middle column, the patch's middle row
             slots.append(((ox + tile_cols - 1 + mpq(gap + 1, 2)) * a, (oy + tile_rows // 2 - 1) * c))
         t += 1
-    polygons = []
     sites = starts + goals
+    polygons = [p for p in inner if all(S._sq_clearance(q, p) >= clr_sq for q in sites)]
     for at in slots[:obstacles]:
         kind = ("triangle", "rotated", "L")[rng.randrange(3)]
         poly = _mixed_polygon(kind, at, mpq(rng.randint(2, 4), 4))

@@ -43,6 +43,7 @@ def empty_row(task: dict) -> dict:
            "cost": None, "lower_bound": None, "cost_gap": None, "cost_gap_per_mr": None, "within_cost_bound": None,
            "steps_5": None, "steps_6a": None, "steps_6b": None,
            "filled_goal_arcs": None, "wrapping_moves": None, "wrapping_moves_6": None, "wrapping_moves_6b": None,
+           "corner_arcs": None,
            "theorem5_verdict": None, "theorem5_iteration": None,
            "violations": None, "violation_kinds": None, "decision_disagreements": None, "lemma_checked": None, "lemma_violations": None,
            "t_validate": None, "t_plan": None, "t_certify": None, "t_recheck": None, "t_lemma_checks": None,
@@ -157,8 +158,9 @@ def filled_goal_wraps(instance, plan, branches=None) -> dict:
     """How often the plan turns round a *filled* goal: arcs of radius 2r centred on a goal filled by an earlier
     move (decided exactly: the centre equals the goal, the arc's first point is at squared distance 4r² from it),
     the moves with at least one, and among them the step-6 moves and the "6b" moves (last-exit: the junction P
-    inside B(τ, 2r), the Lemma 5 case) by ``branches`` (the planner's per-move branch, in move order).  A plan's
-    other arcs are round obstacle corners (radius r).  Informative columns (they test no claim)."""
+    inside B(τ, 2r), the Lemma 5 case) by ``branches`` (the planner's per-move branch, in move order); and the
+    arcs of radius r round anything else (``corner_arcs``: the planner's other arcs turn round obstacle corners).
+    Informative columns (they test no claim)."""
     from ..model.plan import Arc
     from ..numbers import get_kernel
 
@@ -167,9 +169,10 @@ def filled_goal_wraps(instance, plan, branches=None) -> dict:
     K = get_kernel("exact")
     goals = [(K.num(g[0]), K.num(g[1])) for g in instance.goals]
     goals_f = np.array([[K.to_float(x), K.to_float(y)] for x, y in goals], dtype=float).reshape(-1, 2)
-    four_r_sq = 4 * K.num(instance.radius) ** 2
+    r_sq = K.num(instance.radius) ** 2
+    four_r_sq = 4 * r_sq
     filled: set = set()
-    arcs = moves = moves_6 = moves_6b = 0
+    arcs = moves = moves_6 = moves_6b = corners = 0
     for k, mv in enumerate(plan.moves):
         cur, n = (K.num(mv.path.start[0]), K.num(mv.path.start[1])), 0
         for pc in mv.path.pieces:
@@ -179,9 +182,12 @@ def filled_goal_wraps(instance, plan, branches=None) -> dict:
                 # floats only pick the candidate goals (a centre equal to a goal is within rounding of it);
                 # equality and the radius are decided exactly
                 near = np.nonzero(np.abs(goals_f - [K.to_float(c[0]), K.to_float(c[1])]).max(axis=1) < 1e-6)[0]
+                rho_sq = (cur[0] - c[0]) ** 2 + (cur[1] - c[1]) ** 2
                 if any(int(g) in filled and K.sign(c[0] - goals[g][0]) == 0 and K.sign(c[1] - goals[g][1]) == 0
-                       for g in near) and K.sign((cur[0] - c[0]) ** 2 + (cur[1] - c[1]) ** 2 - four_r_sq) == 0:
+                       for g in near) and K.sign(rho_sq - four_r_sq) == 0:
                     n += 1
+                elif K.sign(rho_sq - r_sq) == 0:
+                    corners += 1
             cur = to
         branch = branches[k] if branches is not None and k < len(branches) else None
         arcs += n
@@ -190,7 +196,7 @@ def filled_goal_wraps(instance, plan, branches=None) -> dict:
         moves_6b += n > 0 and branch == "6b"
         filled.add(mv.goal)
     return {"filled_goal_arcs": arcs, "wrapping_moves": moves, "wrapping_moves_6": moves_6,
-            "wrapping_moves_6b": moves_6b}
+            "wrapping_moves_6b": moves_6b, "corner_arcs": corners}
 
 
 def _no_standalone_goal(row: dict, exc) -> None:

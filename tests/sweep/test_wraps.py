@@ -14,7 +14,8 @@ from amapf_verify.model import Instance
 from amapf_verify.model.plan import Arc, Line, Move, Path, Plan
 from amapf_verify.model.validation import validate
 from amapf_verify.numbers import get_kernel
-from amapf_verify.sweep.generate import MARGIN_DIGITS, WRAP_MOTIFS, wrap_tiles_instance
+from amapf_verify.sweep.generate import (MARGIN_DIGITS, WRAP_CORNER_MOTIFS, WRAP_MOTIFS, _mixed_polygon,
+                                         wrap_tiles_instance)
 from amapf_verify.sweep.run import filled_goal_wraps
 from amapf_verify.sweep.tasks import generated_tasks
 
@@ -41,7 +42,8 @@ def test_wrap_tiles_sit_at_2_sqrt_2_with_mixed_polygons(obstacles):
 def _motif_instance(motif):
     a, c = S._hex_spacing(mpq(8), mpq(1), MARGIN_DIGITS, 0)
     site = lambda i, k: (i * a + (a / 2 if k % 2 else 0), k * c)  # noqa: E731
-    return Instance(starts=[site(*q) for q in motif[0]], goals=[site(*q) for q in motif[1]], obstacles=[],
+    polys = [_mixed_polygon(motif[2][0], site(*motif[2][1]), motif[2][2])] if len(motif) > 2 else []
+    return Instance(starts=[site(*q) for q in motif[0]], goals=[site(*q) for q in motif[1]], obstacles=polys,
                     radius=mpq(1), name="motif")
 
 
@@ -72,6 +74,20 @@ def test_every_wrap_motif_alone_turns_round_a_filled_goal(k):
     assert certify(inst, res.plan, kernel="exact").certified
 
 
+@pytest.mark.parametrize("k", range(len(WRAP_CORNER_MOTIFS)))
+def test_every_corner_motif_alone_turns_round_a_filled_goal_and_a_polygon_corner(k):
+    K = get_kernel("exact")
+    inst = _motif_instance(WRAP_CORNER_MOTIFS[k])
+    assert validate(inst, separation="2*sqrt(2)", clearance="sqrt(5)", kernel="exact").valid
+    res = planner.plan(inst, "last-exit", "exact", progress=False)
+    assert res.solved and _wraps_by_geometry(K, inst, res.plan) >= 1
+    corner = [pc for mv in res.plan.moves for pc in mv.path.pieces if isinstance(pc, Arc) and any(
+        K.sign(K.num(pc.center[0]) - K.num(v[0])) == 0 and K.sign(K.num(pc.center[1]) - K.num(v[1])) == 0
+        for v in inst.obstacles[0])]
+    assert corner
+    assert certify(inst, res.plan, kernel="exact").certified
+
+
 def test_filled_goal_wraps_counts_arcs_of_radius_2r_round_filled_goals_only():
     """A hand-made plan: agent 0 fills g0 = (0, 0); agent 1 turns round g0 at radius 2 (counted), round g0 at
     radius 1 (not: an obstacle corner's radius) and round g1 before g1 is filled (not)."""
@@ -84,7 +100,8 @@ def test_filled_goal_wraps_counts_arcs_of_radius_2r_round_filled_goals_only():
                                              Line((mpq(10), mpq(0)))]))
     plan = Plan([m0, m1])
     assert filled_goal_wraps(inst, plan, ["5", "6b"]) == {"filled_goal_arcs": 1, "wrapping_moves": 1,
-                                                         "wrapping_moves_6": 1, "wrapping_moves_6b": 1}
+                                                         "wrapping_moves_6": 1, "wrapping_moves_6b": 1,
+                                                         "corner_arcs": 1}
     assert filled_goal_wraps(inst, Plan([m1, m0]))["filled_goal_arcs"] == 0  # g0 not yet filled
 
 
