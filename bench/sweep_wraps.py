@@ -455,7 +455,7 @@ def _group(r: dict) -> str:
         return "movingai-tiles"
     rid = str(r.get("id"))
     fam = next((f for f in ("wrap-tiles-corners", "wrap-tiles-6") if f"gen-{f}-" in rid), "wrap-tiles")
-    return fam + (" + polygons" if (r.get("obstacles") or 0) > 0 and "movingai" not in name else "")
+    return fam + (" + gap polygons" if (r.get("obstacles") or 0) > 0 else "")
 
 
 def tabulate(folders) -> dict:
