@@ -4,11 +4,13 @@ A blocker is a segment (an obstacle edge) or a point (a filled goal) with a boun
 to it is out of F.  The grid registers each blocker in every cell its bounding box, widened by b, meets — or, for a
 long slanted edge whose box would cover many cells, only in the cells along a grid walk of it
 (:meth:`BlockerGrid._registrations`); a candidate
-segment is cut into pieces no longer than a cell, each piece meets at most 2 × 2 cells, and the distances of the
-(piece, blocker) pairs found there are computed with numpy — millions of pairs per second, where shapely's STRtree
+segment is cut into pieces no longer than a cell, each piece meets at most the 2 × 2 block of cells at its lower-left
+cell (whose blockers are listed once per block), and the distances of the (piece, blocker) pairs found there are
+computed with numpy — millions of pairs per second, where shapely's STRtree
 ``dwithin`` pays one GEOS distance per envelope hit of a long segment (measured 3–5× slower on the warehouse
 benchmark).  The pieces of a segment are tested in order from its start and a segment is dropped as soon as one of
-its pieces is blocked, so a blocked edge — most candidates are — costs a few pieces, not its whole length.
+its pieces is blocked, so a blocked edge costs a few pieces, not its whole length; pieces that can only meet empty
+blocks (a Chebyshev distance transform of the blocks tells how many in a row) are skipped untested.
 Hand-written because no library offers vectorised segment–segment distances with an early exit per segment.
 
 Exactness: the grid only prunes.  A pair is called blocked when its computed distance is below b − slack, where the
@@ -94,6 +96,28 @@ class BlockerGrid:
         order = np.argsort(cid, kind="stable")
         self.cell_items = item[order]
         self.cell_start = np.searchsorted(cid[order], np.arange(self.shape[0] * self.shape[1] + 1))
+        # the blockers of each 2 × 2 block of cells (by its lower-left cell), without repeats: a piece (≤ one cell
+        # long) meets only cells of the block at its box's lower-left cell, so one lookup finds all its blockers
+        # (and a few of cells it misses, which the box and distance tests measure like the others)
+        nx, ny = int(self.shape[0]), int(self.shape[1])
+        cx, cy = cid % nx, cid // nx
+        keys = [item]
+        bids = [cid]
+        for dx, dy in ((1, 0), (0, 1), (1, 1)):
+            ok = (cx >= dx) & (cy >= dy)
+            keys.append(item[ok])
+            bids.append((cy[ok] - dy) * nx + (cx[ok] - dx))
+        key = np.unique(np.concatenate(bids) * self.n + np.concatenate(keys))
+        self.block_items = key % self.n
+        self.block_start = np.searchsorted(key // self.n, np.arange(nx * ny + 1))
+        # [ix, iy]: the Chebyshev distance (in cells) from the cell to the nearest block with blockers (blocks
+        # named by their lower-left cell; ≥ 1 where the cell's own block is empty), for skipping void pieces
+        from scipy.ndimage import distance_transform_cdt
+
+        empty = (self.block_start[1:] == self.block_start[:-1]).reshape(ny, nx).T
+        self.block_clear = (distance_transform_cdt(empty, metric="chessboard") if empty.any() and not empty.all()
+                            else np.full((nx, ny), 0 if not empty.any() else nx + ny, dtype=np.int64))
+        self.n_pieces_skippable = bool(empty.any())
 
     def _registrations(self, A, B, lo, hi):
         """(blocker, cell id) pairs: every cell a point within the blocker's bound of it can lie in.
@@ -144,23 +168,16 @@ class BlockerGrid:
     def _cells(self, P):
         return np.clip(np.floor((P - self.origin) / self.cell).astype(np.int64), 0, self.shape - 1)
 
-    def _pairs(self, P0, P1):
-        """(piece, blocker) candidate pairs: blockers registered in the ≤ 2 × 2 cells the pieces' boxes meet."""
-        c_lo, c_hi = self._cells(np.minimum(P0, P1)), self._cells(np.maximum(P0, P1))
-        pieces, cells = [], []
-        for dx in (0, 1):
-            for dy in (0, 1):
-                ix, iy = c_lo[:, 0] + dx, c_lo[:, 1] + dy
-                ok = (ix <= c_hi[:, 0]) & (iy <= c_hi[:, 1])
-                idx = np.nonzero(ok)[0]
-                pieces.append(idx)
-                cells.append(iy[idx] * self.shape[0] + ix[idx])
-        pieces, cells = np.concatenate(pieces), np.concatenate(cells)
-        a, b = self.cell_start[cells], self.cell_start[cells + 1]
+    def _pairs(self, lo):
+        """(piece, blocker) candidate pairs: the blockers of the 2 × 2 block of cells at the lower-left cell ``lo``
+        of each piece's box (a piece is at most one cell long, so its box meets no other cell)."""
+        c = self._cells(lo)
+        block = c[:, 1] * self.shape[0] + c[:, 0]
+        a, b = self.block_start[block], self.block_start[block + 1]
         counts = b - a
-        piece = np.repeat(pieces, counts)
-        pos = np.arange(counts.sum()) - np.repeat(np.cumsum(counts) - counts, counts) + np.repeat(a, counts)
-        return piece, self.cell_items[pos]
+        piece = np.repeat(np.arange(len(lo)), counts)
+        pos = np.arange(counts.sum()) - np.repeat(np.cumsum(counts) - counts - a, counts)
+        return piece, self.block_items[pos]
 
     def _blocked_pieces(self, P0, P1, slack, own):
         """Mask over pieces: some blocker (other than the piece's own) is provably closer than its bound."""
@@ -171,7 +188,9 @@ class BlockerGrid:
         step = max(1, PAIR_BATCH // 8)
         for lo in range(0, len(P0), step):
             sl = slice(lo, lo + step)
-            piece, item = self._pairs(P0[sl], P1[sl])
+            p0, p1 = P0[sl], P1[sl]
+            plo, phi = np.minimum(p0, p1), np.maximum(p0, p1)
+            piece, item = self._pairs(plo)
             if not len(piece):
                 continue
             if own is not None:
@@ -180,11 +199,8 @@ class BlockerGrid:
             # boxes first: most pairs sharing a cell are farther apart than the bound along x or y
             sk = slack[sl][piece]
             bx0, by0, bx1, by1 = self.box
-            p0, p1 = P0[sl], P1[sl]
-            px0, px1 = np.minimum(p0[:, 0], p1[:, 0]), np.maximum(p0[:, 0], p1[:, 0])
-            py0, py1 = np.minimum(p0[:, 1], p1[:, 1]), np.maximum(p0[:, 1], p1[:, 1])
-            near = np.nonzero((px0[piece] < bx1[item] - sk) & (px1[piece] > bx0[item] + sk)
-                              & (py0[piece] < by1[item] - sk) & (py1[piece] > by0[item] + sk))[0]
+            near = np.nonzero((plo[piece, 0] < bx1[item] - sk) & (phi[piece, 0] > bx0[item] + sk)
+                              & (plo[piece, 1] < by1[item] - sk) & (phi[piece, 1] > by0[item] + sk))[0]
             piece, item, sk = piece[near], item[near], sk[near]
             d = segment_distance_upper(p0[piece], p1[piece], self.A[item], self.B[item], self.scale)
             out[lo + piece[d < self.bound[item] - sk]] = True
@@ -204,22 +220,37 @@ class BlockerGrid:
         D = B - A
         n_pieces = np.maximum(1, np.ceil(np.hypot(*D.T) / self.cell)).astype(np.int64)
         live = np.arange(k)
-        first, step = 0, FIRST_ROUND
+        nxt = np.zeros(k, dtype=np.int64)  # each segment's next piece
+        step = FIRST_ROUND
         while len(live):
-            # the next few pieces of every live segment, from its start (more each round: the survivors are
-            # mostly admitted edges, tested to their end)
+            # skip the pieces that surely meet no blocker: from a piece start whose cell has every block within
+            # Chebyshev distance q − 1 empty, the next q − 2 pieces (each ≤ one cell, ± a cell for rounding) only
+            # use blocks within q − 1 — pieces without pairs, whose test is void
+            if len(live) and self.n_pieces_skippable:
+                jl = nxt[live]
+                S = A[live] + (jl / n_pieces[live])[:, None] * D[live]
+                c = self._cells(S)
+                skip = np.maximum(self.block_clear[c[:, 0], c[:, 1]] - 2, 0)
+                nxt[live] = jl + skip
+                live = live[n_pieces[live] > nxt[live]]
+                if not len(live):
+                    break
+            # the next few pieces of every live segment (more each round: the survivors are mostly admitted
+            # edges, tested to their end)
+            first = nxt[live]
             per = np.minimum(n_pieces[live] - first, step)
             seg = np.repeat(live, per)
-            j = first + np.arange(per.sum()) - np.repeat(np.cumsum(per) - per, per)
-            t0 = (j / n_pieces[seg])[:, None]
-            t1 = ((j + 1) / n_pieces[seg])[:, None]
-            P0 = A[seg] + t0 * D[seg]
-            P1 = np.where(j[:, None] + 1 == n_pieces[seg][:, None], B[seg], A[seg] + t1 * D[seg])
+            j = np.repeat(first, per) + np.arange(per.sum()) - np.repeat(np.cumsum(per) - per, per)
+            ns, As, Ds = n_pieces[seg], A[seg], D[seg]
+            P0 = As + (j / ns)[:, None] * Ds
+            P1 = As + ((j + 1) / ns)[:, None] * Ds
+            last = np.nonzero(j + 1 == ns)[0]
+            P1[last] = B[seg[last]]
             hit = self._blocked_pieces(P0, P1, slack[seg], None if own is None else own[seg])
             out[seg[hit]] = True
-            first += step
+            nxt[live] = first + per
             step = min(2 * step, MAX_ROUND)
-            live = live[~out[live] & (n_pieces[live] > first)]
+            live = live[~out[live] & (n_pieces[live] > nxt[live])]
         return out
 
 
