@@ -1,28 +1,31 @@
-"""Filled-goal-wrap evidence for the last-exit algorithm (issue 18 item 4): tight packings at exactly σ₀ = 2√2·r
-whose last-exit plans turn round filled goals (arcs of radius 2r), written as instance files for
-``amapf-verify sweep --instances DIR --algorithm last-exit``.
+"""Filled-goal-wrap evidence for the last-exit algorithm (issue 18 item 4) at σ₀ = 2√2·r: how often plans turn
+round filled goals (arcs of radius 2r), the wrap motifs behind ``sweep --generate --family wrap-tiles*``, a
+MovingAI-derived scene, the comparison with ``relaxed`` at 2√3, and the report tables (docs/proofs.md,
+"Filled-goal wraps at σ₀").
 
-Why a search.  A goal is filled only when it is standalone — no path of the current assignment comes within 2r
-of it — and after a step 5 the rest of the assignment is kept (it stays in F and optimal).  So a path turns round
-a filled goal only when it was planned *after* a step-6 move re-solved the assignment (the displaced agent j, and
-whoever the augmenting path re-assigns): wraps are rare in every family drawn so far (3 of 108 hexagonal
-packings at m 16–24).  The candidates below are built to make step 6 frequent and its re-routes cross filled
-goals — a *goal wall* (a row of goals, one or two columns of the packing, with the start block on one side and
-more goals behind it, so re-routed paths pass the wall's gaps beside filled wall goals), optionally inside a
-corridor (walls above and below: no way round the row's ends), with mixed polygons (triangles, rotated squares,
-L shapes) among the goals behind; and the sweep's own hexagonal packings with rectangles.  Each candidate is
-planned with last-exit (exact kernel) and kept when its plan has a filled-goal arc; the acceptance rate of each
-family is part of the evidence (``--summary``).
+Why wraps are rare.  A goal is filled only when it is standalone — no path of the current assignment comes within
+2r of it — and after a step 5 the rest of the assignment is kept (it stays in F and optimal).  So a path turns
+round a filled goal only when it was planned *after* a step-6 move re-solved the assignment (the displaced agent
+j, and whoever the augmenting path re-assigns).  ``--survey`` measures it on every candidate of several designs
+(no selection): the sweep's hexagonal packings, a *goal wall* (a row of goals between the start block and more
+goals; in a corridor; with mixed polygons behind it), a field of start–goal *pillars* crossed by a stream, a
+*mixed block* of starts and goals with a far block, the ``wrap-tiles`` families, and the last-exit sweep's strategy
+families.  ``--find-motifs`` re-runs the seeded searches that found ``WRAP_MOTIFS``, ``WRAP6_MOTIFS`` and
+``WRAP_CORNER_MOTIFS`` (amapf_verify/sweep/generate.py).
 
-Every instance is a hexagonal packing whose nearest-neighbour distances lie in [σ·r, σ·r + 10⁻⁶·r] (σ² = 8, or 12
-with ``--separation-sq 12`` for the comparison with ``relaxed``), polygons at clearance ≥ √5·r from every centre;
-validated exactly before it is written.  Seeded (``random.Random`` of a string): the same arguments write the same
-files.  Float geometry (shapely) only pre-filters candidate sites; the exact validator decides.
+Every instance is a hexagonal packing whose nearest-neighbour distances lie in [σ·r, σ·r + 10⁻⁶·r] (σ² = 8; 12 for
+the comparison), polygons at clearance ≥ √5·r from every centre, validated exactly.  Seeded (``random.Random`` of
+a string): the same arguments give the same instances and JSON.  Float geometry (shapely) only pre-filters
+candidate sites; the exact validator decides.
 
-    .venv/bin/python bench/sweep_wraps.py --out /tmp/wraps-instances --summary reports/sweep-last-exit/wraps-search.json
-    .venv/bin/amapf-verify sweep --instances /tmp/wraps-instances --algorithm last-exit --engine processes \\
-        --workers 1 --table csv --out /tmp/wraps-sweep
-    .venv/bin/python bench/sweep_wraps.py --compare reports/sweep-last-exit/wraps-compare-relaxed.json
+    .venv/bin/python bench/sweep_wraps.py --survey survey.json --m 10,16,24,32,48 --seeds 8 --drawn 40
+    .venv/bin/python bench/sweep_wraps.py --movingai M-instances --m 100,128 --seeds 6
+    .venv/bin/python bench/sweep_wraps.py --compare compare.json --m 10,16,24,32 --seeds 5
+    .venv/bin/python bench/sweep_wraps.py --tabulate A B D E E2 M --json reports/sweep-last-exit/wraps.json \\
+        --markdown reports/sweep-last-exit/wraps.md --runs-csv reports/sweep-last-exit/wraps-runs.csv \\
+        --survey-json survey.json --compare-json compare.json
+
+(A, B, … are ``amapf-verify sweep`` output folders; the commands are in docs/proofs.md.)
 """
 
 from __future__ import annotations
@@ -316,7 +319,6 @@ def find_corner_motifs(m: int, draws: int, rows: int = 5, cols: int = 5, seed: i
     starts and m goals among the sites at clearance ≥ √5 from it (exact); kept when the last-exit plan turns round a
     filled goal and round a polygon corner.  ``WRAP_CORNER_MOTIFS`` is find_corner_motifs(4, 5000) (its first
     ``limit`` finds)."""
-    from amapf_verify.model.plan import Arc
     from amapf_verify.sweep.generate import _mixed_polygon
 
     a, c = _lattice(8)
