@@ -18,6 +18,8 @@ import shapely
 
 from amapf_verify import geometry as G
 from amapf_verify.numbers import get_kernel
+from amapf_verify.numbers.exact import MPQ as _MPQ
+from amapf_verify.numbers.interval_filter import IK, Undecided
 
 from .bulk import BlockerGrid, DeepRaster
 from .paths import extreme_points
@@ -266,3 +268,225 @@ class FreeSpace:
             if G.compare_sq(K, sq, self.four_r_sq_check) < 0:
                 return f"closer than 2r to filled goal {g}"
         return None
+
+    # ----- filtered membership: intervals first, construction facts, exact only where undecided ----------------
+    def _filter_numbers(self):
+        """The F test's numbers in the interval filter kernel (rationals: the same mpq as the exact kernel's;
+        a symbolic planning kernel's are read through their exact text)."""
+        if getattr(self, "_ik_numbers", None) is None:
+            from types import SimpleNamespace
+
+            E = get_kernel("exact")
+
+            def q(x):
+                return x if isinstance(x, _MPQ) else E.num(self.K.to_str(x))
+
+            pt = lambda p: (q(p[0]), q(p[1]))  # noqa: E731
+            polygons = [[pt(v) for v in poly] for poly in self.polygons]
+            r = q(self.r)
+            self._ik_numbers = SimpleNamespace(
+                K=IK, r_sq=r * r, four_r_sq=4 * r * r, polygons=polygons, goals=[pt(g) for g in self.goals],
+                bounds=None if self.bounds is None else tuple(q(x) for x in self.bounds),
+                edges=[[(poly[i], poly[(i + 1) % len(poly)]) for i in range(len(poly))] for poly in polygons])
+        return self._ik_numbers
+
+    def _exact_numbers(self):
+        if getattr(self, "_k_numbers", None) is None:
+            from types import SimpleNamespace
+
+            self._k_numbers = SimpleNamespace(
+                K=self.K, r_sq=self.r_sq, four_r_sq=self.four_r_sq, polygons=self.polygons, goals=self.goals,
+                bounds=self.bounds, edges=[self._edges(k)[0] for k in range(len(self.polygons))])
+        return self._k_numbers
+
+    @property
+    def decisions(self) -> dict:
+        """The filtered F test's elementary decisions (:meth:`piece_in_free_space_filtered`): ``total``, those
+        settled by a ``construction`` fact, those that went ``exact`` (the interval filter decided the rest)."""
+        if getattr(self, "_decisions", None) is None:
+            self._decisions = {"total": 0, "construction": 0, "exact": 0}
+        return self._decisions
+
+    def _decide(self, test, fpiece, exact_piece):
+        """One decision of the F test: ``test(numbers, piece)`` on the interval filter kernel's piece, or — when an
+        enclosure straddles a sign it needs — on the exact piece in the planning kernel (counted)."""
+        self.decisions["total"] += 1
+        try:
+            return test(self._filter_numbers(), fpiece)
+        except (Undecided, ArithmeticError, ValueError):
+            self.decisions["exact"] += 1
+            return test(self._exact_numbers(), exact_piece())
+
+    def _by_construction(self):
+        self.decisions["total"] += 1
+        self.decisions["construction"] += 1
+
+    def piece_in_free_space_filtered(self, fpiece, exact_piece, facts, key=None) -> "str | None":
+        """:meth:`piece_in_free_space`'s verdict (exact kernels), decided without the exact piece wherever possible.
+
+        ``fpiece``: the piece in the interval filter kernel (:mod:`amapf_verify.numbers.interval_filter`: rationals
+        exact, irrationals enclosed); ``exact_piece()``: the piece in the planning kernel, asked for only by a
+        decision the enclosures cannot settle; ``facts`` (:class:`PieceFacts`): what the piece's construction makes
+        true exactly — the circles a segment is tangent to at its ends, the circle an arc lies on, the tangent points
+        that are ends of an outer bitangent of two equal circles.  Each elementary decision (wall, point in polygon,
+        one obstacle edge, one filled goal) is settled by a construction fact, else by the interval filter, else
+        exactly; the same float pre-filters as the exact test skip what is clearly far, the decisions are taken in the
+        same order, so the verdict and its reason are the exact test's.  Counted in :attr:`decisions`."""
+        if key is not None and key in self._verdicts:
+            done, why = self._verdicts[key]
+            if why is not None:
+                return why
+            why = self._far_from_filled_filtered(fpiece, exact_piece, facts, self.filled[done:])
+            self._verdicts[key] = (len(self.filled), why)
+            return why
+        line = fpiece.shadow.polyline()
+        sag = fpiece.shadow.sagitta
+        why = None
+        if self.bounds is not None:
+            fx0, fy0, fx1, fy1 = self.bounds_f
+            lo, hi = fpiece.shadow.float_bbox()
+            if not (lo[0] > fx0 + self.margin and lo[1] > fy0 + self.margin and hi[0] < fx1 - self.margin
+                    and hi[1] < fy1 - self.margin):
+                def leaves(nv, pc):
+                    K, (x0, y0, x1, y1) = nv.K, nv.bounds
+                    return any(K.cmp(p[0], x0) < 0 or K.cmp(p[1], y0) < 0 or K.cmp(p[0], x1) > 0
+                               or K.cmp(p[1], y1) > 0 for p in extreme_points(K, pc))
+
+                if self._decide(leaves, fpiece, exact_piece):
+                    why = "leaves the workspace box (closer than r to a wall)"
+        if why is None and self.polygons:
+            dists = shapely.distance(line, self.shapes) - sag
+            for k in np.nonzero(dists <= self.rf + self.margin)[0]:
+                why = self._far_from_polygon_filtered(fpiece, exact_piece, facts, int(k), line, sag,
+                                                      dists[k] > self.margin)
+                if why is not None:
+                    break
+        if why is None:
+            why = self._far_from_filled_filtered(fpiece, exact_piece, facts, self.filled)
+        if key is not None:
+            self._verdicts[key] = (len(self.filled), why)
+        return why
+
+    def _far_from_polygon_filtered(self, fpiece, exact_piece, facts, k, line, sag, clearly_outside) -> "str | None":
+        """:meth:`_piece_far_from_polygon`, decision by decision (see :meth:`piece_in_free_space_filtered`).
+
+        Two construction facts settle the contacts at exactly r that geodesics make with the edges at the vertices
+        they wrap.  (1) A segment tangent at its end X to the circle of radius r round an edge's end point v keeps
+        ≥ r from the edge [v, w] iff (X − v)·(w − v) ≤ 0: then X lies on the boundary of the closed r-neighbourhood
+        of the edge (a convex set with a C¹ boundary, the circle there) and the segment's line, tangent to that
+        boundary at X, supports it — no point of the segment is nearer than r; otherwise X itself is nearer (it
+        projects inside the edge).  The same three-sign rule as the exact test's for arcs round v.  (2) That dot
+        product is exactly 0 when X is an end of the outer bitangent of two equal circles round v and w (its normal
+        is perpendicular to w − v): the path running along the edge at distance r."""
+        edges, edge_lines = self._edges(k)
+        outside = (lambda nv, pc: G.point_in_polygon(nv.K, pc.start, nv.polygons[k]) > 0)
+        if not clearly_outside and not self._decide(outside, fpiece, exact_piece):
+            return f"starts inside obstacle {k}"
+        near = np.nonzero(shapely.distance(line, edge_lines) - sag <= self.rf + self.margin)[0]
+        nq = self._filter_numbers()
+        for e in near:
+            e = int(e)
+            a, b = nq.edges[k][e]
+            if isinstance(fpiece, G.Arc):
+                c = fpiece.center
+                for v, w, end in ((a, b, 0), (b, a, 1)):
+                    if c == v and facts.radius_sq == nq.r_sq:  # an arc round the edge's end point v, radius r
+                        ok = (self._behind(fpiece.start, v, w, facts.ortho[0], k, e, end, fpiece, exact_piece, 0)
+                              and self._behind(fpiece.end, v, w, facts.ortho[1], k, e, end, fpiece, exact_piece, 1)
+                              and not self._decide(
+                                  lambda nv, pc, k=k, e=e, end=end: G.arc_contains_direction(
+                                      nv.K, pc, _edge_vector(nv.edges[k][e], end)), fpiece, exact_piece))
+                        if not ok:
+                            return f"closer than r to obstacle {k}"
+                        break
+                else:
+                    near_r = (lambda nv, pc, k=k, e=e: G.compare_sq(
+                        nv.K, G.sq_dist_segment_arc(nv.K, *nv.edges[k][e], pc), nv.r_sq) < 0)
+                    if self._decide(near_r, fpiece, exact_piece):
+                        return f"closer than r to obstacle {k}"
+                continue
+            tangent = None
+            for i, X in ((0, fpiece.start), (1, fpiece.end)):
+                c = facts.tangent_centre[i]
+                if c is not None and facts.tangent_radius_sq[i] == nq.r_sq:
+                    for v, w, end in ((a, b, 0), (b, a, 1)):
+                        if c == v:
+                            tangent = (i, X, v, w, end)
+                            break
+                if tangent is not None:
+                    break
+            if tangent is not None:  # fact (1): one sign decides
+                i, X, v, w, end = tangent
+                if not self._behind(X, v, w, facts.ortho[i], k, e, end, fpiece, exact_piece, i):
+                    return f"closer than r to obstacle {k}"
+                continue
+            near_r = (lambda nv, pc, k=k, e=e: G.compare_sq(
+                nv.K, G.sq_dist_segment_segment(nv.K, pc.start, pc.end, *nv.edges[k][e]), nv.r_sq) < 0)
+            if self._decide(near_r, fpiece, exact_piece):
+                return f"closer than r to obstacle {k}"
+        return None
+
+    def _behind(self, X, v, w, ortho, k, e, end, fpiece, exact_piece, which) -> bool:
+        """(X − v)·(w − v) ≤ 0 for the piece's end point X (``which``: 0 start, 1 end) on the circle round v —
+        exactly 0 by construction when X ends an outer bitangent of equal circles round v and w (``ortho`` is w)."""
+        if ortho is not None and ortho == w:
+            self._by_construction()
+            return True
+
+        def behind(nv, pc):
+            v_, w_ = nv.edges[k][e] if end == 0 else nv.edges[k][e][::-1]
+            p = pc.start if which == 0 else pc.end
+            return nv.K.sign(G.dot((p[0] - v_[0], p[1] - v_[1]), (w_[0] - v_[0], w_[1] - v_[1]))) <= 0
+
+        return self._decide(behind, fpiece, exact_piece)
+
+    def _far_from_filled_filtered(self, fpiece, exact_piece, facts, goals) -> "str | None":
+        """:meth:`_far_from_filled`, decision by decision: a goal whose circle (radius 2r) the piece lies on (an
+        arc) or is tangent to at an end (a segment: the foot of the perpendicular from the goal is that end) is at
+        exactly 2r by construction."""
+        nq = self._filter_numbers()
+        if not len(goals):
+            return None
+        # the float pre-filter of every goal in one call (the exact test's loop asks numpy once per goal)
+        far = fpiece.shadow.float_distance(self.goals_f[np.asarray(goals, dtype=np.int64)]) > 2 * self.rf + self.margin
+        for g, skip in zip(goals, far.tolist()):
+            if skip:
+                continue
+            gq = nq.goals[g]
+            if facts.on_circle_of(gq, nq.four_r_sq):
+                self._by_construction()
+                continue
+            near = (lambda nv, pc, g=g: G.compare_sq(nv.K, G.sq_dist_point_piece(nv.K, nv.goals[g], pc),
+                                                      nv.four_r_sq) < 0)
+            if self._decide(near, fpiece, exact_piece):
+                return f"closer than 2r to filled goal {g}"
+        return None
+
+
+def _edge_vector(edge, end):
+    """w − v for the edge (a, b) seen from its end ``end`` (0: v = a, 1: v = b)."""
+    v, w = edge if end == 0 else edge[::-1]
+    return (w[0] - v[0], w[1] - v[1])
+
+
+class PieceFacts:
+    """What a path piece's construction makes exactly true (:meth:`FreeSpace.piece_in_free_space_filtered`), with
+    rational centres and squared radii: ``radius_sq`` — an arc's circle (its centre is the arc's own); for a
+    segment, ``tangent_centre[i]`` / ``tangent_radius_sq[i]`` — the circle it is tangent to at its start (i = 0) or
+    end (1), or None; ``ortho[i]`` — the centre w of the other circle when that end point is an end of an outer
+    bitangent of two equal circles (then (X − v)·(w − v) = 0, v its own circle's centre)."""
+
+    __slots__ = ("arc_centre", "radius_sq", "tangent_centre", "tangent_radius_sq", "ortho")
+
+    def __init__(self, arc_centre=None, radius_sq=None, tangent_centre=(None, None), tangent_radius_sq=(None, None),
+                 ortho=(None, None)):
+        self.arc_centre, self.radius_sq = arc_centre, radius_sq
+        self.tangent_centre, self.tangent_radius_sq, self.ortho = tangent_centre, tangent_radius_sq, ortho
+
+    def on_circle_of(self, c, rho_sq) -> bool:
+        """Every point of the piece nearest to c is at distance exactly √rho_sq by construction (c, rho_sq
+        rational): an arc on that circle, or a segment tangent to it at an end."""
+        if self.arc_centre is not None:
+            return self.arc_centre == c and self.radius_sq == rho_sq
+        return any(t is not None and t == c and rs == rho_sq
+                   for t, rs in zip(self.tangent_centre, self.tangent_radius_sq))

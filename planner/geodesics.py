@@ -27,7 +27,14 @@ from scipy.sparse.csgraph import dijkstra
 
 from amapf_verify import geometry as G
 
+from amapf_verify.numbers import get_kernel
+from amapf_verify.numbers.exact import MPQ as _MPQ
+from amapf_verify.numbers.interval_filter import IK, Undecided, of_kernel_number
+
+from .freespace import PieceFacts
 from .paths import ARC_STEP, GPath, arc, segment
+
+_EXACT = get_kernel("exact")
 
 #: float graph nodes whose bitangent radicand is this close to 0 (relative to scale²) are left out: the exact
 #: kernel could find the tangent degenerate (touching circles), and a zero-length bitangent is never needed
@@ -658,6 +665,15 @@ class TangentGraph:
             t = self.exact_point(a)
             c, rho = self.exact_circle(b)
             pt = G.tangents_point_circle(K, t, c, rho)[which]
+        elif K.exact:
+            # both ends of the one bitangent asked for (geometry.bitangents makes all four, eight points)
+            ends = _one_bitangent(K, *self.exact_circle(a), *self.exact_circle(b), which)
+            for e_, q in enumerate(ends):
+                key = pkey[:-1] + (e_,)
+                if key not in self._points:
+                    self._check_recipe(q, p if e_ == end else self._other_end(p, e_), key)
+                    self._points[key] = q
+            return self._points[pkey]
         else:
             c1, r1 = self.exact_circle(a)
             c2, r2 = self.exact_circle(b)
@@ -666,11 +682,26 @@ class TangentGraph:
             if len(bt) != 2:  # the float side leaves out near-degenerate pairs, so this is a broken invariant
                 raise RuntimeError("bitangents degenerate in the exact kernel but not in floats")
             pt = bt[which % 2][end]
-        approx = np.array([K.to_float(pt[0]), K.to_float(pt[1])])
-        if not np.allclose(approx, self.P[p], rtol=0, atol=1e-6 * fs.scale):
-            raise RuntimeError(f"tangent point recipe mismatch: exact {approx} vs float {self.P[p]}")
+        self._check_recipe(pt, p, pkey)
         self._points[pkey] = pt
         return pt
+
+    def _other_end(self, p, end):
+        """The position of the tangent point at end ``end`` of the bitangent whose end point p is."""
+        if getattr(self, "_nBT", None) is None:  # positions: tangents, then bitangent starts, then their ends
+            self._nBT = (self.nP - int(np.count_nonzero(self.Prec[:, 0] == 0))) // 2
+        return p - self._nBT if end == 0 else p + self._nBT
+
+    def _check_recipe(self, pt, p, pkey):
+        """The exact point agrees with the float one of graph position p (a broken recipe is a bug, not a case)."""
+        K = self.K
+        if K.exact:  # the enclosures' midpoints (a correctly rounded double would cost an arb evaluation each)
+            approx = (sum(K.interval(pt[0])) / 2, sum(K.interval(pt[1])) / 2)
+        else:
+            approx = (K.to_float(pt[0]), K.to_float(pt[1]))
+        atol = 1e-6 * self.fs.scale
+        if not (abs(approx[0] - self.P[p][0]) <= atol and abs(approx[1] - self.P[p][1]) <= atol):
+            raise RuntimeError(f"tangent point recipe mismatch {pkey}: exact {approx} vs float {self.P[p]}")
 
     def exact_circle(self, c):
         fs = self.fs
@@ -685,14 +716,26 @@ class TangentGraph:
         return -1 if n < self.nT else int(self.Pc[self.node_p[n]])
 
     def exact_path(self, seq, agent, goal) -> GPath:
-        """The path of a node sequence with exact pieces, each checked exactly in F (EdgeRejected if not)."""
+        """The path of a node sequence with exact pieces, each checked in F (EdgeRejected if not): exactly in the
+        float kernel's way for the float kernel; for exact kernels decision by decision through the interval
+        filter, construction facts and exact fallbacks (:meth:`FreeSpace.piece_in_free_space_filtered`)."""
         K, fs = self.K, self.fs
         pieces = []
         for u, v in zip(seq[:-1], seq[1:]):
             cu, cv = self.circle_of(u), self.circle_of(v)
             pu, pv = self.exact_point(u), self.exact_point(v)
             fu, fv = self.float_point(u), self.float_point(v)
-            if G.points_equal(K, pu, pv):
+            if K.exact:
+                iu, iv_ = self.filter_point(u), self.filter_point(v)
+                fs.decisions["total"] += 1
+                try:
+                    same = G.points_equal(IK, iu, iv_)
+                except Undecided:
+                    fs.decisions["exact"] += 1
+                    same = G.points_equal(K, pu, pv)
+                if same:
+                    continue
+            elif G.points_equal(K, pu, pv):
                 continue
             if cu >= 0 and cu == cv:
                 c, rho = self.exact_circle(cu)
@@ -701,7 +744,11 @@ class TangentGraph:
             else:
                 piece = segment(K, pu, pv, fu, fv)
             key = (self.point_key(u), self.point_key(v), type(piece).__name__, getattr(piece, "ccw", None))
-            why = fs.piece_in_free_space(piece, key)
+            if K.exact:
+                fpiece, facts = self._filter_piece(u, v, iu, iv_, piece)
+                why = fs.piece_in_free_space_filtered(fpiece, lambda piece=piece: piece, facts, key)
+            else:
+                why = fs.piece_in_free_space(piece, key)
             if why is not None:
                 raise EdgeRejected((self.node_key(u), self.node_key(v)), why)
             pieces.append(piece)
@@ -716,3 +763,98 @@ class TangentGraph:
                 merged.append(pc)
         start = self.exact_point(seq[0])
         return GPath(start, merged, agent, goal)
+
+    # ----- the interval filter's view (exact kernels) ------------------------------------------------------------
+    def filter_point(self, n):
+        """The node's point in the interval filter kernel: a terminal's rationals, a tangent point's enclosures (of
+        its exact point)."""
+        n = int(n)
+        if n < self.nT:
+            q = self.fs.instance.starts[self.starts[n]] if n < self.nS else self.fs.instance.goals[
+                self.goals[n - self.nS]]
+            return (_rational(q[0]), _rational(q[1]))
+        key = ("interval filter",) + self.point_key(n)  # kept beside the exact points, by the same point key
+        pt = self._points.get(key)
+        if pt is None:
+            x, y = self.exact_point(n)
+            pt = self._points[key] = (of_kernel_number(self.K, x), of_kernel_number(self.K, y))
+        return pt
+
+    def filter_circle(self, c):
+        """Centre (rationals) and squared radius (r² or 4r², rational) of circle position c."""
+        nq = self.fs._filter_numbers()
+        if c < self.nV:
+            x, y = self.fs.wrap_vertices[c]
+            return (_rational_of(self.K, x), _rational_of(self.K, y)), nq.r_sq
+        return nq.goals[int(self.own_goal[c])], nq.four_r_sq
+
+    def _ortho(self, n):
+        """For a node whose point ends an outer bitangent of two equal circles (two vertex circles or two goal
+        circles): the other circle's centre (the point's radius is then perpendicular to the centres' line)."""
+        if n < self.nT:
+            return None
+        kind, a, b, which, end = (int(x) for x in self.Prec[int(self.node_p[n])])
+        if kind != 1 or which >= 2 or (a < self.nV) != (b < self.nV):
+            return None
+        return self.filter_circle(b if end == 0 else a)[0]
+
+    def _tangent_at(self, n, other):
+        """The circle (centre, squared radius) the segment from node n to node ``other`` is tangent to at n by
+        construction — n's point is a tangent point whose recipe's other end is ``other`` — or (None, None)."""
+        if n < self.nT:
+            return None, None
+        kind, a, b, which, end = (int(x) for x in self.Prec[int(self.node_p[n])])
+        if kind == 0:
+            ok = other == a  # the tangent from terminal a touches circle b at n's point
+        else:
+            ok = other >= self.nT and tuple(int(x) for x in self.Prec[int(self.node_p[other])]) == (1, a, b, which,
+                                                                                                     1 - end)
+        if not ok:
+            return None, None
+        return self.filter_circle(self.circle_of(n))
+
+    def _filter_piece(self, u, v, iu, iv_, piece):
+        """The piece in the interval filter kernel (sharing the exact piece's float shadow) and its construction
+        facts (:class:`~planner.freespace.PieceFacts`)."""
+        ortho = (self._ortho(u), self._ortho(v))
+        if isinstance(piece, G.Arc):
+            centre, rho_sq = self.filter_circle(self.circle_of(u))
+            fpiece = G.Arc(centre, iu, iv_, piece.ccw, radius_sq=rho_sq, radius=_rational_of(self.K, piece.radius),
+                           shadow=piece.shadow)
+            return fpiece, PieceFacts(arc_centre=centre, radius_sq=rho_sq, ortho=ortho)
+        (c0, s0), (c1, s1) = self._tangent_at(u, v), self._tangent_at(v, u)
+        return G.Segment(iu, iv_, piece.shadow), PieceFacts(tangent_centre=(c0, c1), tangent_radius_sq=(s0, s1),
+                                                             ortho=ortho)
+
+
+def _rational(x):
+    """An instance number (exactly given) as an mpq."""
+    return _EXACT.num(x)
+
+
+def _rational_of(K, x):
+    """A rational planning-kernel number as an mpq."""
+    return x if isinstance(x, _MPQ) else _EXACT.num(K.to_str(x))
+
+
+def _one_bitangent(K, c1, rho1, c2, rho2, which):
+    """The two ends of bitangent number ``which`` (0, 1 outer; 2, 3 inner) of :func:`amapf_verify.geometry.bitangents`,
+    by the very same kernel operations on the same numbers (so the same exact expressions and the same text in the
+    plan), without making the other three."""
+    from amapf_verify.geometry.predicates import dot, perp, vadd, vscale, vsub
+
+    D = vsub(c2, c1)
+    d_sq = dot(D, D)
+    if K.sign(d_sq) == 0:
+        raise RuntimeError("bitangents of concentric circles asked for")
+    if which < 2:
+        k, sign2 = rho1 - rho2, 1
+    else:
+        k, sign2 = rho1 + rho2, -1
+    rest = d_sq - k * k
+    if K.sign(rest) <= 0:  # the float side leaves out near-degenerate pairs, so this is a broken invariant
+        raise RuntimeError("bitangents degenerate in the exact kernel but not in floats")
+    along = vscale(k / d_sq, D)
+    off = vscale(K.sqrt(rest) / d_sq, perp(D))
+    n = vadd(along, off) if which % 2 == 0 else vsub(along, off)
+    return vadd(c1, vscale(rho1, n)), vadd(c2, vscale(sign2 * rho2, n))
