@@ -435,7 +435,7 @@ class _Planner:
                 raise _Recomputed()
             path = tree.graph.exact_path(seq, agent, goal)
             self.path_cache[key] = path
-            if self.K.exact:  # the F test's decisions (FreeSpace.piece_in_free_space_filtered)
+            if self.K.exact and self.fs.decisions["total"]:  # the F test's decisions (piece_in_free_space_filtered)
                 d = self.fs.decisions
                 self.counters.update(path_decisions=d["total"], path_decisions_construction=d["construction"],
                                      path_decisions_exact=d["exact"])

@@ -45,6 +45,9 @@ BATCH = 1 << 20
 DIJKSTRA_BLOCK_BYTES = 64 << 20
 #: memory budget (bytes) of the shortest-path trees a graph keeps for rebuilding assigned paths
 PRED_BUDGET_BYTES = 192 << 20
+#: exact kernels: the assigned paths' F test decided through the interval filter and construction facts, exact only
+#: where undecided (False: every decision in the planning kernel — the reference the tests compare with)
+FILTERED_F_TEST = True
 
 
 class EdgeRejected(Exception):
@@ -720,12 +723,13 @@ class TangentGraph:
         float kernel's way for the float kernel; for exact kernels decision by decision through the interval
         filter, construction facts and exact fallbacks (:meth:`FreeSpace.piece_in_free_space_filtered`)."""
         K, fs = self.K, self.fs
+        filtered = K.exact and FILTERED_F_TEST
         pieces = []
         for u, v in zip(seq[:-1], seq[1:]):
             cu, cv = self.circle_of(u), self.circle_of(v)
             pu, pv = self.exact_point(u), self.exact_point(v)
             fu, fv = self.float_point(u), self.float_point(v)
-            if K.exact:
+            if filtered:
                 iu, iv_ = self.filter_point(u), self.filter_point(v)
                 fs.decisions["total"] += 1
                 try:
@@ -744,7 +748,7 @@ class TangentGraph:
             else:
                 piece = segment(K, pu, pv, fu, fv)
             key = (self.point_key(u), self.point_key(v), type(piece).__name__, getattr(piece, "ccw", None))
-            if K.exact:
+            if filtered:
                 fpiece, facts = self._filter_piece(u, v, iu, iv_, piece)
                 why = fs.piece_in_free_space_filtered(fpiece, lambda piece=piece: piece, facts, key)
             else:
