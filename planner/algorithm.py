@@ -36,6 +36,7 @@ from amapf_verify import geometry as G
 from amapf_verify.model import Move, Plan
 from amapf_verify.model.constants import CLEARANCE, SEPARATION  # noqa: F401  (part of this module's API)
 from amapf_verify.numbers import get_kernel
+from amapf_verify.numbers.interval_filter import IK, Undecided
 
 from .assignment import IncrementalAssignment, Infeasible
 from .columns import columns, path_clear_of
@@ -435,11 +436,28 @@ class _Planner:
                 raise _Recomputed()
             path = tree.graph.exact_path(seq, agent, goal)
             self.path_cache[key] = path
-            if self.K.exact and self.fs.decisions["total"]:  # the F test's decisions (piece_in_free_space_filtered)
-                d = self.fs.decisions
-                self.counters.update(path_decisions=d["total"], path_decisions_construction=d["construction"],
-                                     path_decisions_exact=d["exact"])
+            self._count_decisions()
         return path
+
+    def _count_decisions(self):
+        """The paths' filtered decisions (F test, standalone goals) in the counters (exact kernels)."""
+        d = self.fs.decisions
+        if self.K.exact and d["total"]:
+            self.counters.update(path_decisions=d["total"], path_decisions_construction=d["construction"],
+                                 path_decisions_exact=d["exact"])
+
+    def _nearer_than_2r(self, g, pc, fpc) -> bool:
+        """|x − τ_g| < 2r for some x on the piece: by the interval filter on its filter-kernel form ``fpc`` when
+        there is one and it decides, else exactly (a decision of the counters, like the F test's)."""
+        K, fs = self.K, self.fs
+        if fpc is not None:
+            nq = fs._filter_numbers()
+            fs.decisions["total"] += 1
+            try:
+                return G.compare_sq(IK, G.sq_dist_point_piece(IK, nq.goals[g], fpc), nq.four_r_sq) < 0
+            except (Undecided, ArithmeticError, ValueError):
+                fs.decisions["exact"] += 1
+        return G.compare_sq(K, G.sq_dist_point_piece(K, fs.goals[g], pc), fs.four_r_sq) < 0
 
     def _record_certificate(self):
         """The assignment's LP duals and the lower bounds they lean on (trace format, docs/formats.md)."""
@@ -462,7 +480,7 @@ class _Planner:
     # ----- step 3 ----------------------------------------------------------------------------------------------
     def standalone_goal(self):
         """Eq. 6: the smallest goal τ such that |x − τ| ≥ 2r for every x on every other assigned path."""
-        K, fs = self.K, self.fs
+        fs = self.fs
         agents = sorted(self.assign)
         paths = [self.path_cache[(a, self.assign[a])] for a in agents]
         goals = sorted(self.assign.values())
@@ -489,15 +507,18 @@ class _Planner:
             near = [k for k, _ in near]
             bad = None
             for k in near:
-                for pc in paths[k].pieces:
-                    if G.compare_sq(K, G.sq_dist_point_piece(K, fs.goals[g], pc), fs.four_r_sq) < 0:
+                fps = paths[k].filter_pieces
+                for i, pc in enumerate(paths[k].pieces):
+                    if self._nearer_than_2r(g, pc, fps[i] if fps is not None else None):
                         bad = agents[k]
                         break
                 if bad is not None:
                     break
             if bad is None:
+                self._count_decisions()
                 return g, owner[g]
             conflicts[g] = [bad]
+        self._count_decisions()
         return None, conflicts
 
     # ----- step 4 ----------------------------------------------------------------------------------------------

@@ -724,7 +724,7 @@ class TangentGraph:
         filter, construction facts and exact fallbacks (:meth:`FreeSpace.piece_in_free_space_filtered`)."""
         K, fs = self.K, self.fs
         filtered = K.exact and FILTERED_F_TEST
-        pieces = []
+        pieces, fpieces = [], []
         for u, v in zip(seq[:-1], seq[1:]):
             cu, cv = self.circle_of(u), self.circle_of(v)
             pu, pv = self.exact_point(u), self.exact_point(v)
@@ -756,17 +756,25 @@ class TangentGraph:
             if why is not None:
                 raise EdgeRejected((self.node_key(u), self.node_key(v)), why)
             pieces.append(piece)
-        merged = []
-        for pc in pieces:
+            if filtered:
+                fpieces.append(fpiece)
+        merged, fmerged = [], []
+        for k, pc in enumerate(pieces):
             last = merged[-1] if merged else None
             if (isinstance(pc, G.Arc) and isinstance(last, G.Arc) and last.ccw == pc.ccw
                     and G.points_equal(K, last.center, pc.center)):
                 ls, ps = last.shadow, pc.shadow
                 merged[-1] = arc(K, last.center, last.start, pc.end, pc.ccw, pc.radius, ls.cf, ls.sf, ps.ef, ps.rhof)
+                if filtered:
+                    fl, fp = fmerged[-1], fpieces[k]
+                    fmerged[-1] = G.Arc(fl.center, fl.start, fp.end, fp.ccw, fp.radius_sq, fp.radius,
+                                        merged[-1].shadow)
             else:
                 merged.append(pc)
+                if filtered:
+                    fmerged.append(fpieces[k])
         start = self.exact_point(seq[0])
-        return GPath(start, merged, agent, goal)
+        return GPath(start, merged, agent, goal, fmerged if filtered else None)
 
     # ----- the interval filter's view (exact kernels) ------------------------------------------------------------
     def filter_point(self, n):

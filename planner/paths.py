@@ -133,11 +133,13 @@ class GPath:
     """A path γ from ``start`` through ``pieces`` (Segment / Arc with shadows, each starting where the previous one
     ends)."""
 
-    __slots__ = ("start", "pieces", "length", "agent", "goal", "trace_index", "_dist_cache")
+    __slots__ = ("start", "pieces", "length", "agent", "goal", "trace_index", "_dist_cache", "filter_pieces")
 
-    def __init__(self, start, pieces, agent=None, goal=None):
+    def __init__(self, start, pieces, agent=None, goal=None, filter_pieces=None):
         self.start = start
         self.pieces = list(pieces)
+        #: the same pieces in the interval filter kernel (exact planning kernels, assigned paths), or None
+        self.filter_pieces = filter_pieces
         self.length = float(sum(p.shadow.length() for p in self.pieces))
         self.agent, self.goal = agent, goal
         self.trace_index = None
