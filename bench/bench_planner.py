@@ -6,7 +6,9 @@ trace's assignment certificates.  One row per m:
 
 * first iteration (the planner's own: free space, tangent graph, the first columns, the first assignment and its
   paths, the first move), plan, check (exact certifier), certificates (optimality re-check), peak memory;
-* the work counters: columns computed / recomputed, graph builds, assignment rounds, dual widenings;
+* the work counters: columns computed / recomputed, graph builds, assignment rounds, dual widenings, and the
+  assigned paths' phase with its decisions (``path_decisions``: total, settled by a construction fact, gone exact —
+  the interval filter decided the rest; docs/planner.md, issue 22 item 2);
 * exact/float plan-time ratio, plan / first iteration, and the exponent of plan time fitted over the sizes.
 
     .venv/bin/python bench/bench_planner.py [--sizes 125 250 500 1000] [--no-float] [--seed 1] [--json]
@@ -250,7 +252,8 @@ def _child(m, kernel, args) -> dict:
 
 def table(rows) -> str:
     head = ("| m | first iteration | plan | plan / first | check | certificates (proved/ties/rejected) | peak MB "
-            "| columns (recomputed) | graph builds | assignment rounds | dual widenings | exact/float |")
+            "| columns (recomputed) | graph builds | assignment rounds | dual widenings | paths "
+            "| path decisions (construction/exact) | exact/float |")
     lines = [head, "|" + "---|" * (head.count("|") - 1)]
     for r in rows:
         if r["kernel"] != "exact":
@@ -265,6 +268,9 @@ def table(rows) -> str:
             + (f"{opt['certified']}/{opt['undecided']}/{opt['rejected']} ({r['certificates']} s)" if opt else "—")
             + f" | {r.get('peak_mb', '—')} | {c.get('columns_computed', '—')} ({c.get('columns_recomputed', '—')}) | "
             f"{c.get('graph_builds', '—')} | {c.get('assignment_rounds', '—')} | {c.get('dual_widenings', '—')} | "
+            f"{r.get('phases', {}).get('paths', '—')} s | "
+            f"{c.get('path_decisions', '—')} ({c.get('path_decisions_construction', '—')}/"
+            f"{c.get('path_decisions_exact', '—')}) | "
             f"{round(r['plan'] / fl['plan'], 2) if fl else '—'} |")
     ok = [r for r in rows if r["kernel"] == "exact" and r.get("solved") and 125 <= r["m"] <= 1000]
     if len(ok) >= 2:

@@ -8,7 +8,12 @@ Two views of the same set:
   the reverse (up to the slack), so it only prunes;
 * the exact membership test :meth:`FreeSpace.piece_in_free_space` through the kernel's predicates
   (:mod:`amapf_verify.geometry`), with a float pre-filter whose margin (:data:`MARGIN`, relative to the instance's
-  scale) is orders of magnitude above the rounding error of a few double operations on these coordinates.
+  scale) is orders of magnitude above the rounding error of a few double operations on these coordinates;
+* for the exact kernels, the same verdict decided decision by decision
+  (:meth:`FreeSpace.piece_in_free_space_filtered`): the pre-filters as above, then each elementary decision by a
+  fact the piece's construction makes exactly true, else by the interval filter kernel
+  (:mod:`amapf_verify.numbers.interval_filter`, the geometry's exact code on outward-rounded intervals), else — an
+  enclosure straddling the bound, such as a contact at exactly r or 2r no fact covers — exactly.
 """
 
 from __future__ import annotations

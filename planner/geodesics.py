@@ -13,8 +13,10 @@ by the float accelerator (:meth:`FreeSpace.admit_segments`, in bulk, conservativ
 outside F; a cheap cone test at wrap vertices comes first), lengths are floats for
 ``scipy.sparse.csgraph.dijkstra``; the path finally used is rebuilt with exact kernel coordinates
 (:func:`amapf_verify.geometry.tangents_point_circle`, :func:`~amapf_verify.geometry.bitangents`) and each piece
-is checked exactly (:meth:`FreeSpace.piece_in_free_space`).  An edge the accelerator admitted but the exact check
-rejects is banned and the search repeated (:class:`EdgeRejected`).
+is checked in F — in an exact kernel decision by decision through the interval filter kernel and the
+construction's exact facts, exactly only where those cannot decide (:meth:`FreeSpace.piece_in_free_space_filtered`,
+:data:`FILTERED_F_TEST`), in the float kernel by :meth:`FreeSpace.piece_in_free_space`.  An edge the accelerator
+admitted but the F check rejects is banned and the search repeated (:class:`EdgeRejected`).
 """
 
 from __future__ import annotations

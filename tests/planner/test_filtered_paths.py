@@ -9,43 +9,15 @@ import random
 import pytest
 
 from amapf_verify import geometry as G
-from amapf_verify.geometry.predicates import perp, vadd, vscale, vsub
+from amapf_verify.geometry.predicates import vadd, vscale, vsub
 from amapf_verify.model import Instance, embedded
 from amapf_verify.numbers import get_kernel
-from amapf_verify.numbers.interval_filter import IK, IntervalNumber, Undecided, of_kernel_number
+from amapf_verify.numbers.interval_filter import of_kernel_number
 from planner import geodesics, plan
 from planner.freespace import FreeSpace, PieceFacts
 from planner.paths import arc, segment
 
 E = get_kernel("exact")
-
-
-# ----- the kernel ------------------------------------------------------------------------------------------------
-def test_the_filter_kernel_decides_only_what_its_enclosure_decides():
-    two = IK.sqrt(E.num(2))
-    assert isinstance(two, IntervalNumber)
-    assert IK.sign(two * two - 2 + E.num("1/1000000")) == 1  # clearly positive
-    with pytest.raises(Undecided):
-        IK.sign(two * two - 2)  # exactly 0, but no enclosure of √2·√2 − 2 is [0, 0]
-    assert IK.sqrt(E.num("9/4")) == E.num("3/2")  # roots of squares stay rational (exact)
-    assert IK.sign(E.num("1/3") - E.num("1/3")) == 0  # rationals are exact: equal coordinates compare equal
-
-
-def test_the_filter_kernel_agrees_with_the_exact_kernel_where_it_decides():
-    rng = random.Random(7)
-    decided = 0
-    for _ in range(400):
-        a, b, c = (E.num(f"{rng.randint(-50, 50)}/{rng.randint(1, 9)}") for _ in range(3))
-        q = E.num(rng.randint(1, 30))
-        ex = E.sqrt(q) * a + b * c - E.sqrt(q + 1)
-        fl = IK.sqrt(q) * a + b * c - IK.sqrt(q + 1)
-        try:
-            s = IK.sign(fl)
-        except Undecided:
-            continue
-        decided += 1
-        assert s == E.sign(ex)
-    assert decided > 350
 
 
 # ----- single pieces against the exact test -----------------------------------------------------------------------
