@@ -295,6 +295,12 @@ class FreeSpace:
                 edges=[[(poly[i], poly[(i + 1) % len(poly)]) for i in range(len(poly))] for poly in polygons])
         return self._ik_numbers
 
+    def _obstacle_tree(self):
+        """shapely's STRtree over the obstacles (made on first use)."""
+        if getattr(self, "_shape_tree", None) is None:
+            self._shape_tree = shapely.STRtree(self.shapes)
+        return self._shape_tree
+
     def _exact_numbers(self):
         if getattr(self, "_k_numbers", None) is None:
             from types import SimpleNamespace
@@ -360,10 +366,15 @@ class FreeSpace:
                 if self._decide(leaves, fpiece, exact_piece):
                     why = "leaves the workspace box (closer than r to a wall)"
         if why is None and self.polygons:
-            dists = shapely.distance(line, self.shapes) - sag
-            for k in np.nonzero(dists <= self.rf + self.margin)[0]:
-                why = self._far_from_polygon_filtered(fpiece, exact_piece, facts, int(k), line, sag,
-                                                      dists[k] > self.margin)
+            # the obstacles an R-tree finds near the piece's box (a superset of those within r + margin: a box is
+            # never farther than its shape), then the same float distances as the exact test's, in the same order
+            lo, hi = np.asarray(line.bounds[:2]), np.asarray(line.bounds[2:])
+            reach = self.rf + 2 * self.margin + sag
+            cand = np.sort(self._obstacle_tree().query(shapely.box(*(lo - reach), *(hi + reach))))
+            dists = shapely.distance(line, self.shapes[cand]) - sag
+            for j in np.nonzero(dists <= self.rf + self.margin)[0]:
+                why = self._far_from_polygon_filtered(fpiece, exact_piece, facts, int(cand[j]), line, sag,
+                                                      dists[j] > self.margin)
                 if why is not None:
                     break
         if why is None:

@@ -68,10 +68,10 @@ def neg(a: tuple[float, float]) -> tuple[float, float]:
 
 
 def mul(a: tuple[float, float], b: tuple[float, float]) -> tuple[float, float]:
-    p = (a[0] * b[0], a[0] * b[1], a[1] * b[0], a[1] * b[1])
-    if any(v != v for v in p):
+    p0, p1, p2, p3 = a[0] * b[0], a[0] * b[1], a[1] * b[0], a[1] * b[1]
+    if p0 != p0 or p1 != p1 or p2 != p2 or p3 != p3:  # a NaN (0·∞): no generator, this runs per exact product
         return (-INF, INF)
-    return (_lo(min(p)), _hi(max(p)))
+    return (_lo(min(p0, p1, p2, p3)), _hi(max(p0, p1, p2, p3)))
 
 
 def div(a: tuple[float, float], b: tuple[float, float]) -> tuple[float, float]:

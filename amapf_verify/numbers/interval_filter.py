@@ -58,37 +58,33 @@ class IntervalNumber:
     def __init__(self, lo: float, hi: float):
         self.lo, self.hi = lo, hi
 
-    @staticmethod
-    def _of(pair) -> "IntervalNumber":
-        return IntervalNumber(pair[0], pair[1])
-
     def __add__(self, o):
         b = _pair(o)
-        return NotImplemented if b is NotImplemented else IntervalNumber._of(iv.add((self.lo, self.hi), b))
+        return NotImplemented if b is NotImplemented else IntervalNumber(*iv.add((self.lo, self.hi), b))
 
     __radd__ = __add__
 
     def __sub__(self, o):
         b = _pair(o)
-        return NotImplemented if b is NotImplemented else IntervalNumber._of(iv.sub((self.lo, self.hi), b))
+        return NotImplemented if b is NotImplemented else IntervalNumber(*iv.sub((self.lo, self.hi), b))
 
     def __rsub__(self, o):
         a = _pair(o)
-        return NotImplemented if a is NotImplemented else IntervalNumber._of(iv.sub(a, (self.lo, self.hi)))
+        return NotImplemented if a is NotImplemented else IntervalNumber(*iv.sub(a, (self.lo, self.hi)))
 
     def __mul__(self, o):
         b = _pair(o)
-        return NotImplemented if b is NotImplemented else IntervalNumber._of(iv.mul((self.lo, self.hi), b))
+        return NotImplemented if b is NotImplemented else IntervalNumber(*iv.mul((self.lo, self.hi), b))
 
     __rmul__ = __mul__
 
     def __truediv__(self, o):
         b = _pair(o)
-        return NotImplemented if b is NotImplemented else IntervalNumber._of(iv.div((self.lo, self.hi), b))
+        return NotImplemented if b is NotImplemented else IntervalNumber(*iv.div((self.lo, self.hi), b))
 
     def __rtruediv__(self, o):
         a = _pair(o)
-        return NotImplemented if a is NotImplemented else IntervalNumber._of(iv.div(a, (self.lo, self.hi)))
+        return NotImplemented if a is NotImplemented else IntervalNumber(*iv.div(a, (self.lo, self.hi)))
 
     def __neg__(self):
         return IntervalNumber(-self.hi, -self.lo)
@@ -157,14 +153,14 @@ def sqrt(x):
             raise ValueError("square root of a negative number")
         if x.lo < 0:
             raise Undecided("square root of an interval reaching below 0")
-        return IntervalNumber._of(iv.sqrt((x.lo, x.hi)))
+        return IntervalNumber(*iv.sqrt((x.lo, x.hi)))
     q = exact.rational(x)
     if q < 0:
         raise ValueError("square root of a negative number")
     num, den = q.numerator, q.denominator
     if gmpy2.is_square(num) and gmpy2.is_square(den):
         return exact.mpq(gmpy2.isqrt(num), gmpy2.isqrt(den))  # as the exact kernel: √ of a square is rational
-    return IntervalNumber._of(iv.sqrt(exact.rational_interval(q)))
+    return IntervalNumber(*iv.sqrt(exact.rational_interval(q)))
 
 
 def of_kernel_number(K, x):
