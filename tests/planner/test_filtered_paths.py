@@ -183,3 +183,19 @@ def test_plans_are_those_of_the_unfiltered_test(kernel, name, monkeypatch):
         assert on.counters["path_decisions_construction"] + on.counters["path_decisions_exact"] <= total
     else:
         assert "path_decisions" not in on.counters
+
+
+def test_one_bitangent_is_geometrys_bitangent_to_the_letter(exact_kernel):
+    """The planner makes only the bitangent a path uses (geodesics._one_bitangent): the same numbers, written the
+    same (the plan's text), as geometry.bitangents' entry."""
+    K = exact_kernel
+    rng = random.Random(5)
+    for _ in range(6):
+        c1 = (K.num(f"{rng.randint(-40, 40)}/10"), K.num(f"{rng.randint(-40, 40)}/10"))
+        c2 = (c1[0] + K.num(rng.randint(5, 9)), c1[1] + K.num(f"{rng.randint(-30, 30)}/7"))
+        for r1, r2 in ((K.num(1), K.num(1)), (K.num(1), K.num(2)), (K.num(2), K.num(1))):
+            every = G.bitangents(K, c1, r1, c2, r2)
+            for which in range(4):
+                want = [b for b in every if b[2] == ("outer" if which < 2 else "inner")][which % 2][:2]
+                got = geodesics._one_bitangent(K, c1, r1, c2, r2, which)
+                assert [K.to_str(x) for p in got for x in p] == [K.to_str(x) for p in want for x in p]
