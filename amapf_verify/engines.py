@@ -19,6 +19,14 @@ Failures are never dropped:
 Tasks may report progress with :func:`task_progress` (a count of units done): it reaches the caller's
 ``progress`` callback from every engine (in process; a manager queue from the pool; Dask's event topics).
 
+Large read-only numeric arrays a run's tasks all need (the planner's graph) are shipped once, not per task:
+:meth:`Engine.share` puts them in shared memory (``processes``: one ``multiprocessing.shared_memory`` segment the
+pool's workers map, zero-copy), scatters them to every worker (``dask``: ``client.scatter(broadcast=True)``, raw
+bytes and their dtype and shape — still no pickled objects) or keeps them (``local``); ``map(..., shared=handle)``
+then calls the task as ``function(payload, arrays)`` with read-only numpy arrays; :meth:`Engine.unshare` frees
+them.  The process pool is kept from one ``map`` to the next (a run maps many small batches) and rebuilt only when a
+worker dies.
+
 A task function marked with :func:`own_process` runs, on a Dask worker, in a child process of its own (its
 progress relayed over a pipe).  A Dask worker is a threaded process: its event loop uses the global ``random``
 module while a task runs (``dask.sizeof`` samples lists with ``random.sample`` for every message it sends;
@@ -101,6 +109,49 @@ def own_process(function):
     return function
 
 
+#: this worker's mapped shared-memory segments: handle id → (segment, {name: array}); the newest few only
+_SHARED_SEGMENTS: dict = {}
+_SHARED_KEEP = 2
+
+
+def shared_arrays(handle) -> dict:
+    """The arrays of a :meth:`Engine.share` handle, on whichever side this runs (read-only numpy arrays)."""
+    import numpy as np
+
+    kind = handle["kind"]
+    if kind == "local":
+        return handle["arrays"]
+    if kind == "dask":  # the scattered bytes, held by the worker's data store: views, no copy
+        return {name: _frombuffer(np, handle["blobs"][name], meta) for name, meta in handle["meta"].items()}
+    hit = _SHARED_SEGMENTS.get(handle["id"])
+    if hit is None:
+        from multiprocessing import shared_memory
+
+        segment = shared_memory.SharedMemory(name=handle["segment"])
+        arrays = {name: _frombuffer(np, segment.buf, meta) for name, meta in handle["meta"].items()}
+        while len(_SHARED_SEGMENTS) >= _SHARED_KEEP:  # an older version: unmapped when its last view goes
+            old_id = next(iter(_SHARED_SEGMENTS))
+            old_segment, _ = _SHARED_SEGMENTS.pop(old_id)
+            with contextlib.suppress(BufferError):
+                old_segment.close()
+        hit = _SHARED_SEGMENTS[handle["id"]] = (segment, arrays)
+    return hit[1]
+
+
+def _frombuffer(np, buffer, meta):
+    dtype, shape, offset = meta
+    count = int(np.prod(shape)) if shape else 1
+    arr = np.frombuffer(buffer, dtype=np.dtype(dtype), count=count, offset=offset).reshape(shape)
+    arr.flags.writeable = False
+    return arr
+
+
+def _call(function: str, payload: str, shared):
+    fn = resolve(function)
+    args = (json.loads(payload),) if shared is None else (json.loads(payload), shared_arrays(shared))
+    return fn, args
+
+
 def task_progress(n: int = 1) -> None:
     """Report ``n`` more units of work done from inside a task (no-op when nobody listens)."""
     sink = getattr(_progress_sink, "sink", None)
@@ -116,11 +167,12 @@ def resolve(function: str):
     return getattr(importlib.import_module(module), name)
 
 
-def run_task(function: str, key: str, payload: str, channel=None) -> str:
+def run_task(function: str, key: str, payload: str, channel=None, shared=None) -> str:
     """Run one task on a worker: JSON text in, JSON text out (``{"version", "worker", "result"}``).
 
     ``channel``: where :func:`task_progress` goes — a queue (the process pool), ``"dask"`` (the worker's event
-    log) or None.  An attempt that raises is logged on Dask (so the retry is reported) and re-raised."""
+    log) or None.  ``shared``: a :meth:`Engine.share` handle (the task is then called with the arrays too).  An
+    attempt that raises is logged on Dask (so the retry is reported) and re-raised."""
     worker = f"{socket.gethostname()}:{os.getpid()}"
     dask_worker = None
     if channel == "dask":
@@ -136,9 +188,12 @@ def run_task(function: str, key: str, payload: str, channel=None) -> str:
     try:
         fn = resolve(function)
         if dask_worker is not None and getattr(fn, "needs_own_process", False):
+            if shared is not None:
+                raise ValueError(f"{function}: a task in a process of its own cannot take shared arrays")
             result = _run_in_child(function, payload, _progress_sink.sink)
         else:
-            result = fn(json.loads(payload))
+            fn, args = _call(function, payload, shared)
+            result = fn(*args)
         return json.dumps({"version": __version__, "worker": worker, "result": result}, allow_nan=False)
     except BaseException as exc:
         if dask_worker is not None:
@@ -208,10 +263,11 @@ def _describe(exc: BaseException) -> str:
     return f"{type(exc).__name__}: {exc}"[:500]
 
 
-def _run_in_process(function: str, key: str, payload: str, progress) -> str:
+def _run_in_process(function: str, key: str, payload: str, progress, shared=None) -> str:
     _progress_sink.sink = progress
     try:
-        result = resolve(function)(json.loads(payload))
+        fn, args = _call(function, payload, shared)
+        result = fn(*args)
         return json.dumps({"version": __version__, "worker": "local", "result": result}, allow_nan=False)
     finally:
         _progress_sink.sink = None
@@ -248,6 +304,7 @@ class Engine:
         self.incidents = Incidents()
         self.client = self.cluster = None
         self._pool = None
+        self._segments = {}  # handle id → the shared-memory segment this client created (processes)
 
     # -- life cycle
     def __enter__(self) -> "Engine":
@@ -259,6 +316,8 @@ class Engine:
         self.close()
 
     def close(self) -> None:
+        for handle_id in list(self._segments):
+            self.unshare({"kind": "shm", "id": handle_id})
         if self._pool is not None:
             self._pool.shutdown(wait=True, cancel_futures=True)
             self._pool = None
@@ -301,27 +360,79 @@ class Engine:
             out["workers"] = 1 if self.name == "local" else self.workers
         return out
 
+    # -- arrays shipped once
+    def share(self, arrays: dict) -> dict:
+        """Ship ``{name: numpy array}`` (plain numeric dtypes) to the workers once; returns the handle to pass as
+        ``map(..., shared=handle)`` — the task is then called as ``function(payload, {name: read-only array})``
+        — and to :meth:`unshare` when no task needs them any more."""
+        import numpy as np
+
+        arrays = {str(k): np.ascontiguousarray(v) for k, v in arrays.items()}
+        for name, a in arrays.items():
+            if a.dtype.hasobject or a.dtype.kind not in "biuf":
+                raise ValueError(f"shared array {name!r}: a plain numeric dtype is needed, got {a.dtype}")
+        handle_id = uuid.uuid4().hex
+        if self.name == "local":
+            return {"kind": "local", "id": handle_id, "arrays": arrays}
+        if self.name == "dask":
+            meta = {name: (a.dtype.str, list(a.shape), 0) for name, a in arrays.items()}
+            blobs = {name: a.tobytes() for name, a in arrays.items()}
+            [future] = self.client.scatter([{"kind": "dask", "id": handle_id, "meta": meta, "blobs": blobs}],
+                                           hash=False)
+            return {"kind": "dask", "id": handle_id, "future": future}
+        from multiprocessing import resource_tracker, shared_memory
+
+        # the pool's workers must share this process's resource tracker (fork inherits a running one; spawn is
+        # handed its descriptor), or a worker's own tracker would unlink the segment when that worker exits
+        resource_tracker.ensure_running()
+        meta, offset = {}, 0
+        for name, a in arrays.items():
+            meta[name] = (a.dtype.str, list(a.shape), offset)
+            offset += -(-a.nbytes // 64) * 64  # each array 64-byte aligned
+        segment = shared_memory.SharedMemory(create=True, size=max(offset, 1))
+        for name, a in arrays.items():
+            _, shape, at = meta[name]
+            np.ndarray(a.shape, dtype=a.dtype, buffer=segment.buf, offset=at)[...] = a
+        self._segments[handle_id] = segment
+        return {"kind": "shm", "id": handle_id, "segment": segment.name, "meta": meta}
+
+    def unshare(self, handle: dict) -> None:
+        """Free what :meth:`share` shipped (workers drop their mapping when they map a newer one)."""
+        if handle["kind"] == "shm":
+            segment = self._segments.pop(handle["id"], None)
+            if segment is not None:
+                with contextlib.suppress(BufferError):
+                    segment.close()
+                with contextlib.suppress(FileNotFoundError):
+                    segment.unlink()
+        elif handle["kind"] == "dask":
+            with contextlib.suppress(Exception):
+                handle["future"].release()
+
     # -- the seam
-    def map(self, function: str, payloads: dict, progress=None):
+    def map(self, function: str, payloads: dict, progress=None, shared: "dict | None" = None):
         """Run ``function`` (named ``"module:function"``) on every payload of ``{key: JSON-ready payload}``;
         yield a :class:`TaskOutcome` per key as tasks finish (in completion order).  ``progress(n)`` receives
-        :func:`task_progress` reports."""
+        :func:`task_progress` reports.  ``shared``: a :meth:`share` handle — each task is called with its arrays
+        as a second argument."""
         texts = {str(k): json.dumps(v, allow_nan=False) for k, v in payloads.items()}
         if not texts:
             return
+        if shared is not None and shared["kind"] != ("shm" if self.name == "processes" else self.name):
+            raise ValueError(f"a {shared['kind']} handle cannot be used on the {self.name} engine")
         if self.name == "local":
-            yield from self._map_local(function, texts, progress)
+            yield from self._map_local(function, texts, progress, shared)
         elif self.name == "processes":
-            yield from self._map_processes(function, texts, progress)
+            yield from self._map_processes(function, texts, progress, shared)
         else:
-            yield from self._map_dask(function, texts, progress)
+            yield from self._map_dask(function, texts, progress, shared)
 
-    def _map_local(self, function, texts, progress):
+    def _map_local(self, function, texts, progress, shared=None):
         for key, text in texts.items():
             attempts = 0
             while True:
                 try:
-                    yield _decode(key, _run_in_process(function, key, text, progress))
+                    yield _decode(key, _run_in_process(function, key, text, progress, shared))
                     break
                 except Exception as exc:
                     attempts += 1
@@ -331,7 +442,7 @@ class Engine:
                         break
                     self.incidents.failed_attempts.append({"key": key, "error": _describe(exc)})
 
-    def _map_processes(self, function, texts, progress):
+    def _map_processes(self, function, texts, progress, shared=None):
         from concurrent.futures import FIRST_COMPLETED, ProcessPoolExecutor, wait
         from concurrent.futures.process import BrokenProcessPool
 
@@ -343,10 +454,12 @@ class Engine:
             channel = manager.Queue()
         attempts = {k: 0 for k in texts}
         todo = list(texts)
+        futures: dict = {}
         try:
             while todo:
-                self._pool = ProcessPoolExecutor(max_workers=min(self.workers, len(todo)))
-                futures = {self._pool.submit(run_task, function, k, texts[k], channel): k for k in todo}
+                if self._pool is None:  # kept across maps: a run may map many small batches
+                    self._pool = ProcessPoolExecutor(max_workers=self.workers)
+                futures = {self._pool.submit(run_task, function, k, texts[k], channel, shared): k for k in todo}
                 todo, lost = [], []
                 pending = set(futures)
                 while pending:
@@ -367,9 +480,9 @@ class Engine:
                                 self.incidents.failed_attempts.append({"key": key, "error": _describe(exc)})
                                 todo.append(key)
                 _drain(channel, progress)
-                self._pool.shutdown(wait=True, cancel_futures=True)
-                self._pool = None
-                if lost:
+                if lost:  # a broken pool takes no more tasks: a new one for the retries and the next maps
+                    self._pool.shutdown(wait=True, cancel_futures=True)
+                    self._pool = None
                     self.incidents.lost_workers.append({"worker": "a pool process", "tasks": sorted(lost)})
                     for key in lost:
                         attempts[key] += 1
@@ -380,13 +493,12 @@ class Engine:
                         else:
                             todo.append(key)
         finally:
-            if self._pool is not None:
-                self._pool.shutdown(wait=True, cancel_futures=True)
-                self._pool = None
+            for fut in futures:  # the caller stopped early: what has not started is not run
+                fut.cancel()
             if manager is not None:
                 manager.shutdown()
 
-    def _map_dask(self, function, texts, progress):
+    def _map_dask(self, function, texts, progress, shared=None):
         from distributed import as_completed
 
         client = self.client
@@ -395,7 +507,8 @@ class Engine:
         if progress is not None:
             client.subscribe_topic(PROGRESS_TOPIC, lambda event: progress(event[1]["n"]))
         # the key is the task's own name, so the scheduler's events name it; pure=False: a re-run is a new run
-        futures = {client.submit(run_task, function, k, texts[k], "dask", key=f"amapf-verify-{k}-{run}",
+        extra = () if shared is None else (shared["future"],)  # resolved to the scattered data on the worker
+        futures = {client.submit(run_task, function, k, texts[k], "dask", *extra, key=f"amapf-verify-{k}-{run}",
                                  retries=self.retries, pure=False): k for k in texts}
         dask_key = {f.key: k for f, k in futures.items()}
         try:
@@ -497,5 +610,5 @@ def start(engine: Engine) -> Engine:
 
 
 __all__ = ["ENGINES", "Engine", "EngineError", "Incidents", "TaskOutcome", "add_engine_arguments",
-           "engine_from_args", "run_task", "start", "task_progress"]
+           "engine_from_args", "run_task", "shared_arrays", "start", "task_progress"]
 

@@ -21,6 +21,19 @@ aisles), ``slanted`` (long diagonal walls with gaps, unit pillars between them).
 
 ``--full-first`` also times today's "first iteration" (the full m × m geodesic matrix and one scipy assignment)
 for comparison; it is slow from m = 1000 up.
+
+``--engine processes|dask [--workers N]`` plans with the geodesic columns on that engine (``plan(engine=)``:
+large batches of columns on a process pool or a Dask LocalCluster, the graph shipped once per version).
+``--columns-only`` times just that part, in one process and on one graph: the first tangent graph is built once,
+then the first round of columns (every goal, as far as its nearest starts — the planner's largest request) is
+computed locally and on each engine of ``--engines`` (default local, processes and dask with 2 workers),
+interleaved ``--repeat`` times, and the lengths and trees are checked identical:
+
+    .venv/bin/python bench/bench_planner.py --sizes 4000 --columns-only --repeat 2
+    .venv/bin/python bench/bench_planner.py --sizes 1000 --engine processes --workers 2 --no-float
+
+``--progress`` passes the child's stderr through with a line a minute (elapsed time, resident and peak memory,
+the planner function the main thread is in): how far a long row got.
 """
 
 from __future__ import annotations
@@ -209,7 +222,45 @@ def first_iteration_seconds(inst, kernel) -> float:
     return time.perf_counter() - t0
 
 
-def one_run(m, kernel, seed, algorithm, check, full_first, scene="warehouse") -> dict:
+def watch(every: float = 60.0) -> None:
+    """A daemon thread writing to stderr, every ``every`` seconds, the elapsed time, this process's resident and
+    peak memory (/proc/self/status) and the innermost planner function the main thread is running."""
+    import threading
+    import traceback
+
+    t0 = time.perf_counter()
+    main = threading.main_thread().ident
+
+    def status():
+        mem = {}
+        with open("/proc/self/status") as fh:
+            for line in fh:
+                if line.startswith(("VmRSS:", "VmHWM:")):
+                    mem[line.split(":")[0]] = int(line.split()[1]) // 1024
+        frames = traceback.extract_stack(sys._current_frames().get(main))
+        ours = [f"{Path(f.filename).stem}.{f.name}" for f in frames if "/planner/" in f.filename]
+        return (f"[watch] {time.perf_counter() - t0:7.0f} s  rss {mem.get('VmRSS', 0)} MB  peak "
+                f"{mem.get('VmHWM', 0)} MB  in {' > '.join(ours[-3:]) or frames[-1].name}")
+
+    def loop():
+        while True:
+            time.sleep(every)
+            print(status(), file=sys.stderr, flush=True)
+
+    threading.Thread(target=loop, daemon=True).start()
+
+
+def _engine(name, workers):
+    """An entered amapf_verify.engines.Engine (None for local)."""
+    if name in (None, "local"):
+        return None
+    from amapf_verify.engines import Engine
+
+    return Engine(name, workers=workers).__enter__()
+
+
+def one_run(m, kernel, seed, algorithm, check, full_first, scene="warehouse", engine=None, workers=None,
+            progress=False) -> dict:
     """Plan (and check) one instance in this process; the row of the table."""
     from amapf_verify.certify import certify
     from amapf_verify.certify.optimality import check_trace_certificates
@@ -217,8 +268,16 @@ def one_run(m, kernel, seed, algorithm, check, full_first, scene="warehouse") ->
 
     planner.check_requirements(embedded.load("open_field"), "relaxed")  # imports outside the timings
     inst = SCENES[scene](m, seed)
-    res = planner.plan(inst, algorithm, kernel, trace=check, progress=False)
-    row = {"scene": scene, "m": m, "kernel": kernel, "solved": res.solved, "error": res.error, "plan": round(res.seconds, 2),
+    if progress:
+        watch()
+    eng = _engine(engine, workers)
+    try:
+        res = planner.plan(inst, algorithm, kernel, trace=check, progress=progress, engine=eng)
+    finally:
+        if eng is not None:
+            eng.close()
+    row = {"scene": scene, "m": m, "kernel": kernel, "engine": engine or "local", "workers": workers,
+           "solved": res.solved, "error": res.error, "plan": round(res.seconds, 2),
            "first_iteration": round(res.phases.get("first_iteration", float("nan")), 2),
            "phases": {k: round(v, 2) for k, v in res.phases.items()}, "counters": res.counters, "steps": res.steps,
            "cost_bound_ok": res.cost_bound_ok}
@@ -237,14 +296,83 @@ def one_run(m, kernel, seed, algorithm, check, full_first, scene="warehouse") ->
     return row
 
 
+def columns_run(m, seed, scene, engines, workers, repeat) -> dict:
+    """``--columns-only``: one graph, the first round of columns on each engine, interleaved; identical?"""
+    from planner.algorithm import COLUMN_BATCH, _Planner
+    from planner.columns import columns, graph_arrays
+
+    planner.check_requirements(embedded.load("open_field"), "relaxed")
+    inst = SCENES[scene](m, seed)
+    t0 = time.perf_counter()
+    p = _Planner(inst, "relaxed", "exact", False, False)
+    g = p._graph()
+    build = time.perf_counter() - t0
+    rows = [g.starts.index(s) for s in p.rem_starts]
+    limits = {q: p._first_limit(q) for q in p.rem_goals}
+    order = sorted(p.rem_goals, key=lambda q: limits[q])  # as compute_columns(first=True) batches them
+    batches = [order[lo:lo + COLUMN_BATCH] for lo in range(0, len(order), COLUMN_BATCH)]
+    b_cols = [[g.goals.index(q) for q in b] for b in batches]
+    b_lims = [max(limits[q] for q in b) for b in batches]
+    shipped = {k: int(v.nbytes) for k, v in graph_arrays(g).items()}
+    row = {"scene": scene, "m": m, "nodes": int(g.N), "edges": int(g.T.nnz), "graph_build": round(build, 2),
+           "columns": len(order), "batches": len(batches), "shipped_mb": round(sum(shipped.values()) / 2 ** 20, 1),
+           "workers": workers, "runs": {}}
+    reference = None
+    for name in engines:
+        row["runs"][name] = {"seconds": [], "ship": [], "start": None}
+    started = {}
+    try:
+        for name in engines:
+            t0 = time.perf_counter()
+            started[name] = _engine(name, workers)
+            row["runs"][name]["start"] = round(time.perf_counter() - t0, 2)
+        for _ in range(repeat):
+            for name in engines:
+                eng = started[name]
+                t0 = time.perf_counter()
+                if eng is None:
+                    got = [columns(g, rows, c, lim) for c, lim in zip(b_cols, b_lims)]
+                    got = [(L, [(t.nodes, t.parent) for t in trees]) for L, trees in got]
+                    ship = 0.0
+                else:
+                    p.engine, p._shipped, p.counters, p.phases = eng, None, {}, {}
+                    got = p._columns_on_engine(g, rows, b_cols, b_lims)
+                    ship = p.phases.get("engine_ship", 0.0)
+                    p._unship()
+                row["runs"][name]["seconds"].append(round(time.perf_counter() - t0, 2))
+                row["runs"][name]["ship"].append(round(ship, 3))
+                if any(x is None for x in got):
+                    row["runs"][name]["identical"] = False
+                    continue
+                if reference is None:
+                    reference = got
+                same = all(np.array_equal(a[0], b[0]) and all(np.array_equal(x[0], y[0]) and np.array_equal(x[1], y[1])
+                                                                for x, y in zip(a[1], b[1]))
+                           for a, b in zip(got, reference))
+                row["runs"][name]["identical"] = row["runs"][name].get("identical", True) and bool(same)
+    finally:
+        for eng in started.values():
+            if eng is not None:
+                eng.close()
+    base = min(row["runs"][engines[0]]["seconds"])
+    for name in engines:
+        row["runs"][name]["speedup"] = round(base / min(row["runs"][name]["seconds"]), 2)
+    row["peak_mb"] = round(resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024)
+    return row
+
+
 def _child(m, kernel, args) -> dict:
     cmd = [sys.executable, __file__, "--one", str(m), kernel, "--seed", str(args.seed), "--algorithm", args.algorithm,
-           "--scene", args.scene]
+           "--scene", args.scene, "--engine", args.engine] + (["--workers", str(args.workers)] if args.workers else [])
     cmd += [] if args.check and kernel == "exact" else ["--no-check"]  # float plans: timed for the ratio only
     cmd += ["--full-first"] if args.full_first else []
-    out = subprocess.run(cmd, capture_output=True, text=True)
+    cmd += ["--progress"] if args.progress else []
+    if args.columns_only:
+        cmd += ["--columns-only", "--repeat", str(args.repeat), "--engines", *args.engines]
+    out = subprocess.run(cmd, stdout=subprocess.PIPE, stderr=None if args.progress else subprocess.PIPE, text=True)
     if out.returncode != 0:
-        return {"m": m, "kernel": kernel, "solved": False, "error": out.stderr.strip().splitlines()[-1:]}
+        return {"m": m, "kernel": kernel, "solved": False,
+                "error": (out.stderr or "").strip().splitlines()[-1:] or f"exit status {out.returncode}"}
     return json.loads(out.stdout.strip().splitlines()[-1])
 
 
@@ -284,21 +412,39 @@ def main(argv=None) -> int:
     ap.add_argument("--no-float", dest="float", action="store_false", help="skip the float runs (no ratio)")
     ap.add_argument("--no-check", dest="check", action="store_false", help="skip the certifier and certificates")
     ap.add_argument("--full-first", action="store_true", help="also time the full-matrix first iteration")
+    ap.add_argument("--engine", choices=("local", "processes", "dask"), default="local",
+                    help="where the planner's large batches of geodesic columns run (default local)")
+    ap.add_argument("--workers", type=int, default=None, help="engine workers (default 2 with --columns-only)")
+    ap.add_argument("--columns-only", action="store_true",
+                    help="time only the first round of columns on one graph, on each of --engines")
+    ap.add_argument("--engines", nargs="+", default=["local", "processes", "dask"])
+    ap.add_argument("--repeat", type=int, default=2)
+    ap.add_argument("--progress", action="store_true", help="the child's stderr through, a status line a minute")
     ap.add_argument("--one", nargs=2, metavar=("M", "KERNEL"), help=argparse.SUPPRESS)
     ap.add_argument("--json", action="store_true")
     args = ap.parse_args(argv)
+    if args.columns_only and args.workers is None:
+        args.workers = 2
     if args.one:
+        if args.columns_only:
+            print(json.dumps(columns_run(int(args.one[0]), args.seed, args.scene, args.engines, args.workers,
+                                         args.repeat)))
+            return 0
         row = one_run(int(args.one[0]), args.one[1], args.seed, args.algorithm, args.check, args.full_first,
-                      args.scene)
+                      args.scene, args.engine, args.workers, args.progress)
         print(json.dumps(row))
         return 0
     rows = []
     for m in args.sizes:
+        if args.columns_only:
+            row = _child(m, "exact", args)
+            print(json.dumps(row), flush=True)
+            continue
         for kernel in ("exact", "float") if args.float else ("exact",):
             row = _child(m, kernel, args)
             rows.append(row)
             print(json.dumps(row), flush=True, file=sys.stdout if args.json else sys.stderr)
-    if not args.json:
+    if not args.json and not args.columns_only:
         print(table(rows))
     return 0
 

@@ -38,7 +38,7 @@ from amapf_verify.model.constants import CLEARANCE, SEPARATION  # noqa: F401  (p
 from amapf_verify.numbers import get_kernel
 
 from .assignment import IncrementalAssignment, Infeasible
-from .columns import columns, path_clear_of
+from .columns import COLUMNS_TASK, PathTree, columns, decode_columns, graph_arrays, path_clear_of
 from .components import check_balanced
 from .errors import NoStandaloneGoal, PlannerError, RequirementViolation
 from .freespace import FreeSpace
@@ -58,6 +58,12 @@ FIRST_SLACK = 1.5
 #: the float lengths and limits are recorded in the certificate lowered by this (relative to the instance scale):
 #: far above the rounding of a float Dijkstra sum, far below any difference the assignment decides on
 CERTIFICATE_MARGIN = 1e-10
+#: columns are computed this many at a time (one Dijkstra call, its limit the batch's largest)
+COLUMN_BATCH = 32
+#: with an engine, a request of at least this many batches runs on it (fewer: here — shipping the graph and the
+#: round trip cost more than a few Dijkstra runs); tasks of ENGINE_TASK_BATCHES batches each
+ENGINE_MIN_BATCHES = 4
+ENGINE_TASK_BATCHES = 2
 
 
 def tree_budget_bytes() -> int:
@@ -171,8 +177,11 @@ def float_margin(instance, algorithm: str, check: bool = True) -> dict:
 
 class _Planner:
     def __init__(self, instance, algorithm, kernel, record_trace, progress, incremental=True,
-                 float_tolerance: "float | None" = None):
+                 float_tolerance: "float | None" = None, engine=None):
         self.incremental = incremental
+        # an amapf_verify.engines.Engine (processes / dask) for the columns; None or local: in this process
+        self.engine = engine if engine is not None and getattr(engine, "name", "local") != "local" else None
+        self._shipped = None  # (graph, engine handle) of the graph version the engine's workers hold
         self.t_created = time.perf_counter()
         self.inst = instance
         self.algorithm = algorithm
@@ -212,8 +221,15 @@ class _Planner:
         """Every pair back to its Euclidean lower bound (start of the run, or the reference mode's every step)."""
         m = self.m
         # D[s, g]: a lower bound of the geodesic length in the current F; the true length when exact_at[s, g] is
-        # the current number of filled goals (F only shrinks, so an old true length stays a lower bound)
-        self.D = np.hypot(*(self.starts_f[:, None, :] - self.goals_f[None, :, :]).transpose(2, 0, 1)).reshape(m, m)
+        # the current number of filled goals (F only shrinks, so an old true length stays a lower bound).  Filled
+        # in blocks of rows: no m × m × 2 temporary (1.6 GB at m = 10,000)
+        self.D = np.empty((m, m))
+        sx, sy = self.starts_f[:, 0], self.starts_f[:, 1]
+        gx, gy = self.goals_f[:, 0], self.goals_f[:, 1]
+        step = max(1, (16 << 20) // (8 * max(m, 1)))
+        for lo in range(0, m, step):
+            hi = min(m, lo + step)
+            self.D[lo:hi] = np.hypot(sx[lo:hi, None] - gx[None, :], sy[lo:hi, None] - gy[None, :])
         self.exact_at = np.full((m, m), -1, dtype=np.int32)
         self.limit = np.zeros(m)  # column g was computed with this Dijkstra limit: starts not reached are farther
         self.col_version = np.full(m, -1)  # the F (number of filled goals) of the graph column g was computed in
@@ -242,9 +258,12 @@ class _Planner:
             self.graph = TangentGraph(self.fs, self.rem_starts, self.rem_goals, frozenset(self.banned),
                                       self.candidates, self.point_cache)
             if old is not None:
-                # an old version only rebuilds kept paths from now on (points, circles): its matrix can go
+                # an old version only rebuilds kept paths from now on (points, circles): its matrix, its edge
+                # list and its build's point → node table can go
+                self._unship()
                 old.T = None
                 old.edges = None
+                old.node_of = None
                 old._pred = {}
             self.graph_filled = len(self.fs.filled)
             self.counters["graph_builds"] += 1
@@ -279,10 +298,19 @@ class _Planner:
                 limits[goal] = np.inf  # the whole column
         # batches of similar limits share one Dijkstra call (its limit is the batch's largest)
         order = sorted(goals, key=lambda q: limits[q])
-        for lo in range(0, len(order), 32):
-            batch = order[lo:lo + 32]
-            lim = max(limits[q] for q in batch)
-            lengths, trees = columns(g, rows, [g.goals.index(q) for q in batch], lim)
+        batches = [order[lo:lo + COLUMN_BATCH] for lo in range(0, len(order), COLUMN_BATCH)]
+        batch_limits = [max(limits[q] for q in batch) for batch in batches]
+        batch_cols = [[g.goals.index(q) for q in batch] for batch in batches]
+        if self.engine is not None and len(batches) >= ENGINE_MIN_BATCHES:
+            computed = self._columns_on_engine(g, rows, batch_cols, batch_limits)
+        else:
+            computed = [None] * len(batches)
+        for batch, lim, cols, done in zip(batches, batch_limits, batch_cols, computed):
+            if done is None:
+                lengths, trees = columns(g, rows, cols, lim)
+            else:  # the same numbers, computed on the engine (columns_task)
+                lengths, arrays = done
+                trees = [PathTree(g, g.nS + c, *a) for c, a in zip(cols, arrays)]
             for k, goal in enumerate(batch):
                 col = lengths[:, k]
                 reached = np.isfinite(col)
@@ -300,6 +328,37 @@ class _Planner:
                 self._keep_tree(goal, trees[k])
             self.lap.cost_changed(batch)
         self.phases["geodesics"] += time.perf_counter() - t0
+
+    def _columns_on_engine(self, g, rows, batch_cols, batch_limits) -> list:
+        """Every batch computed on the engine — the graph's matrix shipped once per graph version — as
+        (lengths, tree arrays) in batch order; a batch the engine could not bring back (after its retries) is
+        None, and is computed here (the same numbers either way)."""
+        t0 = time.perf_counter()
+        if self._shipped is None or self._shipped[0] is not g:
+            self._unship()
+            self._shipped = (g, self.engine.share(graph_arrays(g)))
+            self.counters["graphs_shipped"] = self.counters.get("graphs_shipped", 0) + 1
+            self.phases["engine_ship"] = self.phases.get("engine_ship", 0.0) + time.perf_counter() - t0
+        handle = self._shipped[1]
+        keys = list(range(0, len(batch_cols), ENGINE_TASK_BATCHES))
+        payloads = {str(lo): {"starts": list(rows), "batches": [
+            {"cols": batch_cols[k], "limit": _fl(batch_limits[k]) if np.isfinite(batch_limits[k]) else "inf"}
+            for k in range(lo, min(lo + ENGINE_TASK_BATCHES, len(batch_cols)))]} for lo in keys}
+        out = [None] * len(batch_cols)
+        for outcome in self.engine.map(COLUMNS_TASK, payloads, shared=handle):
+            if not outcome.ok:
+                self.counters["engine_batches_failed"] = self.counters.get("engine_batches_failed", 0) + 1
+                continue
+            lo = int(outcome.key)
+            for k, result in enumerate(outcome.result):
+                out[lo + k] = decode_columns(result, len(rows))
+        self.counters["engine_batches"] = self.counters.get("engine_batches", 0) + sum(x is not None for x in out)
+        return out
+
+    def _unship(self):
+        if self._shipped is not None:
+            self.engine.unshare(self._shipped[1])
+            self._shipped = None
 
     # ----- every pair (planner/theorem5_state.py examines every optimal assignment) ------------------------------
     @property
@@ -329,15 +388,19 @@ class _Planner:
         return lim
 
     def _keep_tree(self, goal, tree):
-        old = self.col_tree.pop(goal, None)
-        if old is not None:
-            self.tree_bytes -= old.nbytes
+        self._drop_tree(goal)
         if self.tree_bytes + tree.nbytes > self.tree_budget:
             self.counters["trees_dropped"] += 1
             self.col_tree[goal] = None
             return
         self.col_tree[goal] = tree
         self.tree_bytes += tree.nbytes
+
+    def _drop_tree(self, goal):
+        """Forget the goal's kept tree (and with the last tree of an old graph version, that version)."""
+        old = self.col_tree.pop(goal, None)
+        if old is not None:
+            self.tree_bytes -= old.nbytes
 
     def _still_exact(self, agent, goal) -> bool:
         """A stale pair whose length was true once: is its path clear of every disc filled since?  (Then it is
@@ -643,6 +706,7 @@ class _Planner:
             # bookkeeping: τ filled, the mover's start and τ leave the sets
             self.rem_starts.remove(mover)
             self.rem_goals.remove(tau)
+            self._drop_tree(tau)  # no pending pair ends at τ any more
             fs.fill(tau)
             self.lap.remove(mover, tau)
             self.path_cache.pop((mover, tau), None)
@@ -757,7 +821,7 @@ def _path_json(K, path: GPath) -> dict:
 
 def plan(instance, algorithm: str = "relaxed", kernel: str = "exact", *, trace: bool = True,
          check: bool = True, progress: "bool | None" = None, raise_errors: bool = False,
-         incremental: bool = True, margin: bool = True) -> PlanResult:
+         incremental: bool = True, margin: bool = True, engine=None) -> PlanResult:
     """Plan ``instance`` with ``algorithm`` ("relaxed" | "original" | "last-exit") deciding with ``kernel``.
 
     Returns a :class:`PlanResult`.  Requirements violated (``check``), no standalone goal (Theorem 5 false on the
@@ -767,7 +831,9 @@ def plan(instance, algorithm: str = "relaxed", kernel: str = "exact", *, trace: 
     produced by the algorithm to the end.  ``incremental=False`` recomputes every geodesic and re-solves the
     assignment at every iteration (the reference the incremental bookkeeping is tested and benchmarked against).
     ``margin`` (float kernel): keep :func:`float_margin` from every bound where the instance allows it (a run at
-    r' that fails is repeated without it, and the result says so in ``float_margin``)."""
+    r' that fails is repeated without it, and the result says so in ``float_margin``).  ``engine``: an entered
+    ``amapf_verify.engines.Engine`` (``processes`` / ``dask``) on which large batches of geodesic columns run —
+    the same plan and trace, byte for byte, as without it (None or ``local``: every column in this process)."""
     if algorithm not in ALGORITHMS:
         raise ValueError(f"unknown algorithm {algorithm!r} (choose from {', '.join(ALGORITHMS)})")
     K = get_kernel(kernel)
@@ -789,14 +855,17 @@ def plan(instance, algorithm: str = "relaxed", kernel: str = "exact", *, trace: 
                 planned = dataclasses.replace(instance, radius=margin["radius"])
                 tolerance = margin["tolerance"]
         planner = _Planner(planned, algorithm, K.name, trace, progress and instance.m >= 50, incremental,
-                           float_tolerance=tolerance)
+                           float_tolerance=tolerance, engine=engine)
         planner.phases["requirements"] = t_req
-        planner.run()
+        try:
+            planner.run()
+        finally:
+            planner._unship()  # the engine's workers drop the last graph version
     except PlannerError as exc:
         if margin is not None and margin["applied"] and not isinstance(exc, RequirementViolation):
             # the run at r' failed where the instance's own radius may not: plan without the margin, and say so
             res = plan(instance, algorithm, kernel, trace=trace, check=False, progress=progress,
-                       raise_errors=raise_errors, incremental=incremental, margin=False)
+                       raise_errors=raise_errors, incremental=incremental, margin=False, engine=engine)
             return dataclasses.replace(res, float_margin={
                 "applied": False, "delta": margin["delta"],
                 "reason": f"planning at r·(1 + {margin['delta']:.2g}) failed ({exc}); planned without a margin, "

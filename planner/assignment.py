@@ -52,8 +52,10 @@ class IncrementalAssignment:
         cols_ = np.nonzero(self.active_col)[0]
         rows_ = np.nonzero(self.active_row)[0]
         if len(cols_) and len(rows_):
-            # column reduction (JV's start): v_j = min_i c_ij keeps feasibility with u = 0
-            sub = cost[np.ix_(rows_, cols_)]
+            # column reduction (JV's start): v_j = min_i c_ij keeps feasibility with u = 0 (every row and column
+            # active, the usual start: the matrix itself, not an m × m copy)
+            whole = len(rows_) == cost.shape[0] and len(cols_) == cost.shape[1]
+            sub = cost if whole else cost[np.ix_(rows_, cols_)]
             vmin = sub.min(axis=0)
             self.v[cols_] = np.where(np.isfinite(vmin), vmin, 0.0)
             # and each column's minimum row takes it when still free (tight: u_i = 0, v_j = c_ij)

@@ -43,7 +43,15 @@ def add_arguments(parser) -> None:
                         help="plan even if the instance violates the algorithm's separation/clearance requirements "
                              "(validated exactly and reported as below-bound in the JSON and the trace); when no goal "
                              "is standalone, exit 1 with the certified counterexample and no plan")
+    from ..engines import add_engine_arguments
+
+    # where the geodesic columns run (large batches of Dijkstra per goal); the plan is the same on every engine
+    add_engine_arguments(parser, default="local")
     add_json_argument(parser)
+
+
+def required_extras(args) -> list:
+    return [("sweep", "plan --engine dask")] if getattr(args, "engine", "local") == "dask" else []
 
 
 def _load(spec: str):
@@ -67,10 +75,14 @@ def run(args) -> int:
                              "would be in those coordinates; rescale the instance to record them",
                              "--trace" if args.trace else "--allow-below-bound")
     below = _below_bound(instance, args.algorithm) if args.allow_below_bound else None
+    from ..engines import engine_from_args, start
+
+    engine = engine_from_args(args)
     try:
-        res = planner.plan(scale_instance(instance, k) if k else instance, algorithm=args.algorithm,
-                           kernel=args.kernel, trace=bool(args.trace), check=below is None,
-                           raise_errors=below is not None)
+        with start(engine):
+            res = planner.plan(scale_instance(instance, k) if k else instance, algorithm=args.algorithm,
+                               kernel=args.kernel, trace=bool(args.trace), check=below is None,
+                               raise_errors=below is not None, engine=engine if args.engine != "local" else None)
     except planner.NoStandaloneGoal as exc:
         args._counterexample_path = counterexample_path
         return _no_standalone_below_bound(args, exc, below)

@@ -35,6 +35,11 @@ FLAKY = textwrap.dedent('''
         return {"n": payload["n"]}
 
 
+    def array_sums(payload, arrays):
+        """A task with shared arrays: their sums, scaled by the payload's factor."""
+        return {name: float(a.sum()) * payload["factor"] for name, a in sorted(arrays.items())}
+
+
     def always_raise(payload):
         raise ValueError(f"task {payload['n']} always fails")
 

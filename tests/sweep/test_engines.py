@@ -122,3 +122,35 @@ def test_a_worker_of_another_version_is_refused():
     other = _decode("k", json.dumps({"version": "0.0.0-other", "worker": "w", "result": [1]}))
     assert good.ok and good.result == [1]
     assert not other.ok and "the worker runs amapf-verify 0.0.0-other" in other.error
+
+
+@pytest.mark.parametrize("name", ["local", "processes", "dask"])
+def test_shared_arrays_reach_every_task_and_are_freed(name, flaky_module, dask_engine):
+    """Engine.share ships arrays once; every task of map(shared=) gets them (read-only); unshare frees them
+    (the processes engine's shared-memory segment is gone)."""
+    import numpy as np
+
+    arrays = {"a": np.arange(10, dtype=np.int32), "b": np.linspace(0.0, 1.0, 5)}
+    payloads = {f"t{k}": {"factor": k} for k in range(4)}
+    engine = dask_engine if name == "dask" else Engine(name, workers=2).__enter__()
+    try:
+        handle = engine.share(arrays)
+        out = {o.key: o for o in engine.map(f"{flaky_module}:array_sums", payloads, shared=handle)}
+        assert all(o.ok for o in out.values()), [o.error for o in out.values()]
+        assert {k: o.result for k, o in out.items()} == {f"t{k}": {"a": 45.0 * k, "b": 2.5 * k} for k in range(4)}
+        engine.unshare(handle)
+        if name == "processes":
+            from multiprocessing import shared_memory
+
+            with pytest.raises(FileNotFoundError):
+                shared_memory.SharedMemory(name=handle["segment"])
+    finally:
+        if name != "dask":
+            engine.close()
+
+
+def test_shared_arrays_must_be_plain_numbers():
+    import numpy as np
+
+    with Engine("local") as engine, pytest.raises(ValueError, match="plain numeric"):
+        engine.share({"x": np.array([object()])})
