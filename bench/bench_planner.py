@@ -301,12 +301,23 @@ def columns_run(m, seed, scene, engines, workers, repeat) -> dict:
     from planner.algorithm import COLUMN_BATCH, _Planner
     from planner.columns import columns, graph_arrays
 
+    import threading
+
+    sys.path.insert(0, str(Path(__file__).resolve().parent))
+    from bench_planner_memory import sample
+
     planner.check_requirements(embedded.load("open_field"), "relaxed")
     inst = SCENES[scene](m, seed)
+    places, stop = {}, threading.Event()  # where the build's memory peaks (bench_planner_memory's sampler)
+    sampler = threading.Thread(target=sample, args=(0.5, stop, places), daemon=True)
+    sampler.start()
     t0 = time.perf_counter()
     p = _Planner(inst, "relaxed", "exact", False, False)
     g = p._graph()
     build = time.perf_counter() - t0
+    stop.set()
+    sampler.join()
+    build_peak = round(resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024)
     rows = [g.starts.index(s) for s in p.rem_starts]
     limits = {q: p._first_limit(q) for q in p.rem_goals}
     order = sorted(p.rem_goals, key=lambda q: limits[q])  # as compute_columns(first=True) batches them
@@ -316,7 +327,9 @@ def columns_run(m, seed, scene, engines, workers, repeat) -> dict:
     shipped = {k: int(v.nbytes) for k, v in graph_arrays(g).items()}
     row = {"scene": scene, "m": m, "nodes": int(g.N), "edges": int(g.T.nnz), "graph_build": round(build, 2),
            "columns": len(order), "batches": len(batches), "shipped_mb": round(sum(shipped.values()) / 2 ** 20, 1),
-           "workers": workers, "runs": {}}
+           "workers": workers, "build_peak_mb": build_peak,
+           "build_places": [{"where": k, "peak_rss_mb": v[0], "seconds": round(v[1], 1)}
+                            for k, v in sorted(places.items(), key=lambda kv: -kv[1][0])[:6]], "runs": {}}
     reference = None
     for name in engines:
         row["runs"][name] = {"seconds": [], "ship": [], "start": None}
