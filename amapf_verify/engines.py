@@ -344,7 +344,15 @@ class Engine:
             # worker processes (not threads): the planner is pure Python and holds the GIL; no dashboard
             import warnings
 
-            with warnings.catch_warnings():  # the scheduler's HTTP port is taken (another cluster): any port does
+            import dask
+
+            # the nanny's MALLOC_TRIM_THRESHOLD_=65536 switches off glibc's adaptive mmap threshold: every large
+            # array is then fresh pages (a Dijkstra call's 10 MB of rows: 5-6x slower, planner/columns.py); this
+            # cluster lives for one run, so the allocator's defaults — those of a local process — are kept
+            environ = {k: v for k, v in dask.config.get("distributed.nanny.pre-spawn-environ", {}).items()
+                       if k != "MALLOC_TRIM_THRESHOLD_"}
+            with warnings.catch_warnings(), dask.config.set({"distributed.nanny.pre-spawn-environ": environ}):
+                # the scheduler's HTTP port is taken (another cluster): any port does
                 warnings.filterwarnings("ignore", message="Port .* is already in use")
                 self.cluster = LocalCluster(n_workers=self.workers, threads_per_worker=1, processes=True,
                                             dashboard_address=None, silence_logs=40)
