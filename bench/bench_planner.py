@@ -178,13 +178,21 @@ def random_instance(m: int, seed: int, obstacles_of=obstacle_map) -> Instance:
     side = float(np.ceil(np.sqrt(2 * m * 40.0)))
     obstacles = obstacles_of(side, rng)
     shapes = shapely.polygons([np.array(p, dtype=float) for p in obstacles]) if obstacles else []
+    shape_tree = shapely.STRtree(shapes) if len(shapes) else None
     pts = []
     tree_pts = np.zeros((0, 2))
     while len(pts) < 2 * m:
         cand = np.round(rng.uniform(CLEARANCE, side - CLEARANCE, size=(4 * m, 2)), 2)
         if len(shapes):
-            d = np.min(np.stack([shapely.distance(shapely.points(cand), s) for s in shapes]), axis=0)
-            cand = cand[d >= CLEARANCE]
+            # the same test as min over the shapes of the distance ≥ CLEARANCE, measured only for the pairs an
+            # R-tree finds within CLEARANCE + 0.01 (the others are farther, so they pass): not shapes × candidates
+            # distances (3,465 × 40,000 at m = 10,000, most of the instance's making)
+            pts_c = shapely.points(cand)
+            ci, si = shape_tree.query(pts_c, predicate="dwithin", distance=CLEARANCE + 0.01)
+            near = shapely.distance(pts_c[ci], shapes[si]) < CLEARANCE
+            keep = np.ones(len(cand), dtype=bool)
+            keep[ci[near]] = False
+            cand = cand[keep]
         for p in cand:
             if len(pts) >= 2 * m:
                 break
