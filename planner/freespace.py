@@ -35,6 +35,8 @@ SLACK = 1e-9
 MARGIN = 1e-6
 #: float kernel only: contacts within this (relative to the scale) of the bound count as touching
 FLOAT_TOLERANCE = 1e-9
+#: segments per accelerator call (a larger request is cut): bounds the grids' temporaries, not the verdicts
+ADMIT_CHUNK = 1 << 16
 
 
 def instance_scale(instance) -> float:
@@ -134,6 +136,14 @@ class FreeSpace:
         A = np.asarray(A, dtype=float).reshape(-1, 2)
         B = np.asarray(B, dtype=float).reshape(-1, 2)
         n = len(A)
+        if n > ADMIT_CHUNK:  # each verdict is the segment's own: chunks bound the grids' temporaries (memory)
+            parts = []
+            for lo in range(0, n, ADMIT_CHUNK):
+                s = slice(lo, lo + ADMIT_CHUNK)
+                parts.append(self.admit_segments(
+                    A[s], B[s], None if extra_slack is None else np.broadcast_to(np.asarray(extra_slack, float), (n,))[s],
+                    None if own_goal is None else np.asarray(own_goal, dtype=np.int64)[s]))
+            return np.concatenate(parts)
         ok = np.ones(n, dtype=bool)
         if n == 0:
             return ok

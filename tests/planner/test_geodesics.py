@@ -167,3 +167,25 @@ def test_lengths_forwards_backwards_and_within_a_limit_agree():
     limit = float(np.median(D))
     assert np.array_equal(np.isfinite(g.lengths([0, 1, 2], [0, 1, 2], limit=limit)), D <= limit)
     assert np.array_equal(np.isfinite(g.from_starts([0, 1, 2], [0, 1, 2], limit=limit)), D <= limit)
+
+
+def test_admission_cut_into_chunks_gives_every_segment_its_own_verdict(monkeypatch):
+    """``FreeSpace.admit_segments`` cuts a large request into calls of ``ADMIT_CHUNK`` segments (memory): the mask
+    is the uncut one, with per-segment slacks and own goals carried into each chunk."""
+    import numpy as np
+
+    import planner.freespace as F
+    from amapf_verify.numbers import get_kernel
+
+    inst = Instance.from_json({"starts": [[-6, 0], [6, 6]], "goals": [[6, 0], [-6, 6]],
+                               "obstacles": [[[-1, -1], [1, -1], [1, 1], [-1, 1]], [[3, 3], [4, 3], [3, 4]]]})
+    fs = F.FreeSpace(get_kernel("exact"), inst)
+    fs.fill(0)
+    rng = np.random.default_rng(5)
+    A, B = rng.uniform(-8, 8, (500, 2)), rng.uniform(-8, 8, (500, 2))
+    slack, own = rng.uniform(0, 0.01, 500), rng.choice([-1, 0], 500)
+    whole = [fs.admit_segments(A, B), fs.admit_segments(A, B, slack, own)]
+    assert 0 < whole[0].sum() < len(A)  # both verdicts occur
+    monkeypatch.setattr(F, "ADMIT_CHUNK", 7)
+    assert np.array_equal(fs.admit_segments(A, B), whole[0])
+    assert np.array_equal(fs.admit_segments(A, B, slack, own), whole[1])
