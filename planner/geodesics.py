@@ -33,6 +33,7 @@ from amapf_verify.numbers import get_kernel
 from amapf_verify.numbers.exact import MPQ as _MPQ
 from amapf_verify.numbers.interval_filter import IK, Undecided, of_kernel_number
 
+from . import libm
 from .freespace import PieceFacts
 from .paths import ARC_STEP, GPath, arc, segment
 from .shadows import Shadows
@@ -503,7 +504,7 @@ class TangentGraph:
         # ----- arcs between consecutive nodes of a sense on a circle -----------------------------------------
         self.arcs_tested = 0  # elementary arcs measured (not known from an earlier graph)
         if nP:
-            ang = np.arctan2(*(self.P - self.C[self.Pc]).T[::-1])
+            ang = libm.arctan2(*(self.P - self.C[self.Pc]).T[::-1])
             # coincident points (two tangents touching a circle at one point) in the order of their recipes, so
             # that an updated graph and one built from scratch link them alike
             rec = self.Prec
