@@ -210,13 +210,22 @@ class SegmentCandidates:
             s_codes = np.asarray(starts, dtype=np.int64)
             g_codes = np.asarray(goals, dtype=np.int64)
             if len(s_codes) and len(g_codes):
-                si, gi = np.meshgrid(s_codes, g_codes, indexing="ij")
-                si, gi = si.ravel(), gi.ravel()
-                A, B = self._term_points(si), self._term_points(m + gi)
-                ok = np.zeros(len(si), dtype=bool)
-                idx = self._unshadowed_direct(np.arange(len(si)), si, gi, A, B)
-                ok[idx[fs.admit_segments(A[idx], B[idx])]] = True
-                self.direct = {"s": si[ok], "g": gi[ok], "id": self._ids(int(ok.sum()))}
+                # the m² start → goal pairs in blocks of rows (BATCH pairs): at m = 10,000 one block of all of them
+                # held 13 GB of temporaries; each pair's verdict is its own, so the kept pairs (in row order) are
+                # the same
+                kept_s, kept_g = [], []
+                rows = max(1, BATCH // len(g_codes))
+                for lo in range(0, len(s_codes), rows):
+                    si, gi = np.meshgrid(s_codes[lo:lo + rows], g_codes, indexing="ij")
+                    si, gi = si.ravel(), gi.ravel()
+                    A, B = self._term_points(si), self._term_points(m + gi)
+                    ok = np.zeros(len(si), dtype=bool)
+                    idx = self._unshadowed_direct(np.arange(len(si)), si, gi, A, B)
+                    ok[idx[fs.admit_segments(A[idx], B[idx])]] = True
+                    kept_s.append(si[ok])
+                    kept_g.append(gi[ok])
+                si, gi = np.concatenate(kept_s), np.concatenate(kept_g)
+                self.direct = {"s": si, "g": gi, "id": self._ids(len(si))}
         new_c = np.arange(old_nC, nC)
         if len(new_c):
             self._add_tangents(codes, new_c)

@@ -189,3 +189,28 @@ def test_admission_cut_into_chunks_gives_every_segment_its_own_verdict(monkeypat
     monkeypatch.setattr(F, "ADMIT_CHUNK", 7)
     assert np.array_equal(fs.admit_segments(A, B), whole[0])
     assert np.array_equal(fs.admit_segments(A, B, slack, own), whole[1])
+
+
+def test_direct_pairs_in_row_blocks_are_the_whole_matrix_s(monkeypatch):
+    """The m² start → goal candidates are admitted in blocks of rows (``geodesics.BATCH`` pairs, memory): the kept
+    pairs, their order and their ids are those of one block."""
+    import numpy as np
+
+    import planner.geodesics as GD
+    from amapf_verify.numbers import get_kernel
+
+    rng = np.random.default_rng(3)
+    pts = [[float(x), float(y)] for x, y in rng.uniform(-20, 20, (12, 2))]
+    pts = [p for p in pts if max(abs(p[0]), abs(p[1])) > 4][:10]
+    inst = Instance.from_json({"starts": pts[:5], "goals": pts[5:10],
+                               "obstacles": [[[-3, -3], [3, -3], [3, 3], [-3, 3]]]})
+
+    def direct():
+        sc = GD.SegmentCandidates(FreeSpace(get_kernel("exact"), inst))
+        sc.update(range(5), range(5))
+        return {k: v.tolist() for k, v in sc.direct.items()}
+
+    whole = direct()
+    assert 0 < len(whole["s"]) < 25  # the square blocks some pairs, not all
+    monkeypatch.setattr(GD, "BATCH", 7)  # one row of 5 goals per block
+    assert direct() == whole
