@@ -181,7 +181,8 @@ def summarize(results: list) -> list:
                                                              "agents", "skipped", "scenario")}
             lines.append(f"  {p['phase']:13s} {p['seconds']:9.2f} s  {share}  {json.dumps(extra) if extra else ''}")
             if p["phase"] == "plan" and p.get("planner_phases"):
-                rest = p["seconds"] - sum(p["planner_phases"].values())
+                # "first_iteration" overlaps the others (it is the first pass through them), so it is not summed
+                rest = p["seconds"] - sum(v for k, v in p["planner_phases"].items() if k != "first_iteration")
                 lines.append(f"  {'':13s} {rest:9.2f} s of the plan outside the planner's timed phases "
                              f"(free space and tangent graph set-up)")
         if r.get("timed_out"):
