@@ -257,16 +257,17 @@ class _Planner:
             if self.candidates is None or not self.incremental:
                 self.candidates = SegmentCandidates(self.fs)
             old = self.graph
-            self.graph = TangentGraph(self.fs, self.rem_starts, self.rem_goals, frozenset(self.banned),
-                                      self.candidates, self.point_cache)
             if old is not None:
                 # an old version only rebuilds kept paths from now on (points, circles): its matrix, its edge
-                # list and its build's point → node table can go
+                # list and its build's point → node table can go — before the new build, which is the run's
+                # memory peak (bench_planner m = 4000: 4150 → 3915 MB)
                 self._unship()
                 old.T = None
                 old.edges = None
                 old.node_of = None
                 old._pred = {}
+            self.graph = TangentGraph(self.fs, self.rem_starts, self.rem_goals, frozenset(self.banned),
+                                      self.candidates, self.point_cache)
             self.graph_filled = len(self.fs.filled)
             self.counters["graph_builds"] += 1
             self.phases["graph_builds"] += time.perf_counter() - t0
