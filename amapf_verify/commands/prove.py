@@ -236,7 +236,7 @@ def run(args) -> int:
                 print(f"  trusted base [{tb['engine']}]: " + "; ".join(tb["trusts"]))
             if r.get("scopes"):
                 print("  scopes: " + ", ".join(f"{k} {v}" for k, v in r["scopes"].items()))
-            if r.get("lemma") == "theorem5" and r.get("counterexample", {}).get("filled_goals"):
+            if r.get("lemma") == "theorem5" and (r.get("counterexample") or {}).get("filled_goals"):
                 ce = r["counterexample"]
                 print(f"  counterexample state (exact, checked; goals {ce['filled_goals']} filled, their agents gone; "
                       "reachability by the planner not shown): " + json.dumps(ce["instance"]))
