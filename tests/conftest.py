@@ -29,3 +29,17 @@ def exact_kernel(request):
 def reference():
     """The ground truth for tests: the symbolic kernel."""
     return get_kernel("symbolic")
+
+
+@pytest.fixture(scope="session")
+def bench_planner():
+    """``bench/bench_planner.py`` as a module (it is a script, not a package module): its seeded scenes
+    (``SCENES``: warehouse, dense, slanted) are the planner tests' instances at small m."""
+    import importlib.util
+    from pathlib import Path
+
+    spec = importlib.util.spec_from_file_location(
+        "bench_planner", Path(__file__).resolve().parents[1] / "bench" / "bench_planner.py")
+    module = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(module)
+    return module

@@ -76,15 +76,8 @@ def decisions_of(it):
 
 
 @pytest.mark.slow
-def test_incremental_bookkeeping_on_an_obstacle_map():
-    import importlib.util
-    from pathlib import Path
-
-    spec = importlib.util.spec_from_file_location(
-        "bench_planner", Path(__file__).resolve().parents[2] / "bench" / "bench_planner.py")
-    bench = importlib.util.module_from_spec(spec)
-    spec.loader.exec_module(bench)
-    inst = bench.random_instance(60, 3)
+def test_incremental_bookkeeping_on_an_obstacle_map(bench_planner):
+    inst = bench_planner.random_instance(60, 3)
     _same_or_tied(planner.plan(inst, "relaxed", "float"), planner.plan(inst, "relaxed", "float", incremental=False))
 
 

@@ -2,8 +2,6 @@
 graph built from scratch for the same F, on random sequences of filled goals, in the exact kernel.  Ground truth:
 a build with fresh candidates and no kept verdicts."""
 
-import importlib.util
-from pathlib import Path
 
 import numpy as np
 import pytest
@@ -15,15 +13,6 @@ from planner.freespace import FreeSpace
 from planner.geodesics import SegmentCandidates, TangentGraph
 
 
-def _bench():
-    spec = importlib.util.spec_from_file_location(
-        "bench_planner", Path(__file__).resolve().parents[2] / "bench" / "bench_planner.py")
-    bench = importlib.util.module_from_spec(spec)
-    spec.loader.exec_module(bench)
-    return bench
-
-
-BENCH = _bench()
 
 
 def edge_table(g):
@@ -41,8 +30,8 @@ def assert_same_graph(updated, scratch):
 
 @settings(max_examples=6, deadline=None, suppress_health_check=[HealthCheck.too_slow])
 @given(st.integers(0, 2**31 - 1), st.sampled_from(["dense", "warehouse"]))
-def test_updated_graph_equals_a_build_from_scratch(seed, scene):
-    inst = BENCH.SCENES[scene](16, seed % 7 + 1)
+def test_updated_graph_equals_a_build_from_scratch(bench_planner, seed, scene):
+    inst = bench_planner.SCENES[scene](16, seed % 7 + 1)
     rng = np.random.default_rng(seed)
     fs = FreeSpace(get_kernel("exact"), inst)
     starts, goals = list(range(inst.m)), list(range(inst.m))
@@ -65,8 +54,8 @@ def test_updated_graph_equals_a_build_from_scratch(seed, scene):
     assert s is not None
 
 
-def test_an_update_measures_only_the_edges_near_the_new_disc():
-    inst = BENCH.SCENES["dense"](40, 1)
+def test_an_update_measures_only_the_edges_near_the_new_disc(bench_planner):
+    inst = bench_planner.SCENES["dense"](40, 1)
     fs = FreeSpace(get_kernel("exact"), inst)
     starts, goals = list(range(inst.m)), list(range(inst.m))
     cand = SegmentCandidates(fs)

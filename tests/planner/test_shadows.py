@@ -3,10 +3,8 @@ them equals the one built without them (the unpruned accelerator decides every c
 sequences of filled goals; and every ray they call blocked comes, in exact arithmetic, closer than r to an obstacle
 or than 2r to a filled goal.  Ground truth: the unpruned build, and the exact kernel's distances."""
 
-import importlib.util
 import math
 from fractions import Fraction
-from pathlib import Path
 
 import numpy as np
 import pytest
@@ -23,15 +21,6 @@ from planner.shadows import Shadows
 EXACT = get_kernel("exact")
 
 
-def _bench():
-    spec = importlib.util.spec_from_file_location(
-        "bench_planner", Path(__file__).resolve().parents[2] / "bench" / "bench_planner.py")
-    bench = importlib.util.module_from_spec(spec)
-    spec.loader.exec_module(bench)
-    return bench
-
-
-BENCH = _bench()
 
 
 def edge_table(g):
@@ -41,8 +30,8 @@ def edge_table(g):
 
 @settings(max_examples=5, deadline=None, suppress_health_check=[HealthCheck.too_slow])
 @given(st.integers(0, 2**31 - 1), st.sampled_from(["dense", "warehouse", "slanted"]))
-def test_the_graph_with_shadows_equals_the_unpruned_one(seed, scene):
-    inst = BENCH.SCENES[scene](16, seed % 5 + 1)
+def test_the_graph_with_shadows_equals_the_unpruned_one(bench_planner, seed, scene):
+    inst = bench_planner.SCENES[scene](16, seed % 5 + 1)
     rng = np.random.default_rng(seed)
     fs = FreeSpace(get_kernel("exact"), inst)
     starts, goals = list(range(inst.m)), list(range(inst.m))

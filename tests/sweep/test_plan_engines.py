@@ -3,9 +3,7 @@ shipped once per graph version) give the same plan and trace, byte for byte, as 
 process.  Ground truth: the local run (no engine), whose columns are checked elsewhere against graphs built from
 scratch (tests/planner/test_lazy.py)."""
 
-import importlib.util
 import json
-from pathlib import Path
 
 import pytest
 
@@ -14,15 +12,6 @@ import planner.algorithm as algorithm
 from amapf_verify.engines import Engine
 
 
-def _bench():
-    spec = importlib.util.spec_from_file_location(
-        "bench_planner", Path(__file__).resolve().parents[2] / "bench" / "bench_planner.py")
-    bench = importlib.util.module_from_spec(spec)
-    spec.loader.exec_module(bench)
-    return bench
-
-
-BENCH = _bench()
 
 
 def _plan_bytes(inst, engine, incremental):
@@ -42,8 +31,9 @@ def every_request_on_the_engine(monkeypatch):
 
 @pytest.mark.parametrize("incremental", [True, False])
 @pytest.mark.parametrize("name", ["processes", "dask"])
-def test_the_engines_plan_byte_for_byte_as_local(name, incremental, every_request_on_the_engine, dask_engine):
-    inst = BENCH.SCENES["dense"](14, 3)
+def test_the_engines_plan_byte_for_byte_as_local(name, incremental, every_request_on_the_engine, dask_engine,
+                                                 bench_planner):
+    inst = bench_planner.SCENES["dense"](14, 3)
     plan_local, trace_local, counters_local = _plan_bytes(inst, None, incremental)
     if name == "dask":
         plan_e, trace_e, counters = _plan_bytes(inst, dask_engine, incremental)
@@ -61,10 +51,10 @@ def test_the_engines_plan_byte_for_byte_as_local(name, incremental, every_reques
     assert {k: v for k, v in counters.items() if not k.startswith(("engine_", "graphs_"))} == counters_local
 
 
-def test_a_failed_engine_batch_is_computed_here(every_request_on_the_engine, monkeypatch):
+def test_a_failed_engine_batch_is_computed_here(every_request_on_the_engine, monkeypatch, bench_planner):
     """A batch the engine cannot bring back (its task raised on every retry) is computed in this process: the
     plan is still the local one, and the counter says how many batches that was."""
-    inst = BENCH.SCENES["dense"](14, 3)
+    inst = bench_planner.SCENES["dense"](14, 3)
     plan_local, trace_local, _ = _plan_bytes(inst, None, True)
     monkeypatch.setattr(algorithm, "COLUMNS_TASK", "planner.columns:no_such_task")
     with Engine("processes", workers=2, retries=0) as engine:
@@ -73,13 +63,14 @@ def test_a_failed_engine_batch_is_computed_here(every_request_on_the_engine, mon
     assert counters["engine_batches_failed"] > 0 and counters["engine_batches"] == 0
 
 
-def test_plan_command_engine_flag_writes_the_same_files(tmp_path, capsys, every_request_on_the_engine):
+def test_plan_command_engine_flag_writes_the_same_files(tmp_path, capsys, every_request_on_the_engine,
+                                                        bench_planner):
     """``amapf-verify plan --engine processes --workers 2``: the same plan and trace files as ``--engine local``;
     its ``--json`` counters say the columns ran on the engine."""
     from amapf_verify.cli import main
 
     inst = tmp_path / "inst.json"
-    inst.write_text(json.dumps(BENCH.SCENES["dense"](10, 2).to_json()))
+    inst.write_text(json.dumps(bench_planner.SCENES["dense"](10, 2).to_json()))
     files = {}
     for name in ("local", "processes"):
         out, tr = tmp_path / f"{name}.plan.json", tmp_path / f"{name}.trace.json"
