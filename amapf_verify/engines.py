@@ -312,13 +312,18 @@ class Engine:
             self._start_dask()
         return self
 
-    def __exit__(self, *exc) -> None:
-        self.close()
+    def __exit__(self, exc_type, *exc) -> None:
+        self.close(abandon=exc_type is not None and issubclass(exc_type, KeyboardInterrupt))
 
-    def close(self) -> None:
+    def close(self, abandon: bool = False) -> None:
+        """Release the workers.  ``abandon`` (Ctrl-C, a batch system's SIGTERM): the pool's processes are
+        terminated instead of waited for — a run in flight may take minutes, and the sweep re-runs it on resume."""
         for handle_id in list(self._segments):
             self.unshare({"kind": "shm", "id": handle_id})
         if self._pool is not None:
+            if abandon:  # the executor has no public way to stop a running task before Python 3.14
+                for proc in list((getattr(self._pool, "_processes", None) or {}).values()):
+                    proc.terminate()
             self._pool.shutdown(wait=True, cancel_futures=True)
             self._pool = None
         if self.client is not None:

@@ -51,6 +51,13 @@ FLAKY = textwrap.dedent('''
         return {"pid": os.getpid()}
 
 
+    def sleep_for(payload):
+        import time
+
+        time.sleep(payload["seconds"])
+        return {"slept": payload["seconds"]}
+
+
     def own_raise(payload):
         raise ValueError(f"task {payload['n']} fails in its own process")
 

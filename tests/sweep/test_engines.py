@@ -154,3 +154,24 @@ def test_shared_arrays_must_be_plain_numbers():
 
     with Engine("local") as engine, pytest.raises(ValueError, match="plain numeric"):
         engine.share({"x": np.array([object()])})
+
+
+def test_an_interrupt_abandons_the_runs_in_flight(flaky_module):
+    """Ctrl-C / SIGTERM inside a map (here an alarm raising KeyboardInterrupt after 1 s): leaving the engine
+    terminates the pool's process instead of waiting out its 60 s task."""
+    import signal
+
+    def interrupt(signum, frame):
+        raise KeyboardInterrupt
+
+    previous = signal.signal(signal.SIGALRM, interrupt)
+    t0 = time.perf_counter()
+    try:
+        with pytest.raises(KeyboardInterrupt):
+            with Engine("processes", workers=1) as engine:
+                signal.alarm(1)
+                list(engine.map(f"{flaky_module}:sleep_for", {"long": {"seconds": 60}}))
+    finally:
+        signal.alarm(0)
+        signal.signal(signal.SIGALRM, previous)
+    assert time.perf_counter() - t0 < 20
