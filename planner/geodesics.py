@@ -45,6 +45,8 @@ _EXACT = get_kernel("exact")
 DEGENERATE = 1e-12
 #: candidate pairs generated per numpy batch (tangents, bitangents)
 BATCH = 1 << 20
+#: new discs per R-tree query of a rebuild's re-test (bounds its (disc, edge) pairs: memory, not verdicts)
+NEAR_BLOCK = 256
 #: memory budget (bytes) of one block of Dijkstra rows
 DIJKSTRA_BLOCK_BYTES = 64 << 20
 #: memory budget (bytes) of the shortest-path trees a graph keeps for rebuilding assigned paths
@@ -173,29 +175,41 @@ class SegmentCandidates:
             new_goals = fs.filled[self.version:]
             centres = fs.goals_f[new_goals].reshape(-1, 2)
             bound = 2 * fs.rf
-            near_c, near_id = self._near_pairs(centres, bound + 2 * fs.slack)
             self.last_retested = 0
-            for name, ends in (("tangent", lambda e: (self._term_points(e["t"]), e["P"])),
-                               ("bitangent", lambda e: (e["P1"], e["P2"])),
-                               ("direct", lambda e: (self._term_points(e["s"]), self._term_points(m + e["g"])))):
+            kinds = (("tangent", lambda e: (self._term_points(e["t"]), e["P"])),
+                     ("bitangent", lambda e: (e["P1"], e["P2"])),
+                     ("direct", lambda e: (self._term_points(e["s"]), self._term_points(m + e["g"]))))
+            keeps, retested = {}, {}
+            for name, _ in kinds:
                 e = getattr(self, name)
                 keep = np.ones(len(e["id"]), dtype=bool)
                 if name == "tangent":
                     keep &= present[e["t"]]
                 elif name == "direct":
                     keep &= present[e["s"]] & present[m + e["g"]]
-                if len(near_id) and len(e["id"]):
-                    # only the (kept edge, new disc) pairs the index found are measured (ids are sorted)
-                    at = np.minimum(np.searchsorted(e["id"], near_id), len(e["id"]) - 1)
-                    mine = np.nonzero(e["id"][at] == near_id)[0]
-                    pos, cen = at[mine], near_c[mine]
-                    live = keep[pos]
-                    pos, cen = pos[live], cen[live]
-                    if len(pos):
-                        A, B = ends({k: v[pos] for k, v in e.items()})
-                        keep[pos[~self._far_from(A, B, centres[cen], bound)]] = False
-                        self.last_retested += len(np.unique(pos))
-                setattr(self, name, {k: v[keep] for k, v in e.items()})
+                keeps[name], retested[name] = keep, np.zeros(len(e["id"]), dtype=bool)
+            # the new discs in blocks: the (disc, edge) pairs of all of them at once outgrew 16 GiB at m = 10,000;
+            # an edge is dropped by any disc, so the kept edges are the same whatever the blocks
+            for lo in range(0, len(centres), NEAR_BLOCK):
+                near_c, near_id = self._near_pairs(centres[lo:lo + NEAR_BLOCK], bound + 2 * fs.slack)
+                near_c = near_c + lo
+                for name, ends in kinds:
+                    e, keep = getattr(self, name), keeps[name]
+                    if len(near_id) and len(e["id"]):
+                        # only the (kept edge, new disc) pairs the index found are measured (ids are sorted)
+                        at = np.minimum(np.searchsorted(e["id"], near_id), len(e["id"]) - 1)
+                        mine = np.nonzero(e["id"][at] == near_id)[0]
+                        pos, cen = at[mine], near_c[mine]
+                        live = keep[pos]
+                        pos, cen = pos[live], cen[live]
+                        if len(pos):
+                            A, B = ends({k: v[pos] for k, v in e.items()})
+                            keep[pos[~self._far_from(A, B, centres[cen], bound)]] = False
+                            retested[name][pos] = True
+            for name, _ in kinds:
+                e = getattr(self, name)
+                self.last_retested += int(retested[name].sum())
+                setattr(self, name, {k: v[keeps[name]] for k, v in e.items()})
             # arc verdicts on circles a new disc comes near are re-tested by the next graph (dropped here)
             if len(centres) and len(self.arc_keys):
                 # per circle first (circles × new centres), then per arc: no arcs × centres temporaries

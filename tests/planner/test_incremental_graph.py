@@ -68,3 +68,27 @@ def test_an_update_measures_only_the_edges_near_the_new_disc(bench_planner):
     assert 0 < cand.last_retested < total / 4
     # most elementary arcs keep their verdicts
     assert g.arcs_tested < len(cand.arc_keys) / 2
+
+
+def test_the_new_discs_retested_in_blocks_give_the_same_graph(bench_planner, monkeypatch):
+    """A rebuild re-tests the kept edges against the new discs in blocks of ``NEAR_BLOCK`` discs (memory): blocks of
+    one disc give the graph and the re-test count of one block."""
+    import planner.geodesics as GD
+
+    inst = bench_planner.SCENES["dense"](24, 2)
+
+    def after_fills(block):
+        monkeypatch.setattr(GD, "NEAR_BLOCK", block)
+        fs = FreeSpace(get_kernel("exact"), inst)
+        starts, goals = list(range(inst.m)), list(range(inst.m))
+        cand = SegmentCandidates(fs)
+        TangentGraph(fs, starts, goals, candidates=cand)
+        for g in (3, 7, 11, 15, 19):
+            starts.remove(g)
+            goals.remove(g)
+            fs.fill(g)
+        return TangentGraph(fs, starts, goals, candidates=cand), cand.last_retested
+
+    (one, n_one), (blocks, n_blocks) = after_fills(256), after_fills(1)
+    assert n_one > 0 and n_blocks == n_one
+    assert_same_graph(blocks, one)
