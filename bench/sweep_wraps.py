@@ -46,7 +46,7 @@ import planner
 from amapf_verify import strategies as S
 from amapf_verify.model import Instance
 from amapf_verify.model.validation import validate
-from amapf_verify.sweep.generate import WRAP_MOTIFS, family_instance, generated_instance
+from amapf_verify.sweep.generate import WRAP_MOTIFS, family_instance, generated_instance, mixed_polygon
 from amapf_verify.sweep.run import filled_goal_wraps
 
 SEPARATION = {8: "2*sqrt(2)", 12: "2*sqrt(3)"}
@@ -61,21 +61,6 @@ def _lattice(sep_sq):
 
 def _site(i, k, a, c):
     return (i * a + (a / 2 if k % 2 else 0), k * c)
-
-
-def _polygon(kind: str, at, size) -> list:
-    """A mixed polygon at ``at`` (exact vertices): triangle, square rotated by the rational unit vector
-    (3/5, 4/5), or an L (two rectangles' union, as one simple polygon)."""
-    x, y = at
-    s = mpq(size)
-    if kind == "triangle":
-        return [(x - s, y - s), (x + s, y - s), (x, y + s)]
-    if kind == "rotated":
-        u, v = mpq(3, 5) * s, mpq(4, 5) * s
-        return [(x + u, y + v), (x - v, y + u), (x - u, y - v), (x + v, y - u)]
-    t = s / 2  # an L: arm length 2s, thickness s
-    return [(x - s, y - s), (x + s, y - s), (x + s, y - s + t), (x - s + t, y - s + t), (x - s + t, y + s),
-            (x - s, y + s)]
 
 
 def _clear(sites, polys, margin=1e-6):
@@ -117,7 +102,7 @@ def goal_wall(m: int, seed: int, sep_sq: int = 8, corridor: bool = False, polygo
         kind = rng.choice(("triangle", "rotated", "L"))
         px = (x_behind + mpq(rng.randint(2, 4 * behind_cols - 2), 4)) * a
         py = mpq(rng.randint(4, 4 * rows - 4), 4) * c
-        polys.append(_polygon(kind, (px, py), mpq(rng.randint(4, 8), 4)))
+        polys.append(mixed_polygon(kind, (px, py), mpq(rng.randint(4, 8), 4)))
     behind_all = _clear(behind_all, polys)
     if len(behind_all) < behind_n:
         return None
@@ -157,7 +142,7 @@ def pillars(m: int, seed: int, sep_sq: int = 8, spacing: int = 3, polygons: int 
         kind = rng.choice(("triangle", "rotated", "L"))
         px = (x_field + mpq(rng.randint(4, 4 * field_cols - 4), 4)) * a
         py = mpq(rng.randint(4, 4 * rows - 4), 4) * c
-        polys.append(_polygon(kind, (px, py), mpq(rng.randint(4, 8), 4)))
+        polys.append(mixed_polygon(kind, (px, py), mpq(rng.randint(4, 8), 4)))
     pairs = []
     for k in range(0, rows - 1, 2):
         for i in range(x_field + rng.randint(0, spacing - 1), x_field + field_cols - 1, spacing):
@@ -198,7 +183,7 @@ def mixed_block(m: int, seed: int, sep_sq: int = 8, far: float = 0.25, occupancy
         kind = rng.choice(("triangle", "rotated", "L"))
         px = (depth + mpq(rng.randint(2, 4 * gap - 6), 4)) * a
         py = mpq(rng.randint(0, 4 * rows), 4) * c
-        polys.append(_polygon(kind, (px, py), mpq(rng.randint(3, 6), 4)))
+        polys.append(mixed_polygon(kind, (px, py), mpq(rng.randint(3, 6), 4)))
     block, far_all = _clear(block, polys), _clear(far_all, polys)
     if len(block) < n_block or len(far_all) < n_far:
         return None
@@ -319,8 +304,6 @@ def find_corner_motifs(m: int, draws: int, rows: int = 5, cols: int = 5, seed: i
     starts and m goals among the sites at clearance ≥ √5 from it (exact); kept when the last-exit plan turns round a
     filled goal and round a polygon corner.  ``WRAP_CORNER_MOTIFS`` is find_corner_motifs(4, 5000) (its first
     ``limit`` finds)."""
-    from amapf_verify.sweep.generate import _mixed_polygon
-
     a, c = _lattice(8)
     keys = [(i, k) for k in range(rows) for i in range(cols)]
     rng = random.Random(seed)
@@ -331,7 +314,7 @@ def find_corner_motifs(m: int, draws: int, rows: int = 5, cols: int = 5, seed: i
         pk = rng.choice(keys)
         kind = rng.choice(("triangle", "rotated", "L"))
         size = mpq(rng.choice((2, 3)), 8)
-        poly = _mixed_polygon(kind, _site(*pk, a, c), size)
+        poly = mixed_polygon(kind, _site(*pk, a, c), size)
         free = [q for q in keys if q != pk and S._sq_clearance(_site(*q, a, c), poly) >= 5]
         if len(free) < 2 * m:
             continue

@@ -129,7 +129,7 @@ WRAP6_MOTIFS = (
 
 
 #: Wrap motifs with a polygon inside the patch: (starts, goals, (kind, site, size)) — a mixed polygon
-#: (:func:`_mixed_polygon`) centred on a free site of the patch.  Alone, the last-exit plan turns round a filled goal
+#: (:func:`mixed_polygon`) centred on a free site of the patch.  Alone, the last-exit plan turns round a filled goal
 #: *and* round a corner of the polygon (an arc of radius r): the first four finds of a seeded search over 4-agent
 #: draws with a random polygon (bench/sweep_wraps.py --find-motifs, ``find_corner_motifs``).
 WRAP_CORNER_MOTIFS = (
@@ -140,7 +140,7 @@ WRAP_CORNER_MOTIFS = (
 )
 
 
-def _mixed_polygon(kind: str, at, size) -> list:
+def mixed_polygon(kind: str, at, size) -> list:
     """A triangle, a square rotated by the rational unit vector (3/5, 4/5), or an L, centred near ``at``; exact
     vertices, counter-clockwise, every vertex within size·√2 of ``at``."""
     x, y = at
@@ -190,7 +190,7 @@ def wrap_tiles_instance(m: int, separation: str = "2sqrt2", clearance: str = "sq
         goals += [site(i + ox, k + oy) for i, k in tile_goals[:n]]
         if len(motif) > 2:  # the motif's own polygon, on its free site
             kind, (i, k), size = motif[2]
-            inner.append(_mixed_polygon(kind, site(i + ox, k + oy), size))
+            inner.append(mixed_polygon(kind, site(i + ox, k + oy), size))
         if t % across != across - 1:  # the gap to the tile's right: its middle column, the patch's middle row
             slots.append(((ox + tile_cols - 1 + mpq(gap + 1, 2)) * a, (oy + tile_rows // 2 - 1) * c))
         t += 1
@@ -198,7 +198,7 @@ def wrap_tiles_instance(m: int, separation: str = "2sqrt2", clearance: str = "sq
     polygons = [p for p in inner if all(S._sq_clearance(q, p) >= clr_sq for q in sites)]
     for at in slots[:obstacles]:
         kind = ("triangle", "rotated", "L")[rng.randrange(3)]
-        poly = _mixed_polygon(kind, at, mpq(rng.randint(2, 4), 4))
+        poly = mixed_polygon(kind, at, mpq(rng.randint(2, 4), 4))
         if all(S._sq_clearance(p, poly) >= clr_sq for p in sites):
             polygons.append(poly)
     name = (f"sweep wrap-tiles m={m} separation={sep_text} clearance={clr_text} obstacles={obstacles} "

@@ -14,7 +14,7 @@ from amapf_verify.model import Instance
 from amapf_verify.model.plan import Arc, Line, Move, Path, Plan
 from amapf_verify.model.validation import validate
 from amapf_verify.numbers import get_kernel
-from amapf_verify.sweep.generate import (MARGIN_DIGITS, WRAP_CORNER_MOTIFS, WRAP_MOTIFS, _mixed_polygon,
+from amapf_verify.sweep.generate import (MARGIN_DIGITS, WRAP_CORNER_MOTIFS, WRAP_MOTIFS, mixed_polygon,
                                          wrap_tiles_instance)
 from amapf_verify.sweep.run import filled_goal_wraps
 from amapf_verify.sweep.tasks import generated_tasks
@@ -25,7 +25,7 @@ def _sq(p, q):
 
 
 @pytest.mark.parametrize("obstacles", [0, 3])
-def test_wrap_tiles_sit_at_2_sqrt_2_with_mixed_polygons(obstacles):
+def test_wrap_tiles_sit_at_2_sqrt_2_withmixed_polygons(obstacles):
     """Closest pair at 2√2 to within 10⁻⁶ (plain rationals), the exact validator accepts 2√2 / √5 and refuses
     2√3; with obstacles, polygons of the asked number (triangles, rotated squares, L shapes)."""
     inst = wrap_tiles_instance(17, "2sqrt2", "sqrt5", obstacles, seed=4)
@@ -42,7 +42,7 @@ def test_wrap_tiles_sit_at_2_sqrt_2_with_mixed_polygons(obstacles):
 def _motif_instance(motif):
     a, c = S._hex_spacing(mpq(8), mpq(1), MARGIN_DIGITS, 0)
     site = lambda i, k: (i * a + (a / 2 if k % 2 else 0), k * c)  # noqa: E731
-    polys = [_mixed_polygon(motif[2][0], site(*motif[2][1]), motif[2][2])] if len(motif) > 2 else []
+    polys = [mixed_polygon(motif[2][0], site(*motif[2][1]), motif[2][2])] if len(motif) > 2 else []
     return Instance(starts=[site(*q) for q in motif[0]], goals=[site(*q) for q in motif[1]], obstacles=polys,
                     radius=mpq(1), name="motif")
 
