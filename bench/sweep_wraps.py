@@ -79,6 +79,18 @@ def _valid(inst, sep_sq) -> bool:
     return validate(inst, separation=SEPARATION[sep_sq], clearance="sqrt(5)", kernel="exact").valid
 
 
+def _random_polygons(rng, n, x_first, cols, inset, rows, a, c) -> list:
+    """``n`` mixed polygons (kind, centre on a quarter-step grid ``inset`` quarters inside columns ``x_first`` …
+    ``x_first + cols`` and rows 1 … rows − 1, size 1 … 2) drawn from ``rng``."""
+    polys = []
+    for _ in range(n):
+        kind = rng.choice(("triangle", "rotated", "L"))
+        px = (x_first + mpq(rng.randint(inset, 4 * cols - inset), 4)) * a
+        py = mpq(rng.randint(4, 4 * rows - 4), 4) * c
+        polys.append(mixed_polygon(kind, (px, py), mpq(rng.randint(4, 8), 4)))
+    return polys
+
+
 def goal_wall(m: int, seed: int, sep_sq: int = 8, corridor: bool = False, polygons: int = 0):
     """Starts in a block on the left; a *goal wall* — one column of the packing (two from m = 24) — one empty
     column to the right of it; the remaining goals behind the wall.  ``corridor``: walls above and below at
@@ -97,12 +109,7 @@ def goal_wall(m: int, seed: int, sep_sq: int = 8, corridor: bool = False, polygo
     starts_all = [_site(i, k, a, c) for k in range(rows) for i in range(depth)]
     wall_all = [_site(i, k, a, c) for k in range(rows) for i in range(x_wall, x_wall + wall_cols)]
     behind_all = [_site(i, k, a, c) for k in range(rows) for i in range(x_behind, x_behind + behind_cols)]
-    polys = []
-    for _ in range(polygons):
-        kind = rng.choice(("triangle", "rotated", "L"))
-        px = (x_behind + mpq(rng.randint(2, 4 * behind_cols - 2), 4)) * a
-        py = mpq(rng.randint(4, 4 * rows - 4), 4) * c
-        polys.append(mixed_polygon(kind, (px, py), mpq(rng.randint(4, 8), 4)))
+    polys = _random_polygons(rng, polygons, x_behind, behind_cols, 2, rows, a, c)
     behind_all = _clear(behind_all, polys)
     if len(behind_all) < behind_n:
         return None
@@ -137,12 +144,7 @@ def pillars(m: int, seed: int, sep_sq: int = 8, spacing: int = 3, polygons: int 
     x_field, x_goals = depth + 1, depth + 2 + field_cols
     starts_all = [_site(i, k, a, c) for k in range(rows) for i in range(depth)]
     goals_all = [_site(i, k, a, c) for k in range(rows) for i in range(x_goals, x_goals + depth)]
-    polys = []
-    for _ in range(polygons):
-        kind = rng.choice(("triangle", "rotated", "L"))
-        px = (x_field + mpq(rng.randint(4, 4 * field_cols - 4), 4)) * a
-        py = mpq(rng.randint(4, 4 * rows - 4), 4) * c
-        polys.append(mixed_polygon(kind, (px, py), mpq(rng.randint(4, 8), 4)))
+    polys = _random_polygons(rng, polygons, x_field, field_cols, 4, rows, a, c)
     pairs = []
     for k in range(0, rows - 1, 2):
         for i in range(x_field + rng.randint(0, spacing - 1), x_field + field_cols - 1, spacing):
