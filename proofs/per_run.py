@@ -23,18 +23,115 @@ along a path are still local (their degenerate arcs differ: a closed arc here is
 
 from __future__ import annotations
 
+import math
+from functools import lru_cache
+
+from amapf_verify.geometry.containment import point_in_polygon
 from amapf_verify.geometry.distances import sq_dist_point_segment
-from amapf_verify.geometry.polygons import sq_dist_point_polygon, sq_dist_segment_polygon
+from amapf_verify.geometry.polygons import edges, segment_edge_at_least, sq_dist_point_polygon
 from amapf_verify.geometry.predicates import point_on_segment
 from amapf_verify.numbers import get_kernel
+from amapf_verify.numbers import interval as iv
+from amapf_verify.numbers.interval_filter import IK, Undecided, of_kernel_number
 from amapf_verify.model.constants import CLEARANCE_SQ, LAST_EXIT_SEPARATION_SQ, RELAXED_SEPARATION_SQ
 
 K = get_kernel("exact")
 
+#: how the filtered polygon tests were decided (bench/bench_per_run.py prints them): polygons skipped by their
+#: boxes, polygon tests made, edge tests the interval filter decided, edge tests it left to the exact kernel
+FILTER_STATS = {"polygons_skipped": 0, "polygon_tests": 0, "edges_filtered": 0, "edges_exact": 0}
+
+
+@lru_cache(maxsize=1 << 16)
+def _num_cached(x):
+    return K.num(x)
+
+
+def _num(x):
+    """A trace number, exactly: the same text recurs in every iteration (standing agents, junctions), and a
+    junction's text is an expression with nested radicals — parsed once, and equal texts give the one node."""
+    try:
+        return _num_cached(x)
+    except TypeError:  # unhashable: parse as it is
+        return K.num(x)
+
 
 def _pt(p):
     """A trace/instance point as exact numbers (ints, exact mpq from the exact JSON reader, or number text)."""
-    return (K.num(p[0]), K.num(p[1]))
+    return (_num(p[0]), _num(p[1]))
+
+
+class PolygonBoxes:
+    """The obstacle pieces' boxes in a shapely STRtree, built once per trace: the boxes are outward-rounded
+    enclosures of the vertices (a closed polygon lies in its vertices' box).  :meth:`near` skips a polygon only
+    when its box and the segment's box are more than √bound apart in x or in y — then every point of the polygon
+    is more than √bound from every point of the segment (|p − q| ≥ |p_x − q_x|), so that polygon provably
+    satisfies any test of the form "distance ≥ √bound"."""
+
+    def __init__(self, polygons):
+        import shapely
+
+        self.n = len(polygons)
+        if not polygons:
+            self.tree = None
+            return
+        lo_x, lo_y, hi_x, hi_y = [], [], [], []
+        for poly in polygons:
+            xs, ys = [K.interval(v[0]) for v in poly], [K.interval(v[1]) for v in poly]
+            lo_x.append(min(lo for lo, _ in xs))
+            hi_x.append(max(hi for _, hi in xs))
+            lo_y.append(min(lo for lo, _ in ys))
+            hi_y.append(max(hi for _, hi in ys))
+        self.tree = shapely.STRtree(shapely.box(lo_x, lo_y, hi_x, hi_y))
+
+    def near(self, a, b, bound_sq) -> list:
+        """Indices (ascending) of the polygons that may come within √bound_sq of the segment [a, b]."""
+        if self.tree is None:
+            return []
+        import shapely
+
+        rho = iv.sqrt(K.interval(bound_sq))[1]  # ≥ √bound_sq
+        ax, ay, bx, by = (K.interval(c) for c in (a[0], a[1], b[0], b[1]))
+        # the segment's box widened by rho, each end rounded outward (one ulp beyond the nearest rounding)
+        lo_x = math.nextafter(min(ax[0], bx[0]) - rho, -math.inf)
+        lo_y = math.nextafter(min(ay[0], by[0]) - rho, -math.inf)
+        hi_x = math.nextafter(max(ax[1], bx[1]) + rho, math.inf)
+        hi_y = math.nextafter(max(ay[1], by[1]) + rho, math.inf)
+        # envelope intersection of closed boxes: comparisons of the doubles as given (touching boxes are kept)
+        hits = sorted(int(i) for i in self.tree.query(shapely.box(lo_x, lo_y, hi_x, hi_y)))
+        FILTER_STATS["polygons_skipped"] += self.n - len(hits)
+        return hits
+
+
+def _ik_point(p):
+    return (of_kernel_number(K, p[0]), of_kernel_number(K, p[1]))
+
+
+def segment_clear_of_polygon(a, b, poly, bound_sq) -> bool:
+    """|[a, b] − poly|² ≥ bound_sq (> 0), exactly: what ``K.cmp(sq_dist_segment_polygon(K, a, b, poly), bound_sq)
+    >= 0`` says, decided edge by edge against the bound (:func:`~amapf_verify.geometry.polygons.
+    segment_polygon_at_least`: no minimum, so no exact ties between equal candidates).  Each test runs first in
+    the interval filter kernel (an answer it gives is the exact kernel's: every sign it took was decided by an
+    enclosure); where it raises Undecided that test is made in the exact kernel."""
+    FILTER_STATS["polygon_tests"] += 1
+    ia, ib, ibound = _ik_point(a), _ik_point(b), of_kernel_number(K, bound_sq)
+    ipoly = [_ik_point(v) for v in poly]
+    try:
+        outside = point_in_polygon(IK, ia, ipoly) > 0
+    except Undecided:
+        outside = point_in_polygon(K, a, poly) > 0
+    if not outside:
+        return False  # inside or on the boundary: distance 0
+    for (c, d), (ic, id_) in zip(edges(poly), edges(ipoly)):
+        try:
+            ok = segment_edge_at_least(IK, ia, ib, ic, id_, ibound)
+            FILTER_STATS["edges_filtered"] += 1
+        except Undecided:
+            ok = segment_edge_at_least(K, a, b, c, d, bound_sq)
+            FILTER_STATS["edges_exact"] += 1
+        if not ok:
+            return False
+    return True
 
 
 def _d2(p, q):
@@ -194,6 +291,7 @@ def check_trace(trace: dict, instance: dict) -> dict:
     # simple polygons whose union is the obstacle region (a polygon with holes is held as several pieces)
     obstacles = [[_pt(p) for p in poly] for poly in obstacle_pieces(instance.get("obstacles", []))]
     obstacles_f = [[_f(p) for p in poly] for poly in obstacles]
+    boxes = PolygonBoxes(obstacles)
     goals = [_pt(g) for g in instance["goals"]]
     starts = [_pt(s) for s in instance["starts"]]
     viol, counts = [], {"lemma1": 0, "lemma2": 0, "lemma3": 0, "lemma4": 0, "lemma5": 0}
@@ -231,7 +329,8 @@ def check_trace(trace: dict, instance: dict) -> dict:
                 if not ok:
                     viol.append(f"{tag}: lemma3 fails: {detail}")
             if it.get("lemma5"):
-                _check_lemma5(it, tag, goals, obstacles, r, two_r2, sep2, sep_text, counts, viol, false_lemma)
+                _check_lemma5(it, tag, goals, obstacles, boxes, r, two_r2, sep2, sep_text, counts, viol,
+                              false_lemma)
             if it.get("lemma4"):
                 A, B, C = (_pt(it["lemma4"][k]) for k in ("A", "B", "C"))
                 for D in standing:
@@ -257,15 +356,19 @@ def check_trace(trace: dict, instance: dict) -> dict:
             # a filled goal farther than both bounds from the whole segment satisfies hypothesis and conclusion
             filled = [g for g in (goals[g] for g in it.get("filled_goals", []))
                       if not clearly_far(_f(g), fv, fx, bound_f, max(abs(c) for c in fv + fx + _f(g)) ** 2)]
-            near = [poly for poly, fpoly in zip(obstacles, obstacles_f)
-                    if not polygon_clearly_clear(v, fv, fx, poly, fpoly, K.to_float(clear2), K.to_float(r * r))]
+            # a polygon whose box is farther than max(√5 r, r) from the segment's satisfies the hypothesis
+            # (v is on the segment) and the conclusion; the others are filtered by polygon_clearly_clear
+            far_sq = clear2 if K.cmp(clear2, r * r) >= 0 else r * r
+            near = [obstacles[k] for k in boxes.near(v, x, far_sq)
+                    if not polygon_clearly_clear(v, fv, fx, obstacles[k], obstacles_f[k], K.to_float(clear2),
+                                                 K.to_float(r * r))]
             hyp_ok = all(K.cmp(sq_dist_point_polygon(K, v, poly), clear2) >= 0 for poly in near) and all(
                 K.cmp(_d2(v, g), filled_hyp2) >= 0 for g in filled)
             if K.cmp(_d2(v, x), two_r2) > 0:
                 viol.append(f"{tag}: lemma1 hypothesis |v - x| <= 2r fails")
             if not hyp_ok:
                 viol.append(f"{tag}: lemma1 hypothesis clearance >= sqrt(5) r fails at v={K.to_str(v[0])},{K.to_str(v[1])}")
-            concl = all(K.cmp(sq_dist_segment_polygon(K, v, x, poly), r * r) >= 0 for poly in near) and all(
+            concl = all(segment_clear_of_polygon(v, x, poly, r * r) for poly in near) and all(
                 K.cmp(sq_dist_point_segment(K, g, v, x), two_r2) >= 0 for g in filled)
             if not concl:
                 (false_lemma if hyp_ok else viol).append(f"{tag}: lemma1 conclusion fails: segment [s_i, junction] "
@@ -273,7 +376,7 @@ def check_trace(trace: dict, instance: dict) -> dict:
     return {"checked": counts, "violations": viol, "lemma_failures": false_lemma}
 
 
-def _check_lemma5(it, tag, goals, obstacles, r, two_r2, sep2, sep_text, counts, viol, false_lemma) -> None:
+def _check_lemma5(it, tag, goals, obstacles, boxes, r, two_r2, sep2, sep_text, counts, viol, false_lemma) -> None:
     """Lemma 5 at a last-exit "6b" move, and Lemma 1 for its cost detour [E, s_i] (the next F's path of agent j)."""
     A, E, P, C = (_pt(it["lemma5"][k]) for k in ("A", "E", "P", "C"))
     counts["lemma5"] += 1
@@ -289,9 +392,15 @@ def _check_lemma5(it, tag, goals, obstacles, r, two_r2, sep2, sep_text, counts, 
     # with τ (|s_i − g| ≥ sep, |E − g| ≥ 2r); its conclusion is what the cost bound uses
     counts["lemma1"] += 1
     filled = [goals[g] for g in it.get("filled_goals", [])] + [A]
-    hyp_ok = not bad and all(K.cmp(_d2(C, g), sep2) >= 0 and K.cmp(_d2(E, g), two_r2) >= 0 for g in filled)
-    concl = all(K.cmp(sq_dist_segment_polygon(K, E, C, poly), r * r) >= 0 for poly in obstacles) and all(
-        K.cmp(sq_dist_point_segment(K, g, E, C), two_r2) >= 0 for g in filled)
+    # a goal clearly farther than 2r from the whole detour (clearly_far) is farther than 2r from E too: that
+    # hypothesis and the conclusion hold for it; the others are decided exactly
+    fE, fC, two_r2_f = _f(E), _f(C), K.to_float(two_r2)
+    far = [clearly_far(fg, fE, fC, two_r2_f, max(abs(c) for c in fE + fC + fg) ** 2) for fg in map(_f, filled)]
+    hyp_ok = not bad and all(K.cmp(_d2(C, g), sep2) >= 0 and (clear or K.cmp(_d2(E, g), two_r2) >= 0)
+                             for g, clear in zip(filled, far))
+    # polygons whose boxes are farther than r from the segment's are clear of it (PolygonBoxes.near)
+    concl = all(segment_clear_of_polygon(E, C, obstacles[k], r * r) for k in boxes.near(E, C, r * r)) and all(
+        clear or K.cmp(sq_dist_point_segment(K, g, E, C), two_r2) >= 0 for g, clear in zip(filled, far))
     if not concl:
         (false_lemma if hyp_ok else viol).append(f"{tag}: lemma1 conclusion fails for the detour [E, s_i] ({where})")
 

@@ -67,6 +67,31 @@ def sq_dist_segment_polygon(K, a, b, poly):
     return best
 
 
+def segment_polygon_at_least(K, a, b, poly, bound_sq) -> bool:
+    """|[a, b] − P|² ≥ bound_sq (> 0) for the closed polygon P, decided without forming the minimum.
+
+    The same answer as ``K.cmp(sq_dist_segment_polygon(K, a, b, poly), bound_sq) >= 0`` (a minimum is ≥ the bound
+    exactly when every candidate is): a outside P, and for every edge no meeting with the segment and each of the
+    four endpoint-to-segment distances ≥ the bound.  Why not the minimum: candidates that are equal — the vertex
+    shared by two edges, or the same nearest pair found from both segments — are equal values built as different
+    expressions, and deciding such a tie exactly costs a sign at the separation bound (10⁵ bits for a junction
+    with nested radicals); against the bound each candidate is one comparison that is rarely a tie."""
+    if point_in_polygon(K, a, poly) <= 0:
+        return False  # inside or on the boundary: the distance is 0 < bound_sq
+    return all(segment_edge_at_least(K, a, b, c, d, bound_sq) for c, d in edges(poly))
+
+
+def segment_edge_at_least(K, a, b, c, d, bound_sq) -> bool:
+    """|[a, b] − [c, d]|² ≥ bound_sq (> 0): the segments do not meet and each endpoint-to-segment distance is at
+    least the bound (:func:`~.distances.sq_dist_segment_segment`'s four candidates, without their minimum)."""
+    if segments_intersect(K, a, b, c, d):
+        return False
+    return (K.cmp(sq_dist_point_segment(K, a, c, d), bound_sq) >= 0
+            and K.cmp(sq_dist_point_segment(K, b, c, d), bound_sq) >= 0
+            and K.cmp(sq_dist_point_segment(K, c, a, b), bound_sq) >= 0
+            and K.cmp(sq_dist_point_segment(K, d, a, b), bound_sq) >= 0)
+
+
 def sq_dist_arc_polygon(K, arc: Arc, poly):
     """|arc − P|²: 0 when the arc meets the boundary or lies inside (its start inside), else the least edge
     distance (:func:`~amapf_verify.geometry.distances.sq_dist_segment_arc`)."""
