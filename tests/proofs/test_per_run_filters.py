@@ -19,7 +19,8 @@ import hypothesis  # noqa: F401  (first: its entry point imports our strategies)
 
 import planner
 import proofs.per_run as per_run
-from amapf_verify.geometry.polygons import segment_polygon_at_least, sq_dist_segment_polygon
+from amapf_verify.geometry.distances import sq_dist_segment_segment
+from amapf_verify.geometry.polygons import segment_edge_at_least, segment_polygon_at_least, sq_dist_segment_polygon
 from amapf_verify.numbers import get_kernel
 from amapf_verify.sweep.generate import family_instance, mixed_polygon
 
@@ -32,6 +33,7 @@ CASES = [
     (("3", "-1"), ("3", "3"), "1", True),
     (("29/10", "0"), ("29/10", "2"), "1", False),
     (("1", "1"), ("5", "5"), "1", False),  # starts inside
+    (("1/2", "1/2"), ("3/2", "1"), "1", False),  # wholly inside: meets no edge
     (("3", "1"), ("1", "3"), "1", False),  # crosses the boundary
     (("2", "2"), ("5", "5"), "1", False),  # starts on a vertex
     (("4", "4"), ("5", "5"), "1", True),
@@ -93,6 +95,27 @@ def test_the_filtered_polygon_test_agrees_with_the_exact_minimum():
     assert 30 < sum(verdicts) < len(verdicts) - 30  # both verdicts occur
     stats = {k: per_run.FILTER_STATS[k] - before[k] for k in before}
     assert stats["edges_filtered"] > 0 and stats["edges_exact"] > 0  # both paths taken
+
+
+def test_segment_edge_at_least_is_the_edge_minimum_against_the_bound():
+    rng = random.Random("per-run segment_edge_at_least")
+    verdicts = []
+    for _ in range(300):
+        a, b, poly, bound = _random_case(rng)
+        c, d = poly[0], poly[1]
+        expected = EXACT.cmp(sq_dist_segment_segment(EXACT, a, b, c, d), bound) >= 0
+        verdicts.append(expected)
+        assert segment_edge_at_least(EXACT, a, b, c, d, bound) is expected
+        assert segment_edge_at_least(EXACT, c, d, a, b, bound) is expected
+    assert 30 < sum(verdicts) < len(verdicts) - 30
+    # one candidate alone below the bound — a = (0, 0) a quarter above the long [c, d] — in each of the four places
+    q = mpq
+    a, b, c, d = (q(0), q(0)), (q(0), q(10)), (q(-10), q(-1, 2)), (q(10), q(-1, 2))
+    for P, Q, R, S in ((a, b, c, d), (b, a, c, d), (c, d, a, b), (c, d, b, a)):
+        assert EXACT.cmp(sq_dist_segment_segment(EXACT, P, Q, R, S), 1) < 0
+        assert segment_edge_at_least(EXACT, P, Q, R, S, q(1)) is False
+    assert segment_edge_at_least(EXACT, (q(0), q(1)), (q(3), q(1)), (q(1), q(0)), (q(2), q(0)), q(1)) is True
+    assert segment_edge_at_least(EXACT, (q(0), q(0)), (q(3), q(3)), (q(0), q(3)), (q(3), q(0)), q(1)) is False
 
 
 def test_the_boxes_skip_only_polygons_farther_than_the_bound():
@@ -161,4 +184,15 @@ def test_a_detour_within_r_of_a_polygon_is_caught(monkeypatch, tip_y, fails):
     rep = per_run.check_trace(trace, instance)
     detour = [v for v in rep["lemma_failures"] if "lemma1 conclusion fails for the detour" in v]
     assert bool(detour) is fails
+    assert rep == _plain_check_trace(monkeypatch, trace, instance)
+
+
+@pytest.mark.parametrize("goal, fails", [(["9/2", "-1"], False), (["3", "1/2"], True)])
+def test_a_filled_goal_within_2r_of_the_detour_is_caught(monkeypatch, goal, fails):
+    trace, instance = _lemma5_trace()
+    instance["goals"].append(goal)
+    trace["iterations"][0]["filled_goals"] = [2]
+    rep = per_run.check_trace(trace, instance)
+    detour = [v for v in rep["violations"] if "lemma1 conclusion fails for the detour" in v]
+    assert bool(detour) is fails  # the hypothesis |s_i − g| ≥ 2√2 r fails too: a violation, not a lemma failure
     assert rep == _plain_check_trace(monkeypatch, trace, instance)
