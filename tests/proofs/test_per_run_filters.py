@@ -33,7 +33,7 @@ CASES = [
     (("3", "-1"), ("3", "3"), "1", True),
     (("29/10", "0"), ("29/10", "2"), "1", False),
     (("1", "1"), ("5", "5"), "1", False),  # starts inside
-    (("1/2", "1/2"), ("3/2", "1"), "1", False),  # wholly inside: meets no edge
+    (("1/2", "1/2"), ("3/2", "1"), "1/100", False),  # wholly inside: meets no edge, 1/2 from every edge
     (("3", "1"), ("1", "3"), "1", False),  # crosses the boundary
     (("2", "2"), ("5", "5"), "1", False),  # starts on a vertex
     (("4", "4"), ("5", "5"), "1", True),
