@@ -14,7 +14,11 @@ Lemma 2 triangle (|BC| ≥ 2√2 r); a filled goal is a disc of radius 2r (Lemma
 ("6b") is checked for Lemma 3 and for Lemma 5 with A = τ, E = the entry point, P, C = s_i (hypotheses |AE| = 2r,
 P on [A, E], |CP| ≤ 2r, |AC| ≥ 2√2 r; conclusion |EC| ≤ 2r), and its cost detour [E, s_i] for Lemma 1 (clear of
 every obstacle by r and of every filled goal, τ included, by 2r).  Standing agents, polygons and filled goals far
-from a segment are passed by a float filter (:func:`clearly_far`) whose margin is 10⁷ times its rounding error.
+from a segment are passed by a float filter (:func:`clearly_far`) whose margin is 10⁷ times its rounding error;
+polygons whose vertex boxes are farther than the bound from the segment's box are skipped (:class:`PolygonBoxes`,
+a shapely STRtree); a segment's distance to a polygon is decided against the bound edge by edge, never as an
+exact minimum (:func:`segment_clear_of_polygon`: ties between equal candidates built from nested radicals cost
+10⁵-bit signs), each test in the interval filter kernel first and exactly where it is undecided.
 A violated hypothesis is reported with the iteration, the move and the points; a violated conclusion with
 hypotheses holding would refute the lemma (never expected).  Distances and containment are the geometry's exact
 ones (:mod:`amapf_verify.geometry.distances`, :mod:`~amapf_verify.geometry.polygons`); the circle constructions
@@ -30,9 +34,10 @@ from amapf_verify.geometry.containment import point_in_polygon
 from amapf_verify.geometry.distances import sq_dist_point_segment
 from amapf_verify.geometry.polygons import edges, segment_edge_at_least, sq_dist_point_polygon
 from amapf_verify.geometry.predicates import point_on_segment
-from amapf_verify.numbers import get_kernel
+from amapf_verify.numbers import exact, get_kernel
 from amapf_verify.numbers import interval as iv
 from amapf_verify.numbers.interval_filter import IK, Undecided, of_kernel_number
+from amapf_verify.numbers.parse import parse_expression
 from amapf_verify.model.constants import CLEARANCE_SQ, LAST_EXIT_SEPARATION_SQ, RELAXED_SEPARATION_SQ
 
 K = get_kernel("exact")
@@ -42,14 +47,51 @@ K = get_kernel("exact")
 FILTER_STATS = {"polygons_skipped": 0, "polygon_tests": 0, "edges_filtered": 0, "edges_exact": 0}
 
 
+#: structural keys of expression nodes, and the one √ node per radicand structure (see :func:`_shared_sqrt`)
+_STRUCTURE: dict = {}
+_SQRT_OF: dict = {}
+SHARED_SQRT_CACHE = 1 << 18
+
+
+def _structure_key(x, memo):
+    """A key equal for equal expression trees (rationals by value, nodes by operation and operands' keys)."""
+    if isinstance(x, exact.MPQ):
+        return ("q", x)
+    k = memo.get(id(x))
+    if k is None:
+        k = (x.op, _structure_key(x.a, memo), None if x.b is None else _structure_key(x.b, memo))
+        k = memo[id(x)] = _STRUCTURE.setdefault(k, len(_STRUCTURE))
+    return k
+
+
+def _shared_sqrt(x):
+    """√x, one node for every radicand of the same structure.  A trace's text repeats sub-expressions (a shared
+    node is written out at each use), so a plain parse makes a new radical per occurrence: the separation bound
+    grows with 2^(distinct radicals), and the exact ties of Lemma 5 (P on [A, E], |AE| = 2r) cost 4–5× more bits.
+    The value is the same either way; only the sharing differs."""
+    if not isinstance(x, exact.Real):
+        return K._checked_sqrt(x)
+    if len(_STRUCTURE) > SHARED_SQRT_CACHE:
+        _STRUCTURE.clear()
+        _SQRT_OF.clear()
+    key = _structure_key(x, {})
+    node = _SQRT_OF.get(key)
+    if node is None:
+        node = _SQRT_OF[key] = K._checked_sqrt(x)
+    return node
+
+
 @lru_cache(maxsize=1 << 16)
 def _num_cached(x):
+    if isinstance(x, str) and "sqrt" in x:
+        return parse_expression(x, K.from_rational, _shared_sqrt)
     return K.num(x)
 
 
 def _num(x):
     """A trace number, exactly: the same text recurs in every iteration (standing agents, junctions), and a
-    junction's text is an expression with nested radicals — parsed once, and equal texts give the one node."""
+    junction's text is an expression with nested radicals — parsed once, equal texts give the one node, and
+    equal radicands one radical (:func:`_shared_sqrt`)."""
     try:
         return _num_cached(x)
     except TypeError:  # unhashable: parse as it is
@@ -59,6 +101,12 @@ def _num(x):
 def _pt(p):
     """A trace/instance point as exact numbers (ints, exact mpq from the exact JSON reader, or number text)."""
     return (_num(p[0]), _num(p[1]))
+
+
+def _shown(p) -> str:
+    """A trace/instance point as a message prints it: the exact text of a plain parse of what the file says (the
+    shared-radical parse of :func:`_num` is the same value, but its expression may print differently)."""
+    return f"{K.to_str(K.num(p[0]))},{K.to_str(K.num(p[1]))}"
 
 
 class PolygonBoxes:
@@ -298,13 +346,14 @@ def check_trace(trace: dict, instance: dict) -> dict:
     false_lemma = []
     for it in trace.get("iterations", []):
         idx, br = it.get("index"), it.get("branch")
-        standing = [_pt(p) for p in it.get("standing", [])]
+        raw_standing = it.get("standing", [])
+        standing = [_pt(p) for p in raw_standing]
         tag = f"iteration {idx} (branch {br}, move agent {it.get('move', {}).get('agent')})"
         if (br == "6a" or last_exit) and it.get("lemma2"):
             A, B = _pt(it["lemma2"]["A"]), _pt(it["lemma2"]["B"])
             fA, fB = _f(A), _f(B)
             two_r2_f, sep2_f = K.to_float(two_r2), K.to_float(sep2)
-            for C in standing:
+            for C, raw_C in zip(standing, raw_standing):
                 counts["lemma2"] += 1
                 fC = _f(C)
                 if clearly_far(fC, fA, fB, max(two_r2_f, sep2_f), max(abs(v) for v in fA + fB + fC) ** 2):
@@ -314,11 +363,10 @@ def check_trace(trace: dict, instance: dict) -> dict:
                 concl = K.cmp(sq_dist_point_segment(K, C, A, B), two_r2) >= 0
                 bad = [h for h, ok in hyp if not ok]
                 if bad:
-                    viol.append(f"{tag}: lemma2 hypothesis {', '.join(bad)} fails for A={K.to_str(A[0])},{K.to_str(A[1])}"
-                                f" B={K.to_str(B[0])},{K.to_str(B[1])} C={K.to_str(C[0])},{K.to_str(C[1])}")
+                    viol.append(f"{tag}: lemma2 hypothesis {', '.join(bad)} fails for A={_shown(it['lemma2']['A'])}"
+                                f" B={_shown(it['lemma2']['B'])} C={_shown(raw_C)}")
                 if not concl:
-                    (false_lemma if not bad else viol).append(f"{tag}: lemma2 conclusion fails for C={K.to_str(C[0])},"
-                                                              f"{K.to_str(C[1])}")
+                    (false_lemma if not bad else viol).append(f"{tag}: lemma2 conclusion fails for C={_shown(raw_C)}")
         if br == "6b":
             j = it.get("standalone_agent")
             tau = goals[it["standalone_goal"]]
@@ -333,7 +381,7 @@ def check_trace(trace: dict, instance: dict) -> dict:
                               false_lemma)
             if it.get("lemma4"):
                 A, B, C = (_pt(it["lemma4"][k]) for k in ("A", "B", "C"))
-                for D in standing:
+                for D, raw_D in zip(standing, raw_standing):
                     counts["lemma4"] += 1
                     hyp = [("|AB| = 2r", K.cmp(_d2(A, B), two_r2) == 0), ("|BC| <= 2r", K.cmp(_d2(B, C), two_r2) <= 0),
                            ("|AC| >= 2sqrt(3)r", K.cmp(_d2(A, C), sep2) >= 0),
@@ -343,11 +391,10 @@ def check_trace(trace: dict, instance: dict) -> dict:
                     concl = (K.cmp(sq_dist_point_segment(K, D, B, C), two_r2) >= 0
                              and K.cmp(sq_dist_point_segment(K, D, A, B), two_r2) >= 0)
                     if bad:
-                        viol.append(f"{tag}: lemma4 hypothesis {', '.join(bad)} fails for D={K.to_str(D[0])},"
-                                    f"{K.to_str(D[1])}")
+                        viol.append(f"{tag}: lemma4 hypothesis {', '.join(bad)} fails for D={_shown(raw_D)}")
                     if not concl:
                         (false_lemma if not bad else viol).append(f"{tag}: lemma4 conclusion fails for D="
-                                                                  f"{K.to_str(D[0])},{K.to_str(D[1])}")
+                                                                  f"{_shown(raw_D)}")
         if br in ("6a", "6b") and it.get("junction") is not None and it.get("blocker") is not None:
             v, x = starts[it["blocker"]], _pt(it["junction"])
             counts["lemma1"] += 1
@@ -367,7 +414,7 @@ def check_trace(trace: dict, instance: dict) -> dict:
             if K.cmp(_d2(v, x), two_r2) > 0:
                 viol.append(f"{tag}: lemma1 hypothesis |v - x| <= 2r fails")
             if not hyp_ok:
-                viol.append(f"{tag}: lemma1 hypothesis clearance >= sqrt(5) r fails at v={K.to_str(v[0])},{K.to_str(v[1])}")
+                viol.append(f"{tag}: lemma1 hypothesis clearance >= sqrt(5) r fails at v={_shown(instance['starts'][it['blocker']])}")
             concl = all(segment_clear_of_polygon(v, x, poly, r * r) for poly in near) and all(
                 K.cmp(sq_dist_point_segment(K, g, v, x), two_r2) >= 0 for g in filled)
             if not concl:
@@ -383,7 +430,7 @@ def _check_lemma5(it, tag, goals, obstacles, boxes, r, two_r2, sep2, sep_text, c
     hyp = [("|AE| = 2r", K.cmp(_d2(A, E), two_r2) == 0), ("P on [A,E]", point_on_segment(K, P, A, E)),
            ("|CP| <= 2r", K.cmp(_d2(C, P), two_r2) <= 0), (f"|AC| >= {sep_text}", K.cmp(_d2(A, C), sep2) >= 0)]
     bad = [h for h, ok in hyp if not ok]
-    where = f"A={K.to_str(A[0])},{K.to_str(A[1])} E={K.to_str(E[0])},{K.to_str(E[1])} C={K.to_str(C[0])},{K.to_str(C[1])}"
+    where = " ".join(f"{k}={_shown(it['lemma5'][k])}" for k in ("A", "E", "C"))
     if bad:
         viol.append(f"{tag}: lemma5 hypothesis {', '.join(bad)} fails for {where}")
     if K.cmp(_d2(E, C), two_r2) > 0:

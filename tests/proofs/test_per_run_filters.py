@@ -196,3 +196,24 @@ def test_a_filled_goal_within_2r_of_the_detour_is_caught(monkeypatch, goal, fail
     detour = [v for v in rep["violations"] if "lemma1 conclusion fails for the detour" in v]
     assert bool(detour) is fails  # the hypothesis |s_i − g| ≥ 2√2 r fails too: a violation, not a lemma failure
     assert rep == _plain_check_trace(monkeypatch, trace, instance)
+
+
+# √(2 + √3)·√(2 + √3) − √3 = 2: a shared-radical parse folds the product (one √ node), a plain parse does not
+E_TEXT = "sqrt(2 + sqrt(3))*sqrt(2 + sqrt(3)) - sqrt(3)"
+
+
+def test_the_shared_radical_parse_is_the_same_number_with_fewer_radicals():
+    plain, shared = EXACT.num(E_TEXT), per_run._num(E_TEXT)
+    assert EXACT.sign(plain - shared) == 0 and EXACT.sign(shared - 2) == 0
+    assert len(shared.radicals) < len(plain.radicals)
+    assert EXACT.to_str(shared) != EXACT.to_str(plain)  # why messages print a plain parse (next test)
+
+
+def test_messages_print_the_points_as_a_plain_parse_does():
+    trace, instance = _lemma5_trace()
+    trace["iterations"][0]["lemma5"]["E"] = [E_TEXT, "0"]  # (2, 0), as before
+    trace["iterations"][0]["lemma5"]["C"] = ["3/2", "-2"]  # |AC|² = 25/4 < 8: a hypothesis fails
+    rep = per_run.check_trace(trace, instance)
+    text = "\n".join(rep["violations"])
+    assert "lemma5 hypothesis |AC| >= 2sqrt(2)r fails" in text
+    assert f"E={EXACT.to_str(EXACT.num(E_TEXT))},0 C=3/2,-2" in text
