@@ -1,7 +1,8 @@
 """The per-run lemma checks (proofs/per_run.py) on polygon-heavy sweep families: their results, and their time
 against another checkout's, in one run.
 
-    # sameness: the check_trace JSON of every run, one line each (run it once per checkout, then cmp the files)
+    # sameness: the check_trace JSON of every run, one line each (run it once per checkout, then cmp the files;
+    # --separation 2.6 puts the runs below the bound, so that violation messages are compared too)
     PYTHONPATH=/work/wt/perrun-before .venv/bin/python bench/bench_per_run.py --dump before.jsonl
     .venv/bin/python bench/bench_per_run.py --dump after.jsonl
     # time: this checkout's per_run against BEFORE's, interleaved on the same tasks (whole sweep runs, run_one)
@@ -38,20 +39,20 @@ DEFAULT_GRID = (("wrap-tiles", 2), ("wrap-tiles", 6), ("wrap-tiles-6", 4), ("wra
                 ("wrap-tiles-corners", 3))
 
 
-def tasks(grid, ms, seeds):
+def tasks(grid, ms, seeds, separation="2sqrt2"):
     for family, obstacles in grid:
         for m in ms:
             for seed in range(seeds):
-                inst = family_instance(family, m, "2sqrt2", "sqrt5", obstacles, seed)
-                tid = f"{family} m={m} obstacles={obstacles} seed={seed}"
+                inst = family_instance(family, m, separation, "sqrt5", obstacles, seed)
+                tid = f"{family} m={m} separation={separation} obstacles={obstacles} seed={seed}"
                 yield tid, inst, {"id": tid, "params": {"m": m, "obstacles": obstacles, "seed": seed},
                                   "instance": inst.to_json(), "algorithm": "last-exit", "kernel": "exact"}
 
 
-def dump(out, grid, ms, seeds) -> None:
+def dump(out, grid, ms, seeds, separation) -> None:
     n = 0
     with open(out, "w") as fh:
-        for tid, inst, _ in tasks(grid, ms, seeds):
+        for tid, inst, _ in tasks(grid, ms, seeds, separation):
             try:
                 res = planner.plan(inst, "last-exit", "exact", trace=True, check=False, progress=False,
                                    raise_errors=True)
@@ -120,6 +121,8 @@ def main(argv=None) -> int:
     ap.add_argument("--obstacles", default=None, help="comma-separated obstacle counts (with --families)")
     ap.add_argument("--m", default="4,6,8,10,12", help="comma-separated agent counts")
     ap.add_argument("--seeds", type=int, default=12)
+    ap.add_argument("--separation", default="2sqrt2",
+                    help="the instances' separation (below 2sqrt2, e.g. 2.6, the lemma hypotheses fail: messages)")
     a = ap.parse_args(argv)
     ms = [int(x) for x in a.m.split(",")]
     if a.families:
@@ -129,7 +132,7 @@ def main(argv=None) -> int:
         grid = DEFAULT_GRID
     t0 = time.perf_counter()
     if a.dump:
-        dump(a.dump, grid, ms, a.seeds)
+        dump(a.dump, grid, ms, a.seeds, a.separation)
     rc = compare_times(a.before, grid, ms, a.seeds) if a.before else 0
     print(f"{time.perf_counter() - t0:.1f} s", file=sys.stderr)
     return rc
