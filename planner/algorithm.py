@@ -204,7 +204,6 @@ class _Planner:
         self.graph_filled = -1
         self.banned = set()
         self.tree_budget = tree_budget_bytes()
-        self.stale = []  # only for refresh_lengths (set to None from outside: every length a lower bound)
         self._reset_lengths()
         self.moves = []
         self.plan_moves = []
@@ -369,14 +368,6 @@ class _Planner:
         """Boolean m × m: the pair's length is its true geodesic length in the current F."""
         return self.exact_at == len(self.fs.filled)
 
-    def refresh_lengths(self) -> None:
-        """After the graph was invalidated from outside (``graph = stale = None``, an edge banned), every length
-        is a lower bound only; otherwise nothing to do (the lazy bookkeeping keeps ``exact`` current)."""
-        if self.stale is None:
-            self.exact_at[:] = -1
-            self.path_cache.clear()
-            self.stale = []
-
     def _first_limit(self, goal):
         """Enough for the goal's few nearest starts (their Euclidean distance, with room for detours)."""
         S = self.rem_starts
@@ -476,12 +467,7 @@ class _Planner:
                 self.phases["paths"] += time.perf_counter() - t0
                 continue
             except EdgeRejected as exc:
-                # the accelerator admitted an edge the exact test rejects: banned, the graph rebuilt without it,
-                # and only the columns whose kept tree uses it lose their exact lengths (_forget_edge)
-                self.banned.add(exc.key)
-                self.graph = None
-                self.counters["edges_rejected"] += 1
-                self._forget_edge(exc.key)
+                self.reject_edge(exc.key)
                 self.phases["paths"] += time.perf_counter() - t0
                 continue
             self.phases["paths"] += time.perf_counter() - t0
@@ -489,6 +475,15 @@ class _Planner:
             if self.record_trace:
                 self._record_certificate()
             return
+
+    def reject_edge(self, key) -> None:
+        """The accelerator admitted an edge (node keys u → v) the exact test rejects: it is banned, the graph is
+        rebuilt without it at the next request, and only the columns whose kept tree uses it lose their exact
+        lengths (:meth:`_forget_edge`)."""
+        self.banned.add(key)
+        self.graph = None
+        self.counters["edges_rejected"] += 1
+        self._forget_edge(key)
 
     def _forget_edge(self, key) -> None:
         """After the edge ``key`` (node keys u → v) was banned: without it every length can only grow, so a column

@@ -23,7 +23,6 @@ def planner_state_costs(p):
 
     K = get_kernel("exact")
     for _ in range(50):  # an edge the exact F check rejects is banned and the graph rebuilt (as the planner does)
-        p.refresh_lengths()
         missing = [g for g in p.rem_goals if not all(p.exact[s, g] for s in p.rem_starts)]
         p.compute_columns(missing)
         try:
@@ -41,10 +40,8 @@ def planner_state_costs(p):
                 paths.append(prow)
                 costs.append(crow)
             return [p.fs.goals[g] for g in p.rem_goals], paths, costs
-        except EdgeRejected as exc:
-            p.banned.add(exc.key)
-            p.graph, p.stale = None, None
-            p.path_cache.clear()
+        except EdgeRejected as exc:  # only the columns whose tree used the edge are recomputed
+            p.reject_edge(exc.key)
     raise RuntimeError("the planner kept rejecting tangent-graph edges")
 
 
