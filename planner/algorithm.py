@@ -36,7 +36,6 @@ from amapf_verify import geometry as G
 from amapf_verify.model import Move, Plan
 from amapf_verify.model.constants import CLEARANCE, SEPARATION  # noqa: F401  (part of this module's API)
 from amapf_verify.numbers import get_kernel
-from amapf_verify.numbers.interval_filter import IK, Undecided
 
 from .assignment import IncrementalAssignment, Infeasible
 from .columns import COLUMNS_TASK, PathTree, columns, decode_columns, graph_arrays, path_clear_of
@@ -541,12 +540,8 @@ class _Planner:
         there is one and it decides, else exactly (a decision of the counters, like the F test's)."""
         K, fs = self.K, self.fs
         if fpc is not None:
-            nq = fs._filter_numbers()
-            fs.decisions["total"] += 1
-            try:
-                return G.compare_sq(IK, G.sq_dist_point_piece(IK, nq.goals[g], fpc), nq.four_r_sq) < 0
-            except (Undecided, ArithmeticError, ValueError):
-                fs.decisions["exact"] += 1
+            return fs.decide_filtered(lambda nv, pc: G.compare_sq(
+                nv.K, G.sq_dist_point_piece(nv.K, nv.goals[g], pc), nv.four_r_sq) < 0, fpc, pc)
         return G.compare_sq(K, G.sq_dist_point_piece(K, fs.goals[g], pc), fs.four_r_sq) < 0
 
     def _record_certificate(self):

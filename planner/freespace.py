@@ -6,17 +6,20 @@ Two views of the same set:
 * a float *accelerator* (numpy tests on grids of the obstacle edges and the filled goals, :mod:`planner.bulk`;
   numpy for the walls) that admits batches of candidate points and curves with a slack — it may admit a curve that is not in F, never
   the reverse (up to the slack), so it only prunes;
-* the exact membership test :meth:`FreeSpace.piece_in_free_space` through the kernel's predicates
-  (:mod:`amapf_verify.geometry`), with a float pre-filter whose margin (:data:`MARGIN`, relative to the instance's
-  scale) is orders of magnitude above the rounding error of a few double operations on these coordinates;
-* for the exact kernels, the same verdict decided decision by decision
-  (:meth:`FreeSpace.piece_in_free_space_filtered`): the pre-filters as above, then each elementary decision by a
-  fact the piece's construction makes exactly true, else by the interval filter kernel
-  (:mod:`amapf_verify.numbers.interval_filter`, the geometry's exact code on outward-rounded intervals), else — an
-  enclosure straddling the bound, such as a contact at exactly r or 2r no fact covers — exactly.
+* the membership test :meth:`FreeSpace.piece_in_free_space` (the F test): float pre-filters whose margin
+  (:data:`MARGIN`, relative to the instance's scale) is orders of magnitude above the rounding error of a few double
+  operations on these coordinates skip what is clearly far, and each remaining elementary decision goes through a
+  decision step — in the planning kernel's predicates (:mod:`amapf_verify.geometry`; the float kernel's with its
+  contact tolerance), or, for the exact kernels' assigned paths, by a fact the piece's construction makes exactly
+  true, else by the interval filter kernel (:mod:`amapf_verify.numbers.interval_filter`, the geometry's exact code
+  on outward-rounded intervals), else — an enclosure straddling the bound, such as a contact at exactly r or 2r no
+  fact covers — exactly.  One test, so one place that says what "a piece in F" means; the verdict and its reason
+  do not depend on the step.
 """
 
 from __future__ import annotations
+
+from types import SimpleNamespace
 
 import numpy as np
 import shapely
@@ -196,101 +199,158 @@ class FreeSpace:
                                    shapely.linestrings(np.stack([pf, np.roll(pf, -1, axis=0)], axis=1)))
         return self._edge_cache[k]
 
-    def _piece_far_from_polygon(self, piece, k, line, sag, clearly_outside=False) -> "str | None":
-        """Exactly: the piece keeps ≥ r from obstacle k — it does not start inside it and every edge the float
-        view cannot put beyond r + margin is checked.  An arc round a vertex v of the polygon is at distance ≥ r
-        from an edge [v, w] iff its angular range stays in the closed half-plane (x − v)·(w − v) ≤ 0 (then v is
-        the nearest point of the edge, at distance r); this is decided by three signs instead of a distance."""
-        K = self.K
-        edges, edge_lines = self._edges(k)
-        # the piece starts outside unless it comes near the polygon (floats decide when clearly apart)
-        if not clearly_outside and G.point_in_polygon(K, piece.start, self.polygons[k]) <= 0:
-            return f"starts inside obstacle {k}"
-        near = np.nonzero(shapely.distance(line, edge_lines) - sag <= self.rf + self.margin)[0]
-        for e in near:
-            a, b = edges[e]
-            if isinstance(piece, G.Arc):
-                c = piece.center
-                for v, w in ((a, b), (b, a)):
-                    if G.points_equal(K, c, v) and K.cmp(piece.radius * piece.radius, self.r_sq) == 0:
-                        d = (w[0] - v[0], w[1] - v[1])
-                        d_tol = self.tol * float(np.hypot(K.to_float(d[0]), K.to_float(d[1])))
-
-                        def behind(p):  # (p − v)·d ≤ 0 (float kernel: up to the tolerance)
-                            x = G.dot((p[0] - v[0], p[1] - v[1]), d)
-                            return K.sign(x if K.exact else x - d_tol) <= 0
-
-                        ok = behind(piece.start) and behind(piece.end) and not G.arc_contains_direction(K, piece, d)
-                        if not ok:
-                            return f"closer than r to obstacle {k}"
-                        break
-                else:
-                    if G.compare_sq(K, G.sq_dist_segment_arc(K, a, b, piece), self.r_sq_check) < 0:
-                        return f"closer than r to obstacle {k}"
-            elif G.compare_sq(K, G.sq_dist_segment_segment(K, piece.start, piece.end, a, b), self.r_sq_check) < 0:
-                return f"closer than r to obstacle {k}"
-        return None
-
-    # ----- exact membership -----------------------------------------------------------------------------------
-    def piece_in_free_space(self, piece, key=None) -> "str | None":
-        """None when the path piece lies in F (decided by the kernel), else what it violates.
+    # ----- the F test: one test, its elementary decisions taken by a decision step ------------------------------
+    def piece_in_free_space(self, piece, key=None, filter_piece=None, facts=None) -> "str | None":
+        """None when the path piece lies in F, else what it violates (the first violation, in a fixed order: walls,
+        obstacles by index, filled goals in the order filled).
 
         ``piece`` is a :class:`~amapf_verify.geometry.Segment` or :class:`~amapf_verify.geometry.Arc` with its
-        shadow (:mod:`planner.paths`).  Polygons, walls and filled goals
-        the float view puts clearly beyond the bound (by :data:`MARGIN`) are skipped; the rest is exact.  With a
-        ``key`` (the same geometric piece in every graph rebuild) the verdict is remembered: F only shrinks, so a
-        piece found in F is later re-tested against the goals filled since, and nothing else."""
-        K = self.K
+        shadow (:mod:`planner.paths`) in the planning kernel.  Walls, polygons, their edges and filled goals the float
+        view puts clearly beyond the bound (by :data:`MARGIN`) are skipped; each remaining elementary decision (the
+        wall test, a point in a polygon, one obstacle edge, one filled goal) is taken by the decision step:
+
+        * without ``filter_piece``: in the planning kernel on the piece (:class:`_KernelDecisions`; the float kernel
+          with its contact tolerance);
+        * with ``filter_piece`` — the same piece in the interval filter kernel
+          (:mod:`amapf_verify.numbers.interval_filter`: rationals exact, irrationals enclosed; exact kernels) — and its
+          construction ``facts`` (:class:`PieceFacts`): by a fact, else by the interval filter, else exactly on
+          ``piece`` (:class:`_FilteredDecisions`, counted in :attr:`decisions`).  The verdict and its reason are the
+          same either way: a fact only settles what the exact decision would, the filter answers only when right.
+
+        With a ``key`` (the same geometric piece in every graph rebuild) the verdict is remembered: F only shrinks,
+        so a piece found in F is later re-tested against the goals filled since, and nothing else."""
+        step = (_KernelDecisions(self, piece) if filter_piece is None
+                else _FilteredDecisions(self, filter_piece, piece, facts or _NO_FACTS))
         if key is not None and key in self._verdicts:
             done, why = self._verdicts[key]
-            if why is not None:
-                return why
-            why = self._far_from_filled(piece, self.filled[done:])
-            self._verdicts[key] = (len(self.filled), why)
+            if why is None:
+                why = self._far_from_filled(step, self.filled[done:])
+                self._verdicts[key] = (len(self.filled), why)
             return why
-        line = piece.shadow.polyline()
-        sag = piece.shadow.sagitta
+        shadow = step.piece.shadow
+        line, sag = shadow.polyline(), shadow.sagitta
         why = None
         if self.bounds is not None:
-            x0, y0, x1, y1 = self.bounds
             fx0, fy0, fx1, fy1 = self.bounds_f
-            lo, hi = piece.shadow.float_bbox()
+            lo, hi = shadow.float_bbox()
             if not (lo[0] > fx0 + self.margin and lo[1] > fy0 + self.margin and hi[0] < fx1 - self.margin
                     and hi[1] < fy1 - self.margin):
-                for p in extreme_points(K, piece):
-                    if K.cmp(p[0], x0) < 0 or K.cmp(p[1], y0) < 0 or K.cmp(p[0], x1) > 0 or K.cmp(p[1], y1) > 0:
-                        why = "leaves the workspace box (closer than r to a wall)"
-                        break
+                def leaves(nv, pc):
+                    K, (x0, y0, x1, y1) = nv.K, nv.bounds
+                    return any(K.cmp(p[0], x0) < 0 or K.cmp(p[1], y0) < 0 or K.cmp(p[0], x1) > 0
+                               or K.cmp(p[1], y1) > 0 for p in extreme_points(K, pc))
+
+                if step.decide(leaves):
+                    why = "leaves the workspace box (closer than r to a wall)"
         if why is None and self.polygons:
-            dists = shapely.distance(line, self.shapes) - sag
-            for k in np.nonzero(dists <= self.rf + self.margin)[0]:
-                why = self._piece_far_from_polygon(piece, int(k), line, sag, dists[k] > self.margin)
+            # the obstacles an R-tree finds near the piece's box (a superset of those within r + margin: a box is
+            # never farther than its shape), then the float distances to those, in the order of their index
+            lo, hi = np.asarray(line.bounds[:2]), np.asarray(line.bounds[2:])
+            reach = self.rf + 2 * self.margin + sag
+            cand = np.sort(self._obstacle_tree().query(shapely.box(*(lo - reach), *(hi + reach))))
+            dists = shapely.distance(line, self.shapes[cand]) - sag
+            for j in np.nonzero(dists <= self.rf + self.margin)[0]:
+                why = self._far_from_polygon(step, int(cand[j]), line, sag, dists[j] > self.margin)
                 if why is not None:
                     break
         if why is None:
-            why = self._far_from_filled(piece, self.filled)
+            why = self._far_from_filled(step, self.filled)
         if key is not None:
             self._verdicts[key] = (len(self.filled), why)
         return why
 
-    def _far_from_filled(self, piece, goals) -> "str | None":
-        K = self.K
-        for g in goals:
-            gf = self.goals_f[g]
-            if piece.shadow.float_distance(gf[None, :])[0] > 2 * self.rf + self.margin:
+    def _far_from_polygon(self, step, k, line, sag, clearly_outside) -> "str | None":
+        """The piece keeps ≥ r from obstacle k: it does not start inside it (unless the float view puts it clearly
+        outside), and every edge the float view cannot put beyond r + margin is decided.
+
+        Three rules replace a distance by signs for the contacts at exactly r that geodesics make with the edges
+        at the vertices they wrap.  (1) An arc of radius r round an edge's end point v is at distance ≥ r from the
+        edge [v, w] iff its angular range stays in the closed half-plane (x − v)·(w − v) ≤ 0 (then v is the nearest
+        point of the edge): two end signs and whether the arc sweeps the direction w − v.  (2) A segment tangent at
+        its end X to the circle of radius r round v (a construction fact) keeps ≥ r from [v, w] iff
+        (X − v)·(w − v) ≤ 0: then X lies on the boundary of the closed r-neighbourhood of the edge (a convex set with
+        a C¹ boundary, the circle there) and the segment's line, tangent to that boundary at X, supports it — no
+        point of the segment is nearer than r; otherwise X itself is nearer (it projects inside the edge).  (3) That
+        dot product is exactly 0 when X is an end of the outer bitangent of two equal circles round v and w (its
+        normal is perpendicular to w − v): the path running along the edge at distance r (a construction fact)."""
+        pc, facts, nv = step.piece, step.facts, step.nv
+        if not clearly_outside and not step.decide(
+                lambda nv, pc: G.point_in_polygon(nv.K, pc.start, nv.polygons[k]) > 0):
+            return f"starts inside obstacle {k}"
+        near = np.nonzero(shapely.distance(line, self._edges(k)[1]) - sag <= self.rf + self.margin)[0]
+        for e in near.tolist():
+            a, b = nv.edges[k][e]
+            if isinstance(pc, G.Arc):
+                end = next((end for end, v in enumerate((a, b)) if step.arc_round(v)), None)
+                if end is not None:  # rule (1)
+                    if not (self._behind(step, k, e, end, 0) and self._behind(step, k, e, end, 1) and not step.decide(
+                            lambda nv, pc: G.arc_contains_direction(nv.K, pc, _edge_vector(nv.edges[k][e], end)))):
+                        return f"closer than r to obstacle {k}"
+                elif step.decide(lambda nv, pc: G.compare_sq(
+                        nv.K, G.sq_dist_segment_arc(nv.K, *nv.edges[k][e], pc), nv.r_sq) < 0):
+                    return f"closer than r to obstacle {k}"
                 continue
-            sq = G.sq_dist_point_piece(K, self.goals[g], piece)
-            if G.compare_sq(K, sq, self.four_r_sq_check) < 0:
+            tangent = next(((i, end) for i in (0, 1) for end, v in enumerate((a, b))
+                            if facts.tangent_centre[i] == v and facts.tangent_radius_sq[i] == nv.r_sq), None)
+            if tangent is not None:  # rule (2): one sign decides
+                if not self._behind(step, k, e, tangent[1], tangent[0]):
+                    return f"closer than r to obstacle {k}"
+            elif step.decide(lambda nv, pc: G.compare_sq(
+                    nv.K, G.sq_dist_segment_segment(nv.K, pc.start, pc.end, *nv.edges[k][e]), nv.r_sq) < 0):
+                return f"closer than r to obstacle {k}"
+        return None
+
+    def _behind(self, step, k, e, end, which) -> bool:
+        """(X − v)·(w − v) ≤ 0 for the piece's end point X (``which``: 0 start, 1 end) on the circle round the end v
+        of edge e of obstacle k (``end``: 0 v = a, 1 v = b) — exactly 0 by construction (rule (3)) when X ends an
+        outer bitangent of equal circles round v and w; the float kernel's up to its tolerance."""
+        if step.facts.ortho[which] == step.nv.edges[k][e][1 - end]:  # (None when no fact)
+            step.by_construction()
+            return True
+
+        def behind(nv, pc):
+            v, w = nv.edges[k][e] if end == 0 else nv.edges[k][e][::-1]
+            p = pc.start if which == 0 else pc.end
+            d = (w[0] - v[0], w[1] - v[1])
+            x = G.dot((p[0] - v[0], p[1] - v[1]), d)
+            if nv.tol:  # the float kernel: up to its contact tolerance, scaled to |w − v|
+                x = x - nv.tol * float(np.hypot(nv.K.to_float(d[0]), nv.K.to_float(d[1])))
+            return nv.K.sign(x) <= 0
+
+        return step.decide(behind)
+
+    def _far_from_filled(self, step, goals) -> "str | None":
+        """The piece keeps ≥ 2r from the filled goals: a goal whose circle (radius 2r) the piece lies on (an arc) or
+        is tangent to at an end (a segment: the foot of the perpendicular from the goal is that end) is at exactly
+        2r by construction."""
+        if not len(goals):
+            return None
+        nv = step.nv
+        # the float pre-filter of every goal in one call
+        far = step.piece.shadow.float_distance(self.goals_f[np.asarray(goals, dtype=np.int64)]) > 2 * self.rf + self.margin
+        for g, skip in zip(goals, far.tolist()):
+            if skip:
+                continue
+            if step.facts.on_circle_of(nv.goals[g], nv.four_r_sq):
+                step.by_construction()
+            elif step.decide(lambda nv, pc: G.compare_sq(
+                    nv.K, G.sq_dist_point_piece(nv.K, nv.goals[g], pc), nv.four_r_sq) < 0):
                 return f"closer than 2r to filled goal {g}"
         return None
 
-    # ----- filtered membership: intervals first, construction facts, exact only where undecided ----------------
+    def _kernel_numbers(self):
+        """The F test's numbers in the planning kernel: the bounds it compares with (the float kernel's lowered by
+        its contact tolerance ``tol``), obstacles, their edges, goals, walls."""
+        if getattr(self, "_k_numbers", None) is None:
+            self._k_numbers = SimpleNamespace(
+                K=self.K, r_sq=self.r_sq_check, four_r_sq=self.four_r_sq_check, tol=self.tol, polygons=self.polygons,
+                goals=self.goals, bounds=self.bounds, edges=[self._edges(k)[0] for k in range(len(self.polygons))])
+        return self._k_numbers
+
     def _filter_numbers(self):
         """The F test's numbers in the interval filter kernel (rationals: the same mpq as the exact kernel's;
         a symbolic planning kernel's are read through their exact text)."""
         if getattr(self, "_ik_numbers", None) is None:
-            from types import SimpleNamespace
-
             E = get_kernel("exact")
 
             def q(x):
@@ -300,7 +360,7 @@ class FreeSpace:
             polygons = [[pt(v) for v in poly] for poly in self.polygons]
             r = q(self.r)
             self._ik_numbers = SimpleNamespace(
-                K=IK, r_sq=r * r, four_r_sq=4 * r * r, polygons=polygons, goals=[pt(g) for g in self.goals],
+                K=IK, r_sq=r * r, four_r_sq=4 * r * r, tol=0.0, polygons=polygons, goals=[pt(g) for g in self.goals],
                 bounds=None if self.bounds is None else tuple(q(x) for x in self.bounds),
                 edges=[[(poly[i], poly[(i + 1) % len(poly)]) for i in range(len(poly))] for poly in polygons])
         return self._ik_numbers
@@ -311,182 +371,65 @@ class FreeSpace:
             self._shape_tree = shapely.STRtree(self.shapes)
         return self._shape_tree
 
-    def _exact_numbers(self):
-        if getattr(self, "_k_numbers", None) is None:
-            from types import SimpleNamespace
-
-            self._k_numbers = SimpleNamespace(
-                K=self.K, r_sq=self.r_sq, four_r_sq=self.four_r_sq, polygons=self.polygons, goals=self.goals,
-                bounds=self.bounds, edges=[self._edges(k)[0] for k in range(len(self.polygons))])
-        return self._k_numbers
-
     @property
     def decisions(self) -> dict:
-        """The filtered F test's elementary decisions (:meth:`piece_in_free_space_filtered`): ``total``, those
-        settled by a ``construction`` fact, those that went ``exact`` (the interval filter decided the rest)."""
+        """The filtered decisions (:class:`_FilteredDecisions`: the F test's with a filter piece, and
+        :meth:`decide_filtered`'s): ``total``, those settled by a ``construction`` fact, those that went ``exact``
+        (the interval filter decided the rest)."""
         if getattr(self, "_decisions", None) is None:
             self._decisions = {"total": 0, "construction": 0, "exact": 0}
         return self._decisions
 
-    def _decide(self, test, fpiece, exact_piece):
-        """One decision of the F test: ``test(numbers, piece)`` on the interval filter kernel's piece, or — when an
-        enclosure straddles a sign it needs — on the exact piece in the planning kernel (counted)."""
-        self.decisions["total"] += 1
+    def decide_filtered(self, test, filter_args, kernel_args):
+        """One counted decision ``test(numbers, args)``: on the interval filter kernel's numbers and
+        ``filter_args``, or — when an enclosure straddles a sign it needs — on the planning kernel's and
+        ``kernel_args`` (exact kernels)."""
+        return _FilteredDecisions(self, filter_args, kernel_args, None).decide(test)
+
+
+class _KernelDecisions:
+    """The F test's decision step in the planning kernel: each decision on the piece itself (the float kernel's
+    up to its contact tolerance, in its bounds); no construction facts."""
+
+    def __init__(self, fs, piece):
+        self.fs, self.piece, self.nv, self.facts = fs, piece, fs._kernel_numbers(), _NO_FACTS
+
+    def decide(self, test):
+        return test(self.nv, self.piece)
+
+    def arc_round(self, v) -> bool:
+        """The piece is an arc of radius r round the point v."""
+        K, pc = self.nv.K, self.piece
+        return G.points_equal(K, pc.center, v) and K.cmp(pc.radius * pc.radius, self.fs.r_sq) == 0
+
+    def by_construction(self):
+        raise AssertionError("no construction facts in the planning kernel's decision step")
+
+
+class _FilteredDecisions:
+    """The F test's decision step of the exact kernels: a decision on the piece in the interval filter kernel, or
+    — when an enclosure straddles a sign it needs — exactly on the planning kernel's piece; construction facts
+    settle what they make exactly true.  Counted in :attr:`FreeSpace.decisions`."""
+
+    def __init__(self, fs, filter_piece, exact_piece, facts):
+        self.fs, self.piece, self.exact_piece, self.facts = fs, filter_piece, exact_piece, facts
+        self.nv, self.counts = fs._filter_numbers(), fs.decisions
+
+    def decide(self, test):
+        self.counts["total"] += 1
         try:
-            return test(self._filter_numbers(), fpiece)
+            return test(self.nv, self.piece)
         except (Undecided, ArithmeticError, ValueError):
-            self.decisions["exact"] += 1
-            return test(self._exact_numbers(), exact_piece())
+            self.counts["exact"] += 1
+            return test(self.fs._kernel_numbers(), self.exact_piece)
 
-    def _by_construction(self):
-        self.decisions["total"] += 1
-        self.decisions["construction"] += 1
+    def arc_round(self, v) -> bool:
+        """The piece is an arc of radius r round v (rationals: the centre a wrap vertex or a goal, by construction)."""
+        return self.piece.center == v and self.facts.radius_sq == self.nv.r_sq
 
-    def piece_in_free_space_filtered(self, fpiece, exact_piece, facts, key=None) -> "str | None":
-        """:meth:`piece_in_free_space`'s verdict (exact kernels), decided without the exact piece wherever possible.
-
-        ``fpiece``: the piece in the interval filter kernel (:mod:`amapf_verify.numbers.interval_filter`: rationals
-        exact, irrationals enclosed); ``exact_piece()``: the piece in the planning kernel, asked for only by a
-        decision the enclosures cannot settle; ``facts`` (:class:`PieceFacts`): what the piece's construction makes
-        true exactly — the circles a segment is tangent to at its ends, the circle an arc lies on, the tangent points
-        that are ends of an outer bitangent of two equal circles.  Each elementary decision (wall, point in polygon,
-        one obstacle edge, one filled goal) is settled by a construction fact, else by the interval filter, else
-        exactly; the same float pre-filters as the exact test skip what is clearly far, the decisions are taken in the
-        same order, so the verdict and its reason are the exact test's.  Counted in :attr:`decisions`."""
-        if key is not None and key in self._verdicts:
-            done, why = self._verdicts[key]
-            if why is not None:
-                return why
-            why = self._far_from_filled_filtered(fpiece, exact_piece, facts, self.filled[done:])
-            self._verdicts[key] = (len(self.filled), why)
-            return why
-        line = fpiece.shadow.polyline()
-        sag = fpiece.shadow.sagitta
-        why = None
-        if self.bounds is not None:
-            fx0, fy0, fx1, fy1 = self.bounds_f
-            lo, hi = fpiece.shadow.float_bbox()
-            if not (lo[0] > fx0 + self.margin and lo[1] > fy0 + self.margin and hi[0] < fx1 - self.margin
-                    and hi[1] < fy1 - self.margin):
-                def leaves(nv, pc):
-                    K, (x0, y0, x1, y1) = nv.K, nv.bounds
-                    return any(K.cmp(p[0], x0) < 0 or K.cmp(p[1], y0) < 0 or K.cmp(p[0], x1) > 0
-                               or K.cmp(p[1], y1) > 0 for p in extreme_points(K, pc))
-
-                if self._decide(leaves, fpiece, exact_piece):
-                    why = "leaves the workspace box (closer than r to a wall)"
-        if why is None and self.polygons:
-            # the obstacles an R-tree finds near the piece's box (a superset of those within r + margin: a box is
-            # never farther than its shape), then the same float distances as the exact test's, in the same order
-            lo, hi = np.asarray(line.bounds[:2]), np.asarray(line.bounds[2:])
-            reach = self.rf + 2 * self.margin + sag
-            cand = np.sort(self._obstacle_tree().query(shapely.box(*(lo - reach), *(hi + reach))))
-            dists = shapely.distance(line, self.shapes[cand]) - sag
-            for j in np.nonzero(dists <= self.rf + self.margin)[0]:
-                why = self._far_from_polygon_filtered(fpiece, exact_piece, facts, int(cand[j]), line, sag,
-                                                      dists[j] > self.margin)
-                if why is not None:
-                    break
-        if why is None:
-            why = self._far_from_filled_filtered(fpiece, exact_piece, facts, self.filled)
-        if key is not None:
-            self._verdicts[key] = (len(self.filled), why)
-        return why
-
-    def _far_from_polygon_filtered(self, fpiece, exact_piece, facts, k, line, sag, clearly_outside) -> "str | None":
-        """:meth:`_piece_far_from_polygon`, decision by decision (see :meth:`piece_in_free_space_filtered`).
-
-        Two construction facts settle the contacts at exactly r that geodesics make with the edges at the vertices
-        they wrap.  (1) A segment tangent at its end X to the circle of radius r round an edge's end point v keeps
-        ≥ r from the edge [v, w] iff (X − v)·(w − v) ≤ 0: then X lies on the boundary of the closed r-neighbourhood
-        of the edge (a convex set with a C¹ boundary, the circle there) and the segment's line, tangent to that
-        boundary at X, supports it — no point of the segment is nearer than r; otherwise X itself is nearer (it
-        projects inside the edge).  The same three-sign rule as the exact test's for arcs round v.  (2) That dot
-        product is exactly 0 when X is an end of the outer bitangent of two equal circles round v and w (its normal
-        is perpendicular to w − v): the path running along the edge at distance r."""
-        edges, edge_lines = self._edges(k)
-        outside = (lambda nv, pc: G.point_in_polygon(nv.K, pc.start, nv.polygons[k]) > 0)
-        if not clearly_outside and not self._decide(outside, fpiece, exact_piece):
-            return f"starts inside obstacle {k}"
-        near = np.nonzero(shapely.distance(line, edge_lines) - sag <= self.rf + self.margin)[0]
-        nq = self._filter_numbers()
-        for e in near:
-            e = int(e)
-            a, b = nq.edges[k][e]
-            if isinstance(fpiece, G.Arc):
-                c = fpiece.center
-                for v, w, end in ((a, b, 0), (b, a, 1)):
-                    if c == v and facts.radius_sq == nq.r_sq:  # an arc round the edge's end point v, radius r
-                        ok = (self._behind(fpiece.start, v, w, facts.ortho[0], k, e, end, fpiece, exact_piece, 0)
-                              and self._behind(fpiece.end, v, w, facts.ortho[1], k, e, end, fpiece, exact_piece, 1)
-                              and not self._decide(
-                                  lambda nv, pc, k=k, e=e, end=end: G.arc_contains_direction(
-                                      nv.K, pc, _edge_vector(nv.edges[k][e], end)), fpiece, exact_piece))
-                        if not ok:
-                            return f"closer than r to obstacle {k}"
-                        break
-                else:
-                    near_r = (lambda nv, pc, k=k, e=e: G.compare_sq(
-                        nv.K, G.sq_dist_segment_arc(nv.K, *nv.edges[k][e], pc), nv.r_sq) < 0)
-                    if self._decide(near_r, fpiece, exact_piece):
-                        return f"closer than r to obstacle {k}"
-                continue
-            tangent = None
-            for i, X in ((0, fpiece.start), (1, fpiece.end)):
-                c = facts.tangent_centre[i]
-                if c is not None and facts.tangent_radius_sq[i] == nq.r_sq:
-                    for v, w, end in ((a, b, 0), (b, a, 1)):
-                        if c == v:
-                            tangent = (i, X, v, w, end)
-                            break
-                if tangent is not None:
-                    break
-            if tangent is not None:  # fact (1): one sign decides
-                i, X, v, w, end = tangent
-                if not self._behind(X, v, w, facts.ortho[i], k, e, end, fpiece, exact_piece, i):
-                    return f"closer than r to obstacle {k}"
-                continue
-            near_r = (lambda nv, pc, k=k, e=e: G.compare_sq(
-                nv.K, G.sq_dist_segment_segment(nv.K, pc.start, pc.end, *nv.edges[k][e]), nv.r_sq) < 0)
-            if self._decide(near_r, fpiece, exact_piece):
-                return f"closer than r to obstacle {k}"
-        return None
-
-    def _behind(self, X, v, w, ortho, k, e, end, fpiece, exact_piece, which) -> bool:
-        """(X − v)·(w − v) ≤ 0 for the piece's end point X (``which``: 0 start, 1 end) on the circle round v —
-        exactly 0 by construction when X ends an outer bitangent of equal circles round v and w (``ortho`` is w)."""
-        if ortho is not None and ortho == w:
-            self._by_construction()
-            return True
-
-        def behind(nv, pc):
-            v_, w_ = nv.edges[k][e] if end == 0 else nv.edges[k][e][::-1]
-            p = pc.start if which == 0 else pc.end
-            return nv.K.sign(G.dot((p[0] - v_[0], p[1] - v_[1]), (w_[0] - v_[0], w_[1] - v_[1]))) <= 0
-
-        return self._decide(behind, fpiece, exact_piece)
-
-    def _far_from_filled_filtered(self, fpiece, exact_piece, facts, goals) -> "str | None":
-        """:meth:`_far_from_filled`, decision by decision: a goal whose circle (radius 2r) the piece lies on (an
-        arc) or is tangent to at an end (a segment: the foot of the perpendicular from the goal is that end) is at
-        exactly 2r by construction."""
-        nq = self._filter_numbers()
-        if not len(goals):
-            return None
-        # the float pre-filter of every goal in one call (the exact test's loop asks numpy once per goal)
-        far = fpiece.shadow.float_distance(self.goals_f[np.asarray(goals, dtype=np.int64)]) > 2 * self.rf + self.margin
-        for g, skip in zip(goals, far.tolist()):
-            if skip:
-                continue
-            gq = nq.goals[g]
-            if facts.on_circle_of(gq, nq.four_r_sq):
-                self._by_construction()
-                continue
-            near = (lambda nv, pc, g=g: G.compare_sq(nv.K, G.sq_dist_point_piece(nv.K, nv.goals[g], pc),
-                                                      nv.four_r_sq) < 0)
-            if self._decide(near, fpiece, exact_piece):
-                return f"closer than 2r to filled goal {g}"
-        return None
+    def by_construction(self):
+        self.counts["total"] += 1
+        self.counts["construction"] += 1
 
 
 def _edge_vector(edge, end):
@@ -516,3 +459,6 @@ class PieceFacts:
             return self.arc_centre == c and self.radius_sq == rho_sq
         return any(t is not None and t == c and rs == rho_sq
                    for t, rs in zip(self.tangent_centre, self.tangent_radius_sq))
+
+
+_NO_FACTS = PieceFacts()  # the planning kernel's decision step takes no decision by construction

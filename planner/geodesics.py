@@ -13,9 +13,9 @@ by the float accelerator (:meth:`FreeSpace.admit_segments`, in bulk, conservativ
 outside F; a cheap cone test at wrap vertices comes first), lengths are floats for
 ``scipy.sparse.csgraph.dijkstra``; the path finally used is rebuilt with exact kernel coordinates
 (:func:`amapf_verify.geometry.tangents_point_circle`, :func:`~amapf_verify.geometry.bitangents`) and each piece
-is checked in F — in an exact kernel decision by decision through the interval filter kernel and the
-construction's exact facts, exactly only where those cannot decide (:meth:`FreeSpace.piece_in_free_space_filtered`,
-:data:`FILTERED_F_TEST`), in the float kernel by :meth:`FreeSpace.piece_in_free_space`.  An edge the accelerator
+is checked in F by :meth:`FreeSpace.piece_in_free_space` — in an exact kernel decision by decision through the
+interval filter kernel and the construction's exact facts, exactly only where those cannot decide (with its
+filter piece; :data:`FILTERED_F_TEST`), in the float kernel in floats.  An edge the accelerator
 admitted but the F check rejects is banned and the search repeated (:class:`EdgeRejected`).
 """
 
@@ -31,7 +31,7 @@ from amapf_verify import geometry as G
 
 from amapf_verify.numbers import get_kernel
 from amapf_verify.numbers.exact import MPQ as _MPQ
-from amapf_verify.numbers.interval_filter import IK, Undecided, of_kernel_number
+from amapf_verify.numbers.interval_filter import of_kernel_number
 
 from . import libm
 from .freespace import PieceFacts
@@ -864,7 +864,7 @@ class TangentGraph:
     def exact_path(self, seq, agent, goal) -> GPath:
         """The path of a node sequence with exact pieces, each checked in F (EdgeRejected if not): exactly in the
         float kernel's way for the float kernel; for exact kernels decision by decision through the interval
-        filter, construction facts and exact fallbacks (:meth:`FreeSpace.piece_in_free_space_filtered`)."""
+        filter, construction facts and exact fallbacks (:meth:`FreeSpace.piece_in_free_space` with a filter piece)."""
         K, fs = self.K, self.fs
         filtered = K.exact and FILTERED_F_TEST
         pieces, fpieces = [], []
@@ -874,13 +874,7 @@ class TangentGraph:
             fu, fv = self.float_point(u), self.float_point(v)
             if filtered:
                 iu, iv_ = self.filter_point(u), self.filter_point(v)
-                fs.decisions["total"] += 1
-                try:
-                    same = G.points_equal(IK, iu, iv_)
-                except Undecided:
-                    fs.decisions["exact"] += 1
-                    same = G.points_equal(K, pu, pv)
-                if same:
+                if fs.decide_filtered(lambda nv, pq: G.points_equal(nv.K, *pq), (iu, iv_), (pu, pv)):
                     continue
             elif G.points_equal(K, pu, pv):
                 continue
@@ -891,11 +885,8 @@ class TangentGraph:
             else:
                 piece = segment(K, pu, pv, fu, fv)
             key = (self.point_key(u), self.point_key(v), type(piece).__name__, getattr(piece, "ccw", None))
-            if filtered:
-                fpiece, facts = self._filter_piece(u, v, iu, iv_, piece)
-                why = fs.piece_in_free_space_filtered(fpiece, lambda piece=piece: piece, facts, key)
-            else:
-                why = fs.piece_in_free_space(piece, key)
+            fpiece, facts = self._filter_piece(u, v, iu, iv_, piece) if filtered else (None, None)
+            why = fs.piece_in_free_space(piece, key, fpiece, facts)
             if why is not None:
                 raise EdgeRejected((self.node_key(u), self.node_key(v)), why)
             pieces.append(piece)

@@ -1,6 +1,6 @@
 """The assigned paths' F test through the interval filter (issue 22 item 2): every verdict equals the exact test's.
 
-Ground truth: :meth:`FreeSpace.piece_in_free_space` in the exact kernel (every decision exact), and whole plans
+Ground truth: :meth:`FreeSpace.piece_in_free_space` without a filter piece in the exact kernel (every decision exact), and whole plans
 with the filter switched off (``geodesics.FILTERED_F_TEST = False``)."""
 
 import json
@@ -49,7 +49,7 @@ def _both(fs, piece, facts):
                        radius_sq=piece.radius * piece.radius, radius=piece.radius, shadow=piece.shadow)
     else:
         fpiece = G.Segment(_filter_pt(piece.start), _filter_pt(piece.end), piece.shadow)
-    return exact, fs.piece_in_free_space_filtered(fpiece, lambda: piece, facts)
+    return exact, fs.piece_in_free_space(piece, filter_piece=fpiece, facts=facts)
 
 
 def _tangent_segment(p, c, rho, which):
@@ -161,6 +161,53 @@ def test_near_tangent_perturbations_agree_with_the_exact_test():
         x = E.num(-9) + E.num(eps)  # the wall's offset line is x = −9
         exact, filtered = _both(fs, segment(E, (x, E.num(-5)), (x, E.num(5))), PieceFacts())
         assert exact == filtered and ((exact is None) == (E.sign(E.num(eps)) >= 0))
+
+
+# ----- pieces of a real tangent graph -------------------------------------------------------------------------
+def _graph_pieces(g, rng, n):
+    """Up to n random edges of the graph as (exact piece, filter piece, construction facts), each arc also taken
+    the other way round (through the obstacle it wraps, or round the goal): the pieces ``exact_path`` tests."""
+    u, v = g.edges[0], g.edges[1]
+    for j in rng.sample(range(len(u)), min(n, len(u))):
+        a, b = int(u[j]), int(v[j])
+        pa, pb = g.exact_point(a), g.exact_point(b)
+        if G.points_equal(g.K, pa, pb):
+            continue
+        ca, cb = g.circle_of(a), g.circle_of(b)
+        if ca >= 0 and ca == cb:
+            c, rho = g.exact_circle(ca)
+            pieces = [arc(g.K, c, pa, pb, ccw, rho) for ccw in (g.node_s[a] == 0, g.node_s[a] != 0)]
+        else:
+            pieces = [segment(g.K, pa, pb)]
+        for piece in pieces:
+            fpiece, facts = g._filter_piece(a, b, g.filter_point(a), g.filter_point(b), piece)
+            yield piece, fpiece, facts
+
+
+@pytest.mark.parametrize("name", ["warehouse", "corridor", "mixed_shapes", "movingai_rooms"])
+def test_filtered_and_direct_verdicts_agree_on_a_real_graphs_pieces(exact_kernel, name):
+    """The F test with the filter piece (facts, interval filter, exact fallback) and without it (every decision
+    exact) give the same verdict, reason string included, on random pieces of the scene's tangent graph, with half
+    the goals filled after the graph was built (so that filled goals reject some), and each arc also the long way."""
+    from collections import Counter
+
+    from planner.geodesics import TangentGraph
+
+    inst = embedded.load(name)
+    fs = FreeSpace(exact_kernel, inst)
+    rng = random.Random(11)
+    g = TangentGraph(fs, range(inst.m), range(inst.m))
+    for goal in rng.sample(range(inst.m), inst.m // 2):
+        fs.fill(goal)
+    seen = Counter()
+    for piece, fpiece, facts in _graph_pieces(g, rng, 150):
+        fs._verdicts.clear()
+        direct = fs.piece_in_free_space(piece)
+        fs._verdicts.clear()
+        assert fs.piece_in_free_space(piece, filter_piece=fpiece, facts=facts) == direct, (piece, direct)
+        seen[None if direct is None else direct.split(" ")[2] if direct.startswith("closer") else direct] += 1
+    assert seen[None] and seen["r"] and seen["2r"], seen  # in F, near an obstacle, near a filled goal
+    assert fs.decisions["construction"] > 0  # the facts took part
 
 
 # ----- whole plans, every kernel --------------------------------------------------------------------------------
