@@ -270,8 +270,10 @@ def _engine(name, workers):
 
 
 def one_run(m, kernel, seed, algorithm, check, full_first, scene="warehouse", engine=None, workers=None,
-            progress=False) -> dict:
-    """Plan (and check) one instance in this process; the row of the table."""
+            progress=False, trace=None) -> dict:
+    """Plan (and check) one instance in this process; the row of the table.  ``trace`` (default: ``check``)
+    records the planner's trace — the certificates the check re-verifies; the float run of a pair records it too
+    without checking it, so that the two kernels of the exact/float ratio do the same work."""
     from amapf_verify.certify import certify
     from amapf_verify.certify.optimality import check_trace_certificates
     from amapf_verify.model import load_plan
@@ -282,7 +284,8 @@ def one_run(m, kernel, seed, algorithm, check, full_first, scene="warehouse", en
         watch()
     eng = _engine(engine, workers)
     try:
-        res = planner.plan(inst, algorithm, kernel, trace=check, progress=progress, engine=eng)
+        res = planner.plan(inst, algorithm, kernel, trace=check if trace is None else trace, progress=progress,
+                           engine=eng)
     finally:
         if eng is not None:
             eng.close()
@@ -387,7 +390,8 @@ def columns_run(m, seed, scene, engines, workers, repeat) -> dict:
 def _child(m, kernel, args) -> dict:
     cmd = [sys.executable, __file__, "--one", str(m), kernel, "--seed", str(args.seed), "--algorithm", args.algorithm,
            "--scene", args.scene, "--engine", args.engine] + (["--workers", str(args.workers)] if args.workers else [])
-    cmd += [] if args.check and kernel == "exact" else ["--no-check"]  # float plans: timed for the ratio only
+    # float plans are timed for the ratio only: not checked, but with the exact run's trace (the same work)
+    cmd += [] if args.check and kernel == "exact" else ["--no-check"] + (["--trace"] if args.check else [])
     cmd += ["--full-first"] if args.full_first else []
     cmd += ["--progress"] if args.progress else []
     if args.columns_only:
@@ -439,6 +443,7 @@ def main(argv=None) -> int:
     ap.add_argument("--no-float", dest="float", action="store_false", help="skip the float runs (no ratio)")
     ap.add_argument("--no-check", dest="check", action="store_false", help="skip the certifier and certificates")
     ap.add_argument("--full-first", action="store_true", help="also time the full-matrix first iteration")
+    ap.add_argument("--trace", action="store_true", help=argparse.SUPPRESS)  # --one: record the trace, unchecked
     ap.add_argument("--engine", choices=("local", "processes", "dask"), default="local",
                     help="where the planner's large batches of geodesic columns run (default local)")
     ap.add_argument("--workers", type=int, default=None, help="engine workers (default 2 with --columns-only)")
@@ -458,7 +463,7 @@ def main(argv=None) -> int:
                                          args.repeat)))
             return 0
         row = one_run(int(args.one[0]), args.one[1], args.seed, args.algorithm, args.check, args.full_first,
-                      args.scene, args.engine, args.workers, args.progress)
+                      args.scene, args.engine, args.workers, args.progress, args.check or args.trace)
         print(json.dumps(row))
         return 0
     rows = []

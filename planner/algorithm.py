@@ -602,18 +602,29 @@ class _Planner:
         return None, conflicts
 
     # ----- step 4 ----------------------------------------------------------------------------------------------
-    def last_exit(self, path: GPath, c):
+    def last_exit(self, path: GPath, c, near=None):
         """Where the path leaves the open disc |x − c| < 2r for the last time: (piece index, position, point), or
         None if it never enters.  A leave at position 0 of a piece is the previous piece's leave at its end
-        (geodesics are C¹), so only leaves at positive positions count."""
+        (geodesics are C¹), so only leaves at positive positions count.  ``near[k]`` False: the float view puts
+        piece k beyond 2r + margin from c, so it cannot meet the circle and its exact crossings are not computed."""
         K, fs = self.K, self.fs
         for k in range(len(path.pieces) - 1, -1, -1):
+            if near is not None and not near[k]:
+                continue
             pc = path.pieces[k]
             leaves = [(t, p) for t, p, kind in G.piece_circle_crossings(K, pc, c, fs.four_r_sq) if kind == "leave" and K.sign(t) > 0]
             if leaves:
                 t, p = leaves[-1]
                 return k, t, p
         return None
+
+    def pieces_near(self, path: GPath, starts):
+        """Boolean pieces × starts: the piece may come within 2r of the start (the float view does not put it
+        beyond 2r + margin) — :meth:`last_exit` computes exact crossings only there.  None for a path of no pieces."""
+        if not path.pieces:
+            return None
+        P = self.starts_f[np.asarray(starts, dtype=np.int64)]
+        return np.stack([pc.shadow.float_distance(P) for pc in path.pieces]) <= 2 * self.rf + self.fs.margin
 
     def last_blocker(self, j, path: GPath):
         """Eq. 7/8 over all remaining starts including s_j: (blocker, exit, ties, candidates)."""
@@ -623,9 +634,10 @@ class _Planner:
         cands = [S[k] for k in np.nonzero(d < 2 * self.rf + fs.margin)[0]]
         if j not in cands:
             cands.append(j)
+        near = self.pieces_near(path, cands)
         exits = {}
-        for i in cands:
-            e = self.last_exit(path, self.starts[i])
+        for col, i in enumerate(cands):
+            e = self.last_exit(path, self.starts[i], None if near is None else near[:, col])
             if e is not None:
                 exits[i] = e
         if not exits:

@@ -167,3 +167,33 @@ def test_float_kernel_solves_valid_instances_too(inst):
     res = planner.plan(inst, "relaxed", "float")
     assert res.solved, res.error
     assert planner.check_moves(inst, res.plan, "float") == []
+
+
+@pytest.mark.parametrize("kernel", ["float", "exact"])
+@pytest.mark.parametrize("scene", ["fig1_step6a", "mixed_shapes", "dense_hex"])
+def test_last_exit_skips_only_pieces_that_cannot_meet_the_circle(scene, kernel):
+    """last_blocker skips the exact crossings of the pieces the float view puts beyond 2r + margin from a start
+    (``near``): over every start and every (start, goal) geodesic of the first graph, the last exit found with the
+    mask is the one the exact crossings of every piece give."""
+    from planner.algorithm import _Planner, _Recomputed
+
+    p = _Planner(embedded.load(scene), "relaxed", kernel, False, False)
+    p.compute_columns(list(p.rem_goals))
+    K, checked = p.K, 0
+    for a in p.rem_starts:
+        for g in p.rem_goals:
+            if not np.isfinite(p.D[a, g]):
+                continue
+            try:
+                path = p.path_for(a, g)
+            except _Recomputed:  # a column kept without its tree: computed again, then the path
+                path = p.path_for(a, g)
+            near = p.pieces_near(path, p.rem_starts)
+            for col, i in enumerate(p.rem_starts):
+                full = p.last_exit(path, p.starts[i])
+                masked = p.last_exit(path, p.starts[i], near[:, col])
+                assert (full is None) == (masked is None), (a, g, i)
+                if full is not None:
+                    assert full[0] == masked[0] and K.cmp(full[1], masked[1]) == 0, (a, g, i)
+                    checked += 1
+    assert checked >= len(p.rem_starts)  # every path leaves its own start's disc, at least
