@@ -58,6 +58,8 @@ FIRST_SLACK = 1.5
 #: the float lengths and limits are recorded in the certificate lowered by this (relative to the instance scale):
 #: far above the rounding of a float Dijkstra sum, far below any difference the assignment decides on
 CERTIFICATE_MARGIN = 1e-10
+#: pairs per block of an assignment certificate's pass over the lengths (cache-sized temporaries)
+CERTIFICATE_BLOCK = 1 << 16
 #: columns are computed this many at a time (one Dijkstra call, its limit the batch's largest)
 COLUMN_BATCH = 32
 #: with an engine, a request of at least this many batches runs on it (fewer: here — shipping the graph and the
@@ -543,20 +545,28 @@ class _Planner:
         """The assignment's LP duals and the lower bounds they lean on (trace format, docs/formats.md)."""
         rows, u, cols, v = self.lap.duals()
         S, T = np.asarray(rows), np.asarray(cols)
-        sub = self.D[np.ix_(S, T)]
-        euclid = np.hypot(*(self.starts_f[S][:, None, :] - self.goals_f[T][None, :, :]).transpose(2, 0, 1))
         slack = CERTIFICATE_MARGIN * self.fs.scale
         # the planner's float lengths are lower bounds up to rounding: recorded lowered by the margin, and the
         # duals lowered so that they stay below the lowered bounds
         u = u - 2 * slack
-        need = (u[:, None] + v[None, :] > euclid - slack) & (sub > euclid)
-        ii, jj = np.nonzero(need)
-        # (an infinite bound: the pair lies in another component of F — no path at all)
-        bounds = [[int(S[i]), int(T[j]), _fl(sub[i, j] - slack) if np.isfinite(sub[i, j]) else "inf"]
-                  for i, j in zip(ii, jj)]
+        gx, gy = self.goals_f[T, 0], self.goals_f[T, 1]
+        bounds = []
+        # in blocks of rows (the same pairs, in the same row-major order): the m × m temporaries of one pass —
+        # the lengths, the Euclidean distances, the masks — were a fifth of a traced plan at m = 3000
+        step = max(1, CERTIFICATE_BLOCK // max(1, len(T)))
+        for lo in range(0, len(S), step):
+            Sb = S[lo:lo + step]
+            sub = self.D[Sb][:, T]
+            euclid = np.hypot(self.starts_f[Sb, 0][:, None] - gx[None, :], self.starts_f[Sb, 1][:, None] - gy[None, :])
+            need = (u[lo:lo + step, None] + v[None, :] > euclid - slack) & (sub > euclid)
+            ii, jj = np.nonzero(need)
+            # (an infinite bound: the pair lies in another component of F — no path at all)
+            bounds += [[int(S[lo + i]), int(T[j]), _fl(sub[i, j] - slack) if np.isfinite(sub[i, j]) else "inf"]
+                       for i, j in zip(ii, jj)]
         self.certificates.append({"agents": [int(a) for a in S], "u": [_fl(x) for x in u],
                                   "goals": [int(q) for q in T], "v": [_fl(x) for x in v],
                                   "lower_bounds": bounds})
+
     # ----- step 3 ----------------------------------------------------------------------------------------------
     def standalone_goal(self):
         """Eq. 6: the smallest goal τ such that |x − τ| ≥ 2r for every x on every other assigned path."""
