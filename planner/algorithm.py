@@ -638,18 +638,20 @@ class _Planner:
 
     def last_blocker(self, j, path: GPath):
         """Eq. 7/8 over all remaining starts including s_j: (blocker, exit, ties, candidates)."""
-        K, fs = self.K, self.fs
+        K = self.K
         S = self.rem_starts
-        d = path.float_distance(self.starts_f[S])
-        cands = [S[k] for k in np.nonzero(d < 2 * self.rf + fs.margin)[0]]
-        if j not in cands:
-            cands.append(j)
-        near = self.pieces_near(path, cands)
+        near = self.pieces_near(path, S)
+        if near is None:  # a path of no pieces leaves no disc
+            return None, None, []
+        # the starts some piece may come within 2r of (the others' discs are never entered), s_j among them
+        cols = np.nonzero(near.any(axis=0))[0].tolist()
+        if S.index(j) not in cols:
+            cols.append(S.index(j))
         exits = {}
-        for col, i in enumerate(cands):
-            e = self.last_exit(path, self.starts[i], None if near is None else near[:, col])
+        for col in cols:
+            e = self.last_exit(path, self.starts[S[col]], near[:, col])
             if e is not None:
-                exits[i] = e
+                exits[S[col]] = e
         if not exits:
             return None, None, []
         best = []

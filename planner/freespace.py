@@ -439,7 +439,7 @@ def _edge_vector(edge, end):
 
 
 class PieceFacts:
-    """What a path piece's construction makes exactly true (:meth:`FreeSpace.piece_in_free_space_filtered`), with
+    """What a path piece's construction makes exactly true (:meth:`FreeSpace.piece_in_free_space` with a filter piece), with
     rational centres and squared radii: ``radius_sq`` — an arc's circle (its centre is the arc's own); for a
     segment, ``tangent_centre[i]`` / ``tangent_radius_sq[i]`` — the circle it is tangent to at its start (i = 0) or
     end (1), or None; ``ortho[i]`` — the centre w of the other circle when that end point is an end of an outer
